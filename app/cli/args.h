@@ -1,0 +1,59 @@
+#pragma once
+/// @file args.h
+/// A small command-line parser for the `tofmpi` subcommands: GNU-style long options
+/// (`--name value`, `--name=value`, flags), positional arguments, generated --help text, and
+/// typed getters that fail with Error(Usage) naming the option.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tofmpi::cli {
+
+class Args {
+public:
+    Args(std::string command, std::string summary);
+
+    /// Declares an option taking a value (`valueName` shown in --help).
+    Args& option(const std::string& name, const std::string& valueName, const std::string& help,
+                 const std::string& defaultValue = {});
+    /// Declares a flag (no value).
+    Args& flag(const std::string& name, const std::string& help);
+    /// Declares a positional argument.
+    Args& positional(const std::string& name, const std::string& help, bool required = true);
+    /// Free text appended to --help.
+    Args& epilog(const std::string& text);
+
+    /// Parses; throws Error(Usage) for unknown options, missing values or positionals.
+    /// Returns false if --help was given (the help text was printed to stdout).
+    bool parse(const std::vector<std::string>& argv);
+
+    std::string helpText() const;
+
+    bool has(const std::string& name) const;          ///< given on the command line
+    std::string str(const std::string& name) const;   ///< value or default
+    std::string positionalValue(const std::string& name) const;
+    double real(const std::string& name) const;       ///< finite number or Error(Usage)
+    long long integer(const std::string& name, long long min, long long max) const;
+    std::optional<double> optReal(const std::string& name) const;
+
+private:
+    struct Opt {
+        std::string name, valueName, help, def;
+        bool isFlag = false;
+    };
+    struct Pos {
+        std::string name, help;
+        bool required = true;
+    };
+    const Opt* find(const std::string& name) const;
+
+    std::string command_, summary_, epilog_;
+    std::vector<Opt> opts_;
+    std::vector<Pos> pos_;
+    std::map<std::string, std::string> values_;
+    std::map<std::string, std::string> posValues_;
+};
+
+} // namespace tofmpi::cli

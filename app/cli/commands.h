@@ -1,0 +1,28 @@
+#pragma once
+/// @file commands.h
+/// The `tofmpi` subcommands. Each takes the arguments after its name and returns the exit code;
+/// errors are thrown as tofmpi::Error and mapped to exit codes by main().
+
+#include "cli/args.h"
+#include "io/recording.h"
+
+#include <string>
+#include <vector>
+
+namespace tofmpi::cli {
+
+int runInfo(const std::vector<std::string>& args);
+int runExport(const std::vector<std::string>& args);
+int runSynth(const std::vector<std::string>& args);
+
+/// Declares the options that choose how a recording is opened (--format, --width, --height,
+/// --type, --intrinsics, --distortion, --camera-json, --camera-preset, --depth-kind, --pcd-unit).
+void addOpenOptions(Args& args);
+OpenOptions openOptionsFrom(const Args& args);
+/// Opens the recording and prints its warnings to stderr.
+std::unique_ptr<Recording> openForCli(const std::string& path, const Args& args);
+
+/// Text of the exit-code table, shared by every --help.
+std::string exitCodesHelp();
+
+} // namespace tofmpi::cli

@@ -1,0 +1,90 @@
+// tofmpi: the headless command-line tool. Never creates a window, a QGuiApplication or a VTK
+// render window, so it runs on machines without a display.
+
+#include "cli/commands.h"
+#include "common/error.h"
+#include "tofmpi/version.h"
+
+#include <QCoreApplication>
+
+#include <exception>
+#include <iostream>
+#include <opencv2/core/version.hpp>
+
+namespace {
+
+const char* const kUsage =
+    "Usage: tofmpi COMMAND [options]     (tofmpi COMMAND --help for details)\n"
+    "\n"
+    "Turns Time-of-Flight recordings into ground truth for MPI planar correction.\n"
+    "\n"
+    "Commands:\n"
+    "  info     describe a recording (format, frames, planes, intrinsics, depth statistics)\n"
+    "  export   write frames as 16-bit PNG, PCD, PLY or NumPy files\n"
+    "  synth    write a synthetic ray-cast recording with a known floor\n"
+    "\n"
+    "Options:\n"
+    "  --help       show this help\n"
+    "  --version    show the version\n"
+    "\n";
+
+void printVersion()
+{
+    std::cout << "tofmpi " << TOFMPI_VERSION << " (Qt " << qVersion() << ", OpenCV "
+              << CV_VERSION << ")\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    QCoreApplication app(argc, argv); // Qt Core only: JSON and file helpers
+    QCoreApplication::setApplicationName("tofmpi");
+    QCoreApplication::setApplicationVersion(TOFMPI_VERSION);
+    std::vector<std::string> args(argv + 1, argv + argc);
+    using namespace tofmpi;
+    try {
+        if (args.empty()) {
+            std::cerr << kUsage << cli::exitCodesHelp() << "\n";
+            return int(ErrorCode::Usage);
+        }
+        const std::string cmd = args.front();
+        const std::vector<std::string> rest(args.begin() + 1, args.end());
+        if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+            if (cmd == "help" && !rest.empty())
+                args = {rest.front(), "--help"};
+            else {
+                std::cout << kUsage << cli::exitCodesHelp() << "\n";
+                return 0;
+            }
+        }
+        if (cmd == "--version" || cmd == "version") {
+            printVersion();
+            return 0;
+        }
+        const std::string name = args.front();
+        const std::vector<std::string> sub(args.begin() + 1, args.end());
+        for (const auto& a : sub)
+            if (a == "--version") {
+                printVersion();
+                return 0;
+            }
+        if (name == "info")
+            return cli::runInfo(sub);
+        if (name == "export")
+            return cli::runExport(sub);
+        if (name == "synth")
+            return cli::runSynth(sub);
+        std::cerr << "tofmpi: unknown command '" << name << "'\n\n" << kUsage;
+        return int(ErrorCode::Usage);
+    } catch (const Error& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return int(e.code());
+    } catch (const std::bad_alloc&) {
+        std::cerr << "error: out of memory\n";
+        return int(ErrorCode::Internal);
+    } catch (const std::exception& e) {
+        std::cerr << "internal error: " << e.what() << "\n";
+        return int(ErrorCode::Internal);
+    }
+}

@@ -1,0 +1,34 @@
+# tofmpi_core: all logic. Qt6::Core at most (JSON, files), Eigen, PCL (common,
+# sample_consensus), OpenCV. Never Qt Gui/Widgets or VTK: tests/test_layering checks it.
+add_library(tofmpi_core STATIC
+  common/error.cpp
+  common/files.cpp
+  common/frame_range.cpp
+  geometry/camera.cpp
+  geometry/presets.cpp
+  geometry/cloud.cpp
+  geometry/estimate.cpp
+  geometry/sidecar.cpp
+  io/frame.cpp
+  io/recording.cpp
+  io/adi_bin.cpp
+  io/adi_bin_writer.cpp
+  io/aditof_demo.cpp
+  io/raw_plane.cpp
+  io/png_folder.cpp
+  io/pcd.cpp
+  io/cloud_files.cpp
+  io/depth_stats.cpp
+  io/describe.cpp
+  io/export.cpp
+  synth/room.cpp
+  synth/synth.cpp
+)
+target_include_directories(tofmpi_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${TOFMPI_GENERATED_DIR})
+target_link_libraries(tofmpi_core PUBLIC
+  Qt6::Core
+  Eigen3::Eigen
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+set_target_properties(tofmpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,83 @@
+#include "io/cloud_files.h"
+
+#include "common/error.h"
+#include "common/files.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstring>
+#include <sstream>
+
+namespace tofmpi {
+
+void writePly(const std::string& file, const PointCloud& cloud)
+{
+    const std::size_t n = cloud.validCount();
+    std::ostringstream hdr;
+    hdr << "ply\nformat binary_little_endian 1.0\ncomment written by tofmpi, metres\n"
+        << "element vertex " << n << "\nproperty float x\nproperty float y\nproperty float z\n"
+        << "end_header\n";
+    QByteArray bytes = QByteArray::fromStdString(hdr.str());
+    qsizetype at = bytes.size();
+    bytes.resize(at + qsizetype(n * 12));
+    for (const auto& p : cloud.points)
+        if (PointCloud::isValid(p)) {
+            std::memcpy(bytes.data() + at, p.data(), 12);
+            at += 12;
+        }
+    writeFileAtomically(file, bytes);
+}
+
+void writeNpy(const std::string& file, const cv::Mat& a)
+{
+    if (a.empty() || !a.isContinuous())
+        throwOutputError(file, "internal: array is empty or not continuous");
+    const char* descr = nullptr;
+    switch (a.depth()) {
+    case CV_16U: descr = "<u2"; break;
+    case CV_16S: descr = "<i2"; break;
+    case CV_32F: descr = "<f4"; break;
+    default: throwOutputError(file, "internal: unsupported element type for .npy");
+    }
+    std::ostringstream dict;
+    dict << "{'descr': '" << descr << "', 'fortran_order': False, 'shape': (" << a.rows << ", "
+         << a.cols;
+    if (a.channels() > 1)
+        dict << ", " << a.channels();
+    dict << "), }";
+    std::string header = dict.str();
+    // Magic (6) + version (2) + header length (2) + header, padded with spaces to 64 bytes,
+    // ending in a newline.
+    const std::size_t total = 10 + header.size() + 1;
+    header.append((64 - total % 64) % 64, ' ');
+    header.push_back('\n');
+    QByteArray bytes("\x93NUMPY\x01\x00", 8);
+    const std::uint16_t len = std::uint16_t(header.size());
+    bytes.append(char(len & 0xff));
+    bytes.append(char(len >> 8));
+    bytes.append(header.data(), qsizetype(header.size()));
+    bytes.append(reinterpret_cast<const char*>(a.data), qsizetype(a.total() * a.elemSize()));
+    writeFileAtomically(file, bytes);
+}
+
+cv::Mat depthToU16(const cv::Mat& depthMm)
+{
+    cv::Mat clean = depthMm.clone();
+    if (clean.type() == CV_32FC1)
+        cv::patchNaNs(clean, 0);
+    cv::Mat out;
+    clean.convertTo(out, CV_16U); // rounds to nearest and saturates
+    return out;
+}
+
+void writeDepthPng(const std::string& file, const cv::Mat& depthMm)
+{
+    std::vector<uchar> buf;
+    const cv::Mat u16 = depthMm.type() == CV_16UC1 ? depthMm : depthToU16(depthMm);
+    if (!cv::imencode(".png", u16, buf, {cv::IMWRITE_PNG_COMPRESSION, 1}))
+        throwOutputError(file, "PNG encoding failed");
+    writeFileAtomically(file, QByteArray(reinterpret_cast<const char*>(buf.data()), qsizetype(buf.size())));
+}
+
+} // namespace tofmpi

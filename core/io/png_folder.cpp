@@ -1,0 +1,119 @@
+// 16-bit PNG depth images: one file, or a folder of them (sorted by name). Single-channel depth
+// in mm, or the reference dataset's 3-channel layout ("DDD": depth in every channel).
+
+#include "common/error.h"
+#include "io/readers.h"
+
+#include <QCollator>
+#include <QDir>
+#include <QFileInfo>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+
+namespace tofmpi::detail {
+
+namespace {
+
+class PngRecording final : public Recording {
+public:
+    PngRecording(const std::string& path, const OpenOptions& options)
+    {
+        info_.path = path;
+        info_.format = Format::PngFolder;
+        const QFileInfo fi(QString::fromStdString(path));
+        if (fi.isDir()) {
+            QDir dir(fi.absoluteFilePath());
+            QStringList names = dir.entryList({"*.png", "*.PNG"}, QDir::Files);
+            QCollator collator;
+            collator.setNumericMode(true);
+            std::sort(names.begin(), names.end(), collator);
+            for (const QString& n : names)
+                files_.push_back(dir.filePath(n).toStdString());
+            info_.formatDetail = "folder of 16-bit PNG depth images";
+        } else {
+            files_.push_back(path);
+            info_.formatDetail = "16-bit PNG depth image";
+        }
+        if (files_.empty())
+            throwInputError(path, "folder holds no PNG depth images");
+        const cv::Mat first = load(files_.front());
+        info_.frames = int(files_.size());
+        info_.width = first.cols;
+        info_.height = first.rows;
+        channels_ = first.channels();
+        info_.planes = {"depth"};
+        info_.header["channels"] = std::to_string(channels_);
+        if (channels_ == 3)
+            info_.header["layout"] = "3-channel (reference dataset DDD); depth from channel 0";
+        for (const auto& f : files_)
+            info_.bytes += std::uint64_t(QFileInfo(QString::fromStdString(f)).size());
+        resolveCamera(options, std::nullopt, DepthKind::Z);
+    }
+
+protected:
+    Frame readFrameImpl(int index) const override
+    {
+        const std::string& file = files_[std::size_t(index)];
+        const cv::Mat img = load(file);
+        if (img.cols != info_.width || img.rows != info_.height || img.channels() != channels_)
+            throwInputError(file, "frame " + std::to_string(index) + " is " +
+                                      std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                                      "x" + std::to_string(img.channels()) +
+                                      ", the first image is " + std::to_string(info_.width) + "x" +
+                                      std::to_string(info_.height) + "x" +
+                                      std::to_string(channels_));
+        Frame f;
+        cv::Mat plane;
+        if (img.channels() == 1)
+            plane = img;
+        else
+            cv::extractChannel(img, plane, 0);
+        plane.convertTo(f.depth, CV_32F);
+        f.meta.sourceFile = file;
+        f.meta.frameNumber = std::uint32_t(index);
+        f.camera = info_.camera;
+        return f;
+    }
+
+private:
+    static cv::Mat load(const std::string& file)
+    {
+        if (!QFileInfo::exists(QString::fromStdString(file)))
+            throwInputError(file, "no such file");
+        cv::Mat img;
+        try {
+            img = cv::imread(file, cv::IMREAD_UNCHANGED);
+        } catch (const cv::Exception& e) {
+            throwInputError(file, std::string("cannot decode PNG: ") + e.what());
+        }
+        if (img.empty())
+            throwInputError(file, "cannot decode PNG (corrupt or unreadable)");
+        if (img.depth() != CV_16U)
+            throwInputError(file, "PNG is not 16-bit; depth images must be 16-bit millimetres");
+        if (img.channels() != 1 && img.channels() != 3)
+            throwInputError(file, "PNG has " + std::to_string(img.channels()) +
+                                      " channels; expected 1 (depth) or 3 (reference layout)");
+        return img;
+    }
+
+    std::vector<std::string> files_;
+    int channels_ = 1;
+};
+
+} // namespace
+
+bool probePng(const std::uint8_t* d, std::uint64_t size)
+{
+    static const std::uint8_t magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    return size >= 8 && std::equal(magic, magic + 8, d);
+}
+
+std::unique_ptr<Recording> openPngFolder(const std::string& path, const OpenOptions& options)
+{
+    return std::make_unique<PngRecording>(path, options);
+}
+
+} // namespace tofmpi::detail

@@ -1,0 +1,217 @@
+// Ray casting of the synthetic room. Room coordinates: x right, y forward, z up, floor z = 0.
+// The camera frame is OpenCV's (x right, y down, z forward).
+
+#include "synth/synth.h"
+
+#include <Eigen/Geometry>
+
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace tofmpi {
+
+namespace {
+
+constexpr double kRearWallY = -1.5; ///< wall behind the start position
+
+std::uint64_t splitmix(std::uint64_t x)
+{
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+}
+
+/// Deterministic uniform / normal numbers (std:: distributions differ between libraries).
+class Rng {
+public:
+    explicit Rng(std::uint64_t seed) : gen_(splitmix(seed)) {}
+    double uniform() { return double(gen_() >> 11) * (1.0 / 9007199254740992.0); }
+    double uniform(double a, double b) { return a + (b - a) * uniform(); }
+    double normal()
+    {
+        if (haveSpare_) {
+            haveSpare_ = false;
+            return spare_;
+        }
+        double u1 = uniform();
+        while (u1 <= 1e-300)
+            u1 = uniform();
+        const double u2 = uniform();
+        const double r = std::sqrt(-2.0 * std::log(u1));
+        spare_ = r * std::sin(2 * M_PI * u2);
+        haveSpare_ = true;
+        return r * std::cos(2 * M_PI * u2);
+    }
+
+private:
+    std::mt19937_64 gen_;
+    double spare_ = 0;
+    bool haveSpare_ = false;
+};
+
+struct Box {
+    Eigen::Vector3d lo, hi;
+};
+
+std::vector<Box> makeBoxes(const SynthParams& p)
+{
+    Rng rng(p.seed * 7919 + 17);
+    std::vector<Box> boxes;
+    for (int k = 0; k < p.boxes; ++k) {
+        const double sx = rng.uniform(0.3, 0.6), sy = rng.uniform(0.3, 0.6), sz = rng.uniform(0.2, 0.5);
+        const double halfW = p.roomWidthM / 2;
+        const double x0 = rng.uniform(-halfW + 0.2, std::max(-halfW + 0.2, halfW - 0.2 - sx));
+        const double yMin = std::min(1.4, p.wallDistanceM - 0.3 - sy);
+        const double y0 = rng.uniform(yMin, std::max(yMin, p.wallDistanceM - 0.2 - sy));
+        boxes.push_back({{x0, y0, 0.0}, {x0 + sx, y0 + sy, sz}});
+    }
+    return boxes;
+}
+
+/// Distance in the floor plane from (x, y) to the footprint of a box (0 inside).
+double footprintDistance(const Box& b, double x, double y)
+{
+    const double dx = std::max({b.lo.x() - x, 0.0, x - b.hi.x()});
+    const double dy = std::max({b.lo.y() - y, 0.0, y - b.hi.y()});
+    return std::hypot(dx, dy);
+}
+
+/// Slab test; returns the entry distance and the face normal, or -1.
+double hitBox(const Box& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d, int& axis)
+{
+    double tmin = -1e30, tmax = 1e30;
+    axis = -1;
+    for (int a = 0; a < 3; ++a) {
+        if (std::abs(d[a]) < 1e-12) {
+            if (o[a] < b.lo[a] || o[a] > b.hi[a])
+                return -1;
+            continue;
+        }
+        double t1 = (b.lo[a] - o[a]) / d[a], t2 = (b.hi[a] - o[a]) / d[a];
+        if (t1 > t2)
+            std::swap(t1, t2);
+        if (t1 > tmin) {
+            tmin = t1;
+            axis = a;
+        }
+        tmax = std::min(tmax, t2);
+        if (tmin > tmax)
+            return -1;
+    }
+    return tmin > 1e-6 ? tmin : -1;
+}
+
+} // namespace
+
+SynthFrame renderSynthFrame(const SynthParams& p, int index)
+{
+    p.validate();
+    const CameraModel cam = p.camera();
+    const int w = p.width, h = p.height;
+    const double t = p.frames > 1 ? double(index) / (p.frames - 1) : 0.5;
+    SynthFrame out;
+    out.pitchDeg = p.pitchDeg + p.pitchSweepDeg * (t - 0.5);
+    out.yawDeg = p.yawSweepDeg * (t - 0.5);
+    out.positionM = Eigen::Vector3d(0.0, p.walkM * t, p.cameraHeightM);
+    const double th = out.pitchDeg * M_PI / 180, ps = out.yawDeg * M_PI / 180;
+    const Eigen::Vector3d fwd(std::sin(ps) * std::cos(th), std::cos(ps) * std::cos(th), -std::sin(th));
+    const Eigen::Vector3d right(std::cos(ps), -std::sin(ps), 0.0);
+    const Eigen::Vector3d down = fwd.cross(right);
+    Eigen::Matrix3d R; // camera -> room
+    R.col(0) = right;
+    R.col(1) = down;
+    R.col(2) = fwd;
+    out.floor.normal = R.transpose() * Eigen::Vector3d(0, 0, 1);
+    out.floor.d = out.positionM.z();
+
+    const std::vector<Box> boxes = makeBoxes(p);
+    Rng rng(p.seed ^ splitmix(std::uint64_t(index) + 1));
+    out.depth.create(h, w, CV_16UC1);
+    out.trueDepth.create(h, w, CV_16UC1);
+    out.trueDepthF.create(h, w, CV_32FC1);
+    out.ab.create(h, w, CV_16UC1);
+    out.labels.create(h, w, CV_16UC1);
+    out.mpiMm.create(h, w, CV_32FC1);
+    const Eigen::Vector3d C = out.positionM;
+    const double halfW = p.roomWidthM / 2;
+    const double A = p.mpiAmplitudeMm, L = std::max(1e-6, p.mpiDecayM);
+
+    for (int v = 0; v < h; ++v)
+        for (int u = 0; u < w; ++u) {
+            Eigen::Vector3d dc((u - cam.K.cx) / cam.K.fx, (v - cam.K.cy) / cam.K.fy, 1.0);
+            dc.normalize();
+            const Eigen::Vector3d dw = R * dc;
+            // Inside the convex room the first wall hit is the nearest positive crossing.
+            double best = 1e30;
+            int label = LabelNone;
+            Eigen::Vector3d normal(0, 0, 1);
+            const double bounds[3][2] = {{-halfW, halfW}, {kRearWallY, p.wallDistanceM}, {0.0, p.roomHeightM}};
+            const int labels[3][2] = {{LabelLeftWall, LabelRightWall}, {LabelRearWall, LabelBackWall},
+                                      {LabelFloor, LabelCeiling}};
+            for (int a = 0; a < 3; ++a)
+                for (int s = 0; s < 2; ++s) {
+                    if (std::abs(dw[a]) < 1e-12)
+                        continue;
+                    const double tt = (bounds[a][s] - C[a]) / dw[a];
+                    if (tt > 1e-6 && tt < best) {
+                        best = tt;
+                        label = labels[a][s];
+                        normal = Eigen::Vector3d::Unit(a) * (s == 0 ? 1.0 : -1.0);
+                    }
+                }
+            for (std::size_t b = 0; b < boxes.size(); ++b) {
+                int axis = -1;
+                const double tb = hitBox(boxes[b], C, dw, axis);
+                if (tb > 0 && tb < best && axis >= 0) {
+                    best = tb;
+                    label = LabelBoxFirst + int(b);
+                    normal = Eigen::Vector3d::Unit(axis) * (dw[axis] > 0 ? -1.0 : 1.0);
+                }
+            }
+            const Eigen::Vector3d P = C + best * dw;
+            // MPI-like bias: light bounces in concave corners lengthen the measured path.
+            double mpi = 0;
+            if (label == LabelFloor) {
+                double s = std::min({p.wallDistanceM - P.y(), halfW - std::abs(P.x()), P.y() - kRearWallY});
+                for (const Box& b : boxes)
+                    s = std::min(s, footprintDistance(b, P.x(), P.y()));
+                mpi = A * std::exp(-std::max(0.0, s) / L);
+            } else if (label != LabelCeiling && label != LabelNone && normal.z() == 0.0) {
+                mpi = A * p.mpiWallFactor * std::exp(-std::max(0.0, P.z()) / L);
+            }
+            const double range = best;
+            const double measured = range + mpi * 1e-3 + rng.normal() * p.noiseRelative * range;
+            const double toDepth = p.depthKind == DepthKind::Radial ? 1.0 : dc.z();
+            const double trueMm = range * toDepth * 1e3;
+            out.trueDepthF.at<float>(v, u) = float(trueMm);
+            out.trueDepth.at<std::uint16_t>(v, u) = cv::saturate_cast<std::uint16_t>(trueMm);
+            const bool valid = range <= p.maxRangeM && rng.uniform() >= p.holeFraction;
+            out.depth.at<std::uint16_t>(v, u) =
+                valid ? cv::saturate_cast<std::uint16_t>(measured * toDepth * 1e3) : 0;
+            out.labels.at<std::uint16_t>(v, u) = std::uint16_t(label);
+            out.mpiMm.at<float>(v, u) = float(mpi);
+            const double albedo = label == LabelFloor ? 0.55 : label >= LabelBoxFirst ? 0.45 : 0.8;
+            const double cosi = std::abs(normal.dot(dw));
+            const double ab = 4095.0 * std::min(1.0, 0.35 * albedo * cosi / std::max(0.05, range * range)) +
+                              rng.normal() * 4.0;
+            out.ab.at<std::uint16_t>(v, u) = valid ? cv::saturate_cast<std::uint16_t>(ab) : 0;
+        }
+    // Small round holes (absorbing or specular patches).
+    for (int k = 0; k < p.holeBlobs; ++k) {
+        const int cx = int(rng.uniform(0, w)), cy = int(rng.uniform(0, h));
+        const int r = int(rng.uniform(2, 3 + std::max(2, w / 64)));
+        for (int y = std::max(0, cy - r); y < std::min(h, cy + r + 1); ++y)
+            for (int x = std::max(0, cx - r); x < std::min(w, cx + r + 1); ++x)
+                if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) {
+                    out.depth.at<std::uint16_t>(y, x) = 0;
+                    out.ab.at<std::uint16_t>(y, x) = 0;
+                }
+    }
+    return out;
+}
+
+} // namespace tofmpi

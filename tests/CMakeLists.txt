@@ -1,0 +1,66 @@
+# Qt Test suite, run by CTest. Labels: unit, cli, gui, data (needs ../shared).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+
+# Shared real and ADI data, found relative to the repository (tests skip when it is absent).
+set(TOFMPI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with the shared data")
+find_program(XVFB_RUN xvfb-run)
+
+add_library(tofmpi_test_support STATIC support/test_support.cpp)
+target_include_directories(tofmpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tofmpi_test_support PUBLIC Qt6::Test tofmpi_core)
+target_compile_definitions(tofmpi_test_support PUBLIC
+  TOFMPI_SHARED_DIR="${TOFMPI_SHARED_DIR}"
+  TOFMPI_BUILD_DIR="${PROJECT_BINARY_DIR}")
+
+# tofmpi_test(NAME SOURCES ... [LIBS ...] [LABELS ...] [GUI])
+function(tofmpi_test name)
+  cmake_parse_arguments(T "GUI" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE tofmpi_test_support ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE TOFMPI_CLI="$<TARGET_FILE:tofmpi>")
+  add_dependencies(${name} tofmpi)
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  if(T_GUI)
+    if(NOT XVFB_RUN)
+      message(FATAL_ERROR "xvfb-run is needed for the GUI tests (apt-get install xvfb xauth)")
+    endif()
+    add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24 -nolisten tcp"
+             $<TARGET_FILE:${name}>)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
+  set_tests_properties(${name} PROPERTIES
+    LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime")
+endfunction()
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/xdg-runtime)
+
+tofmpi_test(test_geometry SOURCES unit/test_geometry.cpp LABELS unit)
+tofmpi_test(test_readers SOURCES unit/test_readers.cpp LABELS unit data)
+tofmpi_test(test_formats SOURCES unit/test_formats.cpp LABELS unit)
+tofmpi_test(test_synth SOURCES unit/test_synth.cpp LABELS unit)
+tofmpi_test(test_plane_real SOURCES unit/test_plane_real.cpp LIBS ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+            LABELS unit data)
+target_include_directories(test_plane_real SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+tofmpi_test(test_cli SOURCES cli/test_cli.cpp LABELS cli)
+
+# Layering: tofmpi_core and tofmpi must not link Qt Gui/Widgets, Qt5 or VTK.
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/layering/tofmpi_core.links
+     CONTENT "$<TARGET_PROPERTY:tofmpi_core,LINK_LIBRARIES>\n$<TARGET_PROPERTY:tofmpi_core,INTERFACE_LINK_LIBRARIES>\n")
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/layering/tofmpi.links
+     CONTENT "$<TARGET_PROPERTY:tofmpi,LINK_LIBRARIES>\n")
+tofmpi_test(test_layering SOURCES unit/test_layering.cpp LABELS unit)
+target_compile_definitions(test_layering PRIVATE
+  TOFMPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TOFMPI_LINKS_DIR="${PROJECT_BINARY_DIR}/layering")
+
+if(TOFMPI_BUILD_GUI)
+  tofmpi_test(test_studio GUI SOURCES gui/test_studio.cpp LIBS tofmpi_widgets LABELS gui)
+  vtk_module_autoinit(TARGETS test_studio MODULES ${VTK_LIBRARIES})
+endif()
+
+if(TOFMPI_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,40 @@
+#include "support/test_support.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+namespace tofmpi::test {
+
+QString sharedDir()
+{
+    const QString env = qEnvironmentVariable("TOFMPI_SHARED");
+    const QString dir = env.isEmpty() ? QString::fromLatin1(TOFMPI_SHARED_DIR) : env;
+    return QFileInfo(dir).isDir() ? QDir(dir).absolutePath() : QString();
+}
+
+std::string sharedPath(const QString& relative)
+{
+    const QString env = qEnvironmentVariable("TOFMPI_SHARED");
+    const QString dir = env.isEmpty() ? QString::fromLatin1(TOFMPI_SHARED_DIR) : env;
+    return QDir(dir).filePath(relative).toStdString();
+}
+
+QByteArray readBytes(const std::string& path)
+{
+    QFile f(QString::fromStdString(path));
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll();
+}
+
+void writeBytes(const std::string& path, const QByteArray& bytes)
+{
+    QFile f(QString::fromStdString(path));
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size())
+        qFatal("cannot write test file %s", path.c_str());
+}
+
+QString buildDir() { return QString::fromLatin1(TOFMPI_BUILD_DIR); }
+
+} // namespace tofmpi::test

@@ -1,0 +1,34 @@
+#pragma once
+/// @file test_support.h
+/// Helpers shared by the Qt Test programs: where the shared data lives, skipping when it is
+/// absent, and small file utilities.
+
+#include <QByteArray>
+#include <QString>
+#include <QtTest>
+
+#include <string>
+
+namespace tofmpi::test {
+
+/// The shared folder (`../shared` relative to the repository, or $TOFMPI_SHARED), or an empty
+/// string when it does not exist.
+QString sharedDir();
+/// Absolute path of a file under shared/ (may not exist).
+std::string sharedPath(const QString& relative);
+QByteArray readBytes(const std::string& path);
+void writeBytes(const std::string& path, const QByteArray& bytes);
+/// The build folder (screenshots and artefacts go under it).
+QString buildDir();
+
+} // namespace tofmpi::test
+
+/// Skips the current test with a clear message when shared/<relative> is missing.
+#define TOFMPI_REQUIRE_SHARED(relative)                                                            \
+    do {                                                                                           \
+        if (!QFileInfo::exists(QString::fromStdString(tofmpi::test::sharedPath(relative))))        \
+            QSKIP(qPrintable(QStringLiteral("shared data %1 not found (looked in '%2'); "          \
+                                            "skipping the test that needs it")                     \
+                                 .arg(QStringLiteral(relative),                                    \
+                                      QString::fromLatin1(TOFMPI_SHARED_DIR))));                   \
+    } while (0)
