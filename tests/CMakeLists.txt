@@ -1,5 +1,6 @@
 # Qt Test suite, run by CTest. Labels: unit, cli, gui, data (needs ../shared).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+set(CMAKE_AUTOMOC ON)
 
 # Shared real and ADI data, found relative to the repository (tests skip when it is absent).
 set(TOFMPI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with the shared data")

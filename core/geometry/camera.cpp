@@ -45,7 +45,7 @@ bool CameraModel::sameGeometry(const CameraModel& o) const
                                   distortion.coeffs == o.distortion.coeffs));
 }
 
-std::string toString(DistortionModel m)
+std::string distortionModelName(DistortionModel m)
 {
     switch (m) {
     case DistortionModel::None: return "none";
@@ -55,9 +55,9 @@ std::string toString(DistortionModel m)
     return "none";
 }
 
-std::string toString(DepthKind k) { return k == DepthKind::Radial ? "radial" : "z"; }
+std::string depthKindName(DepthKind k) { return k == DepthKind::Radial ? "radial" : "z"; }
 
-std::string toString(IntrinsicsSource s)
+std::string intrinsicsSourceName(IntrinsicsSource s)
 {
     switch (s) {
     case IntrinsicsSource::None: return "none";

@@ -67,9 +67,9 @@ struct CameraModel {
     bool sameGeometry(const CameraModel& other) const;
 };
 
-std::string toString(DistortionModel m);
-std::string toString(DepthKind k);
-std::string toString(IntrinsicsSource s);
+std::string distortionModelName(DistortionModel m);
+std::string depthKindName(DepthKind k);
+std::string intrinsicsSourceName(IntrinsicsSource s);
 /// Parse "z" / "radial" (case-insensitive); throws Error(Usage) otherwise.
 DepthKind parseDepthKind(const std::string& text);
 /// Parse "none" / "brown" / "rational"; throws Error(Usage) otherwise.

@@ -46,9 +46,9 @@ QJsonObject cameraToJson(const CameraModel& c)
     o["fy"] = c.K.fy;
     o["cx"] = c.K.cx;
     o["cy"] = c.K.cy;
-    o["depth_kind"] = QString::fromStdString(toString(c.depthKind));
+    o["depth_kind"] = QString::fromStdString(depthKindName(c.depthKind));
     QJsonObject d;
-    d["model"] = QString::fromStdString(toString(c.distortion.model));
+    d["model"] = QString::fromStdString(distortionModelName(c.distortion.model));
     const int n = c.distortion.model == DistortionModel::Rational ? 8
                   : c.distortion.model == DistortionModel::BrownConrady ? 5
                                                                          : 0;
@@ -56,7 +56,7 @@ QJsonObject cameraToJson(const CameraModel& c)
         d[kCoeffNames[i]] = c.distortion.coeffs[std::size_t(i)];
     o["distortion"] = d;
     o["undistort"] = c.undistort;
-    o["source"] = QString::fromStdString(toString(c.source));
+    o["source"] = QString::fromStdString(intrinsicsSourceName(c.source));
     if (!c.sourceDetail.empty())
         o["source_detail"] = QString::fromStdString(c.sourceDetail);
     return o;

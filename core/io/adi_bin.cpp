@@ -98,6 +98,8 @@ public:
         info_.format = Format::AdiBin;
         info_.formatDetail = "ToF SDK v5-v6 .bin (128-byte metadata per frame)";
         info_.bytes = file_.size();
+        if (file_.size() == 0)
+            throwInputError(path, "file is empty");
         buildIndex();
         const AdiBinMetadata& m0 = index_.front().meta;
         info_.frames = int(index_.size());

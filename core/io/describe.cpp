@@ -22,7 +22,7 @@ QJsonObject describeRecording(const Recording& rec)
     for (const auto& p : info.planes)
         planes.append(QString::fromStdString(p));
     o["planes"] = planes;
-    o["depth_kind"] = QString::fromStdString(toString(info.camera.depthKind));
+    o["depth_kind"] = QString::fromStdString(depthKindName(info.camera.depthKind));
     QJsonObject cam = cameraToJson(info.camera);
     cam.remove("width");
     cam.remove("height");

@@ -26,7 +26,7 @@ ExportFormat parseExportFormat(const std::string& name)
     throwUsageError("unknown export format '" + name + "' (expected png16, pcd, ply or npy)");
 }
 
-std::string toString(ExportFormat f)
+std::string exportFormatName(ExportFormat f)
 {
     switch (f) {
     case ExportFormat::Png16: return "png16";

@@ -19,7 +19,7 @@ enum class ExportFormat {
     Npy,   ///< frame_NNNNN_depth.npy (float32 mm, H x W) and frame_NNNNN_xyz.npy (float32 m, H x W x 3)
 };
 ExportFormat parseExportFormat(const std::string& name);
-std::string toString(ExportFormat f);
+std::string exportFormatName(ExportFormat f);
 
 struct ExportParams {
     FrameRange frames;

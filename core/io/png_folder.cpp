@@ -4,9 +4,9 @@
 #include "common/error.h"
 #include "io/readers.h"
 
-#include <QCollator>
 #include <QDir>
 #include <QFileInfo>
+#include <QRegularExpression>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -16,6 +16,36 @@
 namespace tofmpi::detail {
 
 namespace {
+
+/// "f2.png" < "f10.png": digit runs compare by value, the rest by character (locale-free, so
+/// the frame order is the same on every machine).
+bool naturalLess(const QString& a, const QString& b)
+{
+    int i = 0, j = 0;
+    while (i < a.size() && j < b.size()) {
+        if (a[i].isDigit() && b[j].isDigit()) {
+            int ie = i, je = j;
+            while (ie < a.size() && a[ie].isDigit())
+                ++ie;
+            while (je < b.size() && b[je].isDigit())
+                ++je;
+            const QString da = a.mid(i, ie - i).remove(QRegularExpression("^0+(?=.)"));
+            const QString db = b.mid(j, je - j).remove(QRegularExpression("^0+(?=.)"));
+            if (da.size() != db.size())
+                return da.size() < db.size();
+            if (da != db)
+                return da < db;
+            i = ie;
+            j = je;
+        } else {
+            if (a[i] != b[j])
+                return a[i] < b[j];
+            ++i;
+            ++j;
+        }
+    }
+    return a.size() - i < b.size() - j;
+}
 
 class PngRecording final : public Recording {
 public:
@@ -27,9 +57,7 @@ public:
         if (fi.isDir()) {
             QDir dir(fi.absoluteFilePath());
             QStringList names = dir.entryList({"*.png", "*.PNG"}, QDir::Files);
-            QCollator collator;
-            collator.setNumericMode(true);
-            std::sort(names.begin(), names.end(), collator);
+            std::sort(names.begin(), names.end(), naturalLess);
             for (const QString& n : names)
                 files_.push_back(dir.filePath(n).toStdString());
             info_.formatDetail = "folder of 16-bit PNG depth images";

@@ -147,9 +147,9 @@ void Recording::refineCameraFromFrame(const Frame& first, const OpenOptions& opt
     if (!first.xyz.empty() && !options.depthKind) {
         if (auto kind = detectDepthKind(first.xyz, first.depth)) {
             if (*kind != info_.camera.depthKind && info_.camera.source < IntrinsicsSource::Sidecar) {
-                info_.warnings.push_back("the XYZ plane shows " + toString(*kind) +
+                info_.warnings.push_back("the XYZ plane shows " + depthKindName(*kind) +
                                          " depth; using it instead of " +
-                                         toString(info_.camera.depthKind));
+                                         depthKindName(info_.camera.depthKind));
                 info_.camera.depthKind = *kind;
             }
         }

@@ -145,7 +145,7 @@ SynthOutput synthesizeRecording(const std::string& path, const SynthParams& p,
     params["width"] = p.width;
     params["height"] = p.height;
     params["hfov_deg"] = p.hfovDeg;
-    params["depth_kind"] = QString::fromStdString(toString(p.depthKind));
+    params["depth_kind"] = QString::fromStdString(depthKindName(p.depthKind));
     params["camera_height_m"] = p.cameraHeightM;
     params["pitch_deg"] = p.pitchDeg;
     params["pitch_sweep_deg"] = p.pitchSweepDeg;
