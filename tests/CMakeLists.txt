@@ -37,6 +37,7 @@ function(tofmpi_test name)
     ENVIRONMENT "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime")
 endfunction()
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/xdg-runtime)
+file(CHMOD ${PROJECT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
 tofmpi_test(test_geometry SOURCES unit/test_geometry.cpp LABELS unit)
 tofmpi_test(test_readers SOURCES unit/test_readers.cpp LABELS unit data)

@@ -1,0 +1,197 @@
+// tofmpi-studio: the desktop viewer of ToF recordings (depth image + point cloud).
+
+#include "main_window.h"
+#include "vtk_view_widget.h"
+
+#include "common/error.h"
+#include "synth/synth.h"
+#include "tofmpi/version.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QProgressDialog>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#ifndef TOFMPI_SAMPLE_PATH
+#define TOFMPI_SAMPLE_PATH ""
+#endif
+
+namespace {
+
+const char* const kUsage =
+    "Usage: tofmpi-studio [options] [FILE]\n"
+    "\n"
+    "Shows a ToF recording: the colour-mapped depth image (left) and its point cloud (right).\n"
+    "FILE is any recording that 'tofmpi info' opens (ToF SDK .bin, aditof-demo .bin, raw\n"
+    "planes, PNG folders, PCD). Without FILE the synthetic sample recording is opened (made\n"
+    "on first use if the build's copy is missing).\n"
+    "\n"
+    "Options:\n"
+    "  -h, --help       print this help and exit\n"
+    "  -v, --version    print the version and exit\n"
+    "  Qt's own options (-platform NAME, -display DISPLAY, -style NAME...) are accepted.\n"
+    "\n"
+    "Keys: Left / Right previous / next frame, Home / End first / last frame,\n"
+    "Ctrl+O open, Ctrl+I recording info, Ctrl+R reset the 3D view, Ctrl+Q quit.\n"
+    "3D view: left drag rotates, Shift + left or middle drag pans, wheel or right drag zooms.\n"
+    "\n"
+    "The studio needs a display with OpenGL (X11; headless: xvfb-run -a tofmpi-studio).\n"
+    "Exit status: 0 success, 1 unexpected error, 2 bad usage or no display,\n"
+    "3 the recording cannot be opened.\n";
+
+int usageError(const QString& message)
+{
+    std::fprintf(stderr, "tofmpi-studio: %s\nTry 'tofmpi-studio --help'.\n",
+                 message.toLocal8Bit().constData());
+    return 2;
+}
+
+const char* const kNoDisplay =
+    "tofmpi-studio: the studio needs a display with OpenGL (X11 or Xvfb); the Qt platform "
+    "'%s' has none.\n"
+    "  Headless, run it under Xvfb: xvfb-run -a tofmpi-studio [FILE]\n"
+    "  For batch work use the command-line tool: tofmpi info|export|synth ...\n";
+
+/// Platforms on which QOpenGLWidget cannot work (Qt 6.4's offscreen and minimal crash in it).
+bool platformWithoutOpenGL(const QString& name)
+{
+    return name == QLatin1String("offscreen") || name == QLatin1String("minimal") ||
+           name == QLatin1String("linuxfb") || name == QLatin1String("vnc");
+}
+
+/// True when the xcb platform would be used without any display to connect to (QApplication
+/// would abort).
+bool noDisplayAtAll(int argc, char** argv)
+{
+#if defined(Q_OS_LINUX)
+    if (!qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        return false;
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "-platform") == 0 || std::strcmp(argv[i], "-display") == 0)
+            return false;
+    return qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+#else
+    Q_UNUSED(argc);
+    Q_UNUSED(argv);
+    return false;
+#endif
+}
+
+/// The sample recording: the build's copy, else one synthesized into the cache folder.
+QString samplePath()
+{
+    const QString built = QString::fromUtf8(TOFMPI_SAMPLE_PATH);
+    if (!built.isEmpty() && QFileInfo::exists(built))
+        return built;
+
+    QString dir = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
+    if (dir.isEmpty())
+        dir = QDir(QDir::tempPath()).filePath(QStringLiteral("tofmpi-studio"));
+    dir = QDir(dir).filePath(QStringLiteral("sample"));
+    const QString path = QDir(dir).filePath(QStringLiteral("room.bin"));
+    if (QFileInfo::exists(path))
+        return path;
+    if (!QDir().mkpath(dir))
+        throw tofmpi::Error(tofmpi::ErrorCode::Output,
+                            dir.toStdString() + ": cannot create the sample folder");
+
+    tofmpi::SynthParams params; // the same sample as the build's `sample` target
+    params.frames = 12;
+    params.seed = 7;
+    params.mpiAmplitudeMm = 50.0;
+    std::fprintf(stderr, "tofmpi-studio: synthesizing the sample recording %s\n",
+                 path.toLocal8Bit().constData());
+    QProgressDialog progress(QObject::tr("Synthesizing the sample recording..."), QString(), 0,
+                             params.frames);
+    progress.setWindowTitle(QObject::tr("tofmpi studio"));
+    progress.setMinimumDuration(300);
+    tofmpi::synthesizeRecording(path.toStdString(), params, [&progress](int done, int total) {
+        progress.setMaximum(total);
+        progress.setValue(done);
+        QCoreApplication::processEvents();
+    });
+    return path;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    // --help and --version never create a window (nor connect to a display).
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--") == 0)
+            break;
+        if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+        if (std::strcmp(argv[i], "--version") == 0 || std::strcmp(argv[i], "-v") == 0) {
+            std::printf("tofmpi-studio %s\n", TOFMPI_VERSION);
+            return 0;
+        }
+    }
+    if (noDisplayAtAll(argc, argv)) {
+        std::fputs("tofmpi-studio: no display: DISPLAY is not set. The studio needs a display "
+                   "with OpenGL (X11 or Xvfb).\n"
+                   "  Headless, run it under Xvfb: xvfb-run -a tofmpi-studio [FILE]\n"
+                   "  For batch work use the command-line tool: tofmpi info|export|synth ...\n",
+                   stderr);
+        return 2;
+    }
+
+    // VTK needs OpenGL 3.2 core, depth 24, stencil 8; no multisampling (slow on llvmpipe).
+    QSurfaceFormat::setDefaultFormat(tofmpi::gui::VtkViewWidget::vtkSurfaceFormat());
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("tofmpi-studio"));
+    QApplication::setOrganizationName(QStringLiteral("tofmpi"));
+    QApplication::setApplicationVersion(QStringLiteral(TOFMPI_VERSION));
+
+    const QString platform = QGuiApplication::platformName();
+    if (platformWithoutOpenGL(platform)) {
+        std::fprintf(stderr, kNoDisplay, platform.toLocal8Bit().constData());
+        return 2;
+    }
+
+    // Qt removed its own options; what is left is ours.
+    QStringList args = QApplication::arguments();
+    args.removeFirst();
+    QString file;
+    bool endOfOptions = false;
+    for (const QString& a : args) {
+        if (!endOfOptions && a == QLatin1String("--")) {
+            endOfOptions = true;
+            continue;
+        }
+        if (!endOfOptions && a.startsWith(QLatin1Char('-')) && a != QLatin1String("-"))
+            return usageError(QStringLiteral("unknown option '%1'").arg(a));
+        if (!file.isEmpty())
+            return usageError(QStringLiteral("only one FILE can be given"));
+        file = a;
+    }
+
+    try {
+        tofmpi::gui::MainWindow window;
+        const QString path = file.isEmpty() ? samplePath() : file;
+        QString error;
+        if (!window.openRecording(path, &error)) {
+            std::fprintf(stderr, "tofmpi-studio: %s\n", error.toLocal8Bit().constData());
+            return 3;
+        }
+        window.show();
+        return app.exec();
+    } catch (const tofmpi::Error& e) {
+        std::fprintf(stderr, "tofmpi-studio: %s\n", e.what());
+        return int(e.code());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "tofmpi-studio: unexpected error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,22 @@
+# tofmpi_widgets: the Qt6 widgets of tofmpi-studio (depth view, VTK cloud view, main window).
+# VTK is hosted in our own QOpenGLWidget (vtk_view_widget): Debian's VTK Qt module is Qt5-only.
+add_library(tofmpi_widgets STATIC
+  vtk_view_widget.h
+  vtk_view_widget.cpp
+  depth_view.h
+  depth_view.cpp
+  cloud_view.h
+  cloud_view.cpp
+  main_window.h
+  main_window.cpp)
+set_target_properties(tofmpi_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(tofmpi_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tofmpi_widgets PUBLIC
+  tofmpi_core
+  Qt6::Widgets
+  Qt6::OpenGLWidgets
+  Qt6::OpenGL
+  ${VTK_LIBRARIES})
+# Executables linking this library call vtk_module_autoinit themselves; the library needs it
+# too so that its own object factories (mappers, render windows) are registered.
+vtk_module_autoinit(TARGETS tofmpi_widgets MODULES ${VTK_LIBRARIES})
