@@ -7,6 +7,8 @@ add_library(tofmpi_widgets STATIC
   depth_view.cpp
   cloud_view.h
   cloud_view.cpp
+  camera_dialog.h
+  camera_dialog.cpp
   main_window.h
   main_window.cpp)
 set_target_properties(tofmpi_widgets PROPERTIES AUTOMOC ON)

@@ -1,9 +1,11 @@
 #include "main_window.h"
 
+#include "camera_dialog.h"
 #include "cloud_view.h"
 #include "depth_view.h"
 
 #include "common/error.h"
+#include "geometry/sidecar.h"
 #include "io/describe.h"
 #include "tofmpi/version.h"
 
@@ -117,6 +119,8 @@ void MainWindow::createActions()
     QAction* open = file->addAction(tr("&Open recording..."), this, &MainWindow::chooseRecording);
     open->setShortcut(QKeySequence::Open);
     infoAction_ = file->addAction(tr("Recording &info"), this, &MainWindow::showRecordingInfo);
+    cameraAction_ = file->addAction(tr("&Camera intrinsics..."), this, &MainWindow::editCamera);
+    cameraAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
     infoAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -182,10 +186,30 @@ int MainWindow::frameCount() const { return recording_ ? recording_->frameCount(
 
 bool MainWindow::openRecording(const QString& path, QString* error)
 {
+    return open(path, tofmpi::OpenOptions{}, error, false);
+}
+
+bool MainWindow::openRecording(const QString& path, const tofmpi::OpenOptions& options, QString* error)
+{
+    return open(path, options, error, false);
+}
+
+void MainWindow::reportError(const QString& title, const QString& message, QString* error)
+{
+    setStatusWarning(message);
+    if (error)
+        *error = message;
+    else
+        QMessageBox::critical(this, title, message);
+}
+
+bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, QString* error,
+                      bool keepView)
+{
     std::unique_ptr<tofmpi::Recording> opened;
     QString message;
     try {
-        opened = tofmpi::openRecording(path.toStdString());
+        opened = tofmpi::openRecording(path.toStdString(), options);
         if (!opened || opened->frameCount() <= 0)
             message = tr("%1: the recording has no frames").arg(path);
     } catch (const tofmpi::Error& e) {
@@ -194,14 +218,12 @@ bool MainWindow::openRecording(const QString& path, QString* error)
         message = tr("%1: unexpected error: %2").arg(path, QString::fromStdString(e.what()));
     }
     if (!message.isEmpty()) {
-        setStatusWarning(message);
-        if (error)
-            *error = message;
-        else
-            QMessageBox::critical(this, tr("Cannot open recording"), message);
+        reportError(tr("Cannot open recording"), message, error);
         return false;
     }
 
+    const int keepFrame = keepView ? current_ : 0;
+    options_ = options;
     recording_ = std::move(opened);
     frame_.reset();
     path_ = path;
@@ -220,10 +242,41 @@ bool MainWindow::openRecording(const QString& path, QString* error)
         setStatusWarning(lines.join(QLatin1Char('\n')));
     }
     updateControls();
-    cloudView_->resetCamera();
-    showFrame(0);
+    if (!keepView)
+        cloudView_->resetCamera();
+    showFrame(std::clamp(keepFrame, 0, recording_->frameCount() - 1));
     Q_EMIT recordingOpened(path);
     return true;
+}
+
+bool MainWindow::applyCamera(const tofmpi::CameraModel& camera, bool saveSidecar, QString* error)
+{
+    if (!recording_)
+        return false;
+    if (saveSidecar) {
+        const std::string side = tofmpi::cameraSidecarPath(path_.toStdString());
+        try {
+            tofmpi::writeCameraJson(side, camera);
+        } catch (const tofmpi::Error& e) {
+            reportError(tr("Cannot save the camera"), QString::fromStdString(e.what()), error);
+            return false;
+        }
+    }
+    tofmpi::OpenOptions options = options_;
+    options.camera = camera;
+    options.depthKind = camera.depthKind;
+    options.cameraPreset.clear();
+    return open(path_, options, error, true);
+}
+
+void MainWindow::editCamera()
+{
+    if (!recording_)
+        return;
+    CameraDialog dialog(recording_->info().camera,
+                        QString::fromStdString(tofmpi::cameraSidecarPath(path_.toStdString())), this);
+    if (dialog.exec() == QDialog::Accepted)
+        applyCamera(dialog.camera(), dialog.saveAsSidecar());
 }
 
 void MainWindow::closeRecording()
@@ -299,6 +352,7 @@ void MainWindow::updateControls()
     countLabel_->setText(has ? tr("of %1").arg(n) : QString());
     if (infoAction_) {
         infoAction_->setEnabled(has);
+        cameraAction_->setEnabled(has);
         prevAction_->setEnabled(has);
         nextAction_->setEnabled(has);
         firstAction_->setEnabled(has);

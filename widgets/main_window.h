@@ -37,6 +37,15 @@ public:
     /// stays open, false is returned and the message (naming the file) goes to *error when
     /// given, otherwise to a message box. Never throws.
     bool openRecording(const QString& path, QString* error = nullptr);
+    /// Same, with explicit open options (format, size, intrinsics, depth kind).
+    bool openRecording(const QString& path, const tofmpi::OpenOptions& options,
+                       QString* error = nullptr);
+    /// Re-opens the current recording with user intrinsics (source User), keeping the frame
+    /// and the 3D view; with `saveSidecar` also writes them as the recording's .camera.json.
+    /// False (message in *error or a message box) if saving or re-opening fails.
+    bool applyCamera(const tofmpi::CameraModel& camera, bool saveSidecar, QString* error = nullptr);
+    /// The options the current recording was opened with.
+    const tofmpi::OpenOptions& openOptions() const { return options_; }
     /// Closes the recording and clears the views.
     void closeRecording();
 
@@ -73,6 +82,8 @@ public Q_SLOTS:
     void chooseRecording();
     /// File > Recording info: the recording described as JSON, in a non-modal window.
     void showRecordingInfo();
+    /// File > Camera intrinsics...: edit fx, fy, cx, cy, distortion and depth kind.
+    void editCamera();
     void showNotice(const QString& text);
     void hideNotice();
 
@@ -92,8 +103,12 @@ private:
     void updateControls();
     void updateStatus();
     void setStatusWarning(const QString& text);
+    bool open(const QString& path, const tofmpi::OpenOptions& options, QString* error,
+              bool keepView);
+    void reportError(const QString& title, const QString& message, QString* error);
 
     std::unique_ptr<tofmpi::Recording> recording_;
+    tofmpi::OpenOptions options_;
     std::optional<tofmpi::Frame> frame_;
     QString path_;
     int current_ = -1;
@@ -117,6 +132,7 @@ private:
     QLabel* warningLabel_ = nullptr;
 
     QAction* infoAction_ = nullptr;
+    QAction* cameraAction_ = nullptr;
     QAction* prevAction_ = nullptr;
     QAction* nextAction_ = nullptr;
     QAction* firstAction_ = nullptr;

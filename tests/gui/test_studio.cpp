@@ -4,6 +4,7 @@
 
 #include "cloud_view.h"
 #include "depth_view.h"
+#include "camera_dialog.h"
 #include "main_window.h"
 #include "vtk_view_widget.h"
 
@@ -32,6 +33,7 @@
 #include <cmath>
 #include <vector>
 
+using tofmpi::gui::CameraDialog;
 using tofmpi::gui::CloudView;
 using tofmpi::gui::DepthView;
 using tofmpi::gui::MainWindow;
@@ -170,6 +172,7 @@ private Q_SLOTS:
     void missingFileReportsError();
     void truncatedFirstFrameReportsError();
     void truncatedTailOpensWithWarning();
+    void cameraIntrinsicsFromTheGui();
     void renderTime640x480();
 
 private:
@@ -393,6 +396,55 @@ void TestStudio::truncatedTailOpensWithWarning()
     saveShot(w.grab().toImage(), QStringLiteral("truncated_notice.png"));
     w.showFrame(5);
     QCOMPARE(w.currentFrame(), 1);
+}
+
+void TestStudio::cameraIntrinsicsFromTheGui()
+{
+    // Work on a copy: the test saves a sidecar next to it.
+    const QString copy = tmp_.filePath(QStringLiteral("camera_copy.bin"));
+    QVERIFY(QFile::copy(recording_, copy));
+    QVERIFY(QFile::copy(recording_ + QStringLiteral(".camera.json"), copy + QStringLiteral(".camera.json")));
+    MainWindow w;
+    QString error;
+    QVERIFY(w.openRecording(copy, &error));
+    w.showFrame(2);
+    const tofmpi::CameraModel before = w.frame()->camera;
+    QCOMPARE(before.source, tofmpi::IntrinsicsSource::Sidecar); // synth writes one
+
+    // The dialog starts from the current camera; a user changes fx and the depth kind.
+    CameraDialog dialog(before, QStringLiteral("x.camera.json"));
+    QVERIFY(std::abs(dialog.camera().K.fx - before.K.fx) < 1e-6);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    saveShot(dialog.grab().toImage(), QStringLiteral("camera_dialog.png"));
+    dialog.hide();
+    dialog.setIntrinsics(300, 301, 150, 110);
+    dialog.setDepthKind(tofmpi::DepthKind::Z);
+    const tofmpi::CameraModel edited = dialog.camera();
+    QCOMPARE(edited.source, tofmpi::IntrinsicsSource::User);
+    QVERIFY(w.applyCamera(edited, false, &error));
+    QCOMPARE(w.currentFrame(), 2); // the frame is kept
+    QCOMPARE(w.frame()->camera.K.fx, 300.0);
+    QCOMPARE(w.frame()->camera.K.cy, 110.0);
+    QCOMPARE(w.frame()->camera.depthKind, tofmpi::DepthKind::Z);
+    QCOMPARE(w.frame()->camera.source, tofmpi::IntrinsicsSource::User);
+    // The 3D view shows the cloud of the new intrinsics: Z depth gives z = depth.
+    const tofmpi::PointCloud c = tofmpi::frameCloud(*w.frame());
+    const int i = 120 * 320 + 200;
+    QVERIFY(std::abs(c.points[std::size_t(i)].z() * 1000 - w.frame()->depth.at<float>(i)) < 1e-2);
+
+    // A preset fills the fields; saving writes the sidecar, which a later open picks up.
+    QVERIFY(dialog.applyPreset(QStringLiteral("ad96tof1-eeprom")));
+    QVERIFY(!dialog.applyPreset(QStringLiteral("nope")));
+    QVERIFY(w.applyCamera(dialog.camera(), true, &error));
+    MainWindow again;
+    QVERIFY(again.openRecording(copy, &error));
+    QCOMPARE(again.frame()->camera.source, tofmpi::IntrinsicsSource::Sidecar);
+    QVERIFY(std::abs(again.frame()->camera.K.fx - 391.933 * 320 / 640) < 1e-6);
+
+    // Without a recording there is nothing to apply the camera to.
+    MainWindow empty;
+    QVERIFY(!empty.applyCamera(edited, true, &error));
 }
 
 void TestStudio::renderTime640x480()
