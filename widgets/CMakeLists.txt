@@ -12,6 +12,11 @@ add_library(tofmpi_widgets STATIC
   main_window.h
   main_window.cpp)
 set_target_properties(tofmpi_widgets PROPERTIES AUTOMOC ON)
+# Application icon and other resources from resources/, compiled in as :/tofmpi/...
+qt_add_resources(tofmpi_widgets tofmpi_resources
+  PREFIX /tofmpi
+  BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${PROJECT_SOURCE_DIR}/resources/tofmpi.svg)
 target_include_directories(tofmpi_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tofmpi_widgets PUBLIC
   tofmpi_core

@@ -17,6 +17,7 @@
 #include <QFileInfo>
 #include <QFontDatabase>
 #include <QHBoxLayout>
+#include <QIcon>
 #include <QJsonDocument>
 #include <QKeyEvent>
 #include <QLabel>
@@ -41,6 +42,7 @@ namespace tofmpi::gui {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {
     setWindowTitle(tr("tofmpi studio"));
+    setWindowIcon(QIcon(QStringLiteral(":/tofmpi/tofmpi.svg")));
     setAcceptDrops(true);
 
     auto* central = new QWidget(this);

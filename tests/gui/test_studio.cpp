@@ -168,6 +168,7 @@ public:
 private Q_SLOTS:
     void initTestCase();
     void colourMap();
+    void iconIsCompiledIn();
     void opensRendersAndSteps();
     void missingFileReportsError();
     void truncatedFirstFrameReportsError();
@@ -197,6 +198,15 @@ void TestStudio::initTestCase()
     const auto out = tofmpi::synthesizeRecording(recording_.toStdString(), params);
     QCOMPARE(out.frames, 3);
     QVERIFY(QFileInfo::exists(recording_));
+}
+
+void TestStudio::iconIsCompiledIn()
+{
+    QVERIFY(QFile::exists(QStringLiteral(":/tofmpi/tofmpi.svg")));
+    MainWindow w;
+    const QImage icon = w.windowIcon().pixmap(64, 64).toImage();
+    QVERIFY2(!icon.isNull(), "the SVG icon does not render (Qt SVG plugin missing?)");
+    QVERIFY(icon.pixelColor(32, 10).alpha() > 0);
 }
 
 void TestStudio::colourMap()
