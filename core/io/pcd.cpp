@@ -179,12 +179,27 @@ PcdHeader parsePcdHeader(const std::uint8_t* bytes, std::uint64_t size, const st
 std::vector<Eigen::Vector3f> readPcdPoints(const std::uint8_t* bytes, std::uint64_t size,
                                            const PcdHeader& h, const std::string& file)
 {
+    const std::uint64_t avail = size - h.dataOffset;
+    // Check the claimed size against the bytes present before allocating anything.
+    std::size_t valuesPerPoint = 0;
+    for (const auto& f : h.fields)
+        valuesPerPoint += std::size_t(f.count);
+    const std::uint64_t minBytes = h.data == "binary"  ? h.points * h.recordBytes
+                                   : h.data == "ascii" ? h.points * valuesPerPoint * 2 - 1
+                                                       : 8;
+    if (h.points > (1ull << 28) || avail < minBytes)
+        throwInputError(file, "PCD header claims " + std::to_string(h.points) + " points, but only " +
+                                  std::to_string(avail) + " bytes of data follow at byte offset " +
+                                  std::to_string(h.dataOffset) + " (truncated at point " +
+                                  std::to_string(h.data == "binary" ? avail / h.recordBytes
+                                                 : h.data == "ascii" ? avail / (2 * valuesPerPoint)
+                                                                     : 0) +
+                                  ")");
     std::vector<Eigen::Vector3f> pts(h.points);
     const auto& fx = h.fields[std::size_t(h.xField)];
     const auto& fy = h.fields[std::size_t(h.yField)];
     const auto& fz = h.fields[std::size_t(h.zField)];
     const std::uint8_t* data = bytes + h.dataOffset;
-    const std::uint64_t avail = size - h.dataOffset;
     if (h.data == "binary") {
         const std::uint64_t need = h.points * h.recordBytes;
         if (avail < need) {
@@ -210,7 +225,8 @@ std::vector<Eigen::Vector3f> readPcdPoints(const std::uint8_t* bytes, std::uint6
         if (usize != need)
             throwInputError(file, "PCD compressed block claims " + std::to_string(usize) +
                                       " bytes, the header implies " + std::to_string(need));
-        if (8ull + csize > avail)
+        // LZF expands at most ~ 264/3 times (a 3-byte back-reference copies 264 bytes).
+        if (8ull + csize > avail || usize > 100ull * csize + 64)
             throwInputError(file, "PCD compressed data truncated: " + std::to_string(csize) +
                                       " bytes announced at byte offset " +
                                       std::to_string(h.dataOffset + 8) + ", " +

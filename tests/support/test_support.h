@@ -30,5 +30,5 @@ QString buildDir();
             QSKIP(qPrintable(QStringLiteral("shared data %1 not found (looked in '%2'); "          \
                                             "skipping the test that needs it")                     \
                                  .arg(QStringLiteral(relative),                                    \
-                                      QString::fromLatin1(TOFMPI_SHARED_DIR))));                   \
+                                      QString::fromStdString(tofmpi::test::sharedPath({})))));    \
     } while (0)
