@@ -174,6 +174,7 @@ private Q_SLOTS:
     void truncatedFirstFrameReportsError();
     void truncatedTailOpensWithWarning();
     void cameraIntrinsicsFromTheGui();
+    void realAdsd3500Recording();
     void renderTime640x480();
 
 private:
@@ -455,6 +456,28 @@ void TestStudio::cameraIntrinsicsFromTheGui()
     // Without a recording there is nothing to apply the camera to.
     MainWindow empty;
     QVERIFY(!empty.applyCamera(edited, true, &error));
+}
+
+void TestStudio::realAdsd3500Recording()
+{
+    TOFMPI_REQUIRE_SHARED("data/adi/adsd3500_qmp_3frames.bin");
+    MainWindow w;
+    QString error;
+    QVERIFY2(w.openRecording(QString::fromStdString(
+                                 tofmpi::test::sharedPath("data/adi/adsd3500_qmp_3frames.bin")),
+                             &error),
+             qPrintable(error));
+    w.resize(1300, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(waitRendered(w.cloudView(), 1));
+    w.nextFrame();
+    QVERIFY(waitRendered(w.cloudView(), 2));
+    QCOMPARE(w.currentFrame(), 1);
+    const ImageStats depth = imageStats(w.depthView()->grab().toImage());
+    const ImageStats cloud = imageStats(w.cloudView()->grabImage());
+    QVERIFY2(depth.stddev > 5 && cloud.stddev > 5, "a view of the real frame is blank");
+    saveShot(w.grab().toImage(), QStringLiteral("adsd3500_window.png"));
 }
 
 void TestStudio::renderTime640x480()
