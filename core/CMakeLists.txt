@@ -21,6 +21,13 @@ add_library(tofmpi_core STATIC
   io/depth_stats.cpp
   io/describe.cpp
   io/export.cpp
+  groundtruth/plane.cpp
+  groundtruth/ransac.cpp
+  groundtruth/params.cpp
+  groundtruth/robust.cpp
+  groundtruth/pcl_plane.cpp
+  groundtruth/rectify.cpp
+  groundtruth/groundtruth.cpp
   synth/room.cpp
   synth/synth.cpp
 )
@@ -30,5 +37,8 @@ target_include_directories(tofmpi_core PUBLIC
 target_link_libraries(tofmpi_core PUBLIC
   Qt6::Core
   Eigen3::Eigen
-  opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
+  # PCL's common and sample_consensus only: the other PCL targets drag VTK (and Qt5) in.
+  ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_COMMON_LIBRARIES})
+target_include_directories(tofmpi_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 set_target_properties(tofmpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

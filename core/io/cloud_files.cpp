@@ -63,11 +63,20 @@ void writeNpy(const std::string& file, const cv::Mat& a)
 
 cv::Mat depthToU16(const cv::Mat& depthMm)
 {
-    cv::Mat clean = depthMm.clone();
-    if (clean.type() == CV_32FC1)
-        cv::patchNaNs(clean, 0);
-    cv::Mat out;
-    clean.convertTo(out, CV_16U); // rounds to nearest and saturates
+    if (depthMm.type() != CV_32FC1) {
+        cv::Mat out;
+        depthMm.convertTo(out, CV_16U);
+        return out;
+    }
+    cv::Mat out(depthMm.size(), CV_16UC1);
+    for (int y = 0; y < depthMm.rows; ++y) {
+        const float* src = depthMm.ptr<float>(y);
+        std::uint16_t* dst = out.ptr<std::uint16_t>(y);
+        for (int x = 0; x < depthMm.cols; ++x) {
+            const float d = src[x]; // nearest mm; NaN and <= 0 give 0, saturating at 65535
+            dst[x] = d > 0 ? (d < 65534.5f ? std::uint16_t(d + 0.5f) : std::uint16_t(65535)) : 0;
+        }
+    }
     return out;
 }
 

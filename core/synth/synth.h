@@ -33,7 +33,7 @@ struct SynthParams {
     double roomHeightM = 2.6;
     int boxes = 2;
     double mpiAmplitudeMm = 40.0;   ///< extra range at a concave corner
-    double mpiDecayM = 0.35;        ///< e-folding distance of the bending away from the corner
+    double mpiDecayM = 0.15;        ///< e-folding distance of the bending away from the corner
     double mpiWallFactor = 0.5;     ///< walls bend this fraction of the floor's amplitude
     double noiseRelative = 0.003;   ///< sigma as a fraction of the range
     double holeFraction = 0.01;     ///< isolated invalid pixels

@@ -1,0 +1,244 @@
+#include "groundtruth/groundtruth.h"
+
+#include "common/error.h"
+#include "groundtruth/pcl_plane.h"
+#include "groundtruth/ransac.h"
+#include "groundtruth/rectify.h"
+#include "groundtruth/robust.h"
+
+#include <QJsonArray>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace tofmpi {
+
+namespace {
+
+std::string frameLabel(const Frame& f)
+{
+    std::string s = f.meta.sourceFile.empty() ? std::string("frame") : f.meta.sourceFile + ": frame";
+    return s + " " + std::to_string(f.index);
+}
+
+struct StageOutcome {
+    bool found = false;
+    Plane plane;
+    std::vector<std::uint32_t> inliers;
+    int iterations = 0;
+};
+
+StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double threshold, double angle,
+                      std::uint64_t seed, int refineRounds)
+{
+    StageOutcome s;
+    if (p.mode == GtMode::Reference) {
+        auto r = pclPerpendicularPlane(pts, threshold, p.axis, angle, p.maxIterations, p.probability, seed);
+        s.found = r.found;
+        s.plane = r.plane;
+        s.inliers = std::move(r.inliers);
+        s.iterations = r.iterations;
+    } else {
+        RansacSettings rs;
+        rs.threshold = threshold;
+        rs.maxAngleDeg = angle;
+        rs.axis = p.axis;
+        rs.maxIterations = p.maxIterations;
+        rs.probability = p.probability;
+        rs.seed = seed;
+        rs.refineRounds = refineRounds;
+        auto r = ransacPlane(pts, rs);
+        s.found = r.found;
+        s.plane = r.plane;
+        s.inliers = std::move(r.inliers);
+        s.iterations = r.iterations;
+    }
+    s.plane = s.plane.towardsCamera();
+    return s;
+}
+
+[[noreturn]] void noPlane(const std::string& ctx, const char* stage, double threshold, double angle,
+                          const GroundTruthParams& p, std::size_t best)
+{
+    std::ostringstream os;
+    os << "no " << stage << " plane: no plane within " << angle << " deg of the axis ("
+       << p.axis.x() << ", " << p.axis.y() << ", " << p.axis.z() << ") has " << p.minInliers
+       << " points within " << threshold << " m (best " << best
+       << "); check the axis (--axis-pitch), the angles and the thresholds";
+    throwInputError(ctx, os.str());
+}
+
+cv::Mat maskOf(const PointSet& pts, const std::vector<std::uint32_t>& idx)
+{
+    cv::Mat m = cv::Mat::zeros(pts.height, pts.width, CV_8UC1);
+    for (std::uint32_t i : idx)
+        m.at<std::uint8_t>(int(pts.pixel[i])) = 255;
+    return m;
+}
+
+} // namespace
+
+std::string engineLibraryVersions()
+{
+    std::ostringstream os;
+    os << "Eigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION
+       << ", OpenCV " << CV_VERSION << ", " << pclVersion();
+    return os.str();
+}
+
+GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& p)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    p.validate();
+    const std::string ctx = frameLabel(frame);
+    if (frame.depth.empty())
+        throwInputError(ctx, "has no depth image");
+    GroundTruthResult r;
+    r.params = p;
+    r.seed = p.seed;
+    r.libraries = engineLibraryVersions();
+
+    const auto rays = rayTableFor(frame.camera);
+    cv::Mat depthF;
+    if (frame.points.empty())
+        frame.depth.convertTo(depthF, CV_32F);
+    const PointSet pts = frame.points.empty() ? PointSet::fromDepth(depthF, *rays)
+                                              : PointSet::fromCloud(frameCloud(frame));
+    r.validPoints = pts.size();
+    const std::size_t need = std::size_t(std::max(3, p.minInliers));
+    if (pts.size() < need)
+        throwInputError(ctx, "has only " + std::to_string(pts.size()) + " valid points; at least " +
+                                 std::to_string(need) + " are needed for a floor");
+    r.noiseRelative = estimateRelativeNoise(frame.depth);
+
+    // Stage 1: the loose plane.
+    // Plain mode refines each stage by least squares and recounts (as optimizeCoefficients);
+    // the robust mode needs no precise loose plane and refines the tight plane further below.
+    const bool robust = p.mode == GtMode::Robust;
+    const int lsRounds = robust ? 0 : 1;
+    const int tightLs = 1;
+    StageOutcome loose = fitStage(pts, p, p.looseThresholdM, p.looseAngleDeg, p.seed, lsRounds);
+    if (!loose.found || loose.inliers.size() < need)
+        noPlane(ctx, "loose", p.looseThresholdM, p.looseAngleDeg, p, loose.inliers.size());
+    r.loose = {loose.plane, loose.inliers.size(), loose.iterations, loose.plane.angleToAxisDeg(p.axis)};
+    r.looseMask = maskOf(pts, loose.inliers);
+
+    // Robust mode: keep only loose inliers whose local surface faces like the floor (drops the
+    // bottom of walls and the sides of boxes that the loose band reaches).
+    std::vector<std::uint32_t> candidates = loose.inliers;
+    const BlockLayout layout(pts.width, pts.height, p.normalWindow);          // refinement grid
+    const BlockLayout normalLayout(pts.width, pts.height, std::max(2, p.normalWindow / 2)); // normals
+    // Local normals per block of loose inliers, used for stage 2 and for the final selection.
+    std::vector<std::uint8_t> blockOk;
+    auto normalFilter = [&](const std::vector<std::uint32_t>& in) {
+        std::vector<std::uint32_t> kept;
+        kept.reserve(in.size());
+        const std::uint32_t* cellOf = normalLayout.cellOfPixel.data();
+        for (std::uint32_t i : in)
+            if (blockOk[cellOf[pts.pixel[i]]])
+                kept.push_back(i);
+        return kept;
+    };
+    if (robust) {
+        blockOk = blockNormalsAgree(pts, loose.inliers, normalLayout, loose.plane.normal, p.normalAngleDeg);
+        std::vector<std::uint32_t> kept = normalFilter(candidates);
+        r.droppedByNormals = candidates.size() - kept.size();
+        candidates = std::move(kept);
+    }
+
+    // Stage 2: the tight plane, on the (filtered) loose inliers or on the whole cloud.
+    StageOutcome tight;
+    if (p.tightOnLooseInliers) {
+        const PointSet sub = pts.subset(candidates);
+        tight = fitStage(sub, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, tightLs);
+        for (auto& i : tight.inliers)
+            i = candidates[i];
+    } else {
+        tight = fitStage(pts, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, lsRounds);
+    }
+    if (!tight.found || tight.inliers.size() < need)
+        noPlane(ctx, "tight", p.tightThresholdM, p.tightAngleDeg, p, tight.inliers.size());
+    Plane floor = tight.plane;
+    r.refinementPoints = tight.inliers.size();
+    if (robust && r.noiseRelative > 0) {
+        const int windowPx = p.refineWindow > 0 ? p.refineWindow : std::max(5, pts.width / 25);
+        const int windowBlocks = std::max(1, int(std::lround(double(windowPx) / layout.block))) | 1;
+        const BlockGrid grid(pts, tight.inliers, layout);
+        const auto refined = refinePlaneSpatial(grid, floor, r.noiseRelative, windowBlocks,
+                                                p.refineRejectSigma, need);
+        floor = refined.plane.towardsCamera();
+        r.refinementPoints = refined.keptPoints;
+    } else if (robust) {
+        r.warnings.push_back("the depth noise could not be estimated; the tight plane is a plain "
+                             "least-squares fit");
+    }
+    r.tightMask = maskOf(pts, tight.inliers);
+    r.tight = {floor, tight.inliers.size(), tight.iterations, floor.angleToAxisDeg(p.axis)};
+    r.normalsAngleDeg = Plane::angleBetweenDeg(loose.plane, floor);
+    r.normalsAgree = r.normalsAngleDeg <= p.maxNormalDisagreementDeg;
+    if (!r.normalsAgree) {
+        std::ostringstream os;
+        os << "the loose and tight normals differ by " << r.normalsAngleDeg << " deg (limit "
+           << p.maxNormalDisagreementDeg << "): the stages may have found different planes";
+        r.warnings.push_back(os.str());
+    }
+
+    // The pixels to rectify.
+    std::vector<std::uint32_t> floorPoints;
+    if (robust) {
+        // The loose band around the final plane, normal-filtered, connected to the tight inliers.
+        floorPoints = normalFilter(planeInliers(pts, floor, p.looseThresholdM));
+        r.floorMask = maskOf(pts, floorPoints);
+        r.droppedByConnectivity = keepComponentsWithSeeds(r.floorMask, pts, tight.inliers, 0.01);
+    } else {
+        floorPoints = loose.inliers;
+        r.floorMask = r.looseMask.clone();
+    }
+
+    rectify(frame, *rays, pts, floorPoints, floor, p.projection, r);
+    r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+QJsonObject groundTruthSummary(const GroundTruthResult& r)
+{
+    auto plane = [](const FittedPlane& f) {
+        QJsonObject o;
+        o["normal"] = QJsonArray{f.plane.normal.x(), f.plane.normal.y(), f.plane.normal.z()};
+        o["d"] = f.plane.d;
+        o["inliers"] = double(f.inliers);
+        o["iterations"] = f.iterations;
+        o["angle_to_axis_deg"] = f.angleToAxisDeg;
+        return o;
+    };
+    QJsonObject o;
+    o["loose"] = plane(r.loose);
+    o["tight"] = plane(r.tight);
+    o["normals_angle_deg"] = r.normalsAngleDeg;
+    o["normals_agree"] = r.normalsAgree;
+    o["valid_points"] = double(r.validPoints);
+    o["floor_pixels"] = double(r.floorPixels);
+    o["changed_pixels"] = double(r.changedPixels);
+    o["dropped_by_normals"] = double(r.droppedByNormals);
+    o["dropped_by_connectivity"] = double(r.droppedByConnectivity);
+    o["refinement_points"] = double(r.refinementPoints);
+    o["floor_rms_before_mm"] = r.floorRmsBeforeMm;
+    o["floor_rms_after_mm"] = r.floorRmsAfterMm;
+    o["fill_rate"] = r.fillRate;
+    o["noise_relative"] = r.noiseRelative;
+    o["ms"] = r.ms;
+    o["seed"] = QString::number(r.seed);
+    o["libraries"] = QString::fromStdString(r.libraries);
+    o["params"] = paramsToJson(r.params);
+    QJsonArray w;
+    for (const auto& s : r.warnings)
+        w.append(QString::fromStdString(s));
+    o["warnings"] = w;
+    return o;
+}
+
+} // namespace tofmpi

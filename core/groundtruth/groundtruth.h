@@ -1,0 +1,68 @@
+#pragma once
+/// @file groundtruth.h
+/// The two-stage RANSAC ground-plane rectification that makes ground truth: one function that
+/// the CLI (`tofmpi gt`, `tofmpi metrics`) and the studio both call.
+///
+/// Stage 1 fits the loose plane (normal within the loose angle of the axis), stage 2 the tight
+/// plane on the loose inliers (or the whole cloud), then the tight plane is refined; loose
+/// inlier pixels are moved onto it and the result re-projected into a depth image. See
+/// params.h for the presets and modes, robust.h for what makes the robust mode robust.
+
+#include "groundtruth/params.h"
+#include "groundtruth/plane.h"
+#include "io/frame.h"
+
+#include <QJsonObject>
+
+#include <opencv2/core/mat.hpp>
+
+#include <string>
+#include <vector>
+
+namespace tofmpi {
+
+struct FittedPlane {
+    Plane plane;              ///< normal towards the camera
+    std::size_t inliers = 0;  ///< points within the stage's threshold
+    int iterations = 0;       ///< RANSAC hypotheses drawn
+    double angleToAxisDeg = 0;
+};
+
+struct GroundTruthResult {
+    cv::Mat depth;        ///< CV_16UC1 mm: the ground truth (raw depth where not rectified)
+    cv::Mat changed;      ///< CV_8UC1, 255 where the depth differs from the raw depth
+    cv::Mat correctionMm; ///< CV_32FC1, ground truth - raw where both are valid, else 0
+    cv::Mat looseMask;    ///< CV_8UC1, 255 at the loose inliers of stage 1
+    cv::Mat tightMask;    ///< CV_8UC1, 255 at the tight inliers of stage 2
+    cv::Mat floorMask;    ///< CV_8UC1, 255 at the pixels moved onto the tight plane
+    FittedPlane loose, tight;
+    double normalsAngleDeg = 0; ///< between the loose and the tight normal
+    bool normalsAgree = true;   ///< normalsAngleDeg <= params.maxNormalDisagreementDeg
+    std::size_t validPoints = 0;
+    std::size_t floorPixels = 0;   ///< pixels of floorMask
+    std::size_t changedPixels = 0;
+    std::size_t droppedByNormals = 0, droppedByConnectivity = 0; ///< robust mode filters
+    std::size_t refinementPoints = 0; ///< points of the final tight fit
+    double floorRmsBeforeMm = 0; ///< raw floor pixels: RMS distance to the tight plane
+    double floorRmsAfterMm = 0;  ///< ground-truth floor pixels: RMS distance to the tight plane
+    double fillRate = 0;         ///< floor pixels with a valid ground-truth depth
+    double noiseRelative = 0;    ///< estimated sigma / depth of the raw frame
+    double ms = 0;               ///< wall time of computeGroundTruth
+    std::uint64_t seed = 0;
+    std::string libraries;       ///< versions of the libraries that shaped the result
+    std::vector<std::string> warnings;
+    GroundTruthParams params;
+};
+
+/// Makes the ground truth of one frame. Deterministic: same frame + same params = bit-identical
+/// result. Throws Error(Usage) for bad parameters and Error(InvalidInput) naming the frame for
+/// degenerate input (too few valid points, no plane within the angles).
+GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& params);
+
+/// Summary of a result as JSON (planes, inlier counts, statistics; no images).
+QJsonObject groundTruthSummary(const GroundTruthResult& result);
+
+/// Versions of the libraries used by the engine, e.g. "Eigen 3.4.0, OpenCV 4.6.0, PCL 1.13.0".
+std::string engineLibraryVersions();
+
+} // namespace tofmpi

@@ -1,0 +1,234 @@
+#include "groundtruth/plane.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <memory>
+
+namespace tofmpi {
+
+Plane Plane::towardsCamera() const
+{
+    // Camera at the origin: distance(origin) = d must be positive.
+    if (d >= 0)
+        return *this;
+    return {-normal, -d};
+}
+
+double Plane::angleToAxisDeg(const Eigen::Vector3d& axis) const
+{
+    const double c = std::min(1.0, std::abs(normal.dot(axis.normalized())));
+    return std::acos(c) * 180.0 / M_PI;
+}
+
+double Plane::angleBetweenDeg(const Plane& a, const Plane& b)
+{
+    const double c = std::min(1.0, std::abs(a.normal.dot(b.normal)));
+    return std::acos(c) * 180.0 / M_PI;
+}
+
+bool Plane::fromPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                       Plane& out)
+{
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    const double len = n.norm();
+    if (!(len > 1e-12))
+        return false;
+    n /= len;
+    out.normal = n;
+    out.d = -n.dot(a);
+    return true;
+}
+
+PointSet PointSet::fromCloud(const PointCloud& cloud)
+{
+    PointSet s;
+    s.width = cloud.width;
+    s.height = cloud.height;
+    const std::size_t n = cloud.validCount();
+    s.x.reserve(n);
+    s.y.reserve(n);
+    s.z.reserve(n);
+    s.pixel.reserve(n);
+    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+        const auto& p = cloud.points[i];
+        if (!PointCloud::isValid(p) || !std::isfinite(p.x()) || !std::isfinite(p.y()))
+            continue;
+        s.x.push_back(p.x());
+        s.y.push_back(p.y());
+        s.z.push_back(p.z());
+        s.pixel.push_back(std::uint32_t(i));
+    }
+    return s;
+}
+
+PointSet PointSet::fromDepth(const cv::Mat& depth, const RayTable& rays)
+{
+    PointSet s;
+    s.width = depth.cols;
+    s.height = depth.rows;
+    const std::size_t n = depth.total();
+    s.x.resize(n);
+    s.y.resize(n);
+    s.z.resize(n);
+    s.pixel.resize(n);
+    const float* D = depth.ptr<float>(0);
+    const float* X = rays.x().data();
+    const float* Y = rays.y().data();
+    const float* S = rays.s().data();
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const float d = D[i];
+        if (!(d > 0 && d < 1e30f)) // also rejects NaN and infinity
+            continue;
+        const float z = d * 1e-3f * S[i];
+        s.x[k] = X[i] * z;
+        s.y[k] = Y[i] * z;
+        s.z[k] = z;
+        s.pixel[k] = std::uint32_t(i);
+        ++k;
+    }
+    s.x.resize(k);
+    s.y.resize(k);
+    s.z.resize(k);
+    s.pixel.resize(k);
+    return s;
+}
+
+PointSet PointSet::subset(const std::vector<std::uint32_t>& indices) const
+{
+    PointSet s;
+    s.width = width;
+    s.height = height;
+    s.x.resize(indices.size());
+    s.y.resize(indices.size());
+    s.z.resize(indices.size());
+    s.pixel.resize(indices.size());
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        const std::uint32_t i = indices[k];
+        s.x[k] = x[i];
+        s.y[k] = y[i];
+        s.z[k] = z[i];
+        s.pixel[k] = pixel[i];
+    }
+    return s;
+}
+
+bool fitPlaneLeastSquares(const PointSet& pts, const std::vector<std::uint32_t>& indices,
+                          const std::vector<float>& weights, const Plane& orientLike, Plane& out)
+{
+    if (indices.size() < 3)
+        return false;
+    // One pass of moments about a reference point (the first point): exact enough in double
+    // and half the memory traffic of a two-pass fit.
+    const std::uint32_t i0 = indices.front();
+    const double ox = pts.x[i0], oy = pts.y[i0], oz = pts.z[i0];
+    double sw = 0, sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        const double w = weights.empty() ? 1.0 : weights[k];
+        const std::uint32_t i = indices[k];
+        const double dx = pts.x[i] - ox, dy = pts.y[i] - oy, dz = pts.z[i] - oz;
+        sw += w;
+        sx += w * dx;
+        sy += w * dy;
+        sz += w * dz;
+        xx += w * dx * dx;
+        xy += w * dx * dy;
+        xz += w * dx * dz;
+        yy += w * dy * dy;
+        yz += w * dy * dz;
+        zz += w * dz * dz;
+    }
+    if (!(sw > 0))
+        return false;
+    const double cx = sx / sw, cy = sy / sw, cz = sz / sw;
+    Eigen::Matrix3d C;
+    C(0, 0) = xx / sw - cx * cx;
+    C(0, 1) = C(1, 0) = xy / sw - cx * cy;
+    C(0, 2) = C(2, 0) = xz / sw - cx * cz;
+    C(1, 1) = yy / sw - cy * cy;
+    C(1, 2) = C(2, 1) = yz / sw - cy * cz;
+    C(2, 2) = zz / sw - cz * cz;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    if (es.info() != Eigen::Success)
+        return false;
+    if (!(es.eigenvalues()(1) > 1e-18)) // all points on a line
+        return false;
+    Eigen::Vector3d n = es.eigenvectors().col(0).normalized();
+    if (n.dot(orientLike.normal) < 0)
+        n = -n;
+    out.normal = n;
+    out.d = -n.dot(Eigen::Vector3d(cx + ox, cy + oy, cz + oz));
+    return std::isfinite(out.d);
+}
+
+__attribute__((target_clones("avx2", "default")))
+std::size_t countWithin(const float* X, const float* Y, const float* Z, std::size_t n, const Plane& p,
+                        float t)
+{
+    const float nx = float(p.normal.x()), ny = float(p.normal.y()), nz = float(p.normal.z());
+    const float d = float(p.d);
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        c += std::abs(nx * X[i] + ny * Y[i] + nz * Z[i] + d) <= t ? 1 : 0;
+    return c;
+}
+
+namespace {
+__attribute__((target_clones("avx2", "default")))
+void withinFlags(const float* X, const float* Y, const float* Z, std::size_t n, float nx, float ny,
+                 float nz, float d, float t, std::uint8_t* flags)
+{
+    for (std::size_t i = 0; i < n; ++i)
+        flags[i] = std::abs(nx * X[i] + ny * Y[i] + nz * Z[i] + d) <= t;
+}
+} // namespace
+
+std::vector<std::uint32_t> planeInliers(const PointSet& pts, const Plane& plane, double threshold)
+{
+    const std::size_t n = pts.size();
+    std::unique_ptr<std::uint8_t[]> flags(new std::uint8_t[n]); // no zero-fill: written below
+    withinFlags(pts.x.data(), pts.y.data(), pts.z.data(), n, float(plane.normal.x()),
+                float(plane.normal.y()), float(plane.normal.z()), float(plane.d), float(threshold),
+                flags.get());
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        count += flags[i];
+    // Branch-free compaction; one spare slot takes the writes after the last inlier.
+    std::vector<std::uint32_t> out(count + 1);
+    std::uint32_t* o = out.data();
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        o[k] = std::uint32_t(i);
+        k += flags[i];
+    }
+    out.pop_back();
+    return out;
+}
+
+std::vector<std::uint32_t> planeInliers(const PointSet& pts, const std::vector<std::uint32_t>& among,
+                                        const Plane& plane, double threshold)
+{
+    std::vector<std::uint32_t> out;
+    out.reserve(among.size());
+    const float nx = float(plane.normal.x()), ny = float(plane.normal.y()), nz = float(plane.normal.z());
+    const float d = float(plane.d), t = float(threshold);
+    for (std::uint32_t i : among)
+        if (std::abs(nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + d) <= t)
+            out.push_back(i);
+    return out;
+}
+
+double planeRms(const PointSet& pts, const std::vector<std::uint32_t>& indices, const Plane& plane)
+{
+    if (indices.empty())
+        return 0;
+    double s = 0;
+    for (std::uint32_t i : indices) {
+        const double r = plane.distance(pts.point(i));
+        s += r * r;
+    }
+    return std::sqrt(s / double(indices.size()));
+}
+
+} // namespace tofmpi

@@ -1,0 +1,132 @@
+#include "groundtruth/rectify.h"
+
+#include "geometry/cloud.h"
+#include "io/cloud_files.h"
+
+#include <opencv2/core.hpp>
+
+#include <cmath>
+
+namespace tofmpi {
+
+namespace {
+
+void projectOrthogonalTruncating(const Frame& frame, const PointSet& pts, const Plane& floor,
+                                 const cv::Mat& floorMask, cv::Mat& gt)
+{
+    const CameraModel& cam = frame.camera;
+    const int W = gt.cols, H = gt.rows;
+    cv::Mat acc(H, W, CV_32FC1, cv::Scalar(0));
+    auto put = [&](const Eigen::Vector3d& q) {
+        if (!(q.z() > 0))
+            return;
+        int u = int(q.x() * cam.K.fx / q.z() + cam.K.cx); // (int): truncation, as the reference
+        int v = int(q.y() * cam.K.fy / q.z() + cam.K.cy);
+        u = u < 0 ? -u : u; // negative pixels are mirrored
+        v = v < 0 ? -v : v;
+        u = std::min(u, W - 1);
+        v = std::min(v, H - 1);
+        const double value = cam.depthKind == DepthKind::Radial ? q.norm() : q.z();
+        acc.at<float>(v, u) = float(value * 1e3); // last write wins: no z-buffer
+    };
+    const std::uint8_t* m = floorMask.ptr<std::uint8_t>(0);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        if (m[pts.pixel[i]]) {
+            const Eigen::Vector3d p = pts.point(i);
+            put(p - floor.distance(p) * floor.normal);
+        }
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        if (!m[pts.pixel[i]])
+            put(pts.point(i));
+    acc.convertTo(gt, CV_16U); // rounds and saturates, as convertTo(CV_16UC1) did
+}
+
+} // namespace
+
+void rectify(const Frame& frame, const RayTable& rays, const PointSet& pts,
+             const std::vector<std::uint32_t>& floorPoints, const Plane& floor, ProjectionMode mode,
+             GroundTruthResult& r)
+{
+    cv::Mat raw = depthToU16(frame.depth);
+    const std::uint8_t* m = r.floorMask.ptr<std::uint8_t>(0);
+    const float* S = rays.s().data();
+    const float* X = rays.x().data();
+    const float* Y = rays.y().data();
+    r.changed = cv::Mat::zeros(raw.size(), CV_8UC1);
+    r.correctionMm = cv::Mat::zeros(raw.size(), CV_32FC1);
+    std::uint8_t* ch = r.changed.ptr<std::uint8_t>(0);
+    float* corr = r.correctionMm.ptr<float>(0);
+    const std::uint16_t* a = raw.ptr<std::uint16_t>(0);
+    double before = 0, after = 0;
+    std::size_t floorPx = 0, filled = 0, changed = 0;
+
+    if (mode == ProjectionMode::Ray) {
+        // Each floor pixel: the depth where its own ray meets the plane. Pixels that change are
+        // recorded before they are overwritten, so the raw image serves as the output.
+        r.depth = raw;
+        std::uint16_t* g = r.depth.ptr<std::uint16_t>(0);
+        const double nx = floor.normal.x(), ny = floor.normal.y(), nz = floor.normal.z(), d = floor.d;
+        cv::Mat rawF = frame.depth;
+        if (rawF.type() != CV_32FC1)
+            frame.depth.convertTo(rawF, CV_32F);
+        const float* rf = rawF.ptr<float>(0);
+        for (std::uint32_t k : floorPoints) {
+            const std::uint32_t i = pts.pixel[k];
+            if (!m[i])
+                continue;
+            ++floorPx;
+            const double e0 = nx * pts.x[k] + ny * pts.y[k] + nz * pts.z[k] + d;
+            before += e0 * e0;
+            const double den = nx * X[i] + ny * Y[i] + nz;
+            if (!(den < -1e-12))
+                continue; // the ray does not meet the plane in front of the camera
+            const double mm = -d * 1e3 / (den * S[i]);
+            if (!(mm > 0.5 && mm < 65535.5))
+                continue;
+            const std::uint16_t v = std::uint16_t(mm + 0.5);
+            const std::uint16_t old = g[i];
+            g[i] = v;
+            ++filled;
+            // The rounded point lies on the same ray: its distance to the plane is linear in z.
+            const double e1 = (double(v) - mm) * 1e-3 * S[i] * den;
+            after += e1 * e1;
+            if (v != old) {
+                ch[i] = 255;
+                ++changed;
+                corr[i] = float(v) - rf[i];
+            }
+        }
+    } else {
+        r.depth = cv::Mat::zeros(raw.size(), CV_16UC1);
+        projectOrthogonalTruncating(frame, pts, floor, r.floorMask, r.depth);
+        const std::uint16_t* g = r.depth.ptr<std::uint16_t>(0);
+        for (std::size_t i = 0; i < raw.total(); ++i)
+            if (g[i] != a[i]) {
+                ch[i] = 255;
+                ++changed;
+                if (g[i] && a[i])
+                    corr[i] = float(g[i]) - float(a[i]);
+            }
+        for (std::uint32_t k : floorPoints) {
+            const std::uint32_t i = pts.pixel[k];
+            if (!m[i])
+                continue;
+            ++floorPx;
+            const double e0 = floor.distance(pts.point(k));
+            before += e0 * e0;
+            if (g[i]) {
+                ++filled;
+                const double zq = g[i] * 1e-3 * S[i];
+                const double e1 = floor.distance(Eigen::Vector3d(X[i] * zq, Y[i] * zq, zq));
+                after += e1 * e1;
+            }
+        }
+    }
+    r.changedPixels = changed;
+    r.floorPixels = floorPx;
+    r.fillRate = floorPx ? double(filled) / double(floorPx) : 0;
+    r.floorRmsBeforeMm = floorPx ? 1e3 * std::sqrt(before / double(floorPx)) : 0;
+    r.floorRmsAfterMm = filled ? 1e3 * std::sqrt(after / double(filled)) : 0;
+}
+
+} // namespace tofmpi

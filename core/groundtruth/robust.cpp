@@ -1,0 +1,260 @@
+#include "groundtruth/robust.h"
+
+#include <Eigen/Eigenvalues>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tofmpi {
+
+double estimateRelativeNoise(const cv::Mat& depthMm)
+{
+    std::vector<float> v;
+    v.reserve(depthMm.total() / 4);
+    const bool f32 = depthMm.type() == CV_32FC1;
+    for (int y = 0; y < depthMm.rows; y += 4)
+        for (int x = 1; x + 1 < depthMm.cols; x += 2) {
+            const float a = f32 ? depthMm.at<float>(y, x - 1) : float(depthMm.at<std::uint16_t>(y, x - 1));
+            const float b = f32 ? depthMm.at<float>(y, x) : float(depthMm.at<std::uint16_t>(y, x));
+            const float c = f32 ? depthMm.at<float>(y, x + 1) : float(depthMm.at<std::uint16_t>(y, x + 1));
+            if (!(a > 0) || !(b > 0) || !(c > 0))
+                continue;
+            const float q = std::abs(a - 2 * b + c) / b;
+            if (q < 0.1f) // not across a depth edge
+                v.push_back(q);
+        }
+    if (v.size() < 100)
+        return 0;
+    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+    // a - 2b + c of i.i.d. noise has variance 6 sigma^2.
+    return 1.4826 * v[v.size() / 2] / std::sqrt(6.0);
+}
+
+void Moments::add(const Moments& o)
+{
+    for (std::size_t i = 0; i < s.size(); ++i)
+        s[i] += o.s[i];
+}
+
+bool Moments::plane(const Plane& orientLike, Plane& out) const
+{
+    if (s[0] < 3)
+        return false;
+    const Eigen::Vector3d c = centroid();
+    const double n = s[0];
+    Eigen::Matrix3d C;
+    C(0, 0) = s[4] / n - c.x() * c.x();
+    C(0, 1) = C(1, 0) = s[5] / n - c.x() * c.y();
+    C(0, 2) = C(2, 0) = s[6] / n - c.x() * c.z();
+    C(1, 1) = s[7] / n - c.y() * c.y();
+    C(1, 2) = C(2, 1) = s[8] / n - c.y() * c.z();
+    C(2, 2) = s[9] / n - c.z() * c.z();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    if (es.info() != Eigen::Success || !(es.eigenvalues()(1) > 1e-14))
+        return false;
+    Eigen::Vector3d normal = es.eigenvectors().col(0).normalized();
+    if (normal.dot(orientLike.normal) < 0)
+        normal = -normal;
+    out.normal = normal;
+    out.d = -normal.dot(c);
+    return std::isfinite(out.d);
+}
+
+BlockLayout::BlockLayout(int width, int height, int blockSize)
+    : block(std::max(1, blockSize)), cols((width + block - 1) / block), rows((height + block - 1) / block),
+      cellOfPixel(std::size_t(std::max(0, width)) * std::size_t(std::max(0, height)))
+{
+    std::vector<std::uint32_t> colCell(std::size_t(std::max(0, width)));
+    for (int u = 0; u < width; ++u)
+        colCell[std::size_t(u)] = std::uint32_t(u / block);
+    for (int v = 0; v < height; ++v) {
+        const std::uint32_t rowBase = std::uint32_t((v / block) * cols);
+        std::uint32_t* out = cellOfPixel.data() + std::size_t(v) * std::size_t(width);
+        for (int u = 0; u < width; ++u)
+            out[u] = rowBase + colCell[std::size_t(u)];
+    }
+}
+
+BlockGrid::BlockGrid(const PointSet& pts, const std::vector<std::uint32_t>& indices, const BlockLayout& layout)
+    : layout_(layout), cells_(std::size_t(layout.cols) * std::size_t(layout.rows))
+{
+    // Points come in pixel order, so neighbours share a cell: accumulate a run in registers and
+    // flush it when the cell changes.
+    const std::uint32_t* cellOfPixel = layout.cellOfPixel.data();
+    Moments run;
+    std::uint32_t runCell = 0;
+    for (std::uint32_t i : indices) {
+        const std::uint32_t c = cellOfPixel[pts.pixel[i]];
+        if (c != runCell && run.count() > 0) {
+            cells_[runCell].add(run);
+            run = Moments{};
+        }
+        runCell = c;
+        run.add(pts.x[i], pts.y[i], pts.z[i]);
+    }
+    if (run.count() > 0)
+        cells_[runCell].add(run);
+}
+
+std::vector<std::uint8_t> blockNormalsAgree(const PointSet& pts, const std::vector<std::uint32_t>& indices,
+                                            const BlockLayout& layout, const Eigen::Vector3d& normal,
+                                            double maxAngleDeg)
+{
+    // Centroid sums only (the normals need no second moments): 4 numbers a cell.
+    const int cols = layout.cols, rows = layout.rows;
+    std::vector<std::array<float, 4>> cells(std::size_t(cols) * std::size_t(rows), {0, 0, 0, 0});
+    const std::uint32_t* cellOfPixel = layout.cellOfPixel.data();
+    for (std::uint32_t i : indices) {
+        auto& c = cells[cellOfPixel[pts.pixel[i]]];
+        c[0] += 1;
+        c[1] += pts.x[i];
+        c[2] += pts.y[i];
+        c[3] += pts.z[i];
+    }
+    const double minCos = std::cos(maxAngleDeg * M_PI / 180.0);
+    const float minPoints = 0.25f * float(layout.block * layout.block);
+    std::vector<std::uint8_t> ok(cells.size(), 1);
+    auto centroid = [&](int bx, int by, Eigen::Vector3d& c) {
+        if (bx < 0 || by < 0 || bx >= cols || by >= rows)
+            return false;
+        const auto& m = cells[std::size_t(by) * cols + bx];
+        if (m[0] < minPoints)
+            return false;
+        c = Eigen::Vector3d(m[1], m[2], m[3]) / m[0];
+        return true;
+    };
+    for (int by = 0; by < rows; ++by)
+        for (int bx = 0; bx < cols; ++bx) {
+            Eigen::Vector3d c, l, r, t, b;
+            if (!centroid(bx, by, c))
+                continue; // too few points to judge: the connectivity filter decides
+            // Central differences where both neighbours exist, one-sided otherwise.
+            const bool hl = centroid(bx - 1, by, l), hr = centroid(bx + 1, by, r);
+            const bool ht = centroid(bx, by - 1, t), hb = centroid(bx, by + 1, b);
+            if (!(hl || hr) || !(ht || hb))
+                continue;
+            const Eigen::Vector3d du = (hr ? r : c) - (hl ? l : c);
+            const Eigen::Vector3d dv = (hb ? b : c) - (ht ? t : c);
+            const Eigen::Vector3d n = du.cross(dv);
+            const double len = n.norm();
+            ok[std::size_t(by) * cols + bx] = len > 0 && std::abs(n.dot(normal)) >= minCos * len;
+        }
+    return ok;
+}
+
+SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial, double sigmaRel,
+                                        int windowBlocks, double rejectSigma, std::size_t minKept)
+{
+    SpatialRefineOutcome out;
+    out.plane = initial;
+    const int cols = g.cols(), rows = g.rows(), h = std::max(0, windowBlocks / 2);
+    const std::size_t nCells = g.cellCount();
+    Moments all;
+    for (std::size_t i = 0; i < nCells; ++i)
+        all.add(g.cell(i));
+    out.keptPoints = std::size_t(all.count());
+    if (all.count() < 3 || !(sigmaRel > 0))
+        return out;
+    const double capacity = double((2 * h + 1) * (2 * h + 1)) * g.block() * g.block();
+    // Summed-area tables of the per-cell residual sums and counts: O(1) window sums.
+    const std::size_t stride = std::size_t(cols) + 1;
+    std::vector<double> satR(stride * (std::size_t(rows) + 1)), satN(satR.size());
+    for (int it = 0; it < 16; ++it) {
+        const Plane cam = out.plane.towardsCamera();
+        // Perpendicular noise: sigmaRel * range * cos(incidence) = sigmaRel * |n . p|.
+        const double sigma = sigmaRel * std::abs(cam.normal.dot(all.centroid()));
+        for (int by = 0; by < rows; ++by) {
+            double rowR = 0, rowN = 0;
+            for (int bx = 0; bx < cols; ++bx) {
+                const Moments& m = g.at(bx, by);
+                // Sum of residuals n . p + d over the cell, from its moments.
+                if (m.count() > 0) {
+                    rowR += cam.normal.x() * m.s[1] + cam.normal.y() * m.s[2] + cam.normal.z() * m.s[3] +
+                            cam.d * m.count();
+                    rowN += m.count();
+                }
+                const std::size_t o = std::size_t(by + 1) * stride + std::size_t(bx + 1);
+                satR[o] = satR[o - stride] + rowR;
+                satN[o] = satN[o - stride] + rowN;
+            }
+        }
+        auto box = [&](const std::vector<double>& sat, int x0, int y0, int x1, int y1) {
+            return sat[std::size_t(y1) * stride + std::size_t(x1)] - sat[std::size_t(y0) * stride + std::size_t(x1)] -
+                   sat[std::size_t(y1) * stride + std::size_t(x0)] + sat[std::size_t(y0) * stride + std::size_t(x0)];
+        };
+        const double annealed = 3.0 * sigma * std::pow(0.6, it);
+        Moments kept;
+        for (int by = 0; by < rows; ++by) {
+            const int y0 = std::max(0, by - h), y1 = std::min(rows, by + h + 1);
+            for (int bx = 0; bx < cols; ++bx) {
+                const Moments& m = g.at(bx, by);
+                if (m.count() <= 0)
+                    continue;
+                const int x0 = std::max(0, bx - h), x1 = std::min(cols, bx + h + 1);
+                const double n = box(satN, x0, y0, x1, y1);
+                if (n < 0.5 * capacity)
+                    continue; // window mostly empty: no reliable local mean
+                const double mean = box(satR, x0, y0, x1, y1) / n;
+                const double noise = sigma / std::sqrt(n);
+                // Far side (MPI): tightened to rejectSigma noise units. Camera side (objects on
+                // the floor): a looser, slower limit, since a biased start shows the clean floor
+                // on that side.
+                if (mean >= -std::max(rejectSigma * noise, annealed) &&
+                    mean <= std::max(4.0 * noise, 3.0 * sigma * std::pow(0.85, it)))
+                    kept.add(m);
+            }
+        }
+        if (kept.count() < double(std::max<std::size_t>(3, minKept)))
+            break; // would collapse: keep the last good fit
+        Plane next;
+        if (!kept.plane(out.plane, next))
+            break;
+        const double change = (next.normal - out.plane.normal).norm() + std::abs(next.d - out.plane.d);
+        out.plane = next;
+        out.keptPoints = std::size_t(kept.count());
+        out.rounds = it + 1;
+        if (change < 1e-10 && annealed < 1e-6)
+            break;
+    }
+    return out;
+}
+
+std::size_t keepComponentsWithSeeds(cv::Mat& mask, const PointSet& pts,
+                                    const std::vector<std::uint32_t>& seeds, double minFraction)
+{
+    cv::Mat labels;
+    const int n = cv::connectedComponents(mask, labels, 8, CV_32S);
+    if (n <= 1)
+        return 0;
+    const int* L = labels.ptr<int>(0);
+    std::vector<std::size_t> seedCount(std::size_t(n), 0);
+    std::size_t totalSeeds = 0;
+    for (std::uint32_t i : seeds) {
+        const int l = L[pts.pixel[i]];
+        if (l > 0) {
+            ++seedCount[std::size_t(l)];
+            ++totalSeeds;
+        }
+    }
+    const double need = std::max(1.0, minFraction * double(totalSeeds));
+    std::vector<std::uint8_t> drop(std::size_t(n), 0);
+    bool any = false;
+    for (int l = 1; l < n; ++l)
+        if (double(seedCount[std::size_t(l)]) < need)
+            drop[std::size_t(l)] = 1, any = true;
+    if (!any)
+        return 0;
+    std::size_t removed = 0;
+    std::uint8_t* M = mask.ptr<std::uint8_t>(0);
+    const std::size_t total = mask.total();
+    for (std::size_t i = 0; i < total; ++i)
+        if (drop[std::size_t(L[i])]) {
+            M[i] = 0;
+            ++removed;
+        }
+    return removed;
+}
+
+} // namespace tofmpi

@@ -1,0 +1,104 @@
+#pragma once
+/// @file robust.h
+/// The parts of the robust mode that use the organized image grid: a noise estimate, local
+/// surface normals, the MPI-aware refinement of the tight plane and the connectivity filter.
+/// They work on a grid of pixel blocks holding the first and second moments of their points,
+/// so that a refinement round costs a few thousand operations instead of a pass over the cloud.
+///
+/// Why the refinement works: multipath only ever lengthens the measured path, so MPI moves
+/// floor points away from the camera (to the negative side of a camera-facing plane), and it
+/// does so smoothly over the image (near concave corners). Sensor noise is symmetric and
+/// spatially white. Averaging plane residuals over a window of pixels divides the noise by the
+/// square root of the point count but keeps the MPI bias; windows whose mean lies clearly on
+/// the far side are excluded, the plane is refitted by least squares on the rest (whose own
+/// noise stays untruncated, so the fit is unbiased), and the rejection threshold is tightened
+/// over a few rounds. A plane that MPI would tilt is pulled back onto the undisturbed floor.
+
+#include "groundtruth/plane.h"
+
+#include <opencv2/core/mat.hpp>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace tofmpi {
+
+/// Relative depth noise (sigma / depth) from second differences along image rows of valid
+/// pixels (MAD estimate). Returns 0 when too few pixels.
+double estimateRelativeNoise(const cv::Mat& depthMm);
+
+/// Sums of a block's points: count, x, y, z, xx, xy, xz, yy, yz, zz.
+struct Moments {
+    std::array<double, 10> s{};
+    void add(double x, double y, double z)
+    {
+        s[0] += 1;
+        s[1] += x;
+        s[2] += y;
+        s[3] += z;
+        s[4] += x * x;
+        s[5] += x * y;
+        s[6] += x * z;
+        s[7] += y * y;
+        s[8] += y * z;
+        s[9] += z * z;
+    }
+    void add(const Moments& o);
+    double count() const { return s[0]; }
+    Eigen::Vector3d centroid() const { return Eigen::Vector3d(s[1], s[2], s[3]) / s[0]; }
+    /// Least-squares plane (normal oriented like `orientLike`); false if degenerate.
+    bool plane(const Plane& orientLike, Plane& out) const;
+};
+
+/// The division of an image into block x block pixel cells, with a per-pixel cell table.
+struct BlockLayout {
+    BlockLayout(int width, int height, int block);
+    int block, cols, rows;
+    std::vector<std::uint32_t> cellOfPixel;
+};
+
+/// Moments of a point subset on the cells of a layout.
+class BlockGrid {
+public:
+    BlockGrid(const PointSet& pts, const std::vector<std::uint32_t>& indices, const BlockLayout& layout);
+    int block() const { return layout_.block; }
+    int cols() const { return layout_.cols; }
+    int rows() const { return layout_.rows; }
+    const Moments& at(int bx, int by) const { return cells_[std::size_t(by) * layout_.cols + bx]; }
+    /// Cell of a pixel index.
+    std::uint32_t cellOf(std::uint32_t pixel) const { return layout_.cellOfPixel[pixel]; }
+    std::size_t cellCount() const { return cells_.size(); }
+    const Moments& cell(std::size_t i) const { return cells_[i]; }
+
+private:
+    const BlockLayout& layout_;
+    std::vector<Moments> cells_;
+};
+
+/// Per cell of `layout`: whether the local surface normal of the points `indices` (from the
+/// centroids of the neighbouring cells) is within maxAngleDeg of `normal`. Cells without
+/// enough support pass (the connectivity filter decides about them).
+std::vector<std::uint8_t> blockNormalsAgree(const PointSet& pts, const std::vector<std::uint32_t>& indices,
+                                            const BlockLayout& layout, const Eigen::Vector3d& normal,
+                                            double maxAngleDeg);
+
+struct SpatialRefineOutcome {
+    Plane plane;
+    std::size_t keptPoints = 0; ///< points in the blocks of the final fit
+    int rounds = 0;
+};
+
+/// MPI-aware refinement (see the file comment) of `initial` over the points of `grid`;
+/// `sigmaRel` is the relative noise, `windowBlocks` the odd smoothing window in blocks,
+/// `rejectSigma` the final one-sided threshold in noise units of the window mean.
+SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& grid, const Plane& initial, double sigmaRel,
+                                        int windowBlocks, double rejectSigma, std::size_t minKept);
+
+/// Keeps the 8-connected components of `mask` (CV_8UC1, 0/255) that hold at least
+/// `minFraction` of the seed points (indices into pts); clears the others. Returns the number
+/// of pixels removed.
+std::size_t keepComponentsWithSeeds(cv::Mat& mask, const PointSet& pts,
+                                    const std::vector<std::uint32_t>& seeds, double minFraction);
+
+} // namespace tofmpi
