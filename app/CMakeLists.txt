@@ -5,7 +5,10 @@ add_executable(tofmpi
   cli/open_options.cpp
   cli/cmd_info.cpp
   cli/cmd_export.cpp
-  cli/cmd_synth.cpp)
+  cli/cmd_synth.cpp
+  cli/cmd_gt.cpp
+  cli/cmd_metrics.cpp
+  cli/gt_options.cpp)
 target_include_directories(tofmpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tofmpi PRIVATE tofmpi_core)
 

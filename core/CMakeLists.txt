@@ -28,6 +28,7 @@ add_library(tofmpi_core STATIC
   groundtruth/pcl_plane.cpp
   groundtruth/rectify.cpp
   groundtruth/groundtruth.cpp
+  metrics/curvature.cpp
   synth/room.cpp
   synth/synth.cpp
 )

@@ -46,6 +46,8 @@ tofmpi_test(test_synth SOURCES unit/test_synth.cpp LABELS unit)
 tofmpi_test(test_plane_real SOURCES unit/test_plane_real.cpp LIBS ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
             LABELS unit data)
 target_include_directories(test_plane_real SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+tofmpi_test(test_groundtruth SOURCES unit/test_groundtruth.cpp LABELS unit)
+tofmpi_test(test_metrics SOURCES unit/test_metrics.cpp LABELS unit data)
 tofmpi_test(test_cli SOURCES cli/test_cli.cpp LABELS cli)
 
 # Layering: tofmpi_core and tofmpi must not link Qt Gui/Widgets, Qt5 or VTK.

@@ -4,6 +4,7 @@
 /// errors are thrown as tofmpi::Error and mapped to exit codes by main().
 
 #include "cli/args.h"
+#include "groundtruth/params.h"
 #include "io/recording.h"
 
 #include <string>
@@ -14,6 +15,12 @@ namespace tofmpi::cli {
 int runInfo(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
 int runSynth(const std::vector<std::string>& args);
+int runGt(const std::vector<std::string>& args);
+int runMetrics(const std::vector<std::string>& args);
+
+/// Declares the ground-truth options (--preset, --mode, thresholds, angles, --axis...).
+void addGroundTruthOptions(Args& args);
+GroundTruthParams groundTruthParamsFrom(const Args& args);
 
 /// Declares the options that choose how a recording is opened (--format, --width, --height,
 /// --type, --intrinsics, --distortion, --camera-json, --camera-preset, --depth-kind, --pcd-unit).

@@ -8,6 +8,7 @@
 #include <QCoreApplication>
 
 #include <exception>
+#include <malloc.h>
 #include <iostream>
 #include <opencv2/core/version.hpp>
 
@@ -22,6 +23,8 @@ const char* const kUsage =
     "  info     describe a recording (format, frames, planes, intrinsics, depth statistics)\n"
     "  export   write frames as 16-bit PNG, PCD, PLY or NumPy files\n"
     "  synth    write a synthetic ray-cast recording with a known floor\n"
+    "  gt       make the ground truth of a frame (two-stage RANSAC floor rectification)\n"
+    "  metrics  curvature gradient of the largest plane, raw and ground truth, histograms\n"
     "\n"
     "Options:\n"
     "  --help       show this help\n"
@@ -38,6 +41,10 @@ void printVersion()
 
 int main(int argc, char** argv)
 {
+    // Frames are processed over and over: keep freed buffers in the heap instead of returning
+    // them to the system, which costs a page fault per 4 KiB on every reuse.
+    mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
     QCoreApplication app(argc, argv); // Qt Core only: JSON and file helpers
     QCoreApplication::setApplicationName("tofmpi");
     QCoreApplication::setApplicationVersion(TOFMPI_VERSION);
@@ -75,6 +82,10 @@ int main(int argc, char** argv)
             return cli::runExport(sub);
         if (name == "synth")
             return cli::runSynth(sub);
+        if (name == "gt")
+            return cli::runGt(sub);
+        if (name == "metrics")
+            return cli::runMetrics(sub);
         std::cerr << "tofmpi: unknown command '" << name << "'\n\n" << kUsage;
         return int(ErrorCode::Usage);
     } catch (const Error& e) {

@@ -130,8 +130,10 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     // Robust mode: keep only loose inliers whose local surface faces like the floor (drops the
     // bottom of walls and the sides of boxes that the loose band reaches).
     std::vector<std::uint32_t> candidates = loose.inliers;
-    const BlockLayout layout(pts.width, pts.height, p.normalWindow);          // refinement grid
-    const BlockLayout normalLayout(pts.width, pts.height, std::max(2, p.normalWindow / 2)); // normals
+    const auto layoutPtr = blockLayoutFor(pts.width, pts.height, p.normalWindow); // refinement grid
+    const auto normalLayoutPtr = blockLayoutFor(pts.width, pts.height, std::max(2, p.normalWindow / 2));
+    const BlockLayout& layout = *layoutPtr;
+    const BlockLayout& normalLayout = *normalLayoutPtr; // local normals
     // Local normals per block of loose inliers, used for stage 2 and for the final selection.
     std::vector<std::uint8_t> blockOk;
     auto normalFilter = [&](const std::vector<std::uint32_t>& in) {

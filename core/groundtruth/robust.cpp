@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 namespace tofmpi {
 
@@ -75,6 +76,22 @@ BlockLayout::BlockLayout(int width, int height, int blockSize)
         for (int u = 0; u < width; ++u)
             out[u] = rowBase + colCell[std::size_t(u)];
     }
+}
+
+std::shared_ptr<const BlockLayout> blockLayoutFor(int width, int height, int block)
+{
+    static std::mutex mutex;
+    static std::vector<std::shared_ptr<const BlockLayout>> cache;
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& l : cache)
+        if (l->block == std::max(1, block) && l->cellOfPixel.size() == std::size_t(width) * std::size_t(height) &&
+            l->cols == (width + l->block - 1) / l->block && l->rows == (height + l->block - 1) / l->block)
+            return l;
+    auto layout = std::make_shared<const BlockLayout>(width, height, block);
+    cache.push_back(layout);
+    if (cache.size() > 8)
+        cache.erase(cache.begin());
+    return layout;
 }
 
 BlockGrid::BlockGrid(const PointSet& pts, const std::vector<std::uint32_t>& indices, const BlockLayout& layout)
@@ -185,6 +202,7 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
                    sat[std::size_t(y1) * stride + std::size_t(x0)] + sat[std::size_t(y0) * stride + std::size_t(x0)];
         };
         const double annealed = 3.0 * sigma * std::pow(0.6, it);
+        const double annealedNear = 3.0 * sigma * std::pow(0.85, it);
         Moments kept;
         for (int by = 0; by < rows; ++by) {
             const int y0 = std::max(0, by - h), y1 = std::min(rows, by + h + 1);
@@ -202,7 +220,7 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
                 // the floor): a looser, slower limit, since a biased start shows the clean floor
                 // on that side.
                 if (mean >= -std::max(rejectSigma * noise, annealed) &&
-                    mean <= std::max(4.0 * noise, 3.0 * sigma * std::pow(0.85, it)))
+                    mean <= std::max(4.0 * noise, annealedNear))
                     kept.add(m);
             }
         }

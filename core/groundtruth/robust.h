@@ -19,6 +19,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <vector>
 
@@ -57,6 +58,9 @@ struct BlockLayout {
     int block, cols, rows;
     std::vector<std::uint32_t> cellOfPixel;
 };
+
+/// A shared, cached layout (thread-safe; layouts depend only on the image size and block).
+std::shared_ptr<const BlockLayout> blockLayoutFor(int width, int height, int block);
 
 /// Moments of a point subset on the cells of a layout.
 class BlockGrid {

@@ -336,15 +336,21 @@ public:
                     gh = k[1];
                     ++matches;
                 }
-            if (matches != 1)
-                throwInputError(path, "unorganized PCD of " + std::to_string(header_.points) +
-                                          " points: give --width and --height of the image");
-            w = gw;
-            h = gh;
-            info_.warnings.push_back("unorganized PCD: assumed a " + std::to_string(w) + "x" +
-                                     std::to_string(h) +
-                                     " row-major image from its point count (override with "
-                                     "--width/--height)");
+            if (matches == 1) {
+                w = gw;
+                h = gh;
+                info_.warnings.push_back("unorganized PCD: assumed a " + std::to_string(w) + "x" +
+                                         std::to_string(h) +
+                                         " row-major image from its point count (override with "
+                                         "--width/--height)");
+            } else {
+                // A plain point set (e.g. one extracted plane): one row, no image geometry.
+                w = int(header_.points);
+                h = 1;
+                info_.warnings.push_back("unorganized PCD of " + std::to_string(header_.points) +
+                                         " points kept as one row: fine for metrics, give --width "
+                                         "and --height for image-based work");
+            }
         }
         info_.frames = 1;
         info_.width = w;

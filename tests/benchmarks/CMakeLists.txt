@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_io bench_io.cpp)
 target_link_libraries(bench_io PRIVATE tofmpi_core benchmark::benchmark)
+add_executable(bench_groundtruth bench_groundtruth.cpp)
+target_link_libraries(bench_groundtruth PRIVATE tofmpi_core benchmark::benchmark)

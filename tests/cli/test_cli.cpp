@@ -2,6 +2,7 @@
 // format, and the documented exit codes with clear messages for bad input.
 
 #include "io/cloud_files.h"
+#include "io/pcd.h"
 #include "io/recording.h"
 #include "support/test_support.h"
 
@@ -59,7 +60,7 @@ private Q_SLOTS:
         r = runCli({"--version"});
         QCOMPARE(r.code, 0);
         QVERIFY(r.out.startsWith("tofmpi "));
-        for (const char* cmd : {"info", "export", "synth"}) {
+        for (const char* cmd : {"info", "export", "synth", "gt", "metrics"}) {
             r = runCli({cmd, "--help"});
             QCOMPARE(r.code, 0);
             QVERIFY2(r.out.contains("Usage: tofmpi " + QString(cmd)), qPrintable(r.out));
@@ -155,6 +156,87 @@ private Q_SLOTS:
         QCOMPARE(npy.size(), 128 + 120 * 160 * 4);
         const QByteArray xyz = test::readBytes(dir_.filePath("export_npy/frame_00001_xyz.npy").toStdString());
         QVERIFY(xyz.contains("'shape': (120, 160, 3)"));
+    }
+
+    void groundTruthCommand()
+    {
+        const QString out = dir_.filePath("gt_out");
+        Run r = runCli({"gt", sample_, "--frame", "1", "--axis-pitch", "20", "--loose-threshold", "0.1",
+                        "--out", out, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        for (const char* stage : {"loose", "tight"}) {
+            const QJsonObject s = o[stage].toObject();
+            QCOMPARE(s["normal"].toArray().size(), 3);
+            QVERIFY(s["d"].toDouble() > 0.5 && s["d"].toDouble() < 1.5); // camera height 1 m
+            QVERIFY(s["inliers"].toDouble() > 1000);
+        }
+        QVERIFY(o["changed_pixels"].toDouble() > 1000);
+        QVERIFY(o["floor_rms_before_mm"].toDouble() > o["floor_rms_after_mm"].toDouble());
+        QVERIFY(o["ms"].toDouble() > 0);
+        QCOMPARE(o["frame"].toInt(), 1);
+        const cv::Mat gt = cv::imread(QDir(out).filePath("gt_depth.png").toStdString(), cv::IMREAD_UNCHANGED);
+        const cv::Mat mask = cv::imread(QDir(out).filePath("mask.png").toStdString(), cv::IMREAD_UNCHANGED);
+        QCOMPARE(gt.type(), CV_16UC1);
+        QCOMPARE(gt.cols, 160);
+        QCOMPARE(mask.type(), CV_8UC1);
+        QCOMPARE(double(cv::countNonZero(mask)), o["changed_pixels"].toDouble());
+        QVERIFY(QFileInfo::exists(QDir(out).filePath("gt.json")));
+        // Same seed, same result; the reference preset runs too.
+        const Run again = runCli({"gt", sample_, "--frame", "1", "--axis-pitch", "20", "--loose-threshold", "0.1", "--json"});
+        QCOMPARE(QJsonDocument::fromJson(again.out.toUtf8()).object()["tight"].toObject()["d"].toDouble(),
+                 o["tight"].toObject()["d"].toDouble());
+        r = runCli({"gt", sample_, "--preset", "reference", "--axis-pitch", "20", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(QJsonDocument::fromJson(r.out.toUtf8()).object()["fill_rate"].toDouble() < 1.0);
+        // Text output and bad parameters.
+        r = runCli({"gt", sample_, "--axis-pitch", "20"});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("floor RMS"));
+        for (const QStringList& bad : {QStringList{"--loose-threshold", "-1"}, QStringList{"--tight-angle", "95"},
+                                       QStringList{"--axis", "0,0,0"}, QStringList{"--preset", "nope"},
+                                       QStringList{"--axis", "1,2"}, QStringList{"--iterations", "0"}}) {
+            r = runCli(QStringList{"gt", sample_} + bad);
+            QVERIFY2(r.code == 2, qPrintable(bad.join(' ') + ": " + r.err));
+        }
+        r = runCli({"gt", sample_, "--frame", "7"});
+        QCOMPARE(r.code, 3);
+        QVERIFY(r.err.contains("frame 7"));
+    }
+
+    void metricsCommand()
+    {
+        Run r = runCli({"metrics", sample_, "--frames", "0-1", "--axis-pitch", "20", "--loose-threshold", "0.1",
+                        "--bins", "5", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        const QJsonArray frames = o["frames"].toArray();
+        QCOMPARE(frames.size(), 2);
+        for (const auto& f : frames) {
+            const double cg = f.toObject()["curvature_gradient"].toDouble(-1);
+            QVERIFY(cg >= 0 && cg <= 1);
+            QVERIFY(f.toObject().contains("gt"));
+        }
+        const QJsonObject h = o["histograms"].toObject()["raw"].toObject();
+        QCOMPARE(h["counts"].toArray().size(), 5);
+        QCOMPARE(h["n"].toInt(), 2);
+        r = runCli({"metrics", sample_, "--frames", "2", "--csv", "--no-gt"});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.startsWith("frame,raw_cg"));
+        QCOMPARE(r.out.trimmed().split('\n').size(), 2);
+        // A PCD holding one plane only (unorganized, any size).
+        PointCloud plane;
+        plane.width = 3001;
+        plane.height = 1;
+        for (int i = 0; i < 3001; ++i)
+            plane.points.emplace_back(0.001f * (i % 61), 0.2f + 0.0001f * (i / 61), 1.5f + 0.0003f * (i / 61));
+        writePcd(dir_.filePath("plane.pcd").toStdString(), plane);
+        r = runCli({"metrics", dir_.filePath("plane.pcd"), "--no-gt", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const double cg = QJsonDocument::fromJson(r.out.toUtf8()).object()["frames"].toArray()[0].toObject()["curvature_gradient"].toDouble(-1);
+        QVERIFY(cg >= 0 && cg <= 1);
+        QCOMPARE(runCli({"metrics", sample_, "--json", "--csv"}).code, 2);
+        QCOMPARE(runCli({"metrics", sample_, "--bins", "0"}).code, 2);
     }
 
     void exitCodesAndMessages()

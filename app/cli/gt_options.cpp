@@ -1,0 +1,82 @@
+#include "cli/commands.h"
+
+#include "common/error.h"
+
+#include <sstream>
+
+namespace tofmpi::cli {
+
+void addGroundTruthOptions(Args& a)
+{
+    a.option("preset", "paper|reference", "ground-truth preset (see README)", "paper")
+        .option("mode", "robust|plain|reference", "engine (default: from the preset)")
+        .option("loose-threshold", "M", "stage 1 inlier distance in metres")
+        .option("loose-angle", "DEG", "stage 1: normal within this of the axis")
+        .option("tight-threshold", "M", "stage 2 inlier distance in metres")
+        .option("tight-angle", "DEG", "stage 2: normal within this of the axis")
+        .option("axis", "X,Y,Z", "expected floor normal in camera coordinates", "0,1,0")
+        .option("axis-pitch", "DEG", "floor normal of a camera pitched down by DEG (instead of --axis)")
+        .option("iterations", "K", "RANSAC hypotheses per stage at most")
+        .option("probability", "P", "RANSAC success probability (adaptive stop)")
+        .option("seed", "S", "random seed", "1")
+        .option("min-inliers", "N", "fewer tight inliers means no floor")
+        .option("projection", "ray|orthogonal", "how floor pixels move onto the plane")
+        .option("tight-on", "loose|all", "stage 2 on the loose inliers or the whole cloud");
+}
+
+GroundTruthParams groundTruthParamsFrom(const Args& a)
+{
+    GroundTruthParams p = groundTruthPreset(a.str("preset"));
+    if (a.has("mode")) {
+        p.mode = parseGtMode(a.str("mode"));
+        // A mode brings its own stage-2 input and projection unless given explicitly.
+        p.tightOnLooseInliers = p.mode != GtMode::Reference;
+        p.projection = p.mode == GtMode::Reference ? ProjectionMode::OrthogonalTruncating : ProjectionMode::Ray;
+    }
+    if (a.has("loose-threshold"))
+        p.looseThresholdM = a.real("loose-threshold");
+    if (a.has("loose-angle"))
+        p.looseAngleDeg = a.real("loose-angle");
+    if (a.has("tight-threshold"))
+        p.tightThresholdM = a.real("tight-threshold");
+    if (a.has("tight-angle"))
+        p.tightAngleDeg = a.real("tight-angle");
+    if (a.has("axis") && a.has("axis-pitch"))
+        throwUsageError("give either --axis or --axis-pitch, not both");
+    if (a.has("axis")) {
+        std::stringstream ss(a.str("axis"));
+        std::string item;
+        std::vector<double> v;
+        while (std::getline(ss, item, ',')) {
+            char* end = nullptr;
+            const double x = std::strtod(item.c_str(), &end);
+            if (item.empty() || *end || !std::isfinite(x))
+                throwUsageError("--axis: '" + item + "' is not a finite number");
+            v.push_back(x);
+        }
+        if (v.size() != 3)
+            throwUsageError("--axis needs 3 numbers X,Y,Z");
+        p.axis = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    if (a.has("axis-pitch"))
+        p.axis = axisFromPitch(a.real("axis-pitch"));
+    if (a.has("iterations"))
+        p.maxIterations = int(a.integer("iterations", 1, 1000000));
+    if (a.has("probability"))
+        p.probability = a.real("probability");
+    p.seed = std::uint64_t(a.integer("seed", 0, (1ll << 62)));
+    if (a.has("min-inliers"))
+        p.minInliers = int(a.integer("min-inliers", 3, 1 << 30));
+    if (a.has("projection"))
+        p.projection = parseProjection(a.str("projection"));
+    if (a.has("tight-on")) {
+        const std::string t = a.str("tight-on");
+        if (t != "loose" && t != "all")
+            throwUsageError("--tight-on must be loose or all");
+        p.tightOnLooseInliers = t == "loose";
+    }
+    p.validate();
+    return p;
+}
+
+} // namespace tofmpi::cli

@@ -1,0 +1,116 @@
+// Speed (and accuracy) of the ground-truth engine on four synthetic 640x480 frames, against the
+// reference code's pipeline with PCL run in the same process:
+//   bench_groundtruth [--benchmark_repetitions=5]
+// One thread: OpenCV's pool is limited to the calling thread. Accuracy (RMS of the ground-
+// truth floor against the true floor, floor holes) is reported as benchmark counters.
+
+#include "groundtruth/groundtruth.h"
+#include "synth/synth.h"
+
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core.hpp>
+
+#include <malloc.h>
+
+using namespace tofmpi;
+
+namespace {
+
+struct Scene {
+    Frame frame;
+    SynthFrame truth;
+};
+
+/// Four frames: pitch 16-22 deg, MPI 40-70 mm at the concave corners, 0.3 % noise.
+const std::vector<Scene>& scenes()
+{
+    static const std::vector<Scene> s = [] {
+        std::vector<Scene> out;
+        const double pitch[4] = {16, 18, 20, 22}, mpi[4] = {40, 50, 60, 70};
+        for (int k = 0; k < 4; ++k) {
+            SynthParams p;
+            p.frames = 1;
+            p.pitchDeg = pitch[k];
+            p.pitchSweepDeg = 0;
+            p.yawSweepDeg = 0;
+            p.mpiAmplitudeMm = mpi[k];
+            p.seed = std::uint64_t(100 + k);
+            Scene sc;
+            sc.truth = renderSynthFrame(p, 0);
+            sc.truth.depth.convertTo(sc.frame.depth, CV_32F);
+            sc.frame.camera = p.camera();
+            sc.frame.index = k;
+            out.push_back(std::move(sc));
+        }
+        return out;
+    }();
+    return s;
+}
+
+GroundTruthParams params(bool reference)
+{
+    GroundTruthParams p = groundTruthPreset("paper");
+    p.looseThresholdM = 0.10;
+    p.tightThresholdM = 0.013;
+    p.axis = axisFromPitch(20);
+    if (reference) { // the reference code's pipeline, same thresholds
+        p.mode = GtMode::Reference;
+        p.tightOnLooseInliers = false;
+        p.projection = ProjectionMode::OrthogonalTruncating;
+        p.maxIterations = 1000;
+        p.probability = 0.99;
+    }
+    return p;
+}
+
+void run(benchmark::State& state, bool reference)
+{
+    const Scene& sc = scenes()[std::size_t(state.range(0))];
+    const GroundTruthParams p = params(reference);
+    GroundTruthResult r;
+    for (auto _ : state) {
+        r = computeGroundTruth(sc.frame, p);
+        benchmark::DoNotOptimize(r.depth.data);
+    }
+    // Accuracy on the true floor pixels the method moved.
+    double e2 = 0;
+    std::size_t n = 0, floor = 0, holes = 0;
+    for (int i = 0; i < int(sc.frame.depth.total()); ++i) {
+        if (sc.truth.labels.at<std::uint16_t>(i) != LabelFloor || !(sc.frame.depth.at<float>(i) > 0))
+            continue;
+        ++floor;
+        const std::uint16_t g = r.depth.at<std::uint16_t>(i);
+        if (!g) {
+            ++holes;
+            continue;
+        }
+        if (r.floorMask.at<std::uint8_t>(i)) {
+            const double e = g - sc.truth.trueDepthF.at<float>(i);
+            e2 += e * e;
+            ++n;
+        }
+    }
+    state.counters["floor_rms_mm"] = n ? std::sqrt(e2 / double(n)) : 0;
+    state.counters["floor_holes_pct"] = floor ? 100.0 * double(holes) / double(floor) : 0;
+    state.counters["points"] = double(r.validPoints);
+}
+
+void BM_GroundTruthRobust(benchmark::State& state) { run(state, false); }
+void BM_Baseline_ReferencePcl(benchmark::State& state) { run(state, true); }
+
+BENCHMARK(BM_GroundTruthRobust)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Baseline_ReferencePcl)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    cv::setNumThreads(1);
+    mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024); // as the tools do: keep freed frame buffers
+    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
