@@ -154,7 +154,20 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
 
     // Stage 2: the tight plane, on the (filtered) loose inliers or on the whole cloud.
     StageOutcome tight;
-    if (p.tightOnLooseInliers) {
+    if (p.tightOnLooseInliers && robust) {
+        // The robust mode refines the plane on every candidate afterwards, so the hypothesis is
+        // found on an even subsample (at most ~50k points) and the inliers counted on all.
+        const std::size_t stride = std::max<std::size_t>(1, candidates.size() / 50000);
+        std::vector<std::uint32_t> picked;
+        picked.reserve(candidates.size() / stride + 1);
+        for (std::size_t k = 0; k < candidates.size(); k += stride)
+            picked.push_back(candidates[k]);
+        const StageOutcome onSample =
+            fitStage(pts.subset(picked), p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, tightLs);
+        tight = onSample;
+        if (onSample.found)
+            tight.inliers = planeInliers(pts, candidates, onSample.plane, p.tightThresholdM);
+    } else if (p.tightOnLooseInliers) {
         const PointSet sub = pts.subset(candidates);
         tight = fitStage(sub, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, tightLs);
         for (auto& i : tight.inliers)
