@@ -163,6 +163,21 @@ std::optional<double> Args::optReal(const std::string& name) const
     return real(name);
 }
 
+std::vector<double> Args::numbers(const std::string& name) const
+{
+    std::vector<double> out;
+    std::stringstream ss(str(name));
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        char* end = nullptr;
+        const double v = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end || !std::isfinite(v))
+            throwUsageError(command_ + ": --" + name + ": '" + item + "' is not a finite number");
+        out.push_back(v);
+    }
+    return out;
+}
+
 long long Args::integer(const std::string& name, long long min, long long max) const
 {
     const std::string s = str(name);

@@ -37,6 +37,8 @@ public:
     double real(const std::string& name) const;       ///< finite number or Error(Usage)
     long long integer(const std::string& name, long long min, long long max) const;
     std::optional<double> optReal(const std::string& name) const;
+    /// Comma-separated finite numbers ("1.5,2,3"); Error(Usage) naming the option otherwise.
+    std::vector<double> numbers(const std::string& name) const;
 
 private:
     struct Opt {

@@ -2,7 +2,6 @@
 
 #include "common/error.h"
 
-#include <sstream>
 
 namespace tofmpi::cli {
 
@@ -44,16 +43,7 @@ GroundTruthParams groundTruthParamsFrom(const Args& a)
     if (a.has("axis") && a.has("axis-pitch"))
         throwUsageError("give either --axis or --axis-pitch, not both");
     if (a.has("axis")) {
-        std::stringstream ss(a.str("axis"));
-        std::string item;
-        std::vector<double> v;
-        while (std::getline(ss, item, ',')) {
-            char* end = nullptr;
-            const double x = std::strtod(item.c_str(), &end);
-            if (item.empty() || *end || !std::isfinite(x))
-                throwUsageError("--axis: '" + item + "' is not a finite number");
-            v.push_back(x);
-        }
+        const std::vector<double> v = a.numbers("axis");
         if (v.size() != 3)
             throwUsageError("--axis needs 3 numbers X,Y,Z");
         p.axis = Eigen::Vector3d(v[0], v[1], v[2]);

@@ -9,22 +9,6 @@
 
 namespace tofmpi::cli {
 
-namespace {
-std::vector<double> numberList(const Args& a, const std::string& name)
-{
-    std::vector<double> out;
-    std::stringstream ss(a.str(name));
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        char* end = nullptr;
-        const double v = std::strtod(item.c_str(), &end);
-        if (item.empty() || *end || !std::isfinite(v))
-            throwUsageError("--" + name + ": '" + item + "' is not a finite number");
-        out.push_back(v);
-    }
-    return out;
-}
-} // namespace
 
 std::string exitCodesHelp()
 {
@@ -59,7 +43,7 @@ OpenOptions openOptionsFrom(const Args& a)
         o.height = int(a.integer("height", 1, 16384));
     o.rawType = parseRawPlaneType(a.str("type"));
     if (a.has("intrinsics")) {
-        const auto v = numberList(a, "intrinsics");
+        const auto v = a.numbers("intrinsics");
         if (v.size() != 4)
             throwUsageError("--intrinsics needs 4 numbers FX,FY,CX,CY");
         CameraModel c;
@@ -67,7 +51,7 @@ OpenOptions openOptionsFrom(const Args& a)
         if (!(c.K.fx > 0) || !(c.K.fy > 0))
             throwUsageError("--intrinsics: focal lengths must be positive");
         if (a.has("distortion")) {
-            const auto d = numberList(a, "distortion");
+            const auto d = a.numbers("distortion");
             if (d.size() != 5 && d.size() != 8)
                 throwUsageError("--distortion needs 5 (Brown-Conrady) or 8 (rational) numbers");
             c.distortion.model = d.size() == 5 ? DistortionModel::BrownConrady : DistortionModel::Rational;

@@ -19,12 +19,6 @@ namespace tofmpi {
 
 namespace {
 
-std::string frameLabel(const Frame& f)
-{
-    std::string s = f.meta.sourceFile.empty() ? std::string("frame") : f.meta.sourceFile + ": frame";
-    return s + " " + std::to_string(f.index);
-}
-
 struct StageOutcome {
     bool found = false;
     Plane plane;
@@ -94,7 +88,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
 {
     const auto t0 = std::chrono::steady_clock::now();
     p.validate();
-    const std::string ctx = frameLabel(frame);
+    const std::string ctx = frameContext(frame);
     if (frame.depth.empty())
         throwInputError(ctx, "has no depth image");
     GroundTruthResult r;

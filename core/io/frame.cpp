@@ -4,6 +4,12 @@
 
 namespace tofmpi {
 
+std::string frameContext(const Frame& f)
+{
+    const std::string n = "frame " + std::to_string(f.index);
+    return f.meta.sourceFile.empty() ? n : f.meta.sourceFile + ": " + n;
+}
+
 PointCloud frameCloud(const Frame& frame)
 {
     if (!frame.points.empty()) {

@@ -39,6 +39,9 @@ struct Frame {
     int height() const { return depth.rows; }
 };
 
+/// "FILE: frame N" (or "frame N" without a source file), for messages about a frame.
+std::string frameContext(const Frame& frame);
+
 /// The frame's organized point cloud in metres: its own points (PCD sources), otherwise its
 /// depth back-projected with its camera.
 PointCloud frameCloud(const Frame& frame);

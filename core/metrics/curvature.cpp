@@ -107,9 +107,7 @@ CurvatureResult curvatureGradient(const PointSet& pts, const CurvatureParams& p,
 
 CurvatureResult curvatureGradient(const Frame& frame, const CurvatureParams& p)
 {
-    const std::string ctx = (frame.meta.sourceFile.empty() ? std::string("frame") : frame.meta.sourceFile + ": frame") +
-                            " " + std::to_string(frame.index);
-    return curvatureGradient(PointSet::fromCloud(frameCloud(frame)), p, ctx);
+    return curvatureGradient(PointSet::fromCloud(frameCloud(frame)), p, frameContext(frame));
 }
 
 CurvatureResult curvatureGradient(const cv::Mat& depthMm, const CameraModel& camera,
