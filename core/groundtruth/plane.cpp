@@ -115,7 +115,7 @@ PointSet PointSet::subset(const std::vector<std::uint32_t>& indices) const
 }
 
 bool fitPlaneLeastSquares(const PointSet& pts, const std::vector<std::uint32_t>& indices,
-                          const std::vector<float>& weights, const Plane& orientLike, Plane& out)
+                          const Plane& orientLike, Plane& out)
 {
     if (indices.size() < 3)
         return false;
@@ -124,20 +124,18 @@ bool fitPlaneLeastSquares(const PointSet& pts, const std::vector<std::uint32_t>&
     const std::uint32_t i0 = indices.front();
     const double ox = pts.x[i0], oy = pts.y[i0], oz = pts.z[i0];
     double sw = 0, sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-    for (std::size_t k = 0; k < indices.size(); ++k) {
-        const double w = weights.empty() ? 1.0 : weights[k];
-        const std::uint32_t i = indices[k];
+    for (std::uint32_t i : indices) {
         const double dx = pts.x[i] - ox, dy = pts.y[i] - oy, dz = pts.z[i] - oz;
-        sw += w;
-        sx += w * dx;
-        sy += w * dy;
-        sz += w * dz;
-        xx += w * dx * dx;
-        xy += w * dx * dy;
-        xz += w * dx * dz;
-        yy += w * dy * dy;
-        yz += w * dy * dz;
-        zz += w * dz * dz;
+        sw += 1;
+        sx += dx;
+        sy += dy;
+        sz += dz;
+        xx += dx * dx;
+        xy += dx * dy;
+        xz += dx * dz;
+        yy += dy * dy;
+        yz += dy * dz;
+        zz += dz * dz;
     }
     if (!(sw > 0))
         return false;

@@ -71,12 +71,11 @@ struct PointSet {
     PointSet subset(const std::vector<std::uint32_t>& indices) const;
 };
 
-/// Weighted least-squares plane (total least squares: the normal is the eigenvector of the
-/// smallest eigenvalue of the weighted covariance). Empty `weights` means all ones. The
-/// normal keeps the orientation of `orientLike`. Returns false for fewer than 3 points or a
-/// degenerate set.
+/// Least-squares plane (total least squares: the normal is the eigenvector of the smallest
+/// eigenvalue of the covariance). The normal keeps the orientation of `orientLike`. Returns
+/// false for fewer than 3 points or a degenerate set.
 bool fitPlaneLeastSquares(const PointSet& pts, const std::vector<std::uint32_t>& indices,
-                          const std::vector<float>& weights, const Plane& orientLike, Plane& out);
+                          const Plane& orientLike, Plane& out);
 
 /// Number of points within `threshold` of the plane (vectorised).
 std::size_t countWithin(const float* x, const float* y, const float* z, std::size_t n, const Plane& plane,

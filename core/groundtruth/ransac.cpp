@@ -120,7 +120,7 @@ RansacOutcome ransacPlane(const PointSet& pts, const RansacSettings& s)
     // satisfies the angle constraint (the check PCL's optimizeCoefficients can miss).
     for (int r = 0; r < s.refineRounds; ++r) {
         Plane refined;
-        if (!fitPlaneLeastSquares(pts, out.inliers, {}, best, refined))
+        if (!fitPlaneLeastSquares(pts, out.inliers, best, refined))
             break;
         if (constrained && std::abs(refined.normal.dot(axis)) < minCos)
             break;

@@ -70,8 +70,6 @@ public:
     int cols() const { return layout_.cols; }
     int rows() const { return layout_.rows; }
     const Moments& at(int bx, int by) const { return cells_[std::size_t(by) * layout_.cols + bx]; }
-    /// Cell of a pixel index.
-    std::uint32_t cellOf(std::uint32_t pixel) const { return layout_.cellOfPixel[pixel]; }
     std::size_t cellCount() const { return cells_.size(); }
     const Moments& cell(std::size_t i) const { return cells_[i]; }
 

@@ -86,7 +86,7 @@ CurvatureResult curvatureGradient(const PointSet& pts, const CurvatureParams& p,
     // The plane RMS is taken about the least-squares plane of the inliers (the RANSAC plane
     // through three sample points is a poor reference for a spread).
     Plane ls;
-    r.planeRms = fitPlaneLeastSquares(pts, fit.inliers, {}, r.plane, ls) ? planeRms(pts, fit.inliers, ls)
+    r.planeRms = fitPlaneLeastSquares(pts, fit.inliers, r.plane, ls) ? planeRms(pts, fit.inliers, ls)
                                                                          : std::sqrt(sum2 / n);
     const auto [mn, mx] = std::minmax_element(z.begin(), z.end());
     r.zMin = *mn;
