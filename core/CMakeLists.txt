@@ -4,6 +4,7 @@ add_library(tofmpi_core STATIC
   common/error.cpp
   common/files.cpp
   common/frame_range.cpp
+  common/memory.cpp
   geometry/camera.cpp
   geometry/presets.cpp
   geometry/cloud.cpp

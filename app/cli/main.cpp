@@ -3,12 +3,12 @@
 
 #include "cli/commands.h"
 #include "common/error.h"
+#include "common/memory.h"
 #include "tofmpi/version.h"
 
 #include <QCoreApplication>
 
 #include <exception>
-#include <malloc.h>
 #include <iostream>
 #include <opencv2/core/version.hpp>
 
@@ -41,10 +41,7 @@ void printVersion()
 
 int main(int argc, char** argv)
 {
-    // Frames are processed over and over: keep freed buffers in the heap instead of returning
-    // them to the system, which costs a page fault per 4 KiB on every reuse.
-    mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
-    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+    tofmpi::keepFreedFrameBuffers();
     QCoreApplication app(argc, argv); // Qt Core only: JSON and file helpers
     QCoreApplication::setApplicationName("tofmpi");
     QCoreApplication::setApplicationVersion(TOFMPI_VERSION);

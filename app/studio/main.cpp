@@ -4,6 +4,7 @@
 #include "vtk_view_widget.h"
 
 #include "common/error.h"
+#include "common/memory.h"
 #include "synth/synth.h"
 #include "tofmpi/version.h"
 
@@ -18,7 +19,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
-#include <malloc.h>
 #include <string>
 
 #ifndef TOFMPI_SAMPLE_PATH
@@ -148,9 +148,7 @@ int main(int argc, char** argv)
         return 2;
     }
 
-    // Frames are processed over and over: keep freed buffers in the heap (see tofmpi's main).
-    mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
-    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+    tofmpi::keepFreedFrameBuffers();
     // VTK needs OpenGL 3.2 core, depth 24, stencil 8; no multisampling (slow on llvmpipe).
     QSurfaceFormat::setDefaultFormat(tofmpi::gui::VtkViewWidget::vtkSurfaceFormat());
     QApplication app(argc, argv);

@@ -97,11 +97,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     r.libraries = engineLibraryVersions();
 
     const auto rays = rayTableFor(frame.camera);
-    cv::Mat depthF;
-    if (frame.points.empty())
-        frame.depth.convertTo(depthF, CV_32F);
-    const PointSet pts = frame.points.empty() ? PointSet::fromDepth(depthF, *rays)
-                                              : PointSet::fromCloud(frameCloud(frame));
+    const PointSet pts = PointSet::fromFrame(frame);
     r.validPoints = pts.size();
     const std::size_t need = std::size_t(std::max(3, p.minInliers));
     if (pts.size() < need)
@@ -216,9 +212,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
 QJsonObject groundTruthSummary(const GroundTruthResult& r)
 {
     auto plane = [](const FittedPlane& f) {
-        QJsonObject o;
-        o["normal"] = QJsonArray{f.plane.normal.x(), f.plane.normal.y(), f.plane.normal.z()};
-        o["d"] = f.plane.d;
+        QJsonObject o = planeToJson(f.plane);
         o["inliers"] = double(f.inliers);
         o["iterations"] = f.iterations;
         o["angle_to_axis_deg"] = f.angleToAxisDeg;

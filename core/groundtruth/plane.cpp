@@ -1,5 +1,9 @@
 #include "groundtruth/plane.h"
 
+#include "io/frame.h"
+
+#include <QJsonArray>
+
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
@@ -40,6 +44,14 @@ bool Plane::fromPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const
     return true;
 }
 
+QJsonObject planeToJson(const Plane& p)
+{
+    QJsonObject o;
+    o["normal"] = QJsonArray{p.normal.x(), p.normal.y(), p.normal.z()};
+    o["d"] = p.d;
+    return o;
+}
+
 PointSet PointSet::fromCloud(const PointCloud& cloud)
 {
     PointSet s;
@@ -62,8 +74,11 @@ PointSet PointSet::fromCloud(const PointCloud& cloud)
     return s;
 }
 
-PointSet PointSet::fromDepth(const cv::Mat& depth, const RayTable& rays)
+PointSet PointSet::fromDepth(const cv::Mat& depthMm, const RayTable& rays)
 {
+    cv::Mat depth = depthMm;
+    if (depth.type() != CV_32FC1)
+        depthMm.convertTo(depth, CV_32F);
     PointSet s;
     s.width = depth.cols;
     s.height = depth.rows;
@@ -93,6 +108,12 @@ PointSet PointSet::fromDepth(const cv::Mat& depth, const RayTable& rays)
     s.z.resize(k);
     s.pixel.resize(k);
     return s;
+}
+
+PointSet PointSet::fromFrame(const Frame& frame)
+{
+    return frame.points.empty() ? fromDepth(frame.depth, *rayTableFor(frame.camera))
+                                : fromCloud(frameCloud(frame));
 }
 
 PointSet PointSet::subset(const std::vector<std::uint32_t>& indices) const

@@ -6,6 +6,8 @@
 
 #include "geometry/cloud.h"
 
+#include <QJsonObject>
+
 #include <opencv2/core/mat.hpp>
 
 #include <Eigen/Core>
@@ -16,6 +18,8 @@
 #include <vector>
 
 namespace tofmpi {
+
+struct Frame;
 
 struct Plane {
     Eigen::Vector3d normal{0, -1, 0};
@@ -65,8 +69,11 @@ struct PointSet {
     std::size_t size() const { return x.size(); }
     Eigen::Vector3d point(std::size_t i) const { return {x[i], y[i], z[i]}; }
     static PointSet fromCloud(const PointCloud& cloud);
-    /// Valid pixels of a depth image (CV_32FC1 mm) back-projected with a ray table.
+    /// Valid pixels of a depth image (mm, float or uint16) back-projected with a ray table.
     static PointSet fromDepth(const cv::Mat& depthMm, const RayTable& rays);
+    /// Valid points of a frame: its own points (PCD sources), else its depth back-projected
+    /// with its camera.
+    static PointSet fromFrame(const Frame& frame);
     /// The subset given by indices into this set.
     PointSet subset(const std::vector<std::uint32_t>& indices) const;
 };
@@ -76,6 +83,9 @@ struct PointSet {
 /// false for fewer than 3 points or a degenerate set.
 bool fitPlaneLeastSquares(const PointSet& pts, const std::vector<std::uint32_t>& indices,
                           const Plane& orientLike, Plane& out);
+
+/// {"normal": [x, y, z], "d": d}
+QJsonObject planeToJson(const Plane& plane);
 
 /// Number of points within `threshold` of the plane (vectorised).
 std::size_t countWithin(const float* x, const float* y, const float* z, std::size_t n, const Plane& plane,

@@ -107,15 +107,13 @@ CurvatureResult curvatureGradient(const PointSet& pts, const CurvatureParams& p,
 
 CurvatureResult curvatureGradient(const Frame& frame, const CurvatureParams& p)
 {
-    return curvatureGradient(PointSet::fromCloud(frameCloud(frame)), p, frameContext(frame));
+    return curvatureGradient(PointSet::fromFrame(frame), p, frameContext(frame));
 }
 
 CurvatureResult curvatureGradient(const cv::Mat& depthMm, const CameraModel& camera,
                                   const CurvatureParams& p, const std::string& ctx)
 {
-    cv::Mat f;
-    depthMm.convertTo(f, CV_32F);
-    return curvatureGradient(PointSet::fromDepth(f, *rayTableFor(camera)), p, ctx);
+    return curvatureGradient(PointSet::fromDepth(depthMm, *rayTableFor(camera)), p, ctx);
 }
 
 Histogram histogram(const std::vector<double>& values, int bins, double lo, double hi)
@@ -161,8 +159,7 @@ QJsonObject curvatureToJson(const CurvatureResult& r)
     o["z_min"] = r.zMin;
     o["z_max"] = r.zMax;
     o["z_mean"] = r.zMean;
-    o["plane"] = QJsonObject{{"normal", QJsonArray{r.plane.normal.x(), r.plane.normal.y(), r.plane.normal.z()}},
-                             {"d", r.plane.d}};
+    o["plane"] = planeToJson(r.plane);
     return o;
 }
 

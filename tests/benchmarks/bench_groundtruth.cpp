@@ -4,6 +4,7 @@
 // One thread: OpenCV's pool is limited to the calling thread. Accuracy (RMS of the ground-
 // truth floor against the true floor, floor holes) is reported as benchmark counters.
 
+#include "common/memory.h"
 #include "groundtruth/groundtruth.h"
 #include "synth/synth.h"
 
@@ -11,7 +12,6 @@
 
 #include <opencv2/core.hpp>
 
-#include <malloc.h>
 
 using namespace tofmpi;
 
@@ -107,8 +107,7 @@ BENCHMARK(BM_Baseline_ReferencePcl)->DenseRange(0, 3)->Unit(benchmark::kMillisec
 int main(int argc, char** argv)
 {
     cv::setNumThreads(1);
-    mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024); // as the tools do: keep freed frame buffers
-    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+    keepFreedFrameBuffers(); // as the tools do
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

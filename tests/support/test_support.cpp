@@ -37,4 +37,16 @@ void writeBytes(const std::string& path, const QByteArray& bytes)
 
 QString buildDir() { return QString::fromLatin1(TOFMPI_BUILD_DIR); }
 
+std::string errorOf(const std::function<void()>& f, ErrorCode* code)
+{
+    try {
+        f();
+    } catch (const Error& e) {
+        if (code)
+            *code = e.code();
+        return e.what();
+    }
+    return {};
+}
+
 } // namespace tofmpi::test

@@ -7,6 +7,9 @@
 #include <QString>
 #include <QtTest>
 
+#include "common/error.h"
+
+#include <functional>
 #include <string>
 
 namespace tofmpi::test {
@@ -20,6 +23,8 @@ QByteArray readBytes(const std::string& path);
 void writeBytes(const std::string& path, const QByteArray& bytes);
 /// The build folder (screenshots and artefacts go under it).
 QString buildDir();
+/// Runs f; returns the message of the tofmpi::Error it throws (and its code), or "" if none.
+std::string errorOf(const std::function<void()>& f, ErrorCode* code = nullptr);
 
 } // namespace tofmpi::test
 

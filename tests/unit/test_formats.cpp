@@ -18,6 +18,7 @@
 #include <cstring>
 
 using namespace tofmpi;
+using tofmpi::test::errorOf;
 
 namespace {
 
@@ -62,16 +63,6 @@ QByteArray a1Header(bool a1b, float fx)
     for (float v : {fx, fx - 1, 320.5f, 240.5f, -0.1f, 0.01f, 0.001f, 0.002f, 0.003f})
         put<float>(h, v);
     return h;
-}
-
-std::string errorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return {};
 }
 
 } // namespace

@@ -14,6 +14,7 @@
 #include <opencv2/core.hpp>
 
 using namespace tofmpi;
+using tofmpi::test::errorOf;
 
 namespace {
 
@@ -62,18 +63,6 @@ FloorScore score(const GroundTruthResult& r, const cv::Mat& raw, const cv::Mat& 
     s.floorCovered = floor ? double(done) / double(floor) : 0;
     s.otherChanged = other ? double(otherChanged) / double(other) : 1;
     return s;
-}
-
-std::string errorOf(const std::function<void()>& f, ErrorCode* code = nullptr)
-{
-    try {
-        f();
-    } catch (const Error& e) {
-        if (code)
-            *code = e.code();
-        return e.what();
-    }
-    return {};
 }
 
 Frame frameOf(const cv::Mat& depth16, const CameraModel& cam)
