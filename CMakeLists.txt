@@ -30,7 +30,7 @@ if(TOFMPI_BUILD_GUI)
   # Name the VTK modules we use; never GUISupportQt (Debian builds it against Qt5).
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel RenderingCore RenderingOpenGL2
-    InteractionStyle RenderingFreeType RenderingAnnotation)
+    InteractionStyle RenderingFreeType RenderingAnnotation FiltersSources)
 endif()
 
 set(TOFMPI_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -30,6 +30,8 @@ add_library(tofmpi_core STATIC
   groundtruth/rectify.cpp
   groundtruth/groundtruth.cpp
   metrics/curvature.cpp
+  review/project.cpp
+  review/project_json.cpp
   synth/room.cpp
   synth/synth.cpp
 )

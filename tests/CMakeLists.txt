@@ -49,6 +49,12 @@ target_include_directories(test_plane_real SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 tofmpi_test(test_groundtruth SOURCES unit/test_groundtruth.cpp LABELS unit)
 tofmpi_test(test_metrics SOURCES unit/test_metrics.cpp LABELS unit data)
 tofmpi_test(test_cli SOURCES cli/test_cli.cpp LABELS cli)
+tofmpi_test(test_review SOURCES unit/test_review.cpp LABELS unit TIMEOUT 60)
+add_executable(review_kill_writer unit/review_kill_writer.cpp)
+target_link_libraries(review_kill_writer PRIVATE tofmpi_core)
+tofmpi_test(test_review_kill SOURCES unit/test_review_kill.cpp LABELS unit TIMEOUT 60)
+target_compile_definitions(test_review_kill PRIVATE REVIEW_KILL_WRITER="$<TARGET_FILE:review_kill_writer>")
+add_dependencies(test_review_kill review_kill_writer)
 
 # Layering: tofmpi_core and tofmpi must not link Qt Gui/Widgets, Qt5 or VTK.
 file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/layering/tofmpi_core.links

@@ -3,14 +3,27 @@
 add_library(tofmpi_widgets STATIC
   vtk_view_widget.h
   vtk_view_widget.cpp
+  color_maps.h
+  color_maps.cpp
   depth_view.h
   depth_view.cpp
   cloud_view.h
   cloud_view.cpp
   camera_dialog.h
   camera_dialog.cpp
+  gt_worker.h
+  gt_worker.cpp
+  view_panels.h
+  view_panels.cpp
+  parameter_panel.h
+  parameter_panel.cpp
+  frame_browser.h
+  frame_browser.cpp
+  review_commands.h
+  review_commands.cpp
   main_window.h
-  main_window.cpp)
+  main_window.cpp
+  main_window_review.cpp)
 set_target_properties(tofmpi_widgets PROPERTIES AUTOMOC ON)
 # Application icon and other resources from resources/, compiled in as :/tofmpi/...
 qt_add_resources(tofmpi_widgets tofmpi_resources

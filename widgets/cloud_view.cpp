@@ -1,6 +1,7 @@
 #include "cloud_view.h"
 
 #include <QElapsedTimer>
+#include <QMouseEvent>
 
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
@@ -8,6 +9,7 @@
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -16,6 +18,8 @@
 #include <vtkRenderer.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -34,41 +38,160 @@ float percentile(std::vector<float>& v, double percent, float fallback)
 }
 } // namespace
 
+QRgb pointClassColor(PointClass c)
+{
+    switch (c) {
+    case kClassLoose: return qRgb(255, 160, 40);
+    case kClassFloor: return qRgb(60, 200, 255);
+    case kClassTight: return qRgb(80, 220, 80);
+    case kClassOther: break;
+    }
+    return qRgb(150, 150, 150);
+}
+
+PlanePatch planePatch(const tofmpi::Plane& plane, const tofmpi::PointCloud& cloud,
+                      const cv::Mat& mask, const QColor& color)
+{
+    PlanePatch patch;
+    patch.color = color;
+    if (mask.empty() || mask.type() != CV_8UC1 || mask.cols != cloud.width ||
+        mask.rows != cloud.height || int(cloud.points.size()) != cloud.width * cloud.height)
+        return patch;
+    const Eigen::Vector3d n = plane.normal.normalized();
+    // An in-plane basis: e1 along the camera X projected onto the plane.
+    Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - n * n.x();
+    if (e1.norm() < 1e-6)
+        e1 = Eigen::Vector3d::UnitZ() - n * n.z();
+    e1.normalize();
+    const Eigen::Vector3d e2 = n.cross(e1).normalized();
+    std::vector<float> a, b;
+    const int step = std::max(1, int(cloud.points.size() / 40000));
+    for (std::size_t i = 0; i < cloud.points.size(); i += std::size_t(step)) {
+        const auto& p = cloud.points[i];
+        if (!mask.data[i] || !tofmpi::PointCloud::isValid(p))
+            continue;
+        const Eigen::Vector3d q = p.cast<double>();
+        a.push_back(float(q.dot(e1)));
+        b.push_back(float(q.dot(e2)));
+    }
+    if (a.size() < 10)
+        return patch;
+    std::vector<float> a2 = a, b2 = b;
+    const float a0 = percentile(a, 2, 0), a1 = percentile(a2, 98, 0);
+    const float b0 = percentile(b, 2, 0), b1 = percentile(b2, 98, 0);
+    const Eigen::Vector3d onPlane = -plane.d * n / n.squaredNorm(); // closest point to origin
+    auto at = [&](float s, float t) {
+        const Eigen::Vector3d base = onPlane - e1 * onPlane.dot(e1) - e2 * onPlane.dot(e2);
+        return Eigen::Vector3f((base + e1 * s + e2 * t).cast<float>());
+    };
+    patch.origin = at(a0, b0);
+    patch.point1 = at(a1, b0);
+    patch.point2 = at(a0, b1);
+    patch.valid = true;
+    return patch;
+}
+
+// ---- one cloud in the scene --------------------------------------------------------------
+
+struct CloudView::Layer {
+    vtkSmartPointer<vtkFloatArray> xyz = vtkSmartPointer<vtkFloatArray>::New();
+    vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
+    vtkSmartPointer<vtkUnsignedCharArray> colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    vtkSmartPointer<vtkTypeInt64Array> offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
+    vtkSmartPointer<vtkTypeInt64Array> connectivity = vtkSmartPointer<vtkTypeInt64Array>::New();
+    vtkSmartPointer<vtkCellArray> verts = vtkSmartPointer<vtkCellArray>::New();
+    vtkSmartPointer<vtkPolyData> polyData = vtkSmartPointer<vtkPolyData>::New();
+    vtkSmartPointer<vtkPolyDataMapper> mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    vtkSmartPointer<vtkActor> actor = vtkSmartPointer<vtkActor>::New();
+    std::vector<std::int32_t> pixelOf; ///< vertex -> pixel index of the organized cloud
+    std::vector<float> depthMm;        ///< vertex -> depth for colouring
+    std::vector<std::int32_t> vertexOf; ///< pixel -> vertex (-1 when not drawn)
+    std::size_t count = 0;
+
+    explicit Layer(vtkRenderer* renderer)
+    {
+        xyz->SetNumberOfComponents(3);
+        points->SetData(xyz);
+        colors->SetNumberOfComponents(4); // RGBA: used by the mapper as is, without a copy
+        offsets->SetNumberOfTuples(1);
+        offsets->SetValue(0, 0);
+        verts->SetData(offsets, connectivity);
+        polyData->SetPoints(points);
+        polyData->SetVerts(verts);
+        polyData->GetPointData()->SetScalars(colors);
+        mapper->SetInputData(polyData);
+        mapper->ScalarVisibilityOn();
+        mapper->SetScalarModeToUsePointData();
+        mapper->SetColorModeToDirectScalars();
+        actor->SetMapper(mapper);
+        actor->GetProperty()->SetPointSize(2.f);
+        actor->GetProperty()->LightingOff(); // the colours are the depth map, unshaded
+        renderer->AddActor(actor);
+    }
+    void resize(std::size_t n)
+    {
+        // Resizing within the current capacity keeps the allocations (in-place update).
+        const auto c = vtkIdType(n);
+        xyz->SetNumberOfTuples(c);
+        colors->SetNumberOfTuples(c);
+        connectivity->SetNumberOfTuples(c);
+        offsets->SetNumberOfTuples(c + 1);
+        pixelOf.resize(n);
+        depthMm.resize(n);
+        count = n;
+    }
+    void modified()
+    {
+        verts->SetData(offsets, connectivity);
+        xyz->Modified();
+        points->Modified();
+        colors->Modified();
+        verts->Modified();
+        polyData->Modified();
+    }
+};
+
 CloudView::CloudView(QWidget* parent) : VtkViewWidget(parent)
 {
-    xyz_ = vtkSmartPointer<vtkFloatArray>::New();
-    xyz_->SetNumberOfComponents(3);
-    points_ = vtkSmartPointer<vtkPoints>::New();
-    points_->SetData(xyz_);
-
-    colors_ = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    colors_->SetNumberOfComponents(4); // RGBA: used by the mapper as is, without a copy
-    colors_->SetName("depth_colors");
-
-    offsets_ = vtkSmartPointer<vtkTypeInt64Array>::New();
-    connectivity_ = vtkSmartPointer<vtkTypeInt64Array>::New();
-    offsets_->SetNumberOfTuples(1);
-    offsets_->SetValue(0, 0);
-    verts_ = vtkSmartPointer<vtkCellArray>::New();
-    verts_->SetData(offsets_, connectivity_);
-
-    polyData_ = vtkSmartPointer<vtkPolyData>::New();
-    polyData_->SetPoints(points_);
-    polyData_->SetVerts(verts_);
-    polyData_->GetPointData()->SetScalars(colors_);
-
-    mapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper_->SetInputData(polyData_);
-    mapper_->ScalarVisibilityOn();
-    mapper_->SetScalarModeToUsePointData();
-    mapper_->SetColorModeToDirectScalars();
-
-    actor_ = vtkSmartPointer<vtkActor>::New();
-    actor_->SetMapper(mapper_);
-    actor_->GetProperty()->SetPointSize(2.f);
-    actor_->GetProperty()->LightingOff(); // the colours are the depth map, unshaded
-    renderer()->AddActor(actor_);
+    raw_ = std::make_unique<Layer>(renderer());
+    gt_ = std::make_unique<Layer>(renderer());
     setBackground(background_);
+
+    for (int i = 0; i < 2; ++i) {
+        auto source = vtkSmartPointer<vtkPlaneSource>::New();
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mapper->SetInputConnection(source->GetOutputPort());
+        auto actor = vtkSmartPointer<vtkActor>::New();
+        actor->SetMapper(mapper);
+        actor->GetProperty()->SetOpacity(0.28);
+        actor->GetProperty()->LightingOff();
+        actor->GetProperty()->EdgeVisibilityOn();
+        actor->GetProperty()->SetLineWidth(2.f);
+        actor->VisibilityOff();
+        renderer()->AddActor(actor);
+        planeSources_.push_back(source);
+        planeActors_.push_back(actor);
+        planeValid_.push_back(false);
+    }
+
+    markerData_ = vtkSmartPointer<vtkPolyData>::New();
+    auto markerPoints = vtkSmartPointer<vtkPoints>::New();
+    markerPoints->SetNumberOfPoints(1);
+    markerPoints->SetPoint(0, 0, 0, 1);
+    auto markerVerts = vtkSmartPointer<vtkCellArray>::New();
+    const vtkIdType id = 0;
+    markerVerts->InsertNextCell(1, &id);
+    markerData_->SetPoints(markerPoints);
+    markerData_->SetVerts(markerVerts);
+    auto markerMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    markerMapper->SetInputData(markerData_);
+    markerActor_ = vtkSmartPointer<vtkActor>::New();
+    markerActor_->SetMapper(markerMapper);
+    markerActor_->GetProperty()->SetColor(1.0, 0.0, 1.0);
+    markerActor_->GetProperty()->SetPointSize(14.f);
+    markerActor_->GetProperty()->RenderPointsAsSpheresOn();
+    markerActor_->VisibilityOff();
+    renderer()->AddActor(markerActor_);
 
     // Orientation hint: camera axes (X red, Y green, Z blue) in the lower-left corner.
     axes_ = vtkSmartPointer<vtkAxesActor>::New();
@@ -83,91 +206,132 @@ CloudView::CloudView(QWidget* parent) : VtkViewWidget(parent)
     renderWindow()->AddRenderer(axesRenderer_);
 
     resetPending_ = true;
+    updateVisibility();
 }
 
 // The renderers hold the props until VtkViewWidget's destructor releases the graphics
 // resources with its context current and drops the render window.
 CloudView::~CloudView() = default;
 
+std::size_t CloudView::pointCount() const { return raw_->count; }
+
+std::size_t CloudView::groundTruthPointCount() const
+{
+    return show_ == Show::Raw ? 0 : gt_->count;
+}
+
+bool CloudView::hasGroundTruth() const { return !gtCloud_.points.empty(); }
+
+int CloudView::visiblePlaneCount() const
+{
+    int n = 0;
+    for (const auto& a : planeActors_)
+        n += a->GetVisibility() ? 1 : 0;
+    return n;
+}
+
+void CloudView::fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool floorOnly)
+{
+    const bool useLabels = floorOnly && !labels_.empty() &&
+                           labels_.total() == cloud.points.size();
+    auto drawn = [&](std::size_t i) {
+        if (!tofmpi::PointCloud::isValid(cloud.points[i]))
+            return false;
+        return !floorOnly || (useLabels && labels_.data[i] >= kClassFloor);
+    };
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < cloud.points.size(); ++i)
+        n += drawn(i) ? 1 : 0;
+    layer.resize(n);
+    layer.vertexOf.assign(cloud.points.size(), -1);
+    float* xyz = n ? layer.xyz->GetPointer(0) : nullptr;
+    auto* conn = n ? layer.connectivity->GetPointer(0) : nullptr;
+    auto* off = layer.offsets->GetPointer(0);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+        if (!drawn(i))
+            continue;
+        const auto& p = cloud.points[i];
+        xyz[3 * k] = p.x();
+        xyz[3 * k + 1] = p.y();
+        xyz[3 * k + 2] = p.z();
+        layer.depthMm[k] = tofmpi::pointDepthMm(p, depthKind_);
+        layer.pixelOf[k] = std::int32_t(i);
+        layer.vertexOf[i] = std::int32_t(k);
+        conn[k] = vtkTypeInt64(k);
+        off[k] = vtkTypeInt64(k);
+        ++k;
+    }
+    off[n] = vtkTypeInt64(n);
+}
+
+void CloudView::colorLayer(Layer& layer, bool groundTruth)
+{
+    unsigned char* rgba = layer.count ? layer.colors->GetPointer(0) : nullptr;
+    const bool byClass = colorBy_ == ColorBy::Class && !labels_.empty();
+    const bool floorTint = groundTruth && show_ == Show::Both && !byClass;
+    for (std::size_t k = 0; k < layer.count; ++k) {
+        QRgb c;
+        const PointClass cls = byClass && std::size_t(layer.pixelOf[k]) < labels_.total()
+                                   ? PointClass(labels_.data[layer.pixelOf[k]])
+                                   : kClassOther;
+        if (floorTint) {
+            c = qRgb(235, 235, 245); // the rectified floor over the raw cloud
+        } else if (byClass && cls != kClassOther) {
+            c = pointClassColor(cls);
+        } else if (byClass) {
+            c = depthColor(layer.depthMm[k], colorRange_, ColorMap::Grey);
+            c = qRgb(40 + qRed(c) / 2, 40 + qGreen(c) / 2, 40 + qBlue(c) / 2);
+        } else {
+            c = depthColor(layer.depthMm[k], colorRange_, map_);
+        }
+        rgba[4 * k] = static_cast<unsigned char>(qRed(c));
+        rgba[4 * k + 1] = static_cast<unsigned char>(qGreen(c));
+        rgba[4 * k + 2] = static_cast<unsigned char>(qBlue(c));
+        rgba[4 * k + 3] = 255;
+    }
+    layer.modified();
+}
+
 void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colourBy,
                          const DepthRange& range)
 {
     QElapsedTimer timer;
     timer.start();
+    depthKind_ = colourBy;
+    gtCloud_ = {};
+    labels_ = cv::Mat();
+    fillLayer(*raw_, cloud, false);
+    gt_->resize(0);
+    gt_->vertexOf.clear();
+    gt_->modified();
 
-    std::size_t n = 0;
-    for (const auto& p : cloud.points)
-        if (tofmpi::PointCloud::isValid(p))
-            ++n;
-
-    // Resizing within the current capacity keeps the allocations (in-place update).
-    const auto count = vtkIdType(n);
-    xyz_->SetNumberOfTuples(count);
-    colors_->SetNumberOfTuples(count);
-    connectivity_->SetNumberOfTuples(count);
-    offsets_->SetNumberOfTuples(count + 1);
-    depthScratch_.resize(n);
-
-    float* xyz = n ? xyz_->GetPointer(0) : nullptr;
-    auto* conn = n ? connectivity_->GetPointer(0) : nullptr;
-    auto* off = offsets_->GetPointer(0);
-    const int sampleStep = int(std::max<std::size_t>(1, n / 50000));
-    std::vector<float> ax, ay, az;
-    ax.reserve(n / std::size_t(sampleStep) + 1);
-    ay.reserve(ax.capacity());
-    az.reserve(ax.capacity());
-
-    std::size_t i = 0;
-    for (const auto& p : cloud.points) {
-        if (!tofmpi::PointCloud::isValid(p))
-            continue;
-        xyz[3 * i] = p.x();
-        xyz[3 * i + 1] = p.y();
-        xyz[3 * i + 2] = p.z();
-        depthScratch_[i] = tofmpi::pointDepthMm(p, colourBy);
-        conn[i] = vtkTypeInt64(i);
-        off[i] = vtkTypeInt64(i);
-        if (int(i % std::size_t(sampleStep)) == 0) {
-            ax.push_back(std::abs(p.x() / p.z()));
-            ay.push_back(std::abs(p.y() / p.z()));
-            az.push_back(p.z());
-        }
-        ++i;
+    // What the camera reset frames, from a subsample of the points.
+    const std::size_t n = raw_->count;
+    const std::size_t step = std::max<std::size_t>(1, n / 50000);
+    std::vector<float> ax, ay, az, sample;
+    const float* xyz = n ? raw_->xyz->GetPointer(0) : nullptr;
+    for (std::size_t k = 0; k < n; k += step) {
+        const float x = xyz[3 * k], y = xyz[3 * k + 1], z = xyz[3 * k + 2];
+        ax.push_back(std::abs(x / z));
+        ay.push_back(std::abs(y / z));
+        az.push_back(z);
+        sample.push_back(raw_->depthMm[k]);
     }
-    off[n] = vtkTypeInt64(n);
-
-    if (range.valid()) {
-        colorRange_ = range;
-    } else {
-        std::vector<float> sample;
-        sample.reserve(az.size());
-        for (std::size_t k = 0; k < n; k += std::size_t(sampleStep))
-            sample.push_back(depthScratch_[k]);
-        colorRange_ = robustRange(sample);
-    }
-    unsigned char* rgb = n ? colors_->GetPointer(0) : nullptr;
-    for (std::size_t k = 0; k < n; ++k) {
-        const QRgb c = depthColor(depthScratch_[k], colorRange_);
-        rgb[4 * k] = static_cast<unsigned char>(qRed(c));
-        rgb[4 * k + 1] = static_cast<unsigned char>(qGreen(c));
-        rgb[4 * k + 2] = static_cast<unsigned char>(qBlue(c));
-        rgb[4 * k + 3] = 255;
-    }
-
+    colorRange_ = range.valid() ? range : robustRange(sample);
     if (n) {
         tanHalfX_ = percentile(ax, 99.5, 0.6f);
         tanHalfY_ = percentile(ay, 99.5, 0.45f);
         medianZ_ = percentile(az, 50.0, 2.0f);
     }
-    pointCount_ = n;
     cloudRows_ = cloud.height;
-
-    verts_->SetData(offsets_, connectivity_);
-    xyz_->Modified();
-    points_->Modified();
-    colors_->Modified();
-    verts_->Modified();
-    polyData_->Modified();
+    colorLayer(*raw_, false);
+    for (std::size_t i = 0; i < planeActors_.size(); ++i) {
+        planeActors_[i]->VisibilityOff();
+        planeValid_[i] = false;
+    }
+    updateVisibility();
+    updateMarker();
 
     if (!hadCloud_ && n) {
         hadCloud_ = true;
@@ -177,10 +341,216 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
     update();
 }
 
+void CloudView::setGroundTruth(const tofmpi::PointCloud& cloud, const cv::Mat& labels,
+                               const std::vector<PlanePatch>& planes)
+{
+    QElapsedTimer timer;
+    timer.start();
+    gtCloud_ = cloud;
+    labels_ = labels.total() == cloud.points.size() ? labels : cv::Mat();
+    fillLayer(*gt_, gtCloud_, show_ == Show::Both);
+    colorLayer(*gt_, true);
+    if (colorBy_ == ColorBy::Class)
+        colorLayer(*raw_, false);
+    for (std::size_t i = 0; i < planeActors_.size(); ++i) {
+        const bool ok = i < planes.size() && planes[i].valid;
+        planeValid_[i] = ok;
+        planeActors_[i]->SetVisibility(ok && planesVisible_);
+        if (!ok)
+            continue;
+        const PlanePatch& p = planes[i];
+        planeSources_[i]->SetOrigin(p.origin.x(), p.origin.y(), p.origin.z());
+        planeSources_[i]->SetPoint1(p.point1.x(), p.point1.y(), p.point1.z());
+        planeSources_[i]->SetPoint2(p.point2.x(), p.point2.y(), p.point2.z());
+        planeActors_[i]->GetProperty()->SetColor(p.color.redF(), p.color.greenF(), p.color.blueF());
+        planeActors_[i]->GetProperty()->SetEdgeColor(p.color.redF(), p.color.greenF(), p.color.blueF());
+    }
+    updateVisibility();
+    updateMarker();
+    lastUpdateMs_ = timer.nsecsElapsed() * 1e-6;
+    update();
+}
+
+void CloudView::clearGroundTruth()
+{
+    gtCloud_ = {};
+    labels_ = cv::Mat();
+    gt_->resize(0);
+    gt_->modified();
+    for (std::size_t i = 0; i < planeActors_.size(); ++i) {
+        planeActors_[i]->VisibilityOff();
+        planeValid_[i] = false;
+    }
+    if (colorBy_ == ColorBy::Class)
+        colorLayer(*raw_, false);
+    updateVisibility();
+    update();
+}
+
 void CloudView::clear()
 {
     setCloud(tofmpi::PointCloud{});
+    marker_ = {-1, -1};
+    updateMarker();
     hadCloud_ = false;
+}
+
+void CloudView::recolorLayers()
+{
+    colorLayer(*raw_, false);
+    if (hasGroundTruth()) {
+        fillLayer(*gt_, gtCloud_, show_ == Show::Both);
+        colorLayer(*gt_, true);
+    }
+    updateVisibility();
+    updateMarker();
+    update();
+}
+
+void CloudView::setShowMode(Show show)
+{
+    if (show == show_)
+        return;
+    show_ = show;
+    recolorLayers();
+}
+
+void CloudView::setColorBy(ColorBy by)
+{
+    if (by == colorBy_)
+        return;
+    colorBy_ = by;
+    recolorLayers();
+}
+
+void CloudView::setColorMap(ColorMap map)
+{
+    if (map == map_)
+        return;
+    map_ = map;
+    recolorLayers();
+}
+
+void CloudView::setPlanesVisible(bool visible)
+{
+    planesVisible_ = visible;
+    if (!hasGroundTruth())
+        return;
+    for (std::size_t i = 0; i < planeActors_.size(); ++i)
+        planeActors_[i]->SetVisibility(planeValid_[i] && visible && show_ != Show::Raw);
+    update();
+}
+
+void CloudView::updateVisibility()
+{
+    const bool gt = hasGroundTruth();
+    raw_->actor->SetVisibility(show_ == Show::Raw || show_ == Show::Both || !gt);
+    gt_->actor->SetVisibility(gt && show_ != Show::Raw);
+    for (std::size_t i = 0; i < planeActors_.size(); ++i)
+        planeActors_[i]->SetVisibility(gt && planeValid_[i] && planesVisible_ && show_ != Show::Raw);
+}
+
+void CloudView::setMarker(const QPoint& pixel)
+{
+    marker_ = pixel;
+    updateMarker();
+    update();
+}
+
+void CloudView::updateMarker()
+{
+    const bool gtShown = show_ != Show::Raw && hasGroundTruth();
+    const std::size_t pixels = raw_->vertexOf.size();
+    const int width = cloudRows_ > 0 ? int(pixels) / cloudRows_ : 0;
+    const float* p = nullptr;
+    if (marker_.x() >= 0 && marker_.y() >= 0 && marker_.x() < width && marker_.y() < cloudRows_) {
+        const std::size_t pixel = std::size_t(marker_.y()) * std::size_t(width) + std::size_t(marker_.x());
+        // The ground-truth point when shown, else (not on the rectified floor) the raw one.
+        for (const Layer* layer : {gtShown ? gt_.get() : nullptr, raw_.get()}) {
+            if (!layer || pixel >= layer->vertexOf.size() || layer->vertexOf[pixel] < 0)
+                continue;
+            p = layer->xyz->GetPointer(3 * vtkIdType(layer->vertexOf[pixel]));
+            break;
+        }
+    }
+    if (!p) {
+        markerActor_->VisibilityOff();
+        return;
+    }
+    // Slightly towards the sensor so the mark is not hidden by its own point.
+    markerData_->GetPoints()->SetPoint(0, p[0] * 0.985, p[1] * 0.985, p[2] * 0.985);
+    markerData_->GetPoints()->Modified();
+    markerData_->Modified();
+    markerActor_->VisibilityOn();
+}
+
+QPoint CloudView::pickPixel(const QPointF& widgetPos)
+{
+    const Layer& layer = (show_ != Show::Raw && hasGroundTruth() && gt_->count) ? *gt_ : *raw_;
+    if (!layer.count || cloudRows_ <= 0)
+        return {-1, -1};
+    vtkRenderer* ren = renderer();
+    const qreal dpr = devicePixelRatioF();
+    const double x = widgetPos.x() * dpr, y = (height() - widgetPos.y()) * dpr;
+    double w0[4], w1[4];
+    ren->SetDisplayPoint(x, y, 0.0);
+    ren->DisplayToWorld();
+    ren->GetWorldPoint(w0);
+    ren->SetDisplayPoint(x, y, 1.0);
+    ren->DisplayToWorld();
+    ren->GetWorldPoint(w1);
+    if (w0[3] == 0 || w1[3] == 0)
+        return {-1, -1};
+    const Eigen::Vector3f a(float(w0[0] / w0[3]), float(w0[1] / w0[3]), float(w0[2] / w0[3]));
+    const Eigen::Vector3f b(float(w1[0] / w1[3]), float(w1[1] / w1[3]), float(w1[2] / w1[3]));
+    const Eigen::Vector3f dir = (b - a).normalized();
+    // Tolerance: the angle of 5 screen pixels.
+    vtkCamera* camera = ren->GetActiveCamera();
+    const double pixelAngle = 2.0 * std::tan(camera->GetViewAngle() * M_PI / 360.0) / std::max(1, height());
+    const float tol2 = float(std::pow(5.0 * pixelAngle, 2));
+    const float* xyz = layer.xyz->GetPointer(0);
+    float best = tol2;
+    std::int64_t bestK = -1;
+    float bestT = 0;
+    for (std::size_t k = 0; k < layer.count; ++k) {
+        const Eigen::Vector3f v = Eigen::Vector3f(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]) - a;
+        const float t = v.dot(dir);
+        if (t <= 0)
+            continue;
+        const float ratio = (v.squaredNorm() - t * t) / (t * t);
+        // Prefer the nearest surface among points within the tolerance.
+        if (ratio < tol2 && (bestK < 0 || t < bestT * 0.98f || (t < bestT * 1.02f && ratio < best))) {
+            best = ratio;
+            bestK = std::int64_t(k);
+            bestT = t;
+        }
+    }
+    if (bestK < 0)
+        return {-1, -1};
+    const int width = int(layer.vertexOf.size()) / cloudRows_;
+    const int pixel = layer.pixelOf[std::size_t(bestK)];
+    return width > 0 ? QPoint(pixel % width, pixel / width) : QPoint(-1, -1);
+}
+
+void CloudView::mousePressEvent(QMouseEvent* event)
+{
+    if (event->button() == Qt::LeftButton)
+        pressPos_ = event->position();
+    VtkViewWidget::mousePressEvent(event);
+}
+
+void CloudView::mouseReleaseEvent(QMouseEvent* event)
+{
+    VtkViewWidget::mouseReleaseEvent(event);
+    if (event->button() == Qt::LeftButton && pressPos_.x() >= 0 &&
+        (event->position() - pressPos_).manhattanLength() <= 3) {
+        const QPoint p = pickPixel(event->position());
+        if (p.x() >= 0) {
+            setMarker(p);
+            Q_EMIT pointPicked(p.x(), p.y());
+        }
+    }
+    pressPos_ = {-1, -1};
 }
 
 void CloudView::setPointSize(float pixels)
@@ -189,7 +559,7 @@ void CloudView::setPointSize(float pixels)
     update();
 }
 
-float CloudView::renderedPointSize() const { return actor_->GetProperty()->GetPointSize(); }
+float CloudView::renderedPointSize() const { return raw_->actor->GetProperty()->GetPointSize(); }
 
 void CloudView::updatePointSize()
 {
@@ -205,8 +575,9 @@ void CloudView::updatePointSize()
         const double magnification = spacing / pixel;
         size = std::max(size, float(std::min(8.0, std::ceil(magnification * 1.05))));
     }
-    if (size != actor_->GetProperty()->GetPointSize())
-        actor_->GetProperty()->SetPointSize(size);
+    for (Layer* layer : {raw_.get(), gt_.get()})
+        if (size != layer->actor->GetProperty()->GetPointSize())
+            layer->actor->GetProperty()->SetPointSize(size);
 }
 
 void CloudView::setBackground(const QColor& color)
@@ -260,9 +631,9 @@ void CloudView::syncAxesCamera()
 
 void CloudView::paintGL()
 {
-    if (resetPending_ && pointCount_ > 0)
+    if (resetPending_ && raw_->count > 0)
         applyCameraReset();
-    else if (pointCount_ > 0)
+    else if (raw_->count > 0)
         renderer()->ResetCameraClippingRange();
     syncAxesCamera();
     updatePointSize();

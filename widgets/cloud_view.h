@@ -1,55 +1,107 @@
 #pragma once
 /// @file cloud_view.h
-/// The 3D view of an organized point cloud (metres, NaN invalid): valid points drawn as
-/// vertices coloured by depth with the same Turbo map as the depth view, seen from the sensor
-/// origin along +Z with -Y up (OpenCV camera convention: +Y is down). The camera is set for the
-/// first cloud (and on resetCamera()) only, so that the user's view is kept while stepping
-/// frames. Point, colour and cell arrays are updated in place.
+/// The 3D view of a frame: the raw organized cloud (metres, NaN invalid) and, once computed,
+/// its ground-truth cloud, shown alone or together (the ground-truth floor over the raw cloud),
+/// coloured by depth (the depth view's colour map) or by inlier class, with the fitted loose
+/// and tight planes drawn as translucent patches over the floor. The pixel hovered in 2D can
+/// be marked; a click on a point emits its pixel (linked selection). The camera looks from the
+/// sensor along +Z with -Y up, is set for the first cloud (and on resetCamera()) only, and so
+/// is kept while stepping frames. Point, colour and cell arrays are updated in place.
 
+#include "color_maps.h"
 #include "depth_view.h"
 #include "vtk_view_widget.h"
 
 #include "geometry/camera.h"
 #include "geometry/cloud.h"
+#include "groundtruth/plane.h"
 
 #include <QColor>
+#include <QPoint>
+
+#include <opencv2/core/mat.hpp>
 
 #include <vtkSmartPointer.h>
 
+#include <memory>
 #include <vector>
 
 class vtkActor;
 class vtkAxesActor;
-class vtkCellArray;
-class vtkFloatArray;
-class vtkTypeInt64Array;
-class vtkPoints;
+class vtkPlaneSource;
 class vtkPolyData;
-class vtkPolyDataMapper;
-class vtkUnsignedCharArray;
 
 namespace tofmpi::gui {
+
+/// Inlier classes of the ground truth (values of the label image given to setGroundTruth).
+enum PointClass : std::uint8_t {
+    kClassOther = 0, ///< not part of the floor
+    kClassLoose = 1, ///< loose inlier that was not rectified
+    kClassFloor = 2, ///< rectified onto the tight plane
+    kClassTight = 3, ///< tight inlier (rectified too)
+};
+/// Display colour of a class.
+QRgb pointClassColor(PointClass c);
+
+/// A rectangle on a plane: origin and two edge end points (metres, camera frame).
+struct PlanePatch {
+    Eigen::Vector3f origin, point1, point2;
+    QColor color;
+    bool valid = false;
+};
+/// The patch of `plane` covering the 2nd-98th percentile extent of the cloud's points where
+/// `mask` (CV_8UC1, the cloud's size) is set; invalid when fewer than 10 points.
+PlanePatch planePatch(const tofmpi::Plane& plane, const tofmpi::PointCloud& cloud,
+                      const cv::Mat& mask, const QColor& color);
 
 class CloudView : public VtkViewWidget {
     Q_OBJECT
 public:
+    enum class Show { Raw, GroundTruth, Both };
+    enum class ColorBy { Depth, Class };
+
     explicit CloudView(QWidget* parent = nullptr);
     ~CloudView() override;
 
-    /// Shows the valid points of `cloud`, coloured by their depth of kind `colourBy` (Z or
-    /// radial, as the depth image stores it) over `range` (mm; an invalid range means the
-    /// cloud's own 1st-99th percentile range). Schedules a repaint.
+    /// Shows the valid points of the raw `cloud`, coloured by their depth of kind `colourBy`
+    /// over `range` (mm; invalid: the cloud's own 1st-99th percentile range). Removes the
+    /// ground truth of the previous frame. Schedules a repaint.
     void setCloud(const tofmpi::PointCloud& cloud,
                   tofmpi::DepthKind colourBy = tofmpi::DepthKind::Z,
                   const DepthRange& range = {});
-    /// Removes the points.
+    /// The ground-truth cloud of the same frame with its per-pixel PointClass labels
+    /// (CV_8UC1, the cloud's size) and the plane patches to draw.
+    void setGroundTruth(const tofmpi::PointCloud& cloud, const cv::Mat& labels,
+                        const std::vector<PlanePatch>& planes);
+    void clearGroundTruth();
+    /// Removes everything.
     void clear();
 
-    /// Number of points shown (the valid points of the last cloud).
-    std::size_t pointCount() const { return pointCount_; }
+    void setShowMode(Show show);
+    Show showMode() const { return show_; }
+    void setColorBy(ColorBy by);
+    ColorBy colorBy() const { return colorBy_; }
+    void setColorMap(ColorMap map);
+    void setPlanesVisible(bool visible);
+    bool planesVisible() const { return planesVisible_; }
+    bool hasGroundTruth() const;
+
+    /// Marks the point of pixel (u, v) of the shown cloud ((-1, -1) removes the mark).
+    void setMarker(const QPoint& pixel);
+    QPoint marker() const { return marker_; }
+    /// The pixel of the shown point nearest to the ray through `widgetPos` (within a few
+    /// screen pixels), or (-1, -1).
+    QPoint pickPixel(const QPointF& widgetPos);
+
+    /// Number of raw points shown (the valid points of the last cloud).
+    std::size_t pointCount() const;
+    /// Number of ground-truth points in the scene (0 when none or hidden).
+    std::size_t groundTruthPointCount() const;
+    /// Plane patches currently in the scene and visible.
+    int visiblePlaneCount() const;
     /// Colour range of the last cloud, mm.
     DepthRange colorRange() const { return colorRange_; }
-    /// Milliseconds the last setCloud() took (array updates, not rendering).
+    /// Milliseconds the last setCloud() / setGroundTruth() took (array updates, not rendering).
     double lastUpdateMs() const { return lastUpdateMs_; }
 
     /// Smallest point size in pixels (default 2). Points grow when the view magnifies the
@@ -62,7 +114,7 @@ public:
     QColor background() const { return background_; }
     void setAxesVisible(bool visible);
 
-    QSize sizeHint() const override { return {640, 520}; }
+    QSize sizeHint() const override { return {560, 480}; }
     QSize minimumSizeHint() const override { return {160, 160}; }
 
 public Q_SLOTS:
@@ -70,28 +122,44 @@ public Q_SLOTS:
     /// current cloud (applied at the next paint, when the widget's size is known).
     void resetCamera();
 
+Q_SIGNALS:
+    /// A click (no drag) picked the point of pixel (u, v).
+    void pointPicked(int u, int v);
+
 protected:
     void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
 
 private:
+    struct Layer;
+    void recolorLayers();
+    void fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool floorOnly);
+    void colorLayer(Layer& layer, bool groundTruth);
+    void updateVisibility();
+    void updateMarker();
     void applyCameraReset();
     void syncAxesCamera();
     void updatePointSize();
 
-    vtkSmartPointer<vtkPoints> points_;
-    vtkSmartPointer<vtkFloatArray> xyz_;
-    vtkSmartPointer<vtkUnsignedCharArray> colors_;
-    vtkSmartPointer<vtkTypeInt64Array> offsets_;
-    vtkSmartPointer<vtkTypeInt64Array> connectivity_;
-    vtkSmartPointer<vtkCellArray> verts_;
-    vtkSmartPointer<vtkPolyData> polyData_;
-    vtkSmartPointer<vtkPolyDataMapper> mapper_;
-    vtkSmartPointer<vtkActor> actor_;
+    std::unique_ptr<Layer> raw_, gt_;
+    tofmpi::PointCloud gtCloud_;
+    cv::Mat labels_;
+    std::vector<vtkSmartPointer<vtkPlaneSource>> planeSources_;
+    std::vector<vtkSmartPointer<vtkActor>> planeActors_;
+    std::vector<bool> planeValid_;
+    vtkSmartPointer<vtkPolyData> markerData_;
+    vtkSmartPointer<vtkActor> markerActor_;
     vtkSmartPointer<vtkRenderer> axesRenderer_;
     vtkSmartPointer<vtkAxesActor> axes_;
 
-    std::vector<float> depthScratch_;
-    std::size_t pointCount_ = 0;
+    Show show_ = Show::Raw;
+    ColorBy colorBy_ = ColorBy::Depth;
+    ColorMap map_ = ColorMap::Turbo;
+    tofmpi::DepthKind depthKind_ = tofmpi::DepthKind::Z;
+    bool planesVisible_ = true;
+    QPoint marker_{-1, -1};
+    QPointF pressPos_{-1, -1};
     DepthRange colorRange_;
     double lastUpdateMs_ = 0;
     QColor background_{28, 28, 34};

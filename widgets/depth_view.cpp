@@ -4,9 +4,11 @@
 #include <QMouseEvent>
 #include <QPaintEvent>
 #include <QPainter>
+#include <QWheelEvent>
+
+#include <opencv2/core.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace tofmpi::gui {
@@ -15,44 +17,18 @@ namespace {
 constexpr int kBarHeight = 14;   // colour bar
 constexpr int kStripHeight = 40; // bar + labels below the image
 constexpr int kMargin = 6;
+constexpr double kMaxZoom = 64.0;
 const QColor kBackground(28, 28, 30);
+
+bool validDepth(float d) { return d > 0 && std::isfinite(d); }
 } // namespace
 
-QRgb turboColor(float t)
+QRgb depthColor(float depthMm, const DepthRange& range, ColorMap map)
 {
-    // Published polynomial approximation of Turbo (coefficients of 1, t, ..., t^5).
-    static constexpr double r[6] = {0.13572138, 4.61539260, -42.66032258, 132.13108234,
-                                    -152.94239396, 59.28637943};
-    static constexpr double g[6] = {0.09140261, 2.19418839, 4.84296658, -14.18503333,
-                                    4.27729857, 2.82956604};
-    static constexpr double b[6] = {0.10667330, 12.64194608, -60.58204836, 110.36276771,
-                                    -89.90310912, 27.34824973};
-    const double x = std::isfinite(t) ? std::clamp(double(t), 0.0, 1.0) : 0.0;
-    auto poly = [x](const double* c) {
-        const double v = c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * c[5]))));
-        return int(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
-    };
-    return qRgb(poly(r), poly(g), poly(b));
-}
-
-const QRgb* turboTable()
-{
-    static const std::array<QRgb, 256> table = [] {
-        std::array<QRgb, 256> t{};
-        for (int i = 0; i < 256; ++i)
-            t[std::size_t(i)] = turboColor(float(i) / 255.f);
-        return t;
-    }();
-    return table.data();
-}
-
-QRgb depthColor(float depthMm, const DepthRange& range)
-{
-    if (!(depthMm > 0) || !std::isfinite(depthMm) || !range.valid())
+    if (!validDepth(depthMm) || !range.valid())
         return invalidDepthColor();
     const float t = (depthMm - range.minMm) / (range.maxMm - range.minMm);
-    const int i = std::clamp(int(t * 255.f + 0.5f), 0, 255);
-    return turboTable()[i];
+    return colorTable(map)[std::clamp(int(t * 255.f + 0.5f), 0, 255)];
 }
 
 DepthRange robustRange(std::vector<float>& values, double lowPercent, double highPercent)
@@ -86,18 +62,18 @@ DepthRange robustDepthRange(const cv::Mat& depthMm, double lowPercent, double hi
     for (int v = 0; v < depthMm.rows; ++v) {
         const float* row = depthMm.ptr<float>(v);
         for (int u = (v * 7) % step; u < depthMm.cols; u += step)
-            if (row[u] > 0 && std::isfinite(row[u]))
+            if (validDepth(row[u]))
                 values.push_back(row[u]);
     }
     return robustRange(values, lowPercent, highPercent);
 }
 
-QImage colorizeDepth(const cv::Mat& depthMm, const DepthRange& range)
+QImage colorizeDepth(const cv::Mat& depthMm, const DepthRange& range, ColorMap map)
 {
     if (depthMm.empty() || depthMm.type() != CV_32FC1)
         return {};
     QImage image(depthMm.cols, depthMm.rows, QImage::Format_RGB32);
-    const QRgb* table = turboTable();
+    const QRgb* table = colorTable(map);
     const QRgb invalid = invalidDepthColor();
     const float lo = range.minMm;
     const float scale = range.valid() ? 255.f / (range.maxMm - range.minMm) : 0.f;
@@ -106,12 +82,34 @@ QImage colorizeDepth(const cv::Mat& depthMm, const DepthRange& range)
         auto* dst = reinterpret_cast<QRgb*>(image.scanLine(v));
         for (int u = 0; u < depthMm.cols; ++u) {
             const float d = src[u];
-            if (!(d > 0) || !std::isfinite(d) || scale == 0.f) {
+            if (!validDepth(d) || scale == 0.f) {
                 dst[u] = invalid;
                 continue;
             }
-            const int i = int((d - lo) * scale + 0.5f);
-            dst[u] = table[std::clamp(i, 0, 255)];
+            dst[u] = table[std::clamp(int((d - lo) * scale + 0.5f), 0, 255)];
+        }
+    }
+    return image;
+}
+
+QImage colorizeSigned(const cv::Mat& values, float limitMm, const cv::Mat& valid)
+{
+    if (values.empty() || values.type() != CV_32FC1)
+        return {};
+    QImage image(values.cols, values.rows, QImage::Format_RGB32);
+    const QRgb* table = colorTable(ColorMap::Diverging);
+    const float scale = limitMm > 0 ? 127.5f / limitMm : 0.f;
+    const bool useMask = !valid.empty() && valid.size == values.size && valid.type() == CV_8UC1;
+    for (int v = 0; v < values.rows; ++v) {
+        const float* src = values.ptr<float>(v);
+        const std::uint8_t* ok = useMask ? valid.ptr<std::uint8_t>(v) : nullptr;
+        auto* dst = reinterpret_cast<QRgb*>(image.scanLine(v));
+        for (int u = 0; u < values.cols; ++u) {
+            if ((ok && !ok[u]) || !std::isfinite(src[u])) {
+                dst[u] = invalidDepthColor();
+                continue;
+            }
+            dst[u] = table[std::clamp(int(127.5f + src[u] * scale + 0.5f), 0, 255)];
         }
     }
     return image;
@@ -124,6 +122,7 @@ DepthView::DepthView(QWidget* parent) : QWidget(parent)
     setMouseTracking(true);
     setAttribute(Qt::WA_OpaquePaintEvent);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    setFocusPolicy(Qt::ClickFocus);
 }
 
 void DepthView::setDepth(const cv::Mat& depthMm)
@@ -132,22 +131,105 @@ void DepthView::setDepth(const cv::Mat& depthMm)
         clear();
         return;
     }
+    const bool sameSize = !depth_.empty() && depth_.size == depthMm.size;
     if (depthMm.type() == CV_32FC1)
         depth_ = depthMm;
     else
         depthMm.convertTo(depth_, CV_32FC1);
-    range_ = fixedRange_.valid() ? fixedRange_ : robustDepthRange(depth_);
-    image_ = colorizeDepth(depth_, range_);
+    kind_ = Kind::Depth;
+    valid_ = cv::Mat();
+    if (!sameSize)
+        resetView();
+    recolor();
+}
+
+void DepthView::setSigned(const cv::Mat& valuesMm, float limitMm, const cv::Mat& valid)
+{
+    if (valuesMm.empty() || valuesMm.type() != CV_32FC1) {
+        clear();
+        return;
+    }
+    const bool sameSize = !depth_.empty() && depth_.size == valuesMm.size;
+    depth_ = valuesMm;
+    valid_ = valid;
+    kind_ = Kind::Signed;
+    if (limitMm <= 0) {
+        std::vector<float> mags;
+        mags.reserve(valuesMm.total() / 4 + 1);
+        const bool useMask = !valid.empty() && valid.size == valuesMm.size;
+        for (int v = 0; v < valuesMm.rows; v += 2) {
+            const float* src = valuesMm.ptr<float>(v);
+            for (int u = 0; u < valuesMm.cols; u += 2)
+                if ((!useMask || valid.at<std::uint8_t>(v, u)) && src[u] != 0 && std::isfinite(src[u]))
+                    mags.push_back(std::abs(src[u]));
+        }
+        limitMm = 1.f;
+        if (!mags.empty()) {
+            const auto k = std::size_t(0.99 * double(mags.size() - 1));
+            std::nth_element(mags.begin(), mags.begin() + std::ptrdiff_t(k), mags.end());
+            limitMm = std::max(1.f, mags[k]);
+        }
+    }
+    signedLimit_ = limitMm;
+    if (!sameSize)
+        resetView();
+    recolor();
+}
+
+void DepthView::recolor()
+{
+    if (depth_.empty())
+        return;
+    if (kind_ == Kind::Depth) {
+        range_ = fixedRange_.valid() ? fixedRange_ : robustDepthRange(depth_);
+        image_ = colorizeDepth(depth_, range_, map_);
+    } else {
+        range_ = {-signedLimit_, signedLimit_};
+        image_ = colorizeSigned(depth_, signedLimit_, valid_);
+    }
+    clampView(); // a view reset before the first image centres on it now
+    compose();
     if (hoverPos_.x() >= 0)
         updateHover(hoverPos_);
     update();
 }
 
+void DepthView::compose()
+{
+    composed_ = image_;
+    if (composed_.isNull())
+        return;
+    for (const Overlay& o : overlays_) {
+        if (!o.visible || o.mask.empty() || o.mask.cols != composed_.width() ||
+            o.mask.rows != composed_.height())
+            continue;
+        const int a = o.color.alpha();
+        const int r = o.color.red() * a, g = o.color.green() * a, b = o.color.blue() * a;
+        const int keep = 255 - a;
+        for (int v = 0; v < composed_.height(); ++v) {
+            const std::uint8_t* m = o.mask.ptr<std::uint8_t>(v);
+            auto* px = reinterpret_cast<QRgb*>(composed_.scanLine(v));
+            for (int u = 0; u < composed_.width(); ++u) {
+                if (!m[u])
+                    continue;
+                const QRgb c = px[u];
+                px[u] = qRgb((qRed(c) * keep + r) / 255, (qGreen(c) * keep + g) / 255,
+                             (qBlue(c) * keep + b) / 255);
+            }
+        }
+    }
+}
+
 void DepthView::clear()
 {
     depth_ = cv::Mat();
+    valid_ = cv::Mat();
     image_ = QImage();
+    composed_ = QImage();
     range_ = {};
+    for (Overlay& o : overlays_)
+        o = Overlay{cv::Mat(), o.color, o.visible, 0};
+    marker_ = {-1, -1};
     hoverPixel_ = {-1, -1};
     hoverText_.clear();
     update();
@@ -156,44 +238,154 @@ void DepthView::clear()
 void DepthView::setFixedRange(const DepthRange& range)
 {
     fixedRange_ = range;
-    if (!depth_.empty())
-        setDepth(depth_);
+    recolor();
+}
+
+void DepthView::setColorMap(ColorMap map)
+{
+    if (map == map_)
+        return;
+    map_ = map;
+    recolor();
+}
+
+void DepthView::setTitle(const QString& title)
+{
+    title_ = title;
+    update();
+}
+
+void DepthView::setOverlay(int layer, const cv::Mat& mask, const QColor& color)
+{
+    if (layer < 0 || layer >= kOverlays)
+        return;
+    Overlay& o = overlays_[std::size_t(layer)];
+    o.mask = mask;
+    o.color = color;
+    o.pixels = mask.empty() ? 0 : cv::countNonZero(mask);
+    compose();
+    update();
+}
+
+void DepthView::setOverlayVisible(int layer, bool visible)
+{
+    if (layer < 0 || layer >= kOverlays || overlays_[std::size_t(layer)].visible == visible)
+        return;
+    overlays_[std::size_t(layer)].visible = visible;
+    compose();
+    update();
+}
+
+bool DepthView::overlayVisible(int layer) const
+{
+    return layer >= 0 && layer < kOverlays && overlays_[std::size_t(layer)].visible;
+}
+
+int DepthView::overlayPixels(int layer) const
+{
+    return layer >= 0 && layer < kOverlays ? overlays_[std::size_t(layer)].pixels : 0;
+}
+
+void DepthView::setMarker(const QPoint& pixel)
+{
+    if (pixel == marker_)
+        return;
+    marker_ = pixel;
+    update();
+}
+
+// ---- geometry ------------------------------------------------------------------------------
+
+QRect DepthView::area() const
+{
+    return QRect(kMargin, kMargin, width() - 2 * kMargin, height() - 2 * kMargin - kStripHeight);
+}
+
+double DepthView::scale() const
+{
+    const QRect a = area();
+    if (image_.isNull() || a.width() <= 0 || a.height() <= 0)
+        return 0;
+    const double fit = std::min(double(a.width()) / image_.width(), double(a.height()) / image_.height());
+    return fit * zoom_;
+}
+
+void DepthView::clampView()
+{
+    if (image_.isNull())
+        return;
+    zoom_ = std::clamp(zoom_, 1.0, kMaxZoom);
+    if (center_.x() < 0)
+        center_ = QPointF(image_.width() / 2.0, image_.height() / 2.0);
+    center_.setX(std::clamp(center_.x(), 0.0, double(image_.width())));
+    center_.setY(std::clamp(center_.y(), 0.0, double(image_.height())));
+    if (zoom_ == 1.0)
+        center_ = QPointF(image_.width() / 2.0, image_.height() / 2.0);
+}
+
+void DepthView::setView(double zoom, const QPointF& center)
+{
+    zoom_ = zoom;
+    center_ = center;
+    clampView();
+    update();
+}
+
+void DepthView::resetView()
+{
+    zoom_ = 1.0;
+    center_ = QPointF(-1, -1);
+    clampView();
+    update();
+}
+
+void DepthView::zoomAt(const QPointF& widgetPos, double factor)
+{
+    const double s0 = scale();
+    if (s0 <= 0)
+        return;
+    const QPointF c = QRectF(area()).center();
+    const QPointF imgPt = center_ + (widgetPos - c) / s0;
+    zoom_ = std::clamp(zoom_ * factor, 1.0, kMaxZoom);
+    const double s1 = scale();
+    center_ = imgPt - (widgetPos - c) / s1; // keep imgPt under the cursor
+    clampView();
+    update();
+    Q_EMIT viewChanged(zoom_, center_);
 }
 
 QRect DepthView::imageRect() const
 {
-    if (image_.isNull())
+    const double s = scale();
+    if (s <= 0)
         return {};
-    const QRect area(kMargin, kMargin, width() - 2 * kMargin,
-                     height() - 2 * kMargin - kStripHeight);
-    if (area.width() <= 0 || area.height() <= 0)
-        return {};
-    QSize size = image_.size();
-    size.scale(area.size(), Qt::KeepAspectRatio);
-    return QRect(area.x() + (area.width() - size.width()) / 2,
-                 area.y() + (area.height() - size.height()) / 2, size.width(), size.height());
-}
-
-QRect DepthView::barRect() const
-{
-    const QRect img = imageRect();
-    const int left = img.isEmpty() ? kMargin : img.left();
-    const int w = img.isEmpty() ? width() - 2 * kMargin : img.width();
-    const int top = height() - kMargin - kStripHeight + 6;
-    return QRect(left, top, std::max(1, w), kBarHeight);
+    const QPointF c = QRectF(area()).center();
+    const QPointF topLeft = c - center_ * s;
+    return QRectF(topLeft, QSizeF(image_.width() * s, image_.height() * s)).toAlignedRect();
 }
 
 QPoint DepthView::pixelAt(const QPointF& pos) const
 {
-    const QRect r = imageRect();
-    if (r.isEmpty())
+    const double s = scale();
+    if (s <= 0 || !area().contains(pos.toPoint()))
         return {-1, -1};
-    const double fx = (pos.x() - r.x()) / r.width();
-    const double fy = (pos.y() - r.y()) / r.height();
-    if (fx < 0 || fy < 0 || fx >= 1 || fy >= 1)
+    const QPointF p = center_ + (pos - QRectF(area()).center()) / s;
+    if (p.x() < 0 || p.y() < 0 || p.x() >= image_.width() || p.y() >= image_.height())
         return {-1, -1};
-    return QPoint(std::min(image_.width() - 1, int(fx * image_.width())),
-                  std::min(image_.height() - 1, int(fy * image_.height())));
+    return QPoint(int(p.x()), int(p.y()));
+}
+
+QPointF DepthView::widgetPosOf(const QPoint& pixel) const
+{
+    const double s = scale();
+    return QRectF(area()).center() + (QPointF(pixel) + QPointF(0.5, 0.5) - center_) * s;
+}
+
+QRect DepthView::barRect() const
+{
+    const QRect a = area();
+    const int top = height() - kMargin - kStripHeight + 6;
+    return QRect(a.left(), top, std::max(1, a.width()), kBarHeight);
 }
 
 float DepthView::depthAt(int u, int v) const
@@ -201,7 +393,9 @@ float DepthView::depthAt(int u, int v) const
     if (depth_.empty() || u < 0 || v < 0 || u >= depth_.cols || v >= depth_.rows)
         return 0.f;
     const float d = depth_.at<float>(v, u);
-    return (d > 0 && std::isfinite(d)) ? d : 0.f;
+    if (kind_ == Kind::Signed)
+        return std::isfinite(d) ? d : 0.f;
+    return validDepth(d) ? d : 0.f;
 }
 
 QString DepthView::formatValue(int u, int v, float depthMm)
@@ -210,6 +404,19 @@ QString DepthView::formatValue(int u, int v, float depthMm)
         return QStringLiteral("%1, %2: %3 mm").arg(u).arg(v).arg(double(depthMm), 0, 'f', 0);
     return QStringLiteral("%1, %2: no depth").arg(u).arg(v);
 }
+
+QString DepthView::formatSigned(int u, int v, float valueMm, bool valid)
+{
+    if (!valid)
+        return QStringLiteral("%1, %2: no value").arg(u).arg(v);
+    return QStringLiteral("%1, %2: %3%4 mm")
+        .arg(u)
+        .arg(v)
+        .arg(valueMm >= 0 ? QStringLiteral("+") : QString())
+        .arg(double(valueMm), 0, 'f', 1);
+}
+
+// ---- events --------------------------------------------------------------------------------
 
 void DepthView::updateHover(const QPointF& pos)
 {
@@ -227,15 +434,70 @@ void DepthView::updateHover(const QPointF& pos)
     }
     hoverPixel_ = p;
     const float d = depthAt(p.x(), p.y());
-    hoverText_ = formatValue(p.x(), p.y(), d);
+    if (kind_ == Kind::Signed) {
+        const bool ok = valid_.empty() || valid_.at<std::uint8_t>(p.y(), p.x()) != 0;
+        hoverText_ = formatSigned(p.x(), p.y(), d, ok);
+    } else {
+        hoverText_ = formatValue(p.x(), p.y(), d);
+    }
     update(barRect().adjusted(-kMargin, -4, kMargin, kStripHeight));
     Q_EMIT hovered(p.x(), p.y(), d);
 }
 
+void DepthView::mousePressEvent(QMouseEvent* event)
+{
+    if (event->button() == Qt::LeftButton) {
+        pressPos_ = event->position();
+        lastDragPos_ = pressPos_;
+        dragged_ = false;
+    }
+    QWidget::mousePressEvent(event);
+}
+
 void DepthView::mouseMoveEvent(QMouseEvent* event)
 {
+    if ((event->buttons() & Qt::LeftButton) && pressPos_.x() >= 0) {
+        const QPointF delta = event->position() - lastDragPos_;
+        if (!dragged_ && (event->position() - pressPos_).manhattanLength() > 3)
+            dragged_ = true;
+        if (dragged_ && zoom_ > 1.0 && scale() > 0) {
+            center_ -= delta / scale();
+            clampView();
+            update();
+            Q_EMIT viewChanged(zoom_, center_);
+        }
+        lastDragPos_ = event->position();
+    }
     updateHover(event->position());
     QWidget::mouseMoveEvent(event);
+}
+
+void DepthView::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (event->button() == Qt::LeftButton && pressPos_.x() >= 0) {
+        if (!dragged_) {
+            const QPoint p = pixelAt(event->position());
+            if (p.x() >= 0)
+                Q_EMIT pixelClicked(p.x(), p.y());
+        }
+        pressPos_ = {-1, -1};
+    }
+    QWidget::mouseReleaseEvent(event);
+}
+
+void DepthView::mouseDoubleClickEvent(QMouseEvent* event)
+{
+    resetView();
+    Q_EMIT viewChanged(zoom_, center_);
+    event->accept();
+}
+
+void DepthView::wheelEvent(QWheelEvent* event)
+{
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps != 0)
+        zoomAt(event->position(), std::pow(1.25, steps));
+    event->accept();
 }
 
 void DepthView::leaveEvent(QEvent* event)
@@ -252,17 +514,41 @@ void DepthView::paintEvent(QPaintEvent*)
     const QRect img = imageRect();
     if (img.isEmpty()) {
         p.setPen(QColor(160, 160, 160));
-        p.drawText(rect(), Qt::AlignCenter, tr("No depth image"));
+        p.drawText(rect(), Qt::AlignCenter, title_.isEmpty() ? tr("No image") : tr("%1: no image").arg(title_));
         return;
     }
+    p.save();
+    p.setClipRect(area());
     p.setRenderHint(QPainter::SmoothPixmapTransform, false); // crisp pixels when zoomed
-    p.drawImage(img, image_);
+    p.drawImage(img, composed_);
+    if (marker_.x() >= 0) {
+        const QPointF m = widgetPosOf(marker_);
+        p.setRenderHint(QPainter::Antialiasing);
+        for (const auto& [colour, w] : {std::pair{QColor(0, 0, 0), 3.0}, std::pair{QColor(255, 0, 255), 1.5}}) {
+            p.setPen(QPen(colour, w));
+            p.drawEllipse(m, 7.0, 7.0);
+            p.drawLine(m + QPointF(-13, 0), m + QPointF(-4, 0));
+            p.drawLine(m + QPointF(4, 0), m + QPointF(13, 0));
+            p.drawLine(m + QPointF(0, -13), m + QPointF(0, -4));
+            p.drawLine(m + QPointF(0, 4), m + QPointF(0, 13));
+        }
+    }
+    p.restore();
+    if (!title_.isEmpty()) {
+        const QString text = zoom_ > 1.0 ? QStringLiteral("%1  \u00d7%2").arg(title_).arg(zoom_, 0, 'f', 1) : title_;
+        const QRect box = p.fontMetrics().boundingRect(text).adjusted(-5, -3, 5, 3);
+        const QRect at(area().topLeft() + QPoint(4, 4), box.size());
+        p.fillRect(at, QColor(0, 0, 0, 150));
+        p.setPen(Qt::white);
+        p.drawText(at, Qt::AlignCenter, text);
+    }
 
     // Colour bar with the range.
     const QRect bar = barRect();
+    const ColorMap barMap = kind_ == Kind::Signed ? ColorMap::Diverging : map_;
     QLinearGradient gradient(bar.topLeft(), bar.topRight());
     for (int i = 0; i <= 16; ++i)
-        gradient.setColorAt(i / 16.0, QColor::fromRgb(turboColor(float(i) / 16.f)));
+        gradient.setColorAt(i / 16.0, QColor::fromRgb(mapColor(barMap, float(i) / 16.f)));
     p.fillRect(bar, gradient);
     p.setPen(QColor(120, 120, 120));
     p.drawRect(bar.adjusted(0, 0, -1, -1));
@@ -270,16 +556,17 @@ void DepthView::paintEvent(QPaintEvent*)
     p.setPen(QColor(220, 220, 220));
     const QRect labels(bar.left(), bar.bottom() + 2, bar.width(), kStripHeight - kBarHeight - 8);
     if (range_.valid()) {
+        const int digits = kind_ == Kind::Signed ? 1 : 0;
         p.drawText(labels, Qt::AlignLeft | Qt::AlignTop,
-                   QStringLiteral("%1 mm").arg(double(range_.minMm), 0, 'f', 0));
+                   QStringLiteral("%1 mm").arg(double(range_.minMm), 0, 'f', digits));
         p.drawText(labels, Qt::AlignRight | Qt::AlignTop,
-                   QStringLiteral("%1 mm").arg(double(range_.maxMm), 0, 'f', 0));
+                   QStringLiteral("%1%2 mm").arg(kind_ == Kind::Signed ? QStringLiteral("+") : QString())
+                       .arg(double(range_.maxMm), 0, 'f', digits));
     }
     if (!hoverText_.isEmpty()) {
         p.drawText(labels, Qt::AlignHCenter | Qt::AlignTop, hoverText_);
-        // Mark the hovered value on the bar.
         const float d = depthAt(hoverPixel_.x(), hoverPixel_.y());
-        if (d > 0 && range_.valid()) {
+        if ((d != 0 || kind_ == Kind::Signed) && range_.valid()) {
             const double t = std::clamp((d - range_.minMm) / (range_.maxMm - range_.minMm), 0.f, 1.f);
             const int x = bar.left() + int(t * (bar.width() - 1));
             p.setPen(QPen(Qt::white, 2));

@@ -1,8 +1,16 @@
+// MainWindow: construction, menus and actions, opening recordings and projects, frame
+// stepping, status bar, settings. The review logic (decisions, parameters, live preview) is in
+// main_window_review.cpp.
+
 #include "main_window.h"
 
 #include "camera_dialog.h"
 #include "cloud_view.h"
 #include "depth_view.h"
+#include "frame_browser.h"
+#include "gt_worker.h"
+#include "parameter_panel.h"
+#include "view_panels.h"
 
 #include "common/error.h"
 #include "geometry/sidecar.h"
@@ -11,6 +19,14 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QStandardPaths>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -25,13 +41,17 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QSettings>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTextBrowser>
+#include <QTimer>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -39,18 +59,32 @@
 
 namespace tofmpi::gui {
 
+namespace {
+constexpr int kMaxRecent = 10;
+const char* const kRecentKey = "recentFiles";
+} // namespace
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {
     setWindowTitle(tr("tofmpi studio"));
     setWindowIcon(QIcon(QStringLiteral(":/tofmpi/tofmpi.svg")));
     setAcceptDrops(true);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+    qRegisterMetaType<tofmpi::gui::GtOutcome>();
+
+    undo_ = new QUndoStack(this);
+    worker_ = new GroundTruthWorker(this);
+    saveTimer_ = new QTimer(this);
+    saveTimer_->setSingleShot(true);
+    saveTimer_->setInterval(1500);
+    connect(saveTimer_, &QTimer::timeout, this, &MainWindow::saveProjectNow);
 
     auto* central = new QWidget(this);
     auto* layout = new QVBoxLayout(central);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->setSpacing(4);
 
-    // Non-modal notice for recording warnings and frame errors.
+    // Non-modal notice for recording warnings, project problems and frame errors.
     notice_ = new QFrame(central);
     notice_->setObjectName(QStringLiteral("notice"));
     notice_->setStyleSheet(QStringLiteral(
@@ -72,16 +106,28 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     layout->addWidget(notice_);
 
     splitter_ = new QSplitter(Qt::Horizontal, central);
-    depthView_ = new DepthView(splitter_);
-    cloudView_ = new CloudView(splitter_);
-    splitter_->addWidget(depthView_);
-    splitter_->addWidget(cloudView_);
-    splitter_->setStretchFactor(0, 1);
-    splitter_->setStretchFactor(1, 1);
+    splitter_->setObjectName(QStringLiteral("viewSplitter"));
+    depthPanel_ = new DepthPanel(splitter_);
+    cloudPanel_ = new CloudPanel(splitter_);
+    splitter_->addWidget(depthPanel_);
+    splitter_->addWidget(cloudPanel_);
+    splitter_->setStretchFactor(0, 3);
+    splitter_->setStretchFactor(1, 2);
     splitter_->setChildrenCollapsible(false);
     layout->addWidget(splitter_, 1);
     layout->addWidget(createFrameControls());
     setCentralWidget(central);
+
+    browser_ = new FrameBrowser(this);
+    auto* browserDock = new QDockWidget(tr("Frames"), this);
+    browserDock->setObjectName(QStringLiteral("framesDock"));
+    browserDock->setWidget(browser_);
+    addDockWidget(Qt::LeftDockWidgetArea, browserDock);
+    paramPanel_ = new ParameterPanel(this);
+    auto* paramDock = new QDockWidget(tr("Ground truth"), this);
+    paramDock->setObjectName(QStringLiteral("groundTruthDock"));
+    paramDock->setWidget(paramPanel_);
+    addDockWidget(Qt::RightDockWidgetArea, paramDock);
 
     fileLabel_ = new QLabel(this);
     frameLabel_ = new QLabel(this);
@@ -99,57 +145,154 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     statusBar()->addPermanentWidget(renderLabel_);
     statusBar()->addPermanentWidget(hoverLabel_);
 
-    connect(depthView_, &DepthView::hovered, this, [this](int u, int v, float d) {
-        hoverLabel_->setText(DepthView::formatValue(u, v, d));
+    // Linked selection: the hovered 2D pixel is marked in 3D and in the other 2D view; a point
+    // picked in 3D is marked in 2D.
+    connect(depthPanel_, &DepthPanel::hovered, this, [this](int u, int v, float d, bool right) {
+        const bool signedValue = right && depthPanel_->right() == DepthPanel::Right::Difference;
+        hoverLabel_->setText(signedValue ? DepthView::formatSigned(u, v, d, true)
+                                         : DepthView::formatValue(u, v, d));
+        depthPanel_->setMarker(QPoint(u, v));
+        cloudView()->setMarker(QPoint(u, v));
     });
-    connect(depthView_, &DepthView::hoverLeft, this, [this] { hoverLabel_->clear(); });
-    connect(cloudView_, &CloudView::rendered, this, [this](double ms) {
+    connect(depthPanel_, &DepthPanel::hoverLeft, this, [this] { hoverLabel_->clear(); });
+    connect(depthPanel_, &DepthPanel::colorMapChanged, cloudView(), &CloudView::setColorMap);
+    connect(cloudView(), &CloudView::pointPicked, this, [this](int u, int v) {
+        depthPanel_->setMarker(QPoint(u, v));
+        const float d = depthPanel_->rawView()->depthAt(u, v);
+        hoverLabel_->setText(tr("3D pick %1").arg(DepthView::formatValue(u, v, d)));
+    });
+    connect(cloudView(), &CloudView::rendered, this, [this](double ms) {
         renderLabel_->setText(tr("3D %1 ms").arg(ms, 0, 'f', 0));
+        onRendered();
     });
+    connect(browser_, &FrameBrowser::frameActivated, this, &MainWindow::showFrame);
+    connect(browser_, &FrameBrowser::nextPendingRequested, this, &MainWindow::nextPending);
+    connect(paramPanel_, &ParameterPanel::previewRequested, this, &MainWindow::requestPreview);
+    connect(paramPanel_, &ParameterPanel::editFinished, this, [this](const tofmpi::GroundTruthParams& p) {
+        if (!project_ || current_ < 0)
+            return;
+        pushParams({current_}, p, "params", tr("Set the parameters of frame %1").arg(current_));
+    });
+    connect(paramPanel_, &ParameterPanel::copyFromPreviousRequested, this, &MainWindow::copyFromPrevious);
+    connect(paramPanel_, &ParameterPanel::applyToFollowingRequested, this, &MainWindow::applyToFollowing);
+    connect(paramPanel_, &ParameterPanel::resetToDefaultsRequested, this, &MainWindow::resetToDefaults);
+    connect(worker_, &GroundTruthWorker::finished, this, &MainWindow::onWorkerFinished);
+    connect(worker_, &GroundTruthWorker::busyChanged, paramPanel_, &ParameterPanel::setBusy);
 
     createActions();
+    resize(1600, 900);
+    restoreLayout();
     updateControls();
     updateStatus();
-    resize(1400, 760);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    worker_->cancelAll();
+    saveProjectNow();
+}
+
+DepthView* MainWindow::depthView() const { return depthPanel_->rawView(); }
+CloudView* MainWindow::cloudView() const { return cloudPanel_->view(); }
 
 void MainWindow::createActions()
 {
+    auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key, auto slot,
+                      QList<QAction*>* group = nullptr) {
+        QAction* a = menu->addAction(text);
+        if (!key.isEmpty())
+            a->setShortcut(key);
+        connect(a, &QAction::triggered, this, slot);
+        addAction(a); // the window's shortcuts work wherever the focus is
+        if (group)
+            group->append(a);
+        return a;
+    };
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* open = file->addAction(tr("&Open recording..."), this, &MainWindow::chooseRecording);
-    open->setShortcut(QKeySequence::Open);
-    infoAction_ = file->addAction(tr("Recording &info"), this, &MainWindow::showRecordingInfo);
-    cameraAction_ = file->addAction(tr("&Camera intrinsics..."), this, &MainWindow::editCamera);
-    cameraAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
-    infoAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+    add(file, tr("&Open recording..."), QKeySequence::Open, &MainWindow::chooseRecording);
+    recentMenu_ = file->addMenu(tr("Open &recent"));
+    add(file, tr("Recording &info"), QKeySequence(Qt::CTRL | Qt::Key_I), &MainWindow::showRecordingInfo,
+        &recordingActions_);
+    add(file, tr("&Camera intrinsics..."), QKeySequence(Qt::CTRL | Qt::Key_K), &MainWindow::editCamera,
+        &recordingActions_);
     file->addSeparator();
-    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
+    QAction* quit = add(file, tr("&Quit"), QKeySequence::Quit, &QWidget::close);
     quit->setMenuRole(QAction::QuitRole);
 
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    addAction(undo);
+    addAction(redo);
+
+    QMenu* review = menuBar()->addMenu(tr("&Review"));
+    add(review, tr("&Accept frame"), QKeySequence(Qt::Key_A), &MainWindow::accept, &reviewActions_);
+    add(review, tr("&Reject frame"), QKeySequence(Qt::Key_R), &MainWindow::reject, &reviewActions_);
+    add(review, tr("&Flag frame..."), QKeySequence(Qt::Key_F), &MainWindow::flag, &reviewActions_);
+    add(review, tr("Edit &note..."), QKeySequence(Qt::Key_N), &MainWindow::editNote, &reviewActions_);
+    review->addSeparator();
+    add(review, tr("&Copy parameters from previous frame"), QKeySequence(Qt::Key_P),
+        &MainWindow::copyFromPrevious, &reviewActions_);
+    add(review, tr("Apply parameters to &following pending frames"), QKeySequence(),
+        &MainWindow::applyToFollowing, &reviewActions_);
+    add(review, tr("Use the &default parameters"), QKeySequence(), &MainWindow::resetToDefaults,
+        &reviewActions_);
+    review->addSeparator();
+    advanceAction_ = review->addAction(tr("Ad&vance after decision"));
+    advanceAction_->setCheckable(true);
+    advanceAction_->setChecked(true);
+
     QMenu* frame = menuBar()->addMenu(tr("F&rame"));
-    prevAction_ = frame->addAction(tr("&Previous"), this, &MainWindow::previousFrame);
-    prevAction_->setShortcut(Qt::Key_Left);
-    nextAction_ = frame->addAction(tr("&Next"), this, &MainWindow::nextFrame);
-    nextAction_->setShortcut(Qt::Key_Right);
-    firstAction_ = frame->addAction(tr("&First"), this, &MainWindow::firstFrame);
-    firstAction_->setShortcut(Qt::Key_Home);
-    lastAction_ = frame->addAction(tr("&Last"), this, &MainWindow::lastFrame);
-    lastAction_->setShortcut(Qt::Key_End);
+    add(frame, tr("&Previous"), QKeySequence(Qt::Key_Left), &MainWindow::previousFrame, &recordingActions_);
+    add(frame, tr("&Next"), QKeySequence(Qt::Key_Right), &MainWindow::nextFrame, &recordingActions_);
+    add(frame, tr("Next p&ending"), QKeySequence(Qt::SHIFT | Qt::Key_Right), &MainWindow::nextPending,
+        &reviewActions_);
+    add(frame, tr("&First"), QKeySequence(Qt::Key_Home), &MainWindow::firstFrame, &recordingActions_);
+    add(frame, tr("&Last"), QKeySequence(Qt::Key_End), &MainWindow::lastFrame, &recordingActions_);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    resetViewAction_ = view->addAction(tr("&Reset 3D view"), cloudView_, &CloudView::resetCamera);
-    resetViewAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    add(view, tr("&Toggle raw / ground truth (single view)"), QKeySequence(Qt::Key_T),
+        [this] { depthPanel_->toggleRawAndRight(); });
+    add(view, tr("Side by &side"), QKeySequence(Qt::Key_S), [this] { depthPanel_->setSideBySide(!depthPanel_->sideBySide()); });
+    add(view, tr("&Difference image"), QKeySequence(Qt::Key_D), [this] {
+        depthPanel_->setRight(depthPanel_->right() == DepthPanel::Right::Difference
+                                  ? DepthPanel::Right::GroundTruth
+                                  : DepthPanel::Right::Difference);
+    });
+    add(view, tr("Overlay &loose inliers"), QKeySequence(Qt::Key_1), [this] {
+        depthPanel_->setOverlayVisible(DepthPanel::LooseOverlay, !depthPanel_->overlayVisible(DepthPanel::LooseOverlay));
+    });
+    add(view, tr("Overlay t&ight inliers"), QKeySequence(Qt::Key_2), [this] {
+        depthPanel_->setOverlayVisible(DepthPanel::TightOverlay, !depthPanel_->overlayVisible(DepthPanel::TightOverlay));
+    });
+    add(view, tr("Overlay &changed pixels"), QKeySequence(Qt::Key_3), [this] {
+        depthPanel_->setOverlayVisible(DepthPanel::ChangedOverlay, !depthPanel_->overlayVisible(DepthPanel::ChangedOverlay));
+    });
+    view->addSeparator();
+    add(view, tr("3D: cycle raw / &ground truth / both"), QKeySequence(Qt::Key_G), [this] { cloudPanel_->cycleShow(); });
+    add(view, tr("3D: colour by inlier c&lass"), QKeySequence(Qt::Key_C), [this] {
+        cloudPanel_->colorCombo()->setCurrentIndex(1 - cloudPanel_->colorCombo()->currentIndex());
+    });
+    add(view, tr("&Reset 3D view"), QKeySequence(Qt::CTRL | Qt::Key_R), [this] { cloudView()->resetCamera(); });
+    add(view, tr("Reset 2D &zoom"), QKeySequence(Qt::Key_0), [this] {
+        depthPanel_->rawView()->resetView();
+        depthPanel_->rightView()->resetView();
+    });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About tofmpi studio"), this, [this] {
+    add(help, tr("&Keyboard shortcuts"), QKeySequence(Qt::Key_F1), &MainWindow::showShortcuts);
+    QAction* about = help->addAction(tr("&About tofmpi studio"));
+    connect(about, &QAction::triggered, this, [this] {
         QMessageBox::about(this, tr("About tofmpi studio"),
                            tr("<b>tofmpi studio</b> %1<br>Ground truth for ToF multipath "
                               "planar correction.<br>Qt %2")
                                .arg(QStringLiteral(TOFMPI_VERSION), QString::fromLatin1(qVersion())));
     });
+    updateRecentMenu();
 }
 
 QWidget* MainWindow::createFrameControls()
@@ -166,16 +309,21 @@ QWidget* MainWindow::createFrameControls()
     slider_ = new QSlider(Qt::Horizontal, controls);
     slider_->setTracking(true);
     slider_->setPageStep(10);
+    slider_->setFocusPolicy(Qt::NoFocus); // Left / Right belong to the window's shortcuts
     spinBox_ = new QSpinBox(controls);
     spinBox_->setToolTip(tr("Frame index (0-based)"));
     spinBox_->setKeyboardTracking(false);
     countLabel_ = new QLabel(controls);
+    statusBadge_ = new QLabel(controls);
+    statusBadge_->setMinimumWidth(90);
+    statusBadge_->setAlignment(Qt::AlignCenter);
     row->addWidget(new QLabel(tr("Frame"), controls));
     row->addWidget(prevButton_);
     row->addWidget(slider_, 1);
     row->addWidget(nextButton_);
     row->addWidget(spinBox_);
     row->addWidget(countLabel_);
+    row->addWidget(statusBadge_);
 
     connect(prevButton_, &QToolButton::clicked, this, &MainWindow::previousFrame);
     connect(nextButton_, &QToolButton::clicked, this, &MainWindow::nextFrame);
@@ -188,12 +336,13 @@ int MainWindow::frameCount() const { return recording_ ? recording_->frameCount(
 
 bool MainWindow::openRecording(const QString& path, QString* error)
 {
-    return open(path, tofmpi::OpenOptions{}, error, false);
+    return open(path, tofmpi::OpenOptions{}, error, false, {});
 }
 
-bool MainWindow::openRecording(const QString& path, const tofmpi::OpenOptions& options, QString* error)
+bool MainWindow::openRecording(const QString& path, const tofmpi::OpenOptions& options,
+                               QString* error, const QString& projectPath)
 {
-    return open(path, options, error, false);
+    return open(path, options, error, false, projectPath);
 }
 
 void MainWindow::reportError(const QString& title, const QString& message, QString* error)
@@ -206,7 +355,7 @@ void MainWindow::reportError(const QString& title, const QString& message, QStri
 }
 
 bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, QString* error,
-                      bool keepView)
+                      bool keepView, const QString& projectPath)
 {
     std::unique_ptr<tofmpi::Recording> opened;
     QString message;
@@ -224,31 +373,94 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
         return false;
     }
 
-    const int keepFrame = keepView ? current_ : 0;
+    worker_->cancelAll();
+    saveProjectNow();
+    const bool sameFile = keepView && path == path_;
+    const int keepFrame = sameFile ? current_ : 0;
+    const QString keepProject = sameFile && project_ ? QString::fromStdString(project_->path()) : projectPath;
     options_ = options;
     recording_ = std::move(opened);
     frame_.reset();
+    shownResult_.reset();
+    cache_.clear();
     path_ = path;
     current_ = -1;
     setWindowTitle(tr("%1 \u2014 tofmpi studio").arg(QFileInfo(path).fileName()));
 
-    const auto& warnings = recording_->info().warnings;
-    if (warnings.empty()) {
+    QStringList notices;
+    for (const auto& w : recording_->info().warnings)
+        notices << QString::fromStdString(w);
+    if (!sameFile)
+        undo_->clear();
+    openProject(keepProject);
+    if (project_ && !project_->recordingCheck().matches && !project_->recordingCheck().message.empty())
+        notices << tr("Review project: %1").arg(QString::fromStdString(project_->recordingCheck().message));
+    if (!project_)
+        notices << projectError_;
+    else
+        notices << projectNote_;
+    notices.removeAll(QString());
+    if (notices.isEmpty()) {
         hideNotice();
         setStatusWarning(QString());
     } else {
-        QStringList lines;
-        for (const auto& w : warnings)
-            lines << QString::fromStdString(w);
-        showNotice(lines.join(QLatin1Char('\n')));
-        setStatusWarning(lines.join(QLatin1Char('\n')));
+        showNotice(notices.join(QLatin1Char('\n')));
+        setStatusWarning(notices.join(QLatin1Char('\n')));
     }
+    browser_->setProject(project_.get());
     updateControls();
     if (!keepView)
-        cloudView_->resetCamera();
-    showFrame(std::clamp(keepFrame, 0, recording_->frameCount() - 1));
+        cloudView()->resetCamera();
+    int start = keepFrame;
+    if (!sameFile && project_)
+        start = project_->currentFrame();
+    showFrame(std::clamp(start, 0, recording_->frameCount() - 1));
+    addRecentFile(QFileInfo(path).absoluteFilePath());
     Q_EMIT recordingOpened(path);
     return true;
+}
+
+QString MainWindow::projectPathFor(const QString& recordingPath, QString* note)
+{
+    const QString standard =
+        QString::fromStdString(tofmpi::ReviewProject::defaultPath(recordingPath.toStdString()));
+    const QFileInfo folder(QFileInfo(standard).absolutePath());
+    // A folder without any write permission bit (read-only media, shared data) keeps its
+    // recordings untouched even for root: the project then lives in the user's data folder.
+    const bool readOnly = !(folder.permissions() & (QFileDevice::WriteOwner | QFileDevice::WriteUser |
+                                                    QFileDevice::WriteGroup | QFileDevice::WriteOther));
+    if (QFileInfo::exists(standard) || !readOnly)
+        return standard;
+    const QString abs = QFileInfo(recordingPath).absoluteFilePath();
+    const QString tag = QString::fromLatin1(
+        QCryptographicHash::hash(abs.toUtf8(), QCryptographicHash::Sha1).toHex().left(10));
+    const QString dir = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                            .filePath(QStringLiteral("reviews"));
+    QDir().mkpath(dir);
+    const QString path = QDir(dir).filePath(
+        QStringLiteral("%1-%2.tofmpi.json").arg(QFileInfo(recordingPath).fileName(), tag));
+    if (note)
+        *note = tr("The recording's folder is read-only: the review project is kept in %1").arg(path);
+    return path;
+}
+
+void MainWindow::openProject(const QString& projectPath)
+{
+    project_.reset();
+    projectError_.clear();
+    projectNote_.clear();
+    try {
+        const QString path = projectPath.isEmpty() ? projectPathFor(path_, &projectNote_) : projectPath;
+        project_ = std::make_unique<tofmpi::ReviewProject>(tofmpi::ReviewProject::openOrCreate(
+            path_.toStdString(), recording_->frameCount(), tofmpi::GroundTruthParams{},
+            path.toStdString()));
+    } catch (const std::exception& e) {
+        // The file is left as it is; the recording is shown without review.
+        projectError_ =
+            tr("%1\nThe review project was not opened and is left untouched; decisions are "
+               "disabled. Move or repair the file, or open the recording with --project FILE.")
+                .arg(QString::fromStdString(e.what()));
+    }
 }
 
 bool MainWindow::applyCamera(const tofmpi::CameraModel& camera, bool saveSidecar, QString* error)
@@ -268,7 +480,7 @@ bool MainWindow::applyCamera(const tofmpi::CameraModel& camera, bool saveSidecar
     options.camera = camera;
     options.depthKind = camera.depthKind;
     options.cameraPreset.clear();
-    return open(path_, options, error, true);
+    return open(path_, options, error, true, {});
 }
 
 void MainWindow::editCamera()
@@ -283,12 +495,20 @@ void MainWindow::editCamera()
 
 void MainWindow::closeRecording()
 {
+    worker_->cancelAll();
+    saveProjectNow();
+    undo_->clear();
+    project_.reset();
+    browser_->setProject(nullptr);
     recording_.reset();
     frame_.reset();
+    shownResult_.reset();
+    cache_.clear();
     path_.clear();
     current_ = -1;
-    depthView_->clear();
-    cloudView_->clear();
+    depthPanel_->clear();
+    cloudView()->clear();
+    paramPanel_->clearResult();
     hideNotice();
     setStatusWarning(QString());
     setWindowTitle(tr("tofmpi studio"));
@@ -296,44 +516,22 @@ void MainWindow::closeRecording()
     updateStatus();
 }
 
-void MainWindow::showFrame(int index)
-{
-    if (!recording_)
-        return;
-    index = std::clamp(index, 0, recording_->frameCount() - 1);
-    if (index == current_ && frame_) {
-        updateControls();
-        return;
-    }
-    current_ = index;
-    updateControls();
-    try {
-        tofmpi::Frame frame = recording_->readFrame(index);
-        depthView_->setDepth(frame.depth);
-        try {
-            const tofmpi::PointCloud cloud = tofmpi::frameCloud(frame);
-            cloudView_->setCloud(cloud, frame.camera.depthKind, depthView_->range());
-        } catch (const std::exception& e) {
-            cloudView_->clear();
-            showNotice(tr("Frame %1: no 3D view: %2").arg(index).arg(QString::fromStdString(e.what())));
-        }
-        frame_ = std::move(frame);
-    } catch (const std::exception& e) {
-        const QString message = QString::fromStdString(e.what());
-        frame_.reset();
-        depthView_->clear();
-        cloudView_->clear();
-        showNotice(message);
-        setStatusWarning(message);
-    }
-    updateStatus();
-    Q_EMIT frameShown(index);
-}
-
 void MainWindow::nextFrame() { if (recording_) showFrame(std::min(current_ + 1, frameCount() - 1)); }
 void MainWindow::previousFrame() { if (recording_) showFrame(std::max(current_ - 1, 0)); }
 void MainWindow::firstFrame() { showFrame(0); }
 void MainWindow::lastFrame() { showFrame(frameCount() - 1); }
+
+void MainWindow::nextPending()
+{
+    if (!project_)
+        return;
+    const int next = project_->nextPending(current_);
+    if (next < 0) {
+        statusBar()->showMessage(tr("No pending frame left"), 4000);
+        return;
+    }
+    showFrame(next);
+}
 
 void MainWindow::updateControls()
 {
@@ -352,13 +550,21 @@ void MainWindow::updateControls()
     prevButton_->setEnabled(has && current_ > 0);
     nextButton_->setEnabled(has && current_ < n - 1);
     countLabel_->setText(has ? tr("of %1").arg(n) : QString());
-    if (infoAction_) {
-        infoAction_->setEnabled(has);
-        cameraAction_->setEnabled(has);
-        prevAction_->setEnabled(has);
-        nextAction_->setEnabled(has);
-        firstAction_->setEnabled(has);
-        lastAction_->setEnabled(has);
+    for (QAction* a : recordingActions_)
+        a->setEnabled(has);
+    for (QAction* a : reviewActions_)
+        a->setEnabled(has && project_);
+    paramPanel_->setEnabled(has);
+    if (project_ && current_ >= 0 && current_ < project_->frameCount()) {
+        const auto& f = project_->frame(current_);
+        statusBadge_->setText(statusDisplayName(f.status));
+        statusBadge_->setStyleSheet(QStringLiteral("QLabel { color: white; background: %1; "
+                                                   "border-radius: 3px; padding: 2px 6px; }")
+                                        .arg(statusColor(f.status).name()));
+        statusBadge_->setToolTip(QString::fromStdString(f.note));
+    } else {
+        statusBadge_->setText(has ? tr("no review") : QString());
+        statusBadge_->setStyleSheet(QString());
     }
 }
 
@@ -376,7 +582,8 @@ void MainWindow::updateStatus()
                                  QString::fromStdString(tofmpi::formatName(info.format)))
                             .arg(info.width)
                             .arg(info.height));
-    fileLabel_->setToolTip(path_);
+    fileLabel_->setToolTip(path_ + (project_ ? tr("\nreview: %1").arg(QString::fromStdString(project_->path()))
+                                             : QString()));
     frameLabel_->setText(tr("frame %1 of %2").arg(current_).arg(info.frames));
     const tofmpi::CameraModel& cam = frame_ ? frame_->camera : info.camera;
     QString source = QString::fromStdString(tofmpi::intrinsicsSourceName(cam.source));
@@ -466,17 +673,58 @@ void MainWindow::showRecordingInfo()
     connect(this, &QObject::destroyed, view, &QWidget::close);
 }
 
+QString MainWindow::shortcutsText() const
+{
+    QString html = tr("<h3>Keyboard</h3><table cellspacing='4'>");
+    for (QAction* a : actions()) {
+        if (a->shortcuts().isEmpty())
+            continue;
+        QStringList keys;
+        for (const QKeySequence& k : a->shortcuts())
+            keys << k.toString(QKeySequence::NativeText);
+        QString text = a->text();
+        text.remove(QLatin1Char('&'));
+        html += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                    .arg(keys.join(QStringLiteral(", ")).toHtmlEscaped(), text.toHtmlEscaped());
+    }
+    html += tr("</table><h3>Mouse</h3><table cellspacing='4'>"
+               "<tr><td><b>2D wheel</b></td><td>zoom around the cursor (both views)</td></tr>"
+               "<tr><td><b>2D drag</b></td><td>pan when zoomed; double click resets</td></tr>"
+               "<tr><td><b>2D hover</b></td><td>value readout; the pixel is marked in 3D</td></tr>"
+               "<tr><td><b>3D left drag</b></td><td>rotate; Shift or middle drag pans; wheel zooms</td></tr>"
+               "<tr><td><b>3D click</b></td><td>pick a point; it is marked in 2D</td></tr></table>");
+    return html;
+}
+
+void MainWindow::showShortcuts()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Keyboard shortcuts \u2014 tofmpi studio"));
+    auto* layout = new QVBoxLayout(&dialog);
+    auto* text = new QTextBrowser(&dialog);
+    text->setHtml(shortcutsText());
+    layout->addWidget(text);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    layout->addWidget(buttons);
+    dialog.resize(520, 640);
+    dialog.exec();
+}
+
+bool MainWindow::advanceAfterDecision() const { return advanceAction_->isChecked(); }
+void MainWindow::setAdvanceAfterDecision(bool on) { advanceAction_->setChecked(on); }
+
 void MainWindow::keyPressEvent(QKeyEvent* event)
 {
-    if (event->modifiers() == Qt::NoModifier || event->modifiers() == Qt::KeypadModifier) {
-        if (event->key() == Qt::Key_Right) {
-            nextFrame();
-            return event->accept();
-        }
-        if (event->key() == Qt::Key_Left) {
-            previousFrame();
-            return event->accept();
-        }
+    const QKeySequence pressed(event->keyCombination());
+    for (QAction* a : actions()) {
+        if (!a->isEnabled())
+            continue;
+        for (const QKeySequence& k : a->shortcuts())
+            if (k == pressed) {
+                a->trigger();
+                return event->accept();
+            }
     }
     QMainWindow::keyPressEvent(event);
 }
@@ -494,6 +742,66 @@ void MainWindow::dropEvent(QDropEvent* event)
         event->acceptProposedAction();
         openRecording(urls.front().toLocalFile());
     }
+}
+
+// ---- settings ------------------------------------------------------------------------------
+
+void MainWindow::addRecentFile(const QString& path)
+{
+    QSettings settings;
+    QStringList files = settings.value(kRecentKey).toStringList();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > kMaxRecent)
+        files.removeLast();
+    settings.setValue(kRecentKey, files);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    recentMenu_->clear();
+    const QStringList files = QSettings().value(kRecentKey).toStringList();
+    for (const QString& f : files) {
+        QAction* a = recentMenu_->addAction(QFileInfo(f).fileName());
+        a->setToolTip(f);
+        a->setData(f);
+        connect(a, &QAction::triggered, this, [this, f] { openRecording(f); });
+    }
+    if (files.isEmpty())
+        recentMenu_->addAction(tr("(none)"))->setEnabled(false);
+    recentMenu_->addSeparator();
+    connect(recentMenu_->addAction(tr("Clear the list")), &QAction::triggered, this, [this] {
+        QSettings().remove(kRecentKey);
+        updateRecentMenu();
+    });
+}
+
+void MainWindow::restoreLayout()
+{
+    QSettings settings;
+    if (settings.contains("window/geometry"))
+        restoreGeometry(settings.value("window/geometry").toByteArray());
+    if (settings.contains("window/state"))
+        restoreState(settings.value("window/state").toByteArray());
+    if (settings.contains("window/splitter"))
+        splitter_->restoreState(settings.value("window/splitter").toByteArray());
+}
+
+void MainWindow::saveLayout()
+{
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    settings.setValue("window/splitter", splitter_->saveState());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    worker_->cancelAll();
+    saveProjectNow();
+    saveLayout();
+    QMainWindow::closeEvent(event);
 }
 
 } // namespace tofmpi::gui

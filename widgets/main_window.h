@@ -1,56 +1,86 @@
 #pragma once
 /// @file main_window.h
-/// tofmpi-studio's main window: a recording opened through tofmpi::openRecording, a frame
-/// slider with spin box and previous / next buttons (Left / Right keys step too), the depth
-/// image (left) and its point cloud (right) in a splitter, and a status bar with the file,
-/// frame, intrinsics source, 3D render time and the depth under the cursor.
+/// tofmpi-studio's main window, the curator's review studio:
+///  - centre: the 2D panel (raw depth beside the ground truth or the difference image, with
+///    overlays) and the 3D panel (raw / ground-truth clouds, planes, inlier classes);
+///  - left dock: the frame browser (status per frame, filter, counts, next pending);
+///  - right dock: the ground-truth parameters with the live result;
+///  - bottom: the frame slider; status bar: file, frame, intrinsics, timings, hovered value.
+/// The ground truth is recomputed on a worker thread (GroundTruthWorker) whenever a parameter
+/// or the frame changes. Decisions (A accept, R reject, F flag, N note) and parameter edits go
+/// through a QUndoStack into the review project (tofmpi::ReviewProject), which saves each one
+/// at once. Recent files and the window layout are kept in QSettings.
 
+#include "review_commands.h"
+
+#include "groundtruth/groundtruth.h"
 #include "io/frame.h"
 #include "io/recording.h"
+#include "review/project.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QString>
 
+#include <chrono>
+#include <deque>
 #include <memory>
 #include <optional>
 
 class QAction;
 class QFrame;
 class QLabel;
+class QMenu;
 class QSlider;
 class QSpinBox;
 class QSplitter;
+class QTimer;
 class QToolButton;
+class QUndoStack;
 
 namespace tofmpi::gui {
 
+class CloudPanel;
 class CloudView;
+class DepthPanel;
 class DepthView;
+class FrameBrowser;
+class GroundTruthWorker;
+class ParameterPanel;
+struct GtOutcome;
 
-class MainWindow : public QMainWindow {
+class MainWindow : public QMainWindow, public ReviewTarget {
     Q_OBJECT
 public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    /// Opens a recording and shows its first frame. On failure the current recording (if any)
-    /// stays open, false is returned and the message (naming the file) goes to *error when
-    /// given, otherwise to a message box. Never throws.
+    /// Opens a recording and its review project (`projectPath`, default
+    /// `<recording>.tofmpi.json`, created when missing) and shows the frame where the review
+    /// left off. On failure the current recording (if any) stays open, false is returned and
+    /// the message (naming the file) goes to *error when given, otherwise to a message box. A
+    /// project that cannot be read is reported and left untouched; the recording is then
+    /// shown without review (decisions disabled). Never throws.
     bool openRecording(const QString& path, QString* error = nullptr);
     /// Same, with explicit open options (format, size, intrinsics, depth kind).
     bool openRecording(const QString& path, const tofmpi::OpenOptions& options,
-                       QString* error = nullptr);
+                       QString* error = nullptr, const QString& projectPath = {});
     /// Re-opens the current recording with user intrinsics (source User), keeping the frame
     /// and the 3D view; with `saveSidecar` also writes them as the recording's .camera.json.
-    /// False (message in *error or a message box) if saving or re-opening fails.
     bool applyCamera(const tofmpi::CameraModel& camera, bool saveSidecar, QString* error = nullptr);
-    /// The options the current recording was opened with.
     const tofmpi::OpenOptions& openOptions() const { return options_; }
-    /// Closes the recording and clears the views.
+    /// Saves the project and closes the recording.
     void closeRecording();
 
-    DepthView* depthView() const { return depthView_; }
-    CloudView* cloudView() const { return cloudView_; }
+    // Views and controls (also for the tests).
+    DepthPanel* depthPanel() const { return depthPanel_; }
+    DepthView* depthView() const;
+    CloudView* cloudView() const;
+    CloudPanel* cloudPanel() const { return cloudPanel_; }
+    ParameterPanel* parameterPanel() const { return paramPanel_; }
+    FrameBrowser* frameBrowser() const { return browser_; }
+    GroundTruthWorker* worker() const { return worker_; }
+    QUndoStack* undoStack() const { return undo_; }
     QSlider* frameSlider() const { return slider_; }
     QSpinBox* frameSpinBox() const { return spinBox_; }
     QSplitter* splitter() const { return splitter_; }
@@ -59,42 +89,82 @@ public:
     const tofmpi::Recording* recording() const { return recording_.get(); }
     QString recordingPath() const { return path_; }
     int frameCount() const;
-    /// Index of the frame shown, -1 without a recording.
     int currentFrame() const { return current_; }
-    /// The frame shown, or nullptr.
-    const tofmpi::Frame* frame() const { return frame_ ? &*frame_ : nullptr; }
-    /// Text of the non-modal notice (recording warnings, frame errors); empty when hidden.
+    const tofmpi::Frame* frame() const { return frame_.get(); }
+    /// The review project, or nullptr (no recording, or its project could not be read).
+    const tofmpi::ReviewProject* project() const { return project_.get(); }
+    /// The review project of a recording: `<recording>.tofmpi.json`, or, when that does not
+    /// exist and the recording's folder is read-only, a file in the user's data folder (named
+    /// after the recording and a hash of its path; *note then says so).
+    static QString projectPathFor(const QString& recordingPath, QString* note = nullptr);
+    /// Why the review project could not be opened (empty when it was).
+    QString projectError() const { return projectError_; }
+    /// The ground truth shown (of the current frame and parameters), or nullptr.
+    const tofmpi::GroundTruthResult* result() const { return shownResult_.get(); }
+    /// The parameters the current frame is previewed with.
+    const tofmpi::GroundTruthParams& previewParams() const { return previewParams_; }
+
+    /// Milliseconds from the last parameter change to both views showing its ground truth
+    /// (3D rendered), and from the last frame step to both views showing the new frame.
+    double lastPreviewLatencyMs() const { return previewLatencyMs_; }
+    double lastStepLatencyMs() const { return stepLatencyMs_; }
+
     QString noticeText() const;
-    /// Full text of the status bar's warning field (recording warnings, last error).
     QString statusWarning() const;
-    /// Text of the status bar's hovered-value field ("u, v: 1234 mm").
     QString hoverText() const;
+    /// The text of the keyboard help (all shortcuts of the window's actions).
+    QString shortcutsText() const;
+    /// Automatic step to the next frame after a decision (Review > Advance after decision).
+    bool advanceAfterDecision() const;
+    void setAdvanceAfterDecision(bool on);
+
+    // ReviewTarget
+    bool applyDecision(int frame, tofmpi::FrameStatus status, const std::string& note,
+                       const std::string& action) override;
+    bool applyParams(const std::vector<int>& frames,
+                     const std::optional<tofmpi::GroundTruthParams>& params,
+                     const std::string& action) override;
 
 public Q_SLOTS:
-    /// Reads frame `index` (clamped to the recording) and updates both views. Errors reading
-    /// the frame are shown in the notice and the status bar.
     void showFrame(int index);
     void nextFrame();
     void previousFrame();
     void firstFrame();
     void lastFrame();
-    /// File > Open recording...: asks for a file and opens it (errors in a message box).
+    void nextPending();
+    void accept();
+    void reject();
+    /// Flags the frame, asking for an optional note.
+    void flag();
+    /// Flags the frame with `note` (no dialog).
+    void flagWithNote(const QString& note);
+    /// Edits the note of the frame, keeping its status.
+    void editNote();
+    void copyFromPrevious();
+    void applyToFollowing();
+    void resetToDefaults();
     void chooseRecording();
-    /// File > Recording info: the recording described as JSON, in a non-modal window.
     void showRecordingInfo();
-    /// File > Camera intrinsics...: edit fx, fy, cx, cy, distortion and depth kind.
     void editCamera();
+    void showShortcuts();
     void showNotice(const QString& text);
     void hideNotice();
 
 Q_SIGNALS:
     void recordingOpened(const QString& path);
     void frameShown(int index);
+    /// The ground truth of the current frame is in both views (after the 3D render).
+    void groundTruthShown(int index, double latencyMs);
+    /// A frame step finished: both views show the new frame (after the 3D render).
+    void stepShown(int index, double latencyMs);
+    /// A decision or parameter edit was saved.
+    void projectSaved();
 
 protected:
+    void closeEvent(QCloseEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
-    /// Left / Right step frames even when a shortcut did not fire (no active window).
+    /// The window's shortcuts also when no shortcut fired (no active window).
     void keyPressEvent(QKeyEvent* event) override;
 
 private:
@@ -104,25 +174,62 @@ private:
     void updateStatus();
     void setStatusWarning(const QString& text);
     bool open(const QString& path, const tofmpi::OpenOptions& options, QString* error,
-              bool keepView);
+              bool keepView, const QString& projectPath);
+    void openProject(const QString& projectPath);
     void reportError(const QString& title, const QString& message, QString* error);
+    void decide(tofmpi::FrameStatus status, const QString& note, bool keepNote);
+    void pushParams(std::vector<int> frames, std::optional<tofmpi::GroundTruthParams> params,
+                    const std::string& action, const QString& text);
+    void requestPreview(const tofmpi::GroundTruthParams& params);
+    void onWorkerFinished(const GtOutcome& outcome);
+    void showResult(std::shared_ptr<const tofmpi::GroundTruthResult> result,
+                    std::chrono::steady_clock::time_point requested);
+    void showFailure(const QString& message);
+    void onRendered();
+    void scheduleProjectSave();
+    void saveProjectNow();
+    void addRecentFile(const QString& path);
+    void updateRecentMenu();
+    void restoreLayout();
+    void saveLayout();
 
     std::unique_ptr<tofmpi::Recording> recording_;
     tofmpi::OpenOptions options_;
-    std::optional<tofmpi::Frame> frame_;
+    std::shared_ptr<const tofmpi::Frame> frame_;
+    std::unique_ptr<tofmpi::ReviewProject> project_;
     QString path_;
+    QString projectError_, projectNote_;
     int current_ = -1;
 
-    DepthView* depthView_ = nullptr;
-    CloudView* cloudView_ = nullptr;
+    GroundTruthWorker* worker_ = nullptr;
+    tofmpi::GroundTruthParams previewParams_;
+    std::shared_ptr<const tofmpi::GroundTruthResult> shownResult_;
+    struct CacheEntry {
+        int frame;
+        QByteArray params;
+        std::shared_ptr<const tofmpi::GroundTruthResult> result;
+    };
+    std::deque<CacheEntry> cache_;
+    // Latency measurement: set when a change is made, read when the 3D view has rendered it.
+    std::optional<std::chrono::steady_clock::time_point> previewStart_, stepStart_;
+    bool previewDrawn_ = false, stepDrawn_ = false;
+    double previewLatencyMs_ = 0, stepLatencyMs_ = 0;
+
+    QUndoStack* undo_ = nullptr;
+    DepthPanel* depthPanel_ = nullptr;
+    CloudPanel* cloudPanel_ = nullptr;
+    ParameterPanel* paramPanel_ = nullptr;
+    FrameBrowser* browser_ = nullptr;
     QSplitter* splitter_ = nullptr;
     QSlider* slider_ = nullptr;
     QSpinBox* spinBox_ = nullptr;
     QLabel* countLabel_ = nullptr;
+    QLabel* statusBadge_ = nullptr;
     QToolButton* prevButton_ = nullptr;
     QToolButton* nextButton_ = nullptr;
     QFrame* notice_ = nullptr;
     QLabel* noticeLabel_ = nullptr;
+    QTimer* saveTimer_ = nullptr;
 
     QLabel* fileLabel_ = nullptr;
     QLabel* frameLabel_ = nullptr;
@@ -131,13 +238,10 @@ private:
     QLabel* hoverLabel_ = nullptr;
     QLabel* warningLabel_ = nullptr;
 
-    QAction* infoAction_ = nullptr;
-    QAction* cameraAction_ = nullptr;
-    QAction* prevAction_ = nullptr;
-    QAction* nextAction_ = nullptr;
-    QAction* firstAction_ = nullptr;
-    QAction* lastAction_ = nullptr;
-    QAction* resetViewAction_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QList<QAction*> recordingActions_; ///< enabled with a recording
+    QList<QAction*> reviewActions_;    ///< enabled with a project
+    QAction* advanceAction_ = nullptr;
 };
 
 } // namespace tofmpi::gui

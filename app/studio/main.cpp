@@ -30,19 +30,28 @@ namespace {
 const char* const kUsage =
     "Usage: tofmpi-studio [options] [FILE]\n"
     "\n"
-    "Shows a ToF recording: the colour-mapped depth image (left) and its point cloud (right).\n"
+    "The review studio: step through a ToF recording, tune the two-stage RANSAC ground truth\n"
+    "per frame while it updates live in 2D and 3D, and accept, reject or flag each frame.\n"
     "FILE is any recording that 'tofmpi info' opens (ToF SDK .bin, aditof-demo .bin, raw\n"
     "planes, PNG folders, PCD). Without FILE the synthetic sample recording is opened (made\n"
     "on first use if the build's copy is missing).\n"
     "\n"
+    "Decisions and parameters are saved at once, atomically, in the review project\n"
+    "FILE.tofmpi.json beside the recording (created on first use); reopening restores them\n"
+    "and the frame where the review left off.\n"
+    "\n"
     "Options:\n"
-    "  -h, --help       print this help and exit\n"
-    "  -v, --version    print the version and exit\n"
+    "  --project PROJECT  use this review project file instead of FILE.tofmpi.json\n"
+    "  -h, --help         print this help and exit\n"
+    "  -v, --version      print the version and exit\n"
     "  Qt's own options (-platform NAME, -display DISPLAY, -style NAME...) are accepted.\n"
     "\n"
-    "Keys: Left / Right previous / next frame, Home / End first / last frame,\n"
-    "Ctrl+O open, Ctrl+I recording info, Ctrl+R reset the 3D view, Ctrl+Q quit.\n"
-    "3D view: left drag rotates, Shift + left or middle drag pans, wheel or right drag zooms.\n"
+    "Keys: A accept, R reject, F flag (with a note), N note, Right / Left next / previous\n"
+    "frame, Shift+Right next pending, Ctrl+Z / Ctrl+Shift+Z undo / redo, P copy the previous\n"
+    "frame's parameters, T toggle raw / ground truth, D difference image, 1 2 3 overlays,\n"
+    "G 3D raw / ground truth / both, C colour by inlier class, F1 all shortcuts.\n"
+    "2D: wheel zooms, drag pans. 3D: left drag rotates, Shift + left or middle drag pans,\n"
+    "wheel or right drag zooms, click picks a point.\n"
     "\n"
     "The studio needs a display with OpenGL (X11; headless: xvfb-run -a tofmpi-studio).\n"
     "Exit status: 0 success, 1 unexpected error, 2 bad usage or no display,\n"
@@ -165,11 +174,21 @@ int main(int argc, char** argv)
     // Qt removed its own options; what is left is ours.
     QStringList args = QApplication::arguments();
     args.removeFirst();
-    QString file;
+    QString file, project;
     bool endOfOptions = false;
-    for (const QString& a : args) {
+    for (int i = 0; i < args.size(); ++i) {
+        const QString& a = args[i];
         if (!endOfOptions && a == QLatin1String("--")) {
             endOfOptions = true;
+            continue;
+        }
+        if (!endOfOptions && (a == QLatin1String("--project") || a.startsWith(QLatin1String("--project=")))) {
+            if (a.contains(QLatin1Char('=')))
+                project = a.section(QLatin1Char('='), 1);
+            else if (i + 1 < args.size())
+                project = args[++i];
+            if (project.isEmpty())
+                return usageError(QStringLiteral("--project needs a file name"));
             continue;
         }
         if (!endOfOptions && a.startsWith(QLatin1Char('-')) && a != QLatin1String("-"))
@@ -183,7 +202,7 @@ int main(int argc, char** argv)
         tofmpi::gui::MainWindow window;
         const QString path = file.isEmpty() ? samplePath() : file;
         QString error;
-        if (!window.openRecording(path, &error)) {
+        if (!window.openRecording(path, tofmpi::OpenOptions{}, &error, project)) {
             std::fprintf(stderr, "tofmpi-studio: %s\n", error.toLocal8Bit().constData());
             return 3;
         }

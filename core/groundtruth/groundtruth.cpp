@@ -84,8 +84,13 @@ std::string engineLibraryVersions()
     return os.str();
 }
 
-GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& p)
+GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& p,
+                                     const CancelCheck& cancelled)
 {
+    auto checkpoint = [&cancelled] {
+        if (cancelled && cancelled())
+            throw Cancelled();
+    };
     const auto t0 = std::chrono::steady_clock::now();
     p.validate();
     const std::string ctx = frameContext(frame);
@@ -104,6 +109,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         throwInputError(ctx, "has only " + std::to_string(pts.size()) + " valid points; at least " +
                                  std::to_string(need) + " are needed for a floor");
     r.noiseRelative = estimateRelativeNoise(frame.depth);
+    checkpoint();
 
     // Stage 1: the loose plane.
     // Plain mode refines each stage by least squares and recounts (as optimizeCoefficients);
@@ -116,6 +122,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         noPlane(ctx, "loose", p.looseThresholdM, p.looseAngleDeg, p, loose.inliers.size());
     r.loose = {loose.plane, loose.inliers.size(), loose.iterations, loose.plane.angleToAxisDeg(p.axis)};
     r.looseMask = maskOf(pts, loose.inliers);
+    checkpoint();
 
     // Robust mode: keep only loose inliers whose local surface faces like the floor (drops the
     // bottom of walls and the sides of boxes that the loose band reaches).
@@ -167,6 +174,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     }
     if (!tight.found || tight.inliers.size() < need)
         noPlane(ctx, "tight", p.tightThresholdM, p.tightAngleDeg, p, tight.inliers.size());
+    checkpoint();
     Plane floor = tight.plane;
     r.refinementPoints = tight.inliers.size();
     if (robust && r.noiseRelative > 0) {
@@ -192,6 +200,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         r.warnings.push_back(os.str());
     }
 
+    checkpoint();
     // The pixels to rectify.
     std::vector<std::uint32_t> floorPoints;
     if (robust) {

@@ -16,10 +16,20 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include <exception>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace tofmpi {
+
+/// Polled by computeGroundTruth between its stages; returning true abandons the run.
+using CancelCheck = std::function<bool()>;
+
+/// Thrown by computeGroundTruth when its CancelCheck asked it to stop (not an error).
+struct Cancelled : std::exception {
+    const char* what() const noexcept override { return "ground truth cancelled"; }
+};
 
 struct FittedPlane {
     Plane plane;              ///< normal towards the camera
@@ -56,8 +66,10 @@ struct GroundTruthResult {
 
 /// Makes the ground truth of one frame. Deterministic: same frame + same params = bit-identical
 /// result. Throws Error(Usage) for bad parameters and Error(InvalidInput) naming the frame for
-/// degenerate input (too few valid points, no plane within the angles).
-GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& params);
+/// degenerate input (too few valid points, no plane within the angles). `cancelled`, when set,
+/// is polled between the stages; when it returns true the run throws Cancelled.
+GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& params,
+                                     const CancelCheck& cancelled = {});
 
 /// Summary of a result as JSON (planes, inlier counts, statistics; no images).
 QJsonObject groundTruthSummary(const GroundTruthResult& result);

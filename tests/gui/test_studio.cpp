@@ -20,6 +20,7 @@
 #include <QSet>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -163,7 +164,11 @@ class TestStudio : public QObject {
     Q_OBJECT
 public:
     /// Called by QTEST_MAIN before the QApplication exists.
-    static void initMain() { QSurfaceFormat::setDefaultFormat(VtkViewWidget::vtkSurfaceFormat()); }
+    static void initMain()
+    {
+        QSurfaceFormat::setDefaultFormat(VtkViewWidget::vtkSurfaceFormat());
+        QStandardPaths::setTestModeEnabled(true); // QSettings of the tests stay apart
+    }
 
 private Q_SLOTS:
     void initTestCase();
@@ -465,7 +470,7 @@ void TestStudio::realAdsd3500Recording()
     QString error;
     QVERIFY2(w.openRecording(QString::fromStdString(
                                  tofmpi::test::sharedPath("data/adi/adsd3500_qmp_3frames.bin")),
-                             &error),
+                             {}, &error, tmp_.filePath(QStringLiteral("adsd3500.tofmpi.json"))),
              qPrintable(error));
     w.resize(1300, 700);
     w.show();

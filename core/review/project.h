@@ -1,0 +1,210 @@
+#pragma once
+/// @file project.h
+/// The review project of a recording: per-frame status (pending, accepted, rejected, flagged),
+/// ground-truth parameters, result summary, note, reviewer and time, plus an append-only
+/// history of every decision and parameter edit (the audit trail).
+///
+/// Stored as versioned JSON, by default `<recording>.tofmpi.json` beside the recording. Every
+/// mutation is written at once through a temporary file and a rename (writeFileAtomically):
+/// a program killed at any moment leaves either the previous or the new file, never a broken
+/// one, and a mutation that returned has been written. No GUI types: the studio and the CLI
+/// both use this class.
+///
+/// File layout (version 1):
+///   { "format": "tofmpi-review", "version": 1, "toolVersion": "...",
+///     "created": ISO time, "modified": ISO time,
+///     "recording": { "path": relative to the project's folder, "size": bytes,
+///                    "hash": hex, "hashMethod": "sha256" | "sha256-sampled" | "sha256-folder",
+///                    "frames": N },
+///     "defaults": { ground-truth parameters (paramsToJson) },
+///     "currentFrame": K,
+///     "frames": [ { "index", "status", "params" (absent: defaults), "seed", "summary",
+///                   "note", "reviewer", "timestamp", "toolVersion" }, ... ],
+///     "history": [ { "seq", "time", "reviewer", "action", "frames": [..], "from", "to",
+///                    "note", "params" }, ... ] }
+
+#include "groundtruth/params.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+class QJsonObject;
+
+namespace tofmpi {
+
+struct GroundTruthResult;
+
+enum class FrameStatus { Pending, Accepted, Rejected, Flagged };
+
+/// "pending", "accepted", "rejected", "flagged".
+std::string frameStatusName(FrameStatus s);
+/// Inverse of frameStatusName (case-insensitive); throws Error(InvalidInput) naming `context`.
+FrameStatus parseFrameStatus(const std::string& text, const std::string& context);
+
+/// Numbers of a ground-truth run kept with a frame's review (no images).
+struct ResultSummary {
+    bool valid = false;          ///< false: never computed, or the run failed (see error)
+    std::string error;           ///< message of a failed run
+    std::size_t validPoints = 0;
+    std::size_t looseInliers = 0, tightInliers = 0;
+    std::size_t floorPixels = 0, changedPixels = 0;
+    double floorRmsBeforeMm = 0, floorRmsAfterMm = 0;
+    double fillRate = 0;
+    double normalsAngleDeg = 0;
+    double ms = 0;
+};
+ResultSummary summarizeResult(const GroundTruthResult& result);
+/// A failed run: valid = false with the message.
+ResultSummary failedSummary(const std::string& error);
+QJsonObject summaryToJson(const ResultSummary& s);
+ResultSummary summaryFromJson(const QJsonObject& o, const std::string& context);
+
+struct FrameReview {
+    int index = 0;
+    FrameStatus status = FrameStatus::Pending;
+    std::optional<GroundTruthParams> params; ///< empty: the project's defaults
+    ResultSummary summary;
+    std::string note;
+    std::string reviewer;    ///< OS user who made the last decision or edit
+    std::string timestamp;   ///< ISO 8601 UTC of the last decision or edit; empty if untouched
+    std::string toolVersion; ///< tofmpi version of the last decision or edit
+};
+
+/// One entry of the audit trail. Actions: "accept", "reject", "flag", "reset" (back to
+/// pending), "params" (parameters set), "params-cleared" (back to the defaults), "undo:X" and
+/// "redo:X" for the undo / redo of X, "defaults".
+struct HistoryEvent {
+    std::int64_t seq = 0;
+    std::string time;
+    std::string reviewer;
+    std::string action;
+    std::vector<int> frames;
+    std::optional<FrameStatus> from, to; ///< decisions only
+    std::string note;
+    std::optional<GroundTruthParams> params; ///< parameter edits only (empty: cleared)
+};
+
+/// What a project says about its recording, and whether the file on disk still matches.
+struct RecordingCheck {
+    bool found = false;   ///< the recording exists where the project points
+    bool matches = false; ///< found, same size, same hash and same frame count
+    std::string message;  ///< empty when matches; otherwise what differs, naming the files
+};
+
+/// Counts per status.
+struct StatusCounts {
+    int pending = 0, accepted = 0, rejected = 0, flagged = 0;
+    int total() const { return pending + accepted + rejected + flagged; }
+};
+
+class ReviewProject {
+public:
+    static constexpr int kFormatVersion = 1;
+
+    /// `<recording>.tofmpi.json`.
+    static std::string defaultPath(const std::string& recordingPath);
+
+    /// Opens the project at `projectPath` (default: defaultPath(recordingPath)) when it exists,
+    /// otherwise creates one for the recording with `frameCount` pending frames and `defaults`
+    /// and writes it. An existing project must belong to the recording (same file name) or
+    /// Error(InvalidInput) is thrown; a changed recording (size, hash, frame count) is not an
+    /// error but reported by recordingCheck(). Throws Error(InvalidInput) naming the project
+    /// file for unreadable, corrupt or newer-version files (which are never overwritten), and
+    /// Error(Output) when a new project cannot be written.
+    static ReviewProject openOrCreate(const std::string& recordingPath, int frameCount,
+                                      const GroundTruthParams& defaults = {},
+                                      const std::string& projectPath = {});
+    /// Loads a project file; throws Error(InvalidInput) naming the file and the problem.
+    static ReviewProject load(const std::string& projectPath);
+
+    const std::string& path() const { return path_; }
+    /// Absolute path of the recording (resolved from the stored relative path).
+    std::string recordingPath() const;
+    const RecordingCheck& recordingCheck() const { return check_; }
+    /// Re-hashes the recording and updates recordingCheck(); `frameCount` < 0 skips the frame
+    /// count comparison.
+    const RecordingCheck& verifyRecording(int frameCount = -1);
+
+    int frameCount() const { return int(frames_.size()); }
+    const std::vector<FrameReview>& frames() const { return frames_; }
+    /// Throws Error(Usage) for an index outside the project.
+    const FrameReview& frame(int index) const;
+    const std::vector<HistoryEvent>& history() const { return history_; }
+    StatusCounts counts() const;
+    /// The first pending frame after `from` (wrapping around, so `from` itself comes last; `from`
+    /// may be -1), or -1 when none is pending.
+    int nextPending(int from) const;
+
+    const GroundTruthParams& defaults() const { return defaults_; }
+    /// The frame's own parameters or the defaults.
+    GroundTruthParams paramsFor(int index) const;
+
+    int currentFrame() const { return currentFrame_; }
+
+    // ---- Mutations. Each validates, appends to the history and saves before returning; on a
+    // failed save (Error(Output)) the project in memory is left as it was before the call.
+
+    /// Sets the status (and note) of one frame; `action` defaults to the status's verb
+    /// ("accept", "reject", "flag", "reset"); undo / redo pass "undo:accept" etc. The note
+    /// replaces the frame's note (empty clears it). The summary, when given, is stored with the
+    /// decision. Throws Error(Usage) for an index outside the project.
+    void setDecision(int index, FrameStatus status, const std::string& note = {},
+                     const ResultSummary* summary = nullptr, const std::string& action = {});
+    /// Sets (or, with an empty optional, clears back to the defaults) the parameters of the
+    /// given frames. Validates the parameters (Error(Usage)). Clearing with the default action
+    /// is recorded as "params-cleared".
+    void setParams(const std::vector<int>& indices, const std::optional<GroundTruthParams>& params,
+                   const std::string& action = "params");
+    /// New defaults (validated, Error(Usage)); recorded as "defaults" with no frames.
+    void setDefaults(const GroundTruthParams& params);
+
+    // ---- Cheap updates kept in memory until the next save() or mutation.
+    void setSummary(int index, const ResultSummary& summary);
+    void setCurrentFrame(int index);
+    bool dirty() const { return dirty_; }
+    /// Writes the project now (atomically); throws Error(Output).
+    void save();
+
+    QJsonObject toJson() const;
+
+private:
+    ReviewProject() = default;
+    void checkIndex(int index) const;
+    void append(HistoryEvent event);
+
+    std::string path_;
+    std::string recordingRelative_;
+    std::uint64_t recordingSize_ = 0;
+    std::string recordingHash_, hashMethod_;
+    int recordingFrames_ = 0;
+    std::string created_, modified_;
+    GroundTruthParams defaults_;
+    int currentFrame_ = 0;
+    std::vector<FrameReview> frames_;
+    std::vector<HistoryEvent> history_;
+    RecordingCheck check_;
+    bool dirty_ = false;
+};
+
+/// Hash of a recording as stored in projects: SHA-256 of the whole file up to 64 MiB;
+/// larger files hash their size and 16 evenly spaced 1 MiB blocks plus the last MiB
+/// ("sha256-sampled"). A folder recording (PNG images) hashes the name, size and hash of each
+/// of its files in name order, hidden files and *.tofmpi.json left out ("sha256-folder",
+/// size = their sum). Throws Error(InvalidInput)
+/// naming the file.
+struct FileHash {
+    std::uint64_t size = 0;
+    std::string hex;
+    std::string method;
+};
+FileHash hashRecordingFile(const std::string& path);
+
+/// The OS user name (USER, LOGNAME, or the password database), "unknown" if none.
+std::string currentReviewer();
+/// Now as ISO 8601 UTC with milliseconds.
+std::string isoTimestampNow();
+
+} // namespace tofmpi

@@ -1,0 +1,390 @@
+// MainWindow: the review itself - showing a frame, the live ground-truth preview on the worker
+// thread, decisions and parameter edits through the undo stack into the review project.
+
+#include "main_window.h"
+
+#include "cloud_view.h"
+#include "depth_view.h"
+#include "frame_browser.h"
+#include "gt_worker.h"
+#include "parameter_panel.h"
+#include "view_panels.h"
+
+#include "common/error.h"
+
+#include <QInputDialog>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUndoStack>
+
+#include <algorithm>
+#include <exception>
+
+namespace tofmpi::gui {
+
+namespace {
+constexpr std::size_t kCacheSize = 16;
+
+QByteArray paramsKey(const tofmpi::GroundTruthParams& p)
+{
+    return QJsonDocument(tofmpi::paramsToJson(p)).toJson(QJsonDocument::Compact);
+}
+
+double msSince(std::chrono::steady_clock::time_point t)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// Per-pixel PointClass labels of a result.
+cv::Mat classLabels(const tofmpi::GroundTruthResult& r)
+{
+    cv::Mat labels(r.depth.size(), CV_8UC1, cv::Scalar(kClassOther));
+    if (!r.looseMask.empty())
+        labels.setTo(kClassLoose, r.looseMask);
+    if (!r.floorMask.empty())
+        labels.setTo(kClassFloor, r.floorMask);
+    if (!r.tightMask.empty())
+        labels.setTo(kClassTight, r.tightMask);
+    return labels;
+}
+} // namespace
+
+void MainWindow::showFrame(int index)
+{
+    if (!recording_)
+        return;
+    index = std::clamp(index, 0, recording_->frameCount() - 1);
+    if (index == current_ && frame_) {
+        updateControls();
+        return;
+    }
+    stepStart_ = std::chrono::steady_clock::now();
+    stepDrawn_ = false;
+    current_ = index;
+    shownResult_.reset();
+    updateControls();
+    browser_->setCurrentFrame(index);
+    if (project_ && index < project_->frameCount()) {
+        project_->setCurrentFrame(index);
+        scheduleProjectSave();
+    }
+    try {
+        auto frame = std::make_shared<const tofmpi::Frame>(recording_->readFrame(index));
+        depthPanel_->setRaw(frame->depth);
+        try {
+            const tofmpi::PointCloud cloud = tofmpi::frameCloud(*frame);
+            cloudView()->setCloud(cloud, frame->camera.depthKind, depthView()->range());
+        } catch (const std::exception& e) {
+            cloudView()->clear();
+            showNotice(tr("Frame %1: no 3D view: %2").arg(index).arg(QString::fromStdString(e.what())));
+        }
+        frame_ = std::move(frame);
+        stepDrawn_ = true;
+        const bool reviewed = project_ && index < project_->frameCount();
+        const tofmpi::GroundTruthParams params = reviewed ? project_->paramsFor(index) : previewParams_;
+        paramPanel_->setParams(params, reviewed && project_->frame(index).params.has_value());
+        requestPreview(params);
+    } catch (const std::exception& e) {
+        const QString message = QString::fromStdString(e.what());
+        frame_.reset();
+        worker_->cancelAll();
+        depthPanel_->clear();
+        cloudView()->clear();
+        paramPanel_->clearResult();
+        showNotice(message);
+        setStatusWarning(message);
+        stepStart_.reset();
+    }
+    updateStatus();
+    Q_EMIT frameShown(index);
+}
+
+void MainWindow::requestPreview(const tofmpi::GroundTruthParams& params)
+{
+    previewParams_ = params;
+    previewStart_ = std::chrono::steady_clock::now();
+    previewDrawn_ = false;
+    if (!frame_)
+        return;
+    const QByteArray key = paramsKey(params);
+    for (const CacheEntry& e : cache_)
+        if (e.frame == current_ && e.params == key) {
+            worker_->cancelAll();
+            showResult(e.result, *previewStart_);
+            return;
+        }
+    worker_->request(current_, frame_, params);
+}
+
+void MainWindow::onWorkerFinished(const GtOutcome& outcome)
+{
+    if (outcome.result) {
+        cache_.push_front({outcome.frameIndex, paramsKey(outcome.params), outcome.result});
+        if (cache_.size() > kCacheSize)
+            cache_.pop_back();
+    }
+    if (outcome.frameIndex != current_ || paramsKey(outcome.params) != paramsKey(previewParams_))
+        return; // a frame or parameters no longer shown
+    if (outcome.result)
+        showResult(outcome.result, outcome.requested);
+    else
+        showFailure(outcome.error);
+}
+
+void MainWindow::showResult(std::shared_ptr<const tofmpi::GroundTruthResult> result,
+                            std::chrono::steady_clock::time_point)
+{
+    shownResult_ = std::move(result);
+    const tofmpi::GroundTruthResult& r = *shownResult_;
+    depthPanel_->setResult(r);
+    try {
+        cv::Mat gt;
+        r.depth.convertTo(gt, CV_32FC1);
+        const tofmpi::PointCloud cloud = tofmpi::depthToCloud(gt, frame_->camera);
+        const cv::Mat labels = classLabels(r);
+        std::vector<PlanePatch> planes;
+        planes.push_back(planePatch(r.loose.plane, cloud, r.looseMask, QColor(255, 160, 40)));
+        planes.push_back(planePatch(r.tight.plane, cloud, r.floorMask, QColor(80, 220, 80)));
+        cloudView()->setGroundTruth(cloud, labels, planes);
+    } catch (const std::exception& e) {
+        cloudView()->clearGroundTruth();
+        showNotice(tr("Frame %1: no ground-truth cloud: %2").arg(current_).arg(QString::fromStdString(e.what())));
+    }
+    const tofmpi::ResultSummary summary = tofmpi::summarizeResult(r);
+    if (project_ && current_ < project_->frameCount()) {
+        project_->setSummary(current_, summary);
+        browser_->refresh(current_);
+        scheduleProjectSave();
+    }
+    paramPanel_->setResult(summary, previewLatencyMs_);
+    if (!r.warnings.empty()) {
+        QStringList lines;
+        for (const auto& w : r.warnings)
+            lines << QString::fromStdString(w);
+        statusBar()->showMessage(tr("Frame %1: %2").arg(current_).arg(lines.join(QStringLiteral("; "))), 8000);
+    }
+    previewDrawn_ = true;
+}
+
+void MainWindow::showFailure(const QString& message)
+{
+    shownResult_.reset();
+    depthPanel_->clearResult();
+    cloudView()->clearGroundTruth();
+    const tofmpi::ResultSummary summary = tofmpi::failedSummary(message.toStdString());
+    if (project_ && current_ < project_->frameCount()) {
+        project_->setSummary(current_, summary);
+        browser_->refresh(current_);
+    }
+    paramPanel_->setResult(summary, 0);
+    previewDrawn_ = true;
+}
+
+void MainWindow::onRendered()
+{
+    if (stepStart_ && stepDrawn_) {
+        stepLatencyMs_ = msSince(*stepStart_);
+        stepStart_.reset();
+        Q_EMIT stepShown(current_, stepLatencyMs_);
+    }
+    if (previewStart_ && previewDrawn_) {
+        previewLatencyMs_ = msSince(*previewStart_);
+        previewStart_.reset();
+        if (shownResult_)
+            paramPanel_->setResult(tofmpi::summarizeResult(*shownResult_), previewLatencyMs_);
+        Q_EMIT groundTruthShown(current_, previewLatencyMs_);
+    }
+}
+
+// ---- decisions -----------------------------------------------------------------------------
+
+void MainWindow::accept() { decide(tofmpi::FrameStatus::Accepted, {}, true); }
+void MainWindow::reject() { decide(tofmpi::FrameStatus::Rejected, {}, true); }
+
+void MainWindow::flag()
+{
+    if (!project_ || current_ < 0 || current_ >= project_->frameCount())
+        return;
+    bool ok = false;
+    const QString note = QInputDialog::getText(
+        this, tr("Flag frame %1").arg(current_), tr("Note (optional):"), QLineEdit::Normal,
+        QString::fromStdString(project_->frame(current_).note), &ok);
+    if (ok)
+        flagWithNote(note);
+}
+
+void MainWindow::flagWithNote(const QString& note) { decide(tofmpi::FrameStatus::Flagged, note, false); }
+
+void MainWindow::editNote()
+{
+    if (!project_ || current_ < 0 || current_ >= project_->frameCount())
+        return;
+    const tofmpi::FrameReview& f = project_->frame(current_);
+    bool ok = false;
+    const QString note = QInputDialog::getText(this, tr("Note of frame %1").arg(current_),
+                                               tr("Note:"), QLineEdit::Normal,
+                                               QString::fromStdString(f.note), &ok);
+    if (!ok || note.toStdString() == f.note)
+        return;
+    undo_->push(new DecisionCommand(this, current_, f.status, f.note, f.status, note.toStdString(), "note"));
+}
+
+void MainWindow::decide(tofmpi::FrameStatus status, const QString& note, bool keepNote)
+{
+    if (!project_ || current_ < 0 || current_ >= project_->frameCount())
+        return;
+    const tofmpi::FrameReview& f = project_->frame(current_);
+    const std::string newNote = keepNote ? f.note : note.toStdString();
+    const std::string action = status == tofmpi::FrameStatus::Accepted   ? "accept"
+                               : status == tofmpi::FrameStatus::Rejected ? "reject"
+                               : status == tofmpi::FrameStatus::Flagged  ? "flag"
+                                                                         : "reset";
+    auto* command = new DecisionCommand(this, current_, f.status, f.note, status, newNote, action);
+    undo_->push(command); // runs redo(): saved, or dropped when the save failed
+    const int decided = current_;
+    if (undo_->count() > 0 && undo_->command(undo_->index() - 1) == command && advanceAfterDecision() &&
+        decided < frameCount() - 1)
+        showFrame(decided + 1);
+}
+
+bool MainWindow::applyDecision(int frame, tofmpi::FrameStatus status, const std::string& note,
+                               const std::string& action)
+{
+    if (!project_)
+        return false;
+    try {
+        std::optional<tofmpi::ResultSummary> summary;
+        if (frame == current_ && shownResult_)
+            summary = tofmpi::summarizeResult(*shownResult_);
+        project_->setDecision(frame, status, note, summary ? &*summary : nullptr, action);
+    } catch (const std::exception& e) {
+        const QString message = tr("The decision was not saved: %1").arg(QString::fromStdString(e.what()));
+        showNotice(message);
+        setStatusWarning(message);
+        return false;
+    }
+    browser_->refresh(frame);
+    statusBar()->showMessage(tr("Frame %1: %2 (saved)").arg(frame).arg(QString::fromStdString(action)), 3000);
+    if (frame != current_)
+        showFrame(frame); // undo / redo of another frame's decision: show it
+    updateControls();
+    Q_EMIT projectSaved();
+    return true;
+}
+
+// ---- parameters ----------------------------------------------------------------------------
+
+void MainWindow::pushParams(std::vector<int> frames, std::optional<tofmpi::GroundTruthParams> params,
+                            const std::string& action, const QString& text)
+{
+    if (!project_ || frames.empty())
+        return;
+    std::vector<std::optional<tofmpi::GroundTruthParams>> before;
+    bool changes = false;
+    const QByteArray after = params ? paramsKey(*params) : QByteArray();
+    for (int f : frames) {
+        const auto& own = project_->frame(f).params;
+        before.push_back(own);
+        changes = changes || (own ? paramsKey(*own) : QByteArray()) != after;
+    }
+    if (!changes)
+        return;
+    if (params) {
+        try {
+            params->validate();
+        } catch (const std::exception& e) {
+            showNotice(tr("Parameters not applied: %1").arg(QString::fromStdString(e.what())));
+            return;
+        }
+    }
+    undo_->push(new ParamsCommand(this, std::move(frames), std::move(before), std::move(params), action, text));
+}
+
+bool MainWindow::applyParams(const std::vector<int>& frames,
+                             const std::optional<tofmpi::GroundTruthParams>& params,
+                             const std::string& action)
+{
+    if (!project_)
+        return false;
+    try {
+        project_->setParams(frames, params, action);
+    } catch (const std::exception& e) {
+        const QString message = tr("The parameters were not saved: %1").arg(QString::fromStdString(e.what()));
+        showNotice(message);
+        setStatusWarning(message);
+        return false;
+    }
+    for (int f : frames)
+        browser_->refresh(f);
+    if (std::find(frames.begin(), frames.end(), current_) != frames.end()) {
+        const tofmpi::GroundTruthParams p = project_->paramsFor(current_);
+        paramPanel_->setParams(p, project_->frame(current_).params.has_value());
+        if (paramsKey(p) != paramsKey(previewParams_))
+            requestPreview(p);
+    } else if (frames.size() == 1) {
+        showFrame(frames.front()); // undo / redo of another frame's edit: show it
+    }
+    Q_EMIT projectSaved();
+    return true;
+}
+
+void MainWindow::copyFromPrevious()
+{
+    if (!project_ || current_ <= 0 || current_ >= project_->frameCount())
+        return;
+    pushParams({current_}, project_->frame(current_ - 1).params, "copy-previous",
+               tr("Copy the parameters of frame %1 to frame %2").arg(current_ - 1).arg(current_));
+}
+
+void MainWindow::applyToFollowing()
+{
+    if (!project_ || current_ < 0)
+        return;
+    std::vector<int> frames{current_};
+    int kept = 0;
+    for (int f = current_ + 1; f < project_->frameCount(); ++f) {
+        if (project_->frame(f).status == tofmpi::FrameStatus::Pending)
+            frames.push_back(f);
+        else
+            ++kept;
+    }
+    pushParams(frames, paramPanel_->params(), "apply-following",
+               tr("Apply the parameters of frame %1 to %2 following frames").arg(current_).arg(frames.size() - 1));
+    statusBar()->showMessage(tr("Parameters applied to %1 following pending frames; %2 decided frames kept")
+                                 .arg(frames.size() - 1)
+                                 .arg(kept),
+                             6000);
+}
+
+void MainWindow::resetToDefaults()
+{
+    if (!project_ || current_ < 0 || current_ >= project_->frameCount())
+        return;
+    pushParams({current_}, std::nullopt, "params-cleared",
+               tr("Use the default parameters for frame %1").arg(current_));
+}
+
+// ---- saving --------------------------------------------------------------------------------
+
+void MainWindow::scheduleProjectSave()
+{
+    if (project_ && project_->dirty())
+        saveTimer_->start();
+}
+
+void MainWindow::saveProjectNow()
+{
+    saveTimer_->stop();
+    if (!project_ || !project_->dirty())
+        return;
+    try {
+        project_->save();
+    } catch (const std::exception& e) {
+        setStatusWarning(tr("The review position was not saved: %1").arg(QString::fromStdString(e.what())));
+    }
+}
+
+} // namespace tofmpi::gui

@@ -1,0 +1,350 @@
+#include "parameter_panel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tofmpi::gui {
+
+/// A slider and a spin box showing one value; the slider is linear or logarithmic.
+class SliderSpin : public QWidget {
+    Q_OBJECT
+public:
+    SliderSpin(double min, double max, double step, int decimals, const QString& suffix, bool log,
+               QWidget* parent)
+        : QWidget(parent), min_(min), max_(max), log_(log)
+    {
+        auto* row = new QHBoxLayout(this);
+        row->setContentsMargins(0, 0, 0, 0);
+        slider_ = new QSlider(Qt::Horizontal, this);
+        slider_->setRange(0, kSteps);
+        slider_->setPageStep(kSteps / 20);
+        spin_ = new QDoubleSpinBox(this);
+        spin_->setRange(min, max);
+        spin_->setSingleStep(step);
+        spin_->setDecimals(decimals);
+        spin_->setSuffix(suffix);
+        spin_->setKeyboardTracking(false);
+        spin_->setMinimumWidth(92);
+        row->addWidget(slider_, 1);
+        row->addWidget(spin_);
+        connect(slider_, &QSlider::valueChanged, this, [this](int s) {
+            if (updating_)
+                return;
+            setSpin(fromSlider(s));
+            Q_EMIT valueChanged(spin_->value(), !slider_->isSliderDown());
+        });
+        connect(slider_, &QSlider::sliderReleased, this,
+                [this] { Q_EMIT valueChanged(spin_->value(), true); });
+        connect(spin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) {
+            if (updating_)
+                return;
+            setSliderFor(v);
+            Q_EMIT valueChanged(v, true);
+        });
+    }
+    double value() const { return spin_->value(); }
+    void setValue(double v)
+    {
+        setSpin(v);
+        setSliderFor(v);
+    }
+    QSlider* slider() const { return slider_; }
+    QDoubleSpinBox* spin() const { return spin_; }
+
+Q_SIGNALS:
+    void valueChanged(double value, bool finished);
+
+private:
+    static constexpr int kSteps = 1000;
+    double fromSlider(int s) const
+    {
+        const double t = double(s) / kSteps;
+        return log_ ? min_ * std::exp(t * std::log(max_ / min_)) : min_ + t * (max_ - min_);
+    }
+    int toSlider(double v) const
+    {
+        v = std::clamp(v, min_, max_);
+        const double t = log_ ? std::log(v / min_) / std::log(max_ / min_) : (v - min_) / (max_ - min_);
+        return int(std::lround(t * kSteps));
+    }
+    void setSpin(double v)
+    {
+        updating_ = true;
+        spin_->setValue(v);
+        updating_ = false;
+    }
+    void setSliderFor(double v)
+    {
+        updating_ = true;
+        slider_->setValue(toSlider(v));
+        updating_ = false;
+    }
+    QSlider* slider_ = nullptr;
+    QDoubleSpinBox* spin_ = nullptr;
+    double min_, max_;
+    bool log_;
+    bool updating_ = false;
+};
+
+ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+
+    auto* fitBox = new QGroupBox(tr("Ground-truth parameters"), this);
+    auto* form = new QFormLayout(fitBox);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    preset_ = new QComboBox(fitBox);
+    for (const auto& name : tofmpi::groundTruthPresetNames())
+        preset_->addItem(QString::fromStdString(name));
+    preset_->addItem(tr("custom"));
+    preset_->setToolTip(tr("paper: the paper's numbers (cm) with the robust engine; reference: "
+                           "what the public reference code runs. The camera pitch is kept."));
+    mode_ = new QComboBox(fitBox);
+    for (const auto m : {tofmpi::GtMode::Robust, tofmpi::GtMode::Plain, tofmpi::GtMode::Reference})
+        mode_->addItem(QString::fromStdString(tofmpi::gtModeName(m)), int(m));
+    mode_->setToolTip(tr("robust: MPI-aware refinement; plain: the method as the paper writes "
+                         "it; reference: PCL, as the reference code"));
+    const QString mm = tr(" mm"), deg = tr(" \u00b0");
+    looseThreshold_ = new SliderSpin(0.5, 1000, 0.5, 1, mm, true, fitBox);
+    looseAngle_ = new SliderSpin(0.5, 89.5, 0.5, 1, deg, false, fitBox);
+    tightThreshold_ = new SliderSpin(0.5, 1000, 0.5, 1, mm, true, fitBox);
+    tightAngle_ = new SliderSpin(0.5, 89.5, 0.5, 1, deg, false, fitBox);
+    looseThreshold_->setToolTip(tr("Stage 1: points within this distance of the loose plane"));
+    tightThreshold_->setToolTip(tr("Stage 2: points within this distance of the tight plane"));
+    looseAngle_->setToolTip(tr("Stage 1: the plane normal within this angle of the floor axis"));
+    tightAngle_->setToolTip(tr("Stage 2: the plane normal within this angle of the floor axis"));
+    pitch_ = new QDoubleSpinBox(fitBox);
+    pitch_->setRange(-85, 85);
+    pitch_->setDecimals(1);
+    pitch_->setSingleStep(1);
+    pitch_->setSuffix(deg);
+    pitch_->setKeyboardTracking(false);
+    pitch_->setToolTip(tr("Camera pitch, down positive: sets the expected floor normal"));
+    iterations_ = new QSpinBox(fitBox);
+    iterations_->setRange(1, 1000000);
+    iterations_->setSingleStep(100);
+    iterations_->setKeyboardTracking(false);
+    seed_ = new QSpinBox(fitBox);
+    seed_->setRange(0, std::numeric_limits<int>::max());
+    seed_->setKeyboardTracking(false);
+    form->addRow(tr("Preset"), preset_);
+    form->addRow(tr("Mode"), mode_);
+    form->addRow(tr("Loose threshold"), looseThreshold_);
+    form->addRow(tr("Loose angle"), looseAngle_);
+    form->addRow(tr("Tight threshold"), tightThreshold_);
+    form->addRow(tr("Tight angle"), tightAngle_);
+    form->addRow(tr("Camera pitch"), pitch_);
+    form->addRow(tr("Iterations"), iterations_);
+    form->addRow(tr("Seed"), seed_);
+    ownLabel_ = new QLabel(fitBox);
+    ownLabel_->setStyleSheet(QStringLiteral("color: #888;"));
+    form->addRow(ownLabel_);
+    layout->addWidget(fitBox);
+
+    auto* buttons = new QGridLayout;
+    auto* copyPrev = new QPushButton(tr("Copy from previous"), this);
+    copyPrev->setToolTip(tr("Use the parameters of the previous frame (P)"));
+    auto* applyNext = new QPushButton(tr("Apply to following"), this);
+    applyNext->setToolTip(tr("Give the following frames these parameters"));
+    auto* defaults = new QPushButton(tr("Use defaults"), this);
+    defaults->setToolTip(tr("Forget this frame's own parameters"));
+    buttons->addWidget(copyPrev, 0, 0);
+    buttons->addWidget(applyNext, 0, 1);
+    buttons->addWidget(defaults, 1, 0);
+    layout->addLayout(buttons);
+    connect(copyPrev, &QPushButton::clicked, this, &ParameterPanel::copyFromPreviousRequested);
+    connect(applyNext, &QPushButton::clicked, this, &ParameterPanel::applyToFollowingRequested);
+    connect(defaults, &QPushButton::clicked, this, &ParameterPanel::resetToDefaultsRequested);
+
+    auto* resultBox = new QGroupBox(tr("Result"), this);
+    auto* resultLayout = new QVBoxLayout(resultBox);
+    auto* busyRow = new QHBoxLayout;
+    busyBar_ = new QProgressBar(resultBox);
+    busyBar_->setRange(0, 1);
+    busyBar_->setValue(1);
+    busyBar_->setTextVisible(false);
+    busyBar_->setMaximumHeight(10);
+    busyLabel_ = new QLabel(tr("idle"), resultBox);
+    busyRow->addWidget(busyBar_, 1);
+    busyRow->addWidget(busyLabel_);
+    resultLayout->addLayout(busyRow);
+    result_ = new QLabel(resultBox);
+    result_->setTextFormat(Qt::RichText);
+    result_->setWordWrap(true);
+    result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    result_->setMinimumHeight(130);
+    result_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    resultLayout->addWidget(result_);
+    layout->addWidget(resultBox);
+    layout->addStretch(1);
+
+    for (SliderSpin* s : {looseThreshold_, looseAngle_, tightThreshold_, tightAngle_})
+        connect(s, &SliderSpin::valueChanged, this, [this](double, bool finished) { changed(finished); });
+    connect(pitch_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { changed(true); });
+    connect(iterations_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { changed(true); });
+    connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { changed(true); });
+    connect(mode_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { changed(true); });
+    connect(preset_, qOverload<int>(&QComboBox::activated), this, &ParameterPanel::applyPreset);
+    setParams(tofmpi::GroundTruthParams{}, false);
+    clearResult();
+}
+
+QDoubleSpinBox* ParameterPanel::looseThresholdSpin() const { return looseThreshold_->spin(); }
+QSlider* ParameterPanel::looseThresholdSlider() const { return looseThreshold_->slider(); }
+QDoubleSpinBox* ParameterPanel::tightThresholdSpin() const { return tightThreshold_->spin(); }
+QSlider* ParameterPanel::tightThresholdSlider() const { return tightThreshold_->slider(); }
+QDoubleSpinBox* ParameterPanel::looseAngleSpin() const { return looseAngle_->spin(); }
+QDoubleSpinBox* ParameterPanel::tightAngleSpin() const { return tightAngle_->spin(); }
+
+double ParameterPanel::pitchOfAxis(const Eigen::Vector3d& axis)
+{
+    Eigen::Vector3d a = axis.normalized();
+    if (a.y() > 0)
+        a = -a;
+    return std::atan2(-a.z(), -a.y()) * 180.0 / M_PI;
+}
+
+namespace {
+/// The preset whose thresholds, angles, iterations and mode equal p's, or -1.
+int matchingPreset(const tofmpi::GroundTruthParams& p)
+{
+    const auto names = tofmpi::groundTruthPresetNames();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const auto q = tofmpi::groundTruthPreset(names[i]);
+        auto same = [](double a, double b) { return std::abs(a - b) < 1e-9; };
+        if (same(p.looseThresholdM, q.looseThresholdM) && same(p.tightThresholdM, q.tightThresholdM) &&
+            same(p.looseAngleDeg, q.looseAngleDeg) && same(p.tightAngleDeg, q.tightAngleDeg) &&
+            p.maxIterations == q.maxIterations && p.mode == q.mode &&
+            p.tightOnLooseInliers == q.tightOnLooseInliers && p.projection == q.projection)
+            return int(i);
+    }
+    return -1;
+}
+} // namespace
+
+void ParameterPanel::setParams(const tofmpi::GroundTruthParams& p, bool own)
+{
+    updating_ = true;
+    shown_ = p;
+    const QSignalBlocker b1(pitch_), b2(iterations_), b3(seed_), b4(mode_);
+    looseThreshold_->setValue(p.looseThresholdM * 1000.0);
+    looseAngle_->setValue(p.looseAngleDeg);
+    tightThreshold_->setValue(p.tightThresholdM * 1000.0);
+    tightAngle_->setValue(p.tightAngleDeg);
+    pitch_->setValue(pitchOfAxis(p.axis));
+    iterations_->setValue(std::clamp(p.maxIterations, 1, 1000000));
+    seed_->setValue(int(std::min<std::uint64_t>(p.seed, std::uint64_t(std::numeric_limits<int>::max()))));
+    mode_->setCurrentIndex(mode_->findData(int(p.mode)));
+    const int preset = matchingPreset(p);
+    preset_->setCurrentIndex(preset >= 0 ? preset : preset_->count() - 1);
+    ownLabel_->setText(own ? tr("This frame has its own parameters.")
+                           : tr("This frame uses the project's defaults."));
+    updating_ = false;
+}
+
+tofmpi::GroundTruthParams ParameterPanel::params() const
+{
+    tofmpi::GroundTruthParams p = shown_;
+    p.looseThresholdM = looseThreshold_->value() / 1000.0;
+    p.looseAngleDeg = looseAngle_->value();
+    p.tightThresholdM = tightThreshold_->value() / 1000.0;
+    p.tightAngleDeg = tightAngle_->value();
+    // Keep the exact axis unless the pitch was edited (the spin box rounds to 0.1 deg).
+    if (std::abs(pitchOfAxis(shown_.axis) - pitch_->value()) > 0.049)
+        p.axis = tofmpi::axisFromPitch(pitch_->value());
+    p.maxIterations = iterations_->value();
+    if (std::uint64_t(seed_->value()) != std::min<std::uint64_t>(shown_.seed, std::uint64_t(std::numeric_limits<int>::max())))
+        p.seed = std::uint64_t(seed_->value());
+    p.mode = tofmpi::GtMode(mode_->currentData().toInt());
+    if (p.mode != shown_.mode) {
+        // The reference mode runs both stages on the full cloud and projects orthogonally.
+        p.tightOnLooseInliers = p.mode != tofmpi::GtMode::Reference;
+        p.projection = p.mode == tofmpi::GtMode::Reference ? tofmpi::ProjectionMode::OrthogonalTruncating
+                                                           : tofmpi::ProjectionMode::Ray;
+    }
+    return p;
+}
+
+void ParameterPanel::changed(bool finished)
+{
+    if (updating_)
+        return;
+    const tofmpi::GroundTruthParams p = params();
+    {
+        const int preset = matchingPreset(p);
+        const QSignalBlocker block(preset_);
+        preset_->setCurrentIndex(preset >= 0 ? preset : preset_->count() - 1);
+    }
+    Q_EMIT previewRequested(p);
+    if (finished)
+        Q_EMIT editFinished(p);
+}
+
+void ParameterPanel::applyPreset(int index)
+{
+    const auto names = tofmpi::groundTruthPresetNames();
+    if (index < 0 || index >= int(names.size()))
+        return;
+    tofmpi::GroundTruthParams p = tofmpi::groundTruthPreset(names[std::size_t(index)]);
+    const tofmpi::GroundTruthParams current = params();
+    p.axis = current.axis; // the rig's pitch is not part of a preset
+    p.seed = current.seed;
+    setParams(p, true);
+    Q_EMIT previewRequested(p);
+    Q_EMIT editFinished(p);
+}
+
+void ParameterPanel::setResult(const tofmpi::ResultSummary& s, double latencyMs)
+{
+    if (!s.valid) {
+        result_->setText(tr("<span style='color:#c0392b'><b>No ground truth:</b> %1</span>")
+                             .arg(QString::fromStdString(s.error).toHtmlEscaped()));
+        return;
+    }
+    const QString row = QStringLiteral("<tr><td>%1</td><td align='right'>&nbsp;%2</td></tr>");
+    QString html = QStringLiteral("<table>");
+    html += row.arg(tr("Loose inliers"), QString::number(qulonglong(s.looseInliers)));
+    html += row.arg(tr("Tight inliers"), QString::number(qulonglong(s.tightInliers)));
+    html += row.arg(tr("Floor pixels"), QString::number(qulonglong(s.floorPixels)));
+    html += row.arg(tr("Changed pixels"), QString::number(qulonglong(s.changedPixels)));
+    html += row.arg(tr("Floor RMS raw"), tr("%1 mm").arg(s.floorRmsBeforeMm, 0, 'f', 2));
+    html += row.arg(tr("Floor RMS GT"), tr("%1 mm").arg(s.floorRmsAfterMm, 0, 'f', 2));
+    html += row.arg(tr("Fill rate"), tr("%1 %").arg(s.fillRate * 100.0, 0, 'f', 1));
+    html += row.arg(tr("Normals differ"), tr("%1\u00b0").arg(s.normalsAngleDeg, 0, 'f', 2));
+    html += row.arg(tr("Engine"), tr("%1 ms").arg(s.ms, 0, 'f', 1));
+    if (latencyMs > 0)
+        html += row.arg(tr("Edit to view"), tr("%1 ms").arg(latencyMs, 0, 'f', 1));
+    html += QStringLiteral("</table>");
+    result_->setText(html);
+}
+
+void ParameterPanel::clearResult() { result_->setText(tr("No result yet.")); }
+
+QString ParameterPanel::resultText() const { return result_->text(); }
+
+void ParameterPanel::setBusy(bool busy)
+{
+    busy_ = busy;
+    busyBar_->setRange(0, busy ? 0 : 1); // 0..0 is Qt's busy animation
+    busyBar_->setValue(busy ? 0 : 1);
+    busyLabel_->setText(busy ? tr("computing\u2026") : tr("up to date"));
+}
+
+} // namespace tofmpi::gui
+
+#include "parameter_panel.moc"

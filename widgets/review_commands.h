@@ -1,0 +1,70 @@
+#pragma once
+/// @file review_commands.h
+/// Undoable review edits for the studio's QUndoStack: a decision (status and note of one
+/// frame) and a parameter edit (the parameters of one or more frames). The commands change the
+/// review project through a ReviewTarget, which saves at once; undo and redo are written to the
+/// project's audit trail as "undo:ACTION" and "redo:ACTION" (the history is never rewritten).
+
+#include "review/project.h"
+
+#include <QUndoCommand>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tofmpi::gui {
+
+/// What the commands act on (the main window). Each call saves the project; false when the
+/// change could not be saved (the target reported the error; the project is unchanged).
+class ReviewTarget {
+public:
+    virtual ~ReviewTarget() = default;
+    virtual bool applyDecision(int frame, tofmpi::FrameStatus status, const std::string& note,
+                               const std::string& action) = 0;
+    virtual bool applyParams(const std::vector<int>& frames,
+                             const std::optional<tofmpi::GroundTruthParams>& params,
+                             const std::string& action) = 0;
+};
+
+class DecisionCommand : public QUndoCommand {
+public:
+    DecisionCommand(ReviewTarget* target, int frame, tofmpi::FrameStatus fromStatus,
+                    std::string fromNote, tofmpi::FrameStatus toStatus, std::string toNote,
+                    std::string action);
+    void undo() override;
+    void redo() override;
+    /// False after the first redo() failed to save (the stack then drops the command).
+    bool applied() const { return applied_; }
+
+private:
+    ReviewTarget* target_;
+    int frame_;
+    tofmpi::FrameStatus fromStatus_, toStatus_;
+    std::string fromNote_, toNote_, action_;
+    bool first_ = true;
+    bool applied_ = false;
+};
+
+class ParamsCommand : public QUndoCommand {
+public:
+    /// `before[i]` is what frames[i] had (empty: the defaults).
+    ParamsCommand(ReviewTarget* target, std::vector<int> frames,
+                  std::vector<std::optional<tofmpi::GroundTruthParams>> before,
+                  std::optional<tofmpi::GroundTruthParams> after, std::string action,
+                  const QString& text);
+    void undo() override;
+    void redo() override;
+    bool applied() const { return applied_; }
+
+private:
+    ReviewTarget* target_;
+    std::vector<int> frames_;
+    std::vector<std::optional<tofmpi::GroundTruthParams>> before_;
+    std::optional<tofmpi::GroundTruthParams> after_;
+    std::string action_;
+    bool first_ = true;
+    bool applied_ = false;
+};
+
+} // namespace tofmpi::gui

@@ -1,0 +1,253 @@
+#include "view_panels.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSplitter>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace tofmpi::gui {
+
+QColor DepthPanel::overlayColor(Overlay overlay)
+{
+    switch (overlay) {
+    case LooseOverlay: return QColor(255, 160, 40, 110);
+    case TightOverlay: return QColor(80, 220, 80, 120);
+    case ChangedOverlay: return QColor(255, 0, 255, 120);
+    }
+    return {};
+}
+
+DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    auto* bar = new QHBoxLayout;
+    bar->setContentsMargins(4, 0, 4, 0);
+    mapCombo_ = new QComboBox(this);
+    mapCombo_->addItems(depthColorMapNames());
+    mapCombo_->setToolTip(tr("Colour map of the depth images"));
+    rightCombo_ = new QComboBox(this);
+    rightCombo_->addItem(tr("Ground truth"));
+    rightCombo_->addItem(tr("Difference GT \u2212 raw"));
+    rightCombo_->setToolTip(tr("What the second view shows"));
+    sideBySideBox_ = new QCheckBox(tr("Side by side"), this);
+    sideBySideBox_->setChecked(true);
+    sideBySideBox_->setToolTip(tr("Off: one view, T toggles raw and ground truth"));
+    bar->addWidget(new QLabel(tr("2D"), this));
+    bar->addWidget(mapCombo_);
+    bar->addWidget(rightCombo_);
+    bar->addWidget(sideBySideBox_);
+    bar->addSpacing(8);
+    const QString names[3] = {tr("Loose"), tr("Tight"), tr("Changed")};
+    const QString tips[3] = {tr("Loose inliers of stage 1 (1)"), tr("Tight inliers of stage 2 (2)"),
+                             tr("Pixels the ground truth changed (3)")};
+    for (int i = 0; i < 3; ++i) {
+        overlayBoxes_[i] = new QCheckBox(names[i], this);
+        overlayBoxes_[i]->setToolTip(tips[i]);
+        const QColor c = overlayColor(Overlay(i));
+        overlayBoxes_[i]->setStyleSheet(QStringLiteral("QCheckBox { color: rgb(%1,%2,%3); }")
+                                            .arg(c.red()).arg(c.green()).arg(c.blue()));
+        bar->addWidget(overlayBoxes_[i]);
+        connect(overlayBoxes_[i], &QCheckBox::toggled, this,
+                [this, i](bool on) { setOverlayVisible(Overlay(i), on); });
+    }
+    bar->addStretch(1);
+    layout->addLayout(bar);
+
+    auto* views = new QSplitter(Qt::Horizontal, this);
+    raw_ = new DepthView(views);
+    rightView_ = new DepthView(views);
+    raw_->setTitle(tr("Raw"));
+    rightView_->setTitle(tr("Ground truth"));
+    views->addWidget(raw_);
+    views->addWidget(rightView_);
+    views->setChildrenCollapsible(false);
+    layout->addWidget(views, 1);
+    for (DepthView* v : {raw_, rightView_})
+        for (int i = 0; i < 3; ++i)
+            v->setOverlayVisible(i, false);
+
+    connect(mapCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this](int i) { setColorMap(ColorMap(i)); });
+    connect(rightCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this](int i) { setRight(Right(i)); });
+    connect(sideBySideBox_, &QCheckBox::toggled, this, &DepthPanel::setSideBySide);
+    // Linked zoom and pan.
+    connect(raw_, &DepthView::viewChanged, rightView_, &DepthView::setView);
+    connect(rightView_, &DepthView::viewChanged, raw_, &DepthView::setView);
+    for (DepthView* v : {raw_, rightView_}) {
+        const bool isRight = v == rightView_;
+        connect(v, &DepthView::hovered, this,
+                [this, isRight](int u, int vv, float d) { Q_EMIT hovered(u, vv, d, isRight); });
+        connect(v, &DepthView::hoverLeft, this, &DepthPanel::hoverLeft);
+        connect(v, &DepthView::pixelClicked, this, &DepthPanel::pixelClicked);
+    }
+    updateVisibility();
+}
+
+void DepthPanel::setRaw(const cv::Mat& depthMm)
+{
+    raw_->setDepth(depthMm);
+    clearResult();
+}
+
+void DepthPanel::setResult(const tofmpi::GroundTruthResult& r)
+{
+    r.depth.convertTo(gtDepth_, CV_32FC1);
+    correction_ = r.correctionMm;
+    valid_ = r.changed;
+    hasResult_ = true;
+    for (DepthView* v : {raw_, rightView_}) {
+        v->setOverlay(LooseOverlay, r.looseMask, overlayColor(LooseOverlay));
+        v->setOverlay(TightOverlay, r.tightMask, overlayColor(TightOverlay));
+        v->setOverlay(ChangedOverlay, r.changed, overlayColor(ChangedOverlay));
+    }
+    showRight();
+}
+
+void DepthPanel::clearResult()
+{
+    hasResult_ = false;
+    gtDepth_ = cv::Mat();
+    correction_ = cv::Mat();
+    valid_ = cv::Mat();
+    for (DepthView* v : {raw_, rightView_})
+        for (int i = 0; i < 3; ++i)
+            v->setOverlay(i, cv::Mat(), overlayColor(Overlay(i)));
+    showRight();
+}
+
+void DepthPanel::clear()
+{
+    raw_->clear();
+    clearResult();
+}
+
+void DepthPanel::showRight()
+{
+    if (!hasResult_) {
+        rightView_->clear();
+        rightView_->setTitle(right_ == Right::GroundTruth ? tr("Ground truth") : tr("Difference"));
+        return;
+    }
+    if (right_ == Right::GroundTruth) {
+        rightView_->setTitle(tr("Ground truth"));
+        rightView_->setFixedRange(raw_->range()); // the raw view's colours, comparable
+        rightView_->setDepth(gtDepth_);
+    } else {
+        rightView_->setTitle(tr("Difference GT \u2212 raw (changed pixels)"));
+        rightView_->setSigned(correction_, 0, valid_);
+    }
+    if (raw_->zoom() > 1.0)
+        rightView_->setView(raw_->zoom(), raw_->viewCenter());
+}
+
+void DepthPanel::setRight(Right right)
+{
+    right_ = right;
+    if (rightCombo_->currentIndex() != int(right))
+        rightCombo_->setCurrentIndex(int(right));
+    showRight();
+}
+
+void DepthPanel::setSideBySide(bool on)
+{
+    sideBySide_ = on;
+    if (sideBySideBox_->isChecked() != on)
+        sideBySideBox_->setChecked(on);
+    updateVisibility();
+}
+
+void DepthPanel::setShowingRight(bool right)
+{
+    showingRight_ = right;
+    if (sideBySide_)
+        setSideBySide(false);
+    updateVisibility();
+}
+
+void DepthPanel::updateVisibility()
+{
+    raw_->setVisible(sideBySide_ || !showingRight_);
+    rightView_->setVisible(sideBySide_ || showingRight_);
+}
+
+void DepthPanel::setOverlayVisible(Overlay overlay, bool visible)
+{
+    if (overlayBoxes_[overlay]->isChecked() != visible)
+        overlayBoxes_[overlay]->setChecked(visible); // re-enters through toggled
+    raw_->setOverlayVisible(overlay, visible);
+    rightView_->setOverlayVisible(overlay, visible);
+}
+
+bool DepthPanel::overlayVisible(Overlay overlay) const { return raw_->overlayVisible(overlay); }
+
+void DepthPanel::setColorMap(ColorMap map)
+{
+    if (mapCombo_->currentIndex() != int(map))
+        mapCombo_->setCurrentIndex(int(map));
+    if (raw_->colorMap() == map)
+        return;
+    raw_->setColorMap(map);
+    rightView_->setColorMap(map);
+    showRight();
+    Q_EMIT colorMapChanged(map);
+}
+
+ColorMap DepthPanel::colorMap() const { return raw_->colorMap(); }
+
+void DepthPanel::setMarker(const QPoint& pixel)
+{
+    raw_->setMarker(pixel);
+    rightView_->setMarker(pixel);
+}
+
+// ------------------------------------------------------------------------------------------
+
+CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    auto* bar = new QHBoxLayout;
+    bar->setContentsMargins(4, 0, 4, 0);
+    showCombo_ = new QComboBox(this);
+    showCombo_->addItem(tr("Raw cloud"));
+    showCombo_->addItem(tr("Ground-truth cloud"));
+    showCombo_->addItem(tr("Both: GT floor over raw"));
+    showCombo_->setToolTip(tr("Which cloud the 3D view shows (G cycles)"));
+    colorCombo_ = new QComboBox(this);
+    colorCombo_->addItem(tr("Colour by depth"));
+    colorCombo_->addItem(tr("Colour by inlier class"));
+    colorCombo_->setToolTip(tr("Inlier classes: green tight, cyan rectified floor, orange loose only"));
+    planesBox_ = new QCheckBox(tr("Planes"), this);
+    planesBox_->setChecked(true);
+    planesBox_->setToolTip(tr("The loose (orange) and tight (green) planes as patches"));
+    auto* reset = new QToolButton(this);
+    reset->setText(tr("Reset view"));
+    reset->setToolTip(tr("Look from the sensor again (Ctrl+R)"));
+    bar->addWidget(new QLabel(tr("3D"), this));
+    bar->addWidget(showCombo_);
+    bar->addWidget(colorCombo_);
+    bar->addWidget(planesBox_);
+    bar->addWidget(reset);
+    bar->addStretch(1);
+    layout->addLayout(bar);
+    view_ = new CloudView(this);
+    layout->addWidget(view_, 1);
+
+    connect(showCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this](int i) { view_->setShowMode(CloudView::Show(i)); });
+    connect(colorCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this](int i) { view_->setColorBy(CloudView::ColorBy(i)); });
+    connect(planesBox_, &QCheckBox::toggled, view_, &CloudView::setPlanesVisible);
+    connect(reset, &QToolButton::clicked, view_, &CloudView::resetCamera);
+}
+
+void CloudPanel::cycleShow() { showCombo_->setCurrentIndex((showCombo_->currentIndex() + 1) % 3); }
+
+} // namespace tofmpi::gui

@@ -1,0 +1,98 @@
+#pragma once
+/// @file view_panels.h
+/// The two halves of the studio's centre: the 2D panel (raw depth and, beside it or toggled
+/// with it, the ground truth or the difference image; colour map; overlays of loose inliers,
+/// tight inliers and changed pixels; linked zoom and pan) and the 3D panel (the cloud view with
+/// its show / colour / planes controls).
+
+#include "cloud_view.h"
+#include "depth_view.h"
+
+#include "groundtruth/groundtruth.h"
+
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+
+namespace tofmpi::gui {
+
+class DepthPanel : public QWidget {
+    Q_OBJECT
+public:
+    enum Overlay { LooseOverlay = 0, TightOverlay = 1, ChangedOverlay = 2 };
+    enum class Right { GroundTruth, Difference };
+
+    explicit DepthPanel(QWidget* parent = nullptr);
+
+    /// A new frame's raw depth (CV_32FC1 mm); removes the previous ground truth.
+    void setRaw(const cv::Mat& depthMm);
+    /// The ground truth of the shown frame.
+    void setResult(const tofmpi::GroundTruthResult& result);
+    void clearResult();
+    void clear();
+
+    void setRight(Right right);
+    Right right() const { return right_; }
+    /// Side by side (true) or one view toggled between raw and the right content.
+    void setSideBySide(bool on);
+    bool sideBySide() const { return sideBySide_; }
+    /// Single view: shows the raw (false) or the right content (true).
+    void setShowingRight(bool right);
+    bool showingRight() const { return showingRight_; }
+    void toggleRawAndRight() { setShowingRight(!showingRight_); }
+    void setOverlayVisible(Overlay overlay, bool visible);
+    bool overlayVisible(Overlay overlay) const;
+    void setColorMap(ColorMap map);
+    ColorMap colorMap() const;
+    /// Marks a pixel in both views ((-1, -1) removes the mark).
+    void setMarker(const QPoint& pixel);
+
+    DepthView* rawView() const { return raw_; }
+    DepthView* rightView() const { return rightView_; }
+    QComboBox* rightCombo() const { return rightCombo_; }
+
+    /// Overlay colours.
+    static QColor overlayColor(Overlay overlay);
+
+Q_SIGNALS:
+    void hovered(int u, int v, float valueMm, bool rightView);
+    void hoverLeft();
+    void pixelClicked(int u, int v);
+    void colorMapChanged(tofmpi::gui::ColorMap map);
+
+private:
+    void showRight();
+    void updateVisibility();
+
+    DepthView* raw_ = nullptr;
+    DepthView* rightView_ = nullptr;
+    QComboBox* mapCombo_ = nullptr;
+    QComboBox* rightCombo_ = nullptr;
+    QCheckBox* sideBySideBox_ = nullptr;
+    QCheckBox* overlayBoxes_[3] = {};
+    cv::Mat gtDepth_, correction_, valid_;
+    Right right_ = Right::GroundTruth;
+    bool sideBySide_ = true;
+    bool showingRight_ = false;
+    bool hasResult_ = false;
+};
+
+class CloudPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit CloudPanel(QWidget* parent = nullptr);
+    CloudView* view() const { return view_; }
+    QComboBox* showCombo() const { return showCombo_; }
+    QComboBox* colorCombo() const { return colorCombo_; }
+    /// Cycles Raw -> Ground truth -> Both.
+    void cycleShow();
+
+private:
+    CloudView* view_ = nullptr;
+    QComboBox* showCombo_ = nullptr;
+    QComboBox* colorCombo_ = nullptr;
+    QCheckBox* planesBox_ = nullptr;
+};
+
+} // namespace tofmpi::gui
