@@ -69,6 +69,8 @@ target_compile_definitions(test_layering PRIVATE
 if(TOFMPI_BUILD_GUI)
   tofmpi_test(test_studio GUI SOURCES gui/test_studio.cpp LIBS tofmpi_widgets LABELS gui)
   vtk_module_autoinit(TARGETS test_studio MODULES ${VTK_LIBRARIES})
+  tofmpi_test(test_review_studio GUI SOURCES gui/test_review_studio.cpp LIBS tofmpi_widgets LABELS gui)
+  vtk_module_autoinit(TARGETS test_review_studio MODULES ${VTK_LIBRARIES})
 endif()
 
 if(TOFMPI_BUILD_BENCHMARKS)

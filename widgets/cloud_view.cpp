@@ -27,6 +27,11 @@
 namespace tofmpi::gui {
 
 namespace {
+/// Below this magnification (screen pixels per point spacing) the view draws every other point.
+constexpr double kLodMagnification = 0.55;
+/// A full-detail render slower than this (ms) makes the view thin out earlier.
+constexpr double kSlowMs = 30.0;
+
 /// Value at `percent` of a list (reordered in place); `fallback` when empty.
 float percentile(std::vector<float>& v, double percent, float fallback)
 {
@@ -134,12 +139,39 @@ struct CloudView::Layer {
         const auto c = vtkIdType(n);
         xyz->SetNumberOfTuples(c);
         colors->SetNumberOfTuples(c);
-        connectivity->SetNumberOfTuples(c);
-        offsets->SetNumberOfTuples(c + 1);
         pixelOf.resize(n);
         depthMm.resize(n);
         count = n;
     }
+    /// The vertex cells: every vertex, or (lod > 1) those on every lod-th row and column.
+    void buildCells(int lod, int width)
+    {
+        std::size_t n = 0;
+        auto keep = [&](std::size_t k) {
+            if (lod <= 1 || width <= 0)
+                return true;
+            const auto p = std::size_t(pixelOf[k]);
+            return (p % std::size_t(width)) % std::size_t(lod) == 0 &&
+                   (p / std::size_t(width)) % std::size_t(lod) == 0;
+        };
+        for (std::size_t k = 0; k < count; ++k)
+            n += keep(k) ? 1 : 0;
+        connectivity->SetNumberOfTuples(vtkIdType(n));
+        offsets->SetNumberOfTuples(vtkIdType(n) + 1);
+        auto* conn = n ? connectivity->GetPointer(0) : nullptr;
+        auto* off = offsets->GetPointer(0);
+        std::size_t c = 0;
+        for (std::size_t k = 0; k < count; ++k)
+            if (keep(k)) {
+                conn[c] = vtkTypeInt64(k);
+                off[c] = vtkTypeInt64(c);
+                ++c;
+            }
+        off[n] = vtkTypeInt64(n);
+        cells = n;
+    }
+    std::size_t cells = 0; ///< vertices drawn
+
     void modified()
     {
         verts->SetData(offsets, connectivity);
@@ -215,6 +247,12 @@ CloudView::~CloudView() = default;
 
 std::size_t CloudView::pointCount() const { return raw_->count; }
 
+std::size_t CloudView::drawnPointCount() const
+{
+    std::size_t n = raw_->actor->GetVisibility() ? raw_->cells : 0;
+    return n + (gt_->actor->GetVisibility() ? gt_->cells : 0);
+}
+
 std::size_t CloudView::groundTruthPointCount() const
 {
     return show_ == Show::Raw ? 0 : gt_->count;
@@ -245,8 +283,6 @@ void CloudView::fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool fl
     layer.resize(n);
     layer.vertexOf.assign(cloud.points.size(), -1);
     float* xyz = n ? layer.xyz->GetPointer(0) : nullptr;
-    auto* conn = n ? layer.connectivity->GetPointer(0) : nullptr;
-    auto* off = layer.offsets->GetPointer(0);
     std::size_t k = 0;
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
         if (!drawn(i))
@@ -258,11 +294,9 @@ void CloudView::fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool fl
         layer.depthMm[k] = tofmpi::pointDepthMm(p, depthKind_);
         layer.pixelOf[k] = std::int32_t(i);
         layer.vertexOf[i] = std::int32_t(k);
-        conn[k] = vtkTypeInt64(k);
-        off[k] = vtkTypeInt64(k);
         ++k;
     }
-    off[n] = vtkTypeInt64(n);
+    layer.buildCells(lod_, cloud.width);
 }
 
 void CloudView::colorLayer(Layer& layer, bool groundTruth)
@@ -304,6 +338,7 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
     fillLayer(*raw_, cloud, false);
     gt_->resize(0);
     gt_->vertexOf.clear();
+    gt_->buildCells(lod_, 0);
     gt_->modified();
 
     // What the camera reset frames, from a subsample of the points.
@@ -325,6 +360,7 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
         medianZ_ = percentile(az, 50.0, 2.0f);
     }
     cloudRows_ = cloud.height;
+    cloudColumns_ = cloud.width;
     colorLayer(*raw_, false);
     for (std::size_t i = 0; i < planeActors_.size(); ++i) {
         planeActors_[i]->VisibilityOff();
@@ -376,6 +412,7 @@ void CloudView::clearGroundTruth()
     gtCloud_ = {};
     labels_ = cv::Mat();
     gt_->resize(0);
+    gt_->buildCells(lod_, 0);
     gt_->modified();
     for (std::size_t i = 0; i < planeActors_.size(); ++i) {
         planeActors_[i]->VisibilityOff();
@@ -573,7 +610,22 @@ void CloudView::updatePointSize()
         const double pixel = 2.0 * camera->GetDistance() *
                              std::tan(camera->GetViewAngle() * M_PI / 360.0) / px[1];
         const double magnification = spacing / pixel;
-        size = std::max(size, float(std::min(8.0, std::ceil(magnification * 1.05))));
+        // Level of detail: with two or more points per screen pixel each way, every other row
+        // and column is drawn (a quarter of the points, the same picture; llvmpipe's render
+        // time is proportional to the points drawn).
+        // On a slow renderer (software OpenGL: drawing every point would take over kSlowMs) the
+        // view already thins out at about one point per pixel.
+        const std::size_t all = raw_->count + (gt_->actor->GetVisibility() ? gt_->count : 0);
+        const bool slow = msPerPoint_ * double(all) > kSlowMs;
+        const int lod = (magnification < kLodMagnification || (slow && magnification < 1.1)) ? 2 : 1;
+        if (lod != lod_) {
+            lod_ = lod;
+            for (Layer* layer : {raw_.get(), gt_.get()}) {
+                layer->buildCells(lod_, cloudColumns_);
+                layer->modified();
+            }
+        }
+        size = std::max(size, float(std::min(8.0, std::ceil(magnification * lod_ * 1.05))));
     }
     for (Layer* layer : {raw_.get(), gt_.get()})
         if (size != layer->actor->GetProperty()->GetPointSize())
@@ -638,6 +690,9 @@ void CloudView::paintGL()
     syncAxesCamera();
     updatePointSize();
     VtkViewWidget::paintGL();
+    const std::size_t drawn = drawnPointCount();
+    if (drawn > 20000)
+        msPerPoint_ = lastRenderMs() / double(drawn);
 }
 
 } // namespace tofmpi::gui

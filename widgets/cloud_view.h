@@ -6,7 +6,10 @@
 /// and tight planes drawn as translucent patches over the floor. The pixel hovered in 2D can
 /// be marked; a click on a point emits its pixel (linked selection). The camera looks from the
 /// sensor along +Z with -Y up, is set for the first cloud (and on resetCamera()) only, and so
-/// is kept while stepping frames. Point, colour and cell arrays are updated in place.
+/// is kept while stepping frames. Point, colour and cell arrays are updated in place. When the view shows two or more
+/// points per screen pixel each way - or about one, when the renderer is slow (software OpenGL
+/// taking over 30 ms for every point) - only every other row and column of the cloud is drawn
+/// (nearly the same picture at a quarter of the render time).
 
 #include "color_maps.h"
 #include "depth_view.h"
@@ -95,6 +98,11 @@ public:
 
     /// Number of raw points shown (the valid points of the last cloud).
     std::size_t pointCount() const;
+    /// Points drawn by the last render (fewer than pointCount() when the view shows more
+    /// points than it has pixels: every other row and column is then drawn).
+    std::size_t drawnPointCount() const;
+    /// 1 when every point is drawn, 2 when every other row and column.
+    int levelOfDetail() const { return lod_; }
     /// Number of ground-truth points in the scene (0 when none or hidden).
     std::size_t groundTruthPointCount() const;
     /// Plane patches currently in the scene and visible.
@@ -169,6 +177,9 @@ private:
     // What the camera reset frames: tan of the half angles (x / z, y / z) and the median Z.
     double tanHalfX_ = 0.6, tanHalfY_ = 0.45, medianZ_ = 2.0;
     int cloudRows_ = 0;      ///< height of the last organized cloud (its angular resolution)
+    int cloudColumns_ = 0;
+    int lod_ = 1;            ///< 1: every point drawn; 2: every other row and column
+    double msPerPoint_ = 0;  ///< render time per drawn point, from the last render
     float basePointSize_ = 2.f;
 };
 

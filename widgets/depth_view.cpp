@@ -199,6 +199,21 @@ void DepthView::compose()
     composed_ = image_;
     if (composed_.isNull())
         return;
+    bool any = false;
+    for (const Overlay& o : overlays_)
+        any = any || (o.visible && !o.mask.empty() && o.mask.cols == composed_.width() &&
+                      o.mask.rows == composed_.height());
+    if (!any)
+        return;
+    // With overlays the image is drawn in dimmed grey so that the tints stand out on any
+    // colour map.
+    for (int v = 0; v < composed_.height(); ++v) {
+        auto* px = reinterpret_cast<QRgb*>(composed_.scanLine(v));
+        for (int u = 0; u < composed_.width(); ++u) {
+            const int g = 30 + qGray(px[u]) * 3 / 5;
+            px[u] = qRgb(g, g, g);
+        }
+    }
     for (const Overlay& o : overlays_) {
         if (!o.visible || o.mask.empty() || o.mask.cols != composed_.width() ||
             o.mask.rows != composed_.height())

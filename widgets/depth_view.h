@@ -69,7 +69,8 @@ public:
     QString title() const { return title_; }
 
     /// Overlay `layer` (0..kOverlays-1): `mask` (CV_8UC1, non-zero = on, the image's size)
-    /// tinted with `color` (its alpha is the opacity). An empty mask removes the layer.
+    /// tinted with `color` (its alpha is the opacity) over the image, which is drawn in dimmed
+    /// grey while any overlay is shown. An empty mask removes the layer.
     void setOverlay(int layer, const cv::Mat& mask, const QColor& color);
     void setOverlayVisible(int layer, bool visible);
     bool overlayVisible(int layer) const;

@@ -184,6 +184,7 @@ FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent)
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setSectionResizeMode(FrameTableModel::Note, QHeaderView::Stretch);
+    table_->setMinimumWidth(260);
     table_->setFocusPolicy(Qt::NoFocus); // the window's keys (A, R, F, arrows) stay in charge
     layout->addWidget(table_, 1);
     counts_ = new QLabel(this);

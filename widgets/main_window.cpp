@@ -176,6 +176,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(paramPanel_, &ParameterPanel::copyFromPreviousRequested, this, &MainWindow::copyFromPrevious);
     connect(paramPanel_, &ParameterPanel::applyToFollowingRequested, this, &MainWindow::applyToFollowing);
     connect(paramPanel_, &ParameterPanel::resetToDefaultsRequested, this, &MainWindow::resetToDefaults);
+    connect(paramPanel_, &ParameterPanel::makeDefaultsRequested, this, &MainWindow::makeDefaults);
     connect(worker_, &GroundTruthWorker::finished, this, &MainWindow::onWorkerFinished);
     connect(worker_, &GroundTruthWorker::busyChanged, paramPanel_, &ParameterPanel::setBusy);
 
@@ -241,6 +242,8 @@ void MainWindow::createActions()
         &MainWindow::applyToFollowing, &reviewActions_);
     add(review, tr("Use the &default parameters"), QKeySequence(), &MainWindow::resetToDefaults,
         &reviewActions_);
+    add(review, tr("&Make these parameters the project's defaults"), QKeySequence(),
+        &MainWindow::makeDefaults, &reviewActions_);
     review->addSeparator();
     advanceAction_ = review->addAction(tr("Ad&vance after decision"));
     advanceAction_->setCheckable(true);

@@ -124,6 +124,7 @@ public:
     bool applyParams(const std::vector<int>& frames,
                      const std::optional<tofmpi::GroundTruthParams>& params,
                      const std::string& action) override;
+    bool applyDefaults(const tofmpi::GroundTruthParams& params) override;
 
 public Q_SLOTS:
     void showFrame(int index);
@@ -143,6 +144,8 @@ public Q_SLOTS:
     void copyFromPrevious();
     void applyToFollowing();
     void resetToDefaults();
+    /// Makes the previewed parameters the project's defaults (undoable).
+    void makeDefaults();
     void chooseRecording();
     void showRecordingInfo();
     void editCamera();

@@ -367,6 +367,46 @@ void MainWindow::resetToDefaults()
                tr("Use the default parameters for frame %1").arg(current_));
 }
 
+void MainWindow::makeDefaults()
+{
+    if (!project_)
+        return;
+    const tofmpi::GroundTruthParams p = paramPanel_->params();
+    try {
+        p.validate();
+    } catch (const std::exception& e) {
+        showNotice(tr("Parameters not applied: %1").arg(QString::fromStdString(e.what())));
+        return;
+    }
+    if (paramsKey(p) == paramsKey(project_->defaults()))
+        return;
+    undo_->push(new DefaultsCommand(this, project_->defaults(), p, tr("Change the project's defaults")));
+}
+
+bool MainWindow::applyDefaults(const tofmpi::GroundTruthParams& params)
+{
+    if (!project_)
+        return false;
+    try {
+        project_->setDefaults(params);
+    } catch (const std::exception& e) {
+        const QString message = tr("The defaults were not saved: %1").arg(QString::fromStdString(e.what()));
+        showNotice(message);
+        setStatusWarning(message);
+        return false;
+    }
+    browser_->refresh();
+    if (current_ >= 0 && current_ < project_->frameCount() && !project_->frame(current_).params) {
+        const tofmpi::GroundTruthParams p = project_->paramsFor(current_);
+        paramPanel_->setParams(p, false);
+        if (paramsKey(p) != paramsKey(previewParams_))
+            requestPreview(p);
+    }
+    statusBar()->showMessage(tr("Project defaults changed (saved)"), 3000);
+    Q_EMIT projectSaved();
+    return true;
+}
+
 // ---- saving --------------------------------------------------------------------------------
 
 void MainWindow::scheduleProjectSave()

@@ -165,7 +165,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     defaults->setToolTip(tr("Forget this frame's own parameters"));
     buttons->addWidget(copyPrev, 0, 0);
     buttons->addWidget(applyNext, 0, 1);
+    auto* makeDefaults = new QPushButton(tr("Make defaults"), this);
+    makeDefaults->setToolTip(tr("Make these the project's defaults, used by every frame "
+                                "without its own parameters"));
     buttons->addWidget(defaults, 1, 0);
+    buttons->addWidget(makeDefaults, 1, 1);
+    connect(makeDefaults, &QPushButton::clicked, this, &ParameterPanel::makeDefaultsRequested);
     layout->addLayout(buttons);
     connect(copyPrev, &QPushButton::clicked, this, &ParameterPanel::copyFromPreviousRequested);
     connect(applyNext, &QPushButton::clicked, this, &ParameterPanel::applyToFollowingRequested);
@@ -202,6 +207,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     connect(preset_, qOverload<int>(&QComboBox::activated), this, &ParameterPanel::applyPreset);
     setParams(tofmpi::GroundTruthParams{}, false);
     clearResult();
+    setMinimumWidth(340);
 }
 
 QDoubleSpinBox* ParameterPanel::looseThresholdSpin() const { return looseThreshold_->spin(); }
@@ -339,9 +345,11 @@ QString ParameterPanel::resultText() const { return result_->text(); }
 
 void ParameterPanel::setBusy(bool busy)
 {
+    // A still indicator: an animated one would repaint the window all the time, and with an
+    // OpenGL view in it every repaint composes the whole window (slow on software OpenGL).
     busy_ = busy;
-    busyBar_->setRange(0, busy ? 0 : 1); // 0..0 is Qt's busy animation
     busyBar_->setValue(busy ? 0 : 1);
+    busyBar_->setStyleSheet(busy ? QStringLiteral("QProgressBar { background: #e8a33d; }") : QString());
     busyLabel_->setText(busy ? tr("computing\u2026") : tr("up to date"));
 }
 

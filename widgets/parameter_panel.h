@@ -68,6 +68,7 @@ Q_SIGNALS:
     void copyFromPreviousRequested();
     void applyToFollowingRequested();
     void resetToDefaultsRequested();
+    void makeDefaultsRequested();
 
 private:
     void changed(bool finished);

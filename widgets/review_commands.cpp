@@ -75,4 +75,21 @@ void ParamsCommand::undo()
         target_->applyParams(frames, values[k], "undo:" + action_);
 }
 
+DefaultsCommand::DefaultsCommand(ReviewTarget* target, tofmpi::GroundTruthParams before,
+                                 tofmpi::GroundTruthParams after, const QString& text)
+    : target_(target), before_(std::move(before)), after_(std::move(after))
+{
+    setText(text);
+}
+
+void DefaultsCommand::redo()
+{
+    const bool ok = target_->applyDefaults(after_);
+    if (first_ && !ok)
+        setObsolete(true);
+    first_ = false;
+}
+
+void DefaultsCommand::undo() { target_->applyDefaults(before_); }
+
 } // namespace tofmpi::gui

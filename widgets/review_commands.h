@@ -25,6 +25,7 @@ public:
     virtual bool applyParams(const std::vector<int>& frames,
                              const std::optional<tofmpi::GroundTruthParams>& params,
                              const std::string& action) = 0;
+    virtual bool applyDefaults(const tofmpi::GroundTruthParams& params) = 0;
 };
 
 class DecisionCommand : public QUndoCommand {
@@ -65,6 +66,20 @@ private:
     std::string action_;
     bool first_ = true;
     bool applied_ = false;
+};
+
+/// The project's default parameters (used by every frame without its own).
+class DefaultsCommand : public QUndoCommand {
+public:
+    DefaultsCommand(ReviewTarget* target, tofmpi::GroundTruthParams before,
+                    tofmpi::GroundTruthParams after, const QString& text);
+    void undo() override;
+    void redo() override;
+
+private:
+    ReviewTarget* target_;
+    tofmpi::GroundTruthParams before_, after_;
+    bool first_ = true;
 };
 
 } // namespace tofmpi::gui

@@ -13,9 +13,9 @@ namespace tofmpi::gui {
 QColor DepthPanel::overlayColor(Overlay overlay)
 {
     switch (overlay) {
-    case LooseOverlay: return QColor(255, 160, 40, 110);
-    case TightOverlay: return QColor(80, 220, 80, 120);
-    case ChangedOverlay: return QColor(255, 0, 255, 120);
+    case LooseOverlay: return QColor(255, 150, 30, 170);
+    case TightOverlay: return QColor(60, 230, 60, 170);
+    case ChangedOverlay: return QColor(255, 40, 255, 150);
     }
     return {};
 }

@@ -10,6 +10,7 @@
 
 #include "support/test_support.h"
 
+#include "common/memory.h"
 #include "geometry/cloud.h"
 #include "synth/synth.h"
 
@@ -168,6 +169,7 @@ public:
     {
         QSurfaceFormat::setDefaultFormat(VtkViewWidget::vtkSurfaceFormat());
         QStandardPaths::setTestModeEnabled(true); // QSettings of the tests stay apart
+        tofmpi::keepFreedFrameBuffers();          // as tofmpi-studio's main() does
     }
 
 private Q_SLOTS:
@@ -516,6 +518,7 @@ void TestStudio::renderTime640x480()
     qInfo("640x480 cloud (%zu points) in 800x600: render %.1f ms (same cloud), %.1f ms (new cloud "
           "each frame), setCloud %.1f ms",
           view.pointCount(), median(still), median(changing), median(updates));
+    qInfo("points drawn %zu (level of detail %d)", view.drawnPointCount(), view.levelOfDetail());
     view.setAxesVisible(false);
     std::vector<double> noAxes;
     for (int i = 0; i < 5; ++i)

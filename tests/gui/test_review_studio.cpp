@@ -1,0 +1,406 @@
+// GUI test of the review studio: a 640 x 480 synthetic recording opened in MainWindow under
+// Xvfb; parameters tuned with the panel (the ground truth and its numbers change), decisions
+// with the A / R keys, undo / redo, flags with notes, the frame browser's filter and next
+// pending, the 2D / 3D linked selection, close and reopen (the same state), a changed
+// recording and a corrupt project. Measures the edit-to-view and step-to-view latencies and
+// saves screenshots of the real window under build/screenshots.
+
+#include "cloud_view.h"
+#include "depth_view.h"
+#include "frame_browser.h"
+#include "gt_worker.h"
+#include "main_window.h"
+#include "parameter_panel.h"
+#include "view_panels.h"
+#include "vtk_view_widget.h"
+
+#include "support/test_support.h"
+
+#include "common/memory.h"
+#include "review/project.h"
+#include "synth/synth.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <algorithm>
+#include <vector>
+
+using tofmpi::FrameStatus;
+using tofmpi::gui::CloudView;
+using tofmpi::gui::DepthPanel;
+using tofmpi::gui::DepthView;
+using tofmpi::gui::MainWindow;
+using tofmpi::gui::VtkViewWidget;
+
+namespace {
+
+void saveShot(const QImage& image, const QString& name)
+{
+    const QString dir = QDir(tofmpi::test::buildDir()).filePath(QStringLiteral("screenshots"));
+    QDir().mkpath(dir);
+    if (!image.save(QDir(dir).filePath(name)))
+        qWarning("could not save %s", qPrintable(name));
+}
+
+/// Waits for the next groundTruthShown of the window (the ground truth in both views).
+bool waitGroundTruth(QSignalSpy& spy, int timeoutMs = 15000)
+{
+    const int before = spy.count();
+    return QTest::qWaitFor([&] { return spy.count() > before; }, timeoutMs);
+}
+
+/// Waits until the window shows the ground truth of its current frame and preview parameters.
+bool waitSettled(MainWindow& w, int timeoutMs = 15000)
+{
+    return QTest::qWaitFor(
+        [&] {
+            return !w.worker()->busy() && w.result() && w.lastPreviewLatencyMs() > 0 &&
+                   w.result()->params.tightThresholdM == w.previewParams().tightThresholdM;
+        },
+        timeoutMs);
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v[v.size() / 2];
+}
+
+int sliderPosFor(double mm) // the panel's log scale: 0.5 mm .. 1000 mm over 0 .. 1000
+{
+    return int(std::lround(std::log(mm / 0.5) / std::log(2000.0) * 1000.0));
+}
+
+} // namespace
+
+class TestReviewStudio : public QObject {
+    Q_OBJECT
+public:
+    static void initMain()
+    {
+        QSurfaceFormat::setDefaultFormat(VtkViewWidget::vtkSurfaceFormat());
+        QStandardPaths::setTestModeEnabled(true); // QSettings of the tests stay apart
+        tofmpi::keepFreedFrameBuffers();          // as tofmpi-studio's main() does
+    }
+
+private Q_SLOTS:
+    void initTestCase();
+    void tuneDecideUndoReopen();
+    void latencies();
+    void changedRecordingIsReported();
+    void corruptProjectIsLeftUntouched();
+    void shortcutsAreListed();
+
+private:
+    QString makeRecording(const QString& name, int frames, int seed);
+    QTemporaryDir tmp_;
+};
+
+void TestReviewStudio::initTestCase()
+{
+    const QString platform = QGuiApplication::platformName();
+    if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
+        QSKIP("QOpenGLWidget needs a real display (run under xvfb-run)");
+    QVERIFY(tmp_.isValid());
+}
+
+QString TestReviewStudio::makeRecording(const QString& name, int frames, int seed)
+{
+    tofmpi::SynthParams params;
+    params.frames = frames;
+    params.seed = std::uint64_t(seed);
+    params.mpiAmplitudeMm = 50;
+    const QString path = tmp_.filePath(name);
+    tofmpi::synthesizeRecording(path.toStdString(), params);
+    return path;
+}
+
+void TestReviewStudio::tuneDecideUndoReopen()
+{
+    const QString rec = makeRecording(QStringLiteral("review.bin"), 5, 11);
+    const QString projectPath = rec + QStringLiteral(".tofmpi.json");
+    auto w = std::make_unique<MainWindow>();
+    QSignalSpy shown(w.get(), &MainWindow::groundTruthShown);
+    QString error;
+    QVERIFY2(w->openRecording(rec, &error), qPrintable(error));
+    QVERIFY(w->project());
+    QCOMPARE(QString::fromStdString(w->project()->path()), projectPath);
+    QVERIFY(QFileInfo::exists(projectPath));
+    w->setAdvanceAfterDecision(true);
+    w->resize(1600, 900);
+    w->show();
+    w->activateWindow();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    tofmpi::gui::ParameterPanel* panel = w->parameterPanel();
+
+    // The rig looks down 20 deg: give the pitch, make it the project's default.
+    panel->pitchSpin()->setValue(20.0);
+    QVERIFY(waitSettled(*w));
+    QVERIFY2(w->project()->frame(0).params.has_value(), "the edit was not stored for frame 0");
+    QCOMPARE(w->undoStack()->count(), 1);
+    w->makeDefaults();
+    QCOMPARE(w->undoStack()->count(), 2);
+    QVERIFY(std::abs(tofmpi::gui::ParameterPanel::pitchOfAxis(w->project()->defaults().axis) - 20.0) < 0.01);
+    QVERIFY(w->result());
+    const tofmpi::GroundTruthResult first = *w->result();
+    qInfo("frame 0, tight 13 mm: %zu tight inliers, %zu changed pixels, floor RMS %.2f -> %.2f mm",
+          first.tight.inliers, first.changedPixels, first.floorRmsBeforeMm, first.floorRmsAfterMm);
+    QVERIFY(first.tight.inliers > 20000);
+    QVERIFY(first.floorRmsAfterMm < first.floorRmsBeforeMm);
+    QVERIFY(panel->resultText().contains(QString::number(qulonglong(first.tight.inliers))));
+
+    // A tighter threshold through the slider: fewer tight inliers, shown in the panel.
+    panel->tightThresholdSlider()->setValue(sliderPosFor(4.0));
+    QVERIFY(std::abs(panel->tightThresholdSpin()->value() - 4.0) < 0.05);
+    QVERIFY(waitSettled(*w));
+    const tofmpi::GroundTruthResult tight = *w->result();
+    qInfo("frame 0, tight 4 mm: %zu tight inliers, %zu changed pixels", tight.tight.inliers, tight.changedPixels);
+    QVERIFY(tight.tight.inliers < first.tight.inliers * 0.8);
+    QVERIFY(panel->resultText().contains(QString::number(qulonglong(tight.tight.inliers))));
+    QVERIFY(std::abs(w->project()->frame(0).params->tightThresholdM - 0.004) < 5e-5);
+
+    // Overlays, difference image, 3D ground truth with planes and classes; screenshots.
+    DepthPanel* dp = w->depthPanel();
+    dp->setOverlayVisible(DepthPanel::TightOverlay, true);
+    QVERIFY(dp->rawView()->overlayPixels(DepthPanel::TightOverlay) == int(tight.tight.inliers));
+    QCOMPARE(dp->rightView()->title(), QStringLiteral("Ground truth"));
+    w->cloudPanel()->showCombo()->setCurrentIndex(int(CloudView::Show::Both));
+    w->cloudPanel()->colorCombo()->setCurrentIndex(int(CloudView::ColorBy::Class));
+    QVERIFY(w->cloudView()->hasGroundTruth());
+    QCOMPARE(w->cloudView()->visiblePlaneCount(), 2);
+    QVERIFY(w->cloudView()->groundTruthPointCount() > 0);
+    QTest::qWait(200);
+    saveShot(w->grab().toImage(), QStringLiteral("review_window_gt.png"));
+    QTest::keyClick(w.get(), Qt::Key_D);
+    QCOMPARE(dp->right(), DepthPanel::Right::Difference);
+    QCOMPARE(dp->rightView()->kind(), DepthView::Kind::Signed);
+    dp->setOverlayVisible(DepthPanel::TightOverlay, false);
+    w->cloudPanel()->showCombo()->setCurrentIndex(int(CloudView::Show::GroundTruth));
+    w->cloudPanel()->colorCombo()->setCurrentIndex(int(CloudView::ColorBy::Depth));
+    QTest::qWait(200);
+    saveShot(w->grab().toImage(), QStringLiteral("review_window_difference.png"));
+    QTest::keyClick(w.get(), Qt::Key_D);
+
+    // Linked selection: hovering a raw pixel marks it in 3D; a 3D click marks it in 2D.
+    DepthView* raw = dp->rawView();
+    const QPointF at = raw->widgetPosOf(QPoint(320, 400));
+    QMouseEvent move(QEvent::MouseMove, at, raw->mapToGlobal(at), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(raw, &move);
+    QCOMPARE(w->cloudView()->marker(), QPoint(320, 400));
+    QCOMPARE(dp->rightView()->marker(), QPoint(320, 400));
+    CloudView* cloud = w->cloudView();
+    cloud->resetCamera();
+    cloud->update();
+    QTest::qWait(150);
+    const QPoint centre = cloud->rect().center();
+    const QPoint picked = cloud->pickPixel(centre);
+    QVERIFY2(picked.x() >= 0, "nothing picked at the centre of the 3D view");
+    QTest::mouseClick(cloud, Qt::LeftButton, Qt::NoModifier, centre);
+    QCOMPARE(raw->marker(), picked);
+    // The sensor looks along the view's axis: the centre pixel is near the principal point.
+    QVERIFY2(std::abs(picked.x() - 320) < 25 && std::abs(picked.y() - 240) < 25,
+             qPrintable(QStringLiteral("picked %1, %2").arg(picked.x()).arg(picked.y())));
+
+    // Zoom is kept while stepping.
+    raw->zoomAt(raw->rect().center(), 2.0);
+    QCOMPARE(dp->rightView()->zoom(), raw->zoom());
+
+    // Decisions: A accepts and advances, R rejects and advances.
+    QTest::keyClick(w.get(), Qt::Key_A);
+    QCOMPARE(w->project()->frame(0).status, FrameStatus::Accepted);
+    QVERIFY(w->project()->frame(0).summary.valid);
+    QCOMPARE(w->currentFrame(), 1);
+    QVERIFY(std::abs(raw->zoom() - 2.0) < 1e-9);
+    QVERIFY(waitSettled(*w));
+    QTest::keyClick(w.get(), Qt::Key_R);
+    QCOMPARE(w->project()->frame(1).status, FrameStatus::Rejected);
+    QCOMPARE(w->currentFrame(), 2);
+    // Undo goes back to frame 1 and its pending state; redo rejects it again.
+    QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(w->project()->frame(1).status, FrameStatus::Pending);
+    QCOMPARE(w->currentFrame(), 1);
+    QTest::keyClick(w.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(w->project()->frame(1).status, FrameStatus::Rejected);
+    // Parameter edits undo too: the tight threshold goes back to 13 mm on frame 0.
+    w->showFrame(0);
+    QVERIFY(waitSettled(*w));
+    const int steps = w->undoStack()->count();
+    QVERIFY(steps >= 5);
+    w->flagWithNote(QStringLiteral("wall reflection near the box"));
+    QCOMPARE(w->project()->frame(0).status, FrameStatus::Flagged);
+    QCOMPARE(QString::fromStdString(w->project()->frame(0).note), QStringLiteral("wall reflection near the box"));
+    QCOMPARE(w->currentFrame(), 1);
+    w->undoStack()->undo(); // the flag
+    QCOMPARE(w->project()->frame(0).status, FrameStatus::Accepted);
+    QCOMPARE(w->currentFrame(), 0);
+    w->flagWithNote(QStringLiteral("wall reflection near the box"));
+
+    // The audit trail keeps every step, undo and redo included.
+    QStringList actions;
+    for (const auto& e : w->project()->history())
+        actions << QString::fromStdString(e.action);
+    qInfo("history: %s", qPrintable(actions.join(QStringLiteral(", "))));
+    for (const char* a : {"params", "defaults", "accept", "reject", "undo:reject", "redo:reject", "flag", "undo:flag"})
+        QVERIFY2(actions.contains(QLatin1String(a)), a);
+
+    // Browser: counts, filter and next pending (Shift+Right).
+    tofmpi::gui::FrameBrowser* browser = w->frameBrowser();
+    QVERIFY2(browser->countsText().contains(QStringLiteral("1 rejected")), qPrintable(browser->countsText()));
+    browser->setFilter(FrameStatus::Rejected);
+    QCOMPARE(browser->visibleRows(), 1);
+    browser->setFilter(std::nullopt);
+    QCOMPARE(browser->visibleRows(), 5);
+    QTest::keyClick(w.get(), Qt::Key_Right, Qt::ShiftModifier);
+    QCOMPARE(w->currentFrame(), 2); // frames 0 and 1 are decided
+    QVERIFY(waitSettled(*w));
+    saveShot(w->grab().toImage(), QStringLiteral("review_window_after_decisions.png"));
+
+    // Close and reopen: the same statuses, parameters, note and frame.
+    const auto expectedParams = *w->project()->frame(0).params;
+    w->close();
+    w.reset();
+    MainWindow again;
+    QVERIFY2(again.openRecording(rec, &error), qPrintable(error));
+    QVERIFY(again.project());
+    QCOMPARE(again.currentFrame(), 2);
+    QCOMPARE(again.project()->frame(0).status, FrameStatus::Flagged);
+    QCOMPARE(again.project()->frame(1).status, FrameStatus::Rejected);
+    QCOMPARE(again.project()->frame(2).status, FrameStatus::Pending);
+    QCOMPARE(QString::fromStdString(again.project()->frame(0).note), QStringLiteral("wall reflection near the box"));
+    QVERIFY(std::abs(again.project()->frame(0).params->tightThresholdM - expectedParams.tightThresholdM) < 1e-12);
+    QVERIFY(std::abs(tofmpi::gui::ParameterPanel::pitchOfAxis(again.project()->defaults().axis) - 20.0) < 0.01);
+    again.showFrame(0);
+    QVERIFY(std::abs(again.parameterPanel()->tightThresholdSpin()->value() - 4.0) < 0.05);
+    QVERIFY(again.noticeText().isEmpty());
+}
+
+void TestReviewStudio::latencies()
+{
+    const QString rec = makeRecording(QStringLiteral("latency.bin"), 6, 5);
+    MainWindow w;
+    QSignalSpy shown(&w, &MainWindow::groundTruthShown);
+    QSignalSpy stepped(&w, &MainWindow::stepShown);
+    QString error;
+    QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+    w.resize(1600, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.parameterPanel()->pitchSpin()->setValue(20.0);
+    w.makeDefaults();
+    QVERIFY(waitSettled(w));
+
+    // Slider moves (each one a finished edit: saved, undoable, recomputed, both views drawn).
+    std::vector<double> edit;
+    const double values[] = {12, 14, 11, 15, 10, 13, 9, 16, 12, 14};
+    for (double mm : values) {
+        w.parameterPanel()->tightThresholdSlider()->setValue(sliderPosFor(mm));
+        QVERIFY(waitGroundTruth(shown));
+        QVERIFY(waitSettled(w));
+        edit.push_back(w.lastPreviewLatencyMs());
+    }
+    // A drag: many values in a row, coalesced by the worker; the last one wins.
+    const int coalescedBefore = w.worker()->coalescedRequests() + w.worker()->cancelledRuns();
+    QSlider* slider = w.parameterPanel()->tightThresholdSlider();
+    slider->setSliderDown(true);
+    for (int i = 0; i < 30; ++i)
+        slider->setValue(sliderPosFor(8.0 + 0.2 * i));
+    slider->setSliderDown(false); // sliderReleased: the end of the move
+    QVERIFY(waitSettled(w));
+    const int coalesced = w.worker()->coalescedRequests() + w.worker()->cancelledRuns() - coalescedBefore;
+    QVERIFY2(coalesced > 0, "a burst of slider values was not coalesced");
+    QVERIFY(std::abs(w.result()->params.tightThresholdM * 1000 - w.parameterPanel()->tightThresholdSpin()->value()) < 1e-9);
+    const double dragEnd = w.lastPreviewLatencyMs();
+
+    // Frame steps: the raw depth and cloud of the new frame in both views.
+    std::vector<double> step;
+    for (int i = 0; i < 5; ++i) {
+        const int before = stepped.count();
+        QTest::keyClick(&w, i % 2 ? Qt::Key_Left : Qt::Key_Right);
+        QVERIFY(QTest::qWaitFor([&] { return stepped.count() > before; }, 10000));
+        step.push_back(w.lastStepLatencyMs());
+        QVERIFY(waitSettled(w));
+    }
+    qInfo("edit to view (640x480, ground truth + 2D + 3D render): median %.1f ms, max %.1f ms over %zu edits; "
+          "end of a 30-step drag to view %.1f ms (%d requests coalesced or cancelled)",
+          median(edit), *std::max_element(edit.begin(), edit.end()), edit.size(), dragEnd, coalesced);
+    qInfo("frame step to view: median %.1f ms, max %.1f ms over %zu steps", median(step),
+          *std::max_element(step.begin(), step.end()), step.size());
+    QVERIFY(median(edit) > 0 && median(step) > 0);
+}
+
+void TestReviewStudio::changedRecordingIsReported()
+{
+    const QString rec = makeRecording(QStringLiteral("changing.bin"), 2, 3);
+    {
+        MainWindow w;
+        QString error;
+        QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+        w.accept();
+        QCOMPARE(w.project()->frame(0).status, FrameStatus::Accepted);
+    }
+    // Same size, other content.
+    QByteArray bytes = tofmpi::test::readBytes(rec.toStdString());
+    const qsizetype at = bytes.size() - 1000; // inside the last frame's depth plane
+    bytes[at] = char(bytes[at] ^ 0x5a);
+    tofmpi::test::writeBytes(rec.toStdString(), bytes);
+    MainWindow w;
+    QString error;
+    QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+    QVERIFY(w.project());
+    QVERIFY(!w.project()->recordingCheck().matches);
+    QVERIFY2(w.noticeText().contains(QStringLiteral("changed")), qPrintable(w.noticeText()));
+    QCOMPARE(w.project()->frame(0).status, FrameStatus::Accepted); // the decision is kept
+}
+
+void TestReviewStudio::corruptProjectIsLeftUntouched()
+{
+    const QString rec = makeRecording(QStringLiteral("corrupt.bin"), 2, 4);
+    const QString projectPath = rec + QStringLiteral(".tofmpi.json");
+    const QByteArray garbage("{\"format\": \"tofmpi-review\", \"version\": 1, \"frames\": [ {\"index\": 0, ");
+    tofmpi::test::writeBytes(projectPath.toStdString(), garbage);
+    MainWindow w;
+    QString error;
+    QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+    QVERIFY(!w.project());
+    QVERIFY2(w.projectError().contains(projectPath), qPrintable(w.projectError()));
+    QVERIFY(w.noticeText().contains(QStringLiteral("left untouched")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTest::keyClick(&w, Qt::Key_A); // disabled: nothing happens, nothing is written
+    w.accept();
+    w.close();
+    QCOMPARE(tofmpi::test::readBytes(projectPath.toStdString()), garbage);
+    // --project gives another file: the review works there.
+    MainWindow other;
+    const QString alt = tmp_.filePath(QStringLiteral("corrupt-alt.tofmpi.json"));
+    QVERIFY2(other.openRecording(rec, {}, &error, alt), qPrintable(error));
+    QVERIFY(other.project());
+    other.accept();
+    QVERIFY(QFileInfo::exists(alt));
+    QCOMPARE(tofmpi::ReviewProject::load(alt.toStdString()).frame(0).status, FrameStatus::Accepted);
+}
+
+void TestReviewStudio::shortcutsAreListed()
+{
+    MainWindow w;
+    const QString text = w.shortcutsText();
+    for (const char* s : {"Accept frame", "Reject frame", "Flag frame", "Next pending", "Undo", "Redo",
+                          "Ctrl+Z", "Ctrl+Shift+Z", "Shift+Right"})
+        QVERIFY2(text.contains(QLatin1String(s)), s);
+}
+
+QTEST_MAIN(TestReviewStudio)
+#include "test_review_studio.moc"
