@@ -31,6 +31,7 @@ add_library(tofmpi_core STATIC
   groundtruth/groundtruth.cpp
   metrics/curvature.cpp
   review/project.cpp
+  review/locate.cpp
   review/project_json.cpp
   synth/room.cpp
   synth/synth.cpp

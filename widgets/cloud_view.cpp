@@ -110,7 +110,6 @@ struct CloudView::Layer {
     vtkSmartPointer<vtkActor> actor = vtkSmartPointer<vtkActor>::New();
     std::vector<std::int32_t> pixelOf; ///< vertex -> pixel index of the organized cloud
     std::vector<float> depthMm;        ///< vertex -> depth for colouring
-    std::vector<std::int32_t> vertexOf; ///< pixel -> vertex (-1 when not drawn)
     std::size_t count = 0;
 
     explicit Layer(vtkRenderer* renderer)
@@ -143,32 +142,19 @@ struct CloudView::Layer {
         depthMm.resize(n);
         count = n;
     }
-    /// The vertex cells: every vertex, or (lod > 1) those on every lod-th row and column.
-    void buildCells(int lod, int width)
+    /// One vertex cell per point.
+    void buildCells()
     {
-        std::size_t n = 0;
-        auto keep = [&](std::size_t k) {
-            if (lod <= 1 || width <= 0)
-                return true;
-            const auto p = std::size_t(pixelOf[k]);
-            return (p % std::size_t(width)) % std::size_t(lod) == 0 &&
-                   (p / std::size_t(width)) % std::size_t(lod) == 0;
-        };
-        for (std::size_t k = 0; k < count; ++k)
-            n += keep(k) ? 1 : 0;
-        connectivity->SetNumberOfTuples(vtkIdType(n));
-        offsets->SetNumberOfTuples(vtkIdType(n) + 1);
-        auto* conn = n ? connectivity->GetPointer(0) : nullptr;
+        connectivity->SetNumberOfTuples(vtkIdType(count));
+        offsets->SetNumberOfTuples(vtkIdType(count) + 1);
+        auto* conn = count ? connectivity->GetPointer(0) : nullptr;
         auto* off = offsets->GetPointer(0);
-        std::size_t c = 0;
-        for (std::size_t k = 0; k < count; ++k)
-            if (keep(k)) {
-                conn[c] = vtkTypeInt64(k);
-                off[c] = vtkTypeInt64(c);
-                ++c;
-            }
-        off[n] = vtkTypeInt64(n);
-        cells = n;
+        for (std::size_t k = 0; k < count; ++k) {
+            conn[k] = vtkTypeInt64(k);
+            off[k] = vtkTypeInt64(k);
+        }
+        off[count] = vtkTypeInt64(count);
+        cells = count;
     }
     std::size_t cells = 0; ///< vertices drawn
 
@@ -187,6 +173,7 @@ CloudView::CloudView(QWidget* parent) : VtkViewWidget(parent)
 {
     raw_ = std::make_unique<Layer>(renderer());
     gt_ = std::make_unique<Layer>(renderer());
+    renderer()->UseDepthPeelingOff(); // two translucent quads: plain alpha blending
     setBackground(background_);
 
     for (int i = 0; i < 2; ++i) {
@@ -229,6 +216,7 @@ CloudView::CloudView(QWidget* parent) : VtkViewWidget(parent)
     axes_ = vtkSmartPointer<vtkAxesActor>::New();
     axes_->SetTotalLength(1.0, 1.0, 1.0);
     axes_->SetShaftTypeToLine();
+    axes_->AxisLabelsOff(); // text labels cost ~10 ms a frame on software OpenGL
     axesRenderer_ = vtkSmartPointer<vtkRenderer>::New();
     axesRenderer_->SetViewport(0.0, 0.0, 0.16, 0.22);
     axesRenderer_->SetLayer(1);
@@ -245,7 +233,7 @@ CloudView::CloudView(QWidget* parent) : VtkViewWidget(parent)
 // resources with its context current and drops the render window.
 CloudView::~CloudView() = default;
 
-std::size_t CloudView::pointCount() const { return raw_->count; }
+std::size_t CloudView::pointCount() const { return rawValid_; }
 
 std::size_t CloudView::drawnPointCount() const
 {
@@ -270,9 +258,15 @@ int CloudView::visiblePlaneCount() const
 
 void CloudView::fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool floorOnly)
 {
+    // Only the points drawn at the current level of detail go to VTK: it packs every point of
+    // its input into the vertex buffer, drawn or not.
     const bool useLabels = floorOnly && !labels_.empty() &&
                            labels_.total() == cloud.points.size();
+    const int width = std::max(1, cloud.width);
+    const int lod = std::max(1, lod_);
     auto drawn = [&](std::size_t i) {
+        if (lod > 1 && ((int(i % std::size_t(width)) % lod) || (int(i / std::size_t(width)) % lod)))
+            return false;
         if (!tofmpi::PointCloud::isValid(cloud.points[i]))
             return false;
         return !floorOnly || (useLabels && labels_.data[i] >= kClassFloor);
@@ -281,7 +275,6 @@ void CloudView::fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool fl
     for (std::size_t i = 0; i < cloud.points.size(); ++i)
         n += drawn(i) ? 1 : 0;
     layer.resize(n);
-    layer.vertexOf.assign(cloud.points.size(), -1);
     float* xyz = n ? layer.xyz->GetPointer(0) : nullptr;
     std::size_t k = 0;
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
@@ -293,10 +286,9 @@ void CloudView::fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool fl
         xyz[3 * k + 2] = p.z();
         layer.depthMm[k] = tofmpi::pointDepthMm(p, depthKind_);
         layer.pixelOf[k] = std::int32_t(i);
-        layer.vertexOf[i] = std::int32_t(k);
         ++k;
     }
-    layer.buildCells(lod_, cloud.width);
+    layer.buildCells();
 }
 
 void CloudView::colorLayer(Layer& layer, bool groundTruth)
@@ -335,10 +327,13 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
     depthKind_ = colourBy;
     gtCloud_ = {};
     labels_ = cv::Mat();
-    fillLayer(*raw_, cloud, false);
+    rawCloud_ = cloud;
+    rawValid_ = 0;
+    for (const auto& p : cloud.points)
+        rawValid_ += tofmpi::PointCloud::isValid(p) ? 1 : 0;
+    fillLayer(*raw_, rawCloud_, false);
     gt_->resize(0);
-    gt_->vertexOf.clear();
-    gt_->buildCells(lod_, 0);
+    gt_->buildCells();
     gt_->modified();
 
     // What the camera reset frames, from a subsample of the points.
@@ -404,7 +399,13 @@ void CloudView::setGroundTruth(const tofmpi::PointCloud& cloud, const cv::Mat& l
     updateVisibility();
     updateMarker();
     lastUpdateMs_ = timer.nsecsElapsed() * 1e-6;
-    update();
+    if (groundTruthVisible())
+        update();
+}
+
+bool CloudView::groundTruthVisible() const
+{
+    return show_ != Show::Raw || colorBy_ == ColorBy::Class;
 }
 
 void CloudView::clearGroundTruth()
@@ -412,7 +413,7 @@ void CloudView::clearGroundTruth()
     gtCloud_ = {};
     labels_ = cv::Mat();
     gt_->resize(0);
-    gt_->buildCells(lod_, 0);
+    gt_->buildCells();
     gt_->modified();
     for (std::size_t i = 0; i < planeActors_.size(); ++i) {
         planeActors_[i]->VisibilityOff();
@@ -496,26 +497,22 @@ void CloudView::setMarker(const QPoint& pixel)
 
 void CloudView::updateMarker()
 {
+    // From the full clouds (the drawn points may be thinned out): the ground-truth point when
+    // the ground truth is shown, else the raw one.
     const bool gtShown = show_ != Show::Raw && hasGroundTruth();
-    const std::size_t pixels = raw_->vertexOf.size();
-    const int width = cloudRows_ > 0 ? int(pixels) / cloudRows_ : 0;
-    const float* p = nullptr;
-    if (marker_.x() >= 0 && marker_.y() >= 0 && marker_.x() < width && marker_.y() < cloudRows_) {
-        const std::size_t pixel = std::size_t(marker_.y()) * std::size_t(width) + std::size_t(marker_.x());
-        // The ground-truth point when shown, else (not on the rectified floor) the raw one.
-        for (const Layer* layer : {gtShown ? gt_.get() : nullptr, raw_.get()}) {
-            if (!layer || pixel >= layer->vertexOf.size() || layer->vertexOf[pixel] < 0)
-                continue;
-            p = layer->xyz->GetPointer(3 * vtkIdType(layer->vertexOf[pixel]));
-            break;
-        }
+    const tofmpi::PointCloud& cloud = gtShown ? gtCloud_ : rawCloud_;
+    const Eigen::Vector3f* p = nullptr;
+    if (marker_.x() >= 0 && marker_.y() >= 0 && marker_.x() < cloud.width && marker_.y() < cloud.height) {
+        const std::size_t pixel = std::size_t(marker_.y()) * std::size_t(cloud.width) + std::size_t(marker_.x());
+        if (pixel < cloud.points.size() && tofmpi::PointCloud::isValid(cloud.points[pixel]))
+            p = &cloud.points[pixel];
     }
     if (!p) {
         markerActor_->VisibilityOff();
         return;
     }
     // Slightly towards the sensor so the mark is not hidden by its own point.
-    markerData_->GetPoints()->SetPoint(0, p[0] * 0.985, p[1] * 0.985, p[2] * 0.985);
+    markerData_->GetPoints()->SetPoint(0, p->x() * 0.985, p->y() * 0.985, p->z() * 0.985);
     markerData_->GetPoints()->Modified();
     markerData_->Modified();
     markerActor_->VisibilityOn();
@@ -564,7 +561,7 @@ QPoint CloudView::pickPixel(const QPointF& widgetPos)
     }
     if (bestK < 0)
         return {-1, -1};
-    const int width = int(layer.vertexOf.size()) / cloudRows_;
+    const int width = cloudColumns_;
     const int pixel = layer.pixelOf[std::size_t(bestK)];
     return width > 0 ? QPoint(pixel % width, pixel / width) : QPoint(-1, -1);
 }
@@ -615,14 +612,16 @@ void CloudView::updatePointSize()
         // time is proportional to the points drawn).
         // On a slow renderer (software OpenGL: drawing every point would take over kSlowMs) the
         // view already thins out at about one point per pixel.
-        const std::size_t all = raw_->count + (gt_->actor->GetVisibility() ? gt_->count : 0);
+        const std::size_t all = rawValid_ + (gt_->actor->GetVisibility() ? rawValid_ : 0);
         const bool slow = msPerPoint_ * double(all) > kSlowMs;
         const int lod = (magnification < kLodMagnification || (slow && magnification < 1.1)) ? 2 : 1;
         if (lod != lod_) {
             lod_ = lod;
-            for (Layer* layer : {raw_.get(), gt_.get()}) {
-                layer->buildCells(lod_, cloudColumns_);
-                layer->modified();
+            fillLayer(*raw_, rawCloud_, false);
+            colorLayer(*raw_, false);
+            if (hasGroundTruth()) {
+                fillLayer(*gt_, gtCloud_, show_ == Show::Both);
+                colorLayer(*gt_, true);
             }
         }
         size = std::max(size, float(std::min(8.0, std::ceil(magnification * lod_ * 1.05))));
@@ -683,9 +682,9 @@ void CloudView::syncAxesCamera()
 
 void CloudView::paintGL()
 {
-    if (resetPending_ && raw_->count > 0)
+    if (resetPending_ && rawValid_ > 0)
         applyCameraReset();
-    else if (raw_->count > 0)
+    else if (rawValid_ > 0)
         renderer()->ResetCameraClippingRange();
     syncAxesCamera();
     updatePointSize();

@@ -73,7 +73,8 @@ public:
                   tofmpi::DepthKind colourBy = tofmpi::DepthKind::Z,
                   const DepthRange& range = {});
     /// The ground-truth cloud of the same frame with its per-pixel PointClass labels
-    /// (CV_8UC1, the cloud's size) and the plane patches to draw.
+    /// (CV_8UC1, the cloud's size) and the plane patches to draw. Renders again only when
+    /// the ground truth is visible (groundTruthVisible()).
     void setGroundTruth(const tofmpi::PointCloud& cloud, const cv::Mat& labels,
                         const std::vector<PlanePatch>& planes);
     void clearGroundTruth();
@@ -88,6 +89,8 @@ public:
     void setPlanesVisible(bool visible);
     bool planesVisible() const { return planesVisible_; }
     bool hasGroundTruth() const;
+    /// Whether the ground truth changes the picture: shown, or colouring the raw points.
+    bool groundTruthVisible() const;
 
     /// Marks the point of pixel (u, v) of the shown cloud ((-1, -1) removes the mark).
     void setMarker(const QPoint& pixel);
@@ -151,7 +154,8 @@ private:
     void updatePointSize();
 
     std::unique_ptr<Layer> raw_, gt_;
-    tofmpi::PointCloud gtCloud_;
+    tofmpi::PointCloud rawCloud_, gtCloud_; ///< the full clouds (the layers hold the drawn points)
+    std::size_t rawValid_ = 0;
     cv::Mat labels_;
     std::vector<vtkSmartPointer<vtkPlaneSource>> planeSources_;
     std::vector<vtkSmartPointer<vtkActor>> planeActors_;

@@ -125,6 +125,12 @@ DepthView::DepthView(QWidget* parent) : QWidget(parent)
     setFocusPolicy(Qt::ClickFocus);
 }
 
+void DepthView::setDepth(const cv::Mat& depthMm, const DepthRange& fixedRange)
+{
+    fixedRange_ = fixedRange;
+    setDepth(depthMm);
+}
+
 void DepthView::setDepth(const cv::Mat& depthMm)
 {
     if (depthMm.empty()) {
@@ -244,7 +250,6 @@ void DepthView::clear()
     range_ = {};
     for (Overlay& o : overlays_)
         o = Overlay{cv::Mat(), o.color, o.visible, 0};
-    marker_ = {-1, -1};
     hoverPixel_ = {-1, -1};
     hoverText_.clear();
     update();

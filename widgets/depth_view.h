@@ -54,6 +54,8 @@ public:
     /// Shows a CV_32FC1 (or CV_16UC1) depth image in mm; the colour range is its robust range
     /// unless a fixed range was set. Re-emits hovered() if the cursor is over the image.
     void setDepth(const cv::Mat& depthMm);
+    /// Same with a fixed colour range (as setFixedRange, in one recolouring).
+    void setDepth(const cv::Mat& depthMm, const DepthRange& fixedRange);
     /// Shows a signed CV_32FC1 image (mm) with the diverging map over +-limitMm (<= 0: the
     /// 99th percentile of |value| over the valid pixels, at least 1 mm). `valid` marks the
     /// pixels that have a value (others are drawn as invalid).

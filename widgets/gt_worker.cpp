@@ -6,6 +6,24 @@
 
 namespace tofmpi::gui {
 
+GtDisplay makeGtDisplay(const tofmpi::GroundTruthResult& r, const tofmpi::CameraModel& camera)
+{
+    GtDisplay d;
+    cv::Mat gt;
+    r.depth.convertTo(gt, CV_32FC1);
+    d.cloud = tofmpi::depthToCloud(gt, camera);
+    d.labels = cv::Mat(r.depth.size(), CV_8UC1, cv::Scalar(kClassOther));
+    if (!r.looseMask.empty())
+        d.labels.setTo(kClassLoose, r.looseMask);
+    if (!r.floorMask.empty())
+        d.labels.setTo(kClassFloor, r.floorMask);
+    if (!r.tightMask.empty())
+        d.labels.setTo(kClassTight, r.tightMask);
+    d.planes.push_back(planePatch(r.loose.plane, d.cloud, r.looseMask, QColor(255, 160, 40)));
+    d.planes.push_back(planePatch(r.tight.plane, d.cloud, r.floorMask, QColor(80, 220, 80)));
+    return d;
+}
+
 GroundTruthWorker::GroundTruthWorker(QObject* parent) : QObject(parent)
 {
     thread_ = std::thread([this] { run(); });
@@ -83,6 +101,9 @@ void GroundTruthWorker::run()
         try {
             auto result = std::make_shared<tofmpi::GroundTruthResult>(tofmpi::computeGroundTruth(
                 *job.frame, job.params, [this, id] { return latest_.load() != id; }));
+            if (latest_.load() != id)
+                throw tofmpi::Cancelled();
+            outcome.display = std::make_shared<GtDisplay>(makeGtDisplay(*result, job.frame->camera));
             outcome.result = std::move(result);
         } catch (const tofmpi::Cancelled&) {
             cancelledRuns_.fetch_add(1);

@@ -5,6 +5,8 @@
 /// (through the engine's CancelCheck) when it is no longer the latest. Only the latest
 /// request's outcome is delivered, on the GUI thread; stale outcomes are dropped.
 
+#include "cloud_view.h"
+
 #include "groundtruth/groundtruth.h"
 #include "io/frame.h"
 
@@ -22,12 +24,23 @@
 
 namespace tofmpi::gui {
 
+/// What the 3D view shows of a ground truth: its cloud, the per-pixel PointClass labels and
+/// the loose and tight plane patches (made on the worker thread too).
+struct GtDisplay {
+    tofmpi::PointCloud cloud;
+    cv::Mat labels;
+    std::vector<PlanePatch> planes;
+};
+/// The display of `result` for a frame seen with `camera`.
+GtDisplay makeGtDisplay(const tofmpi::GroundTruthResult& result, const tofmpi::CameraModel& camera);
+
 /// What a request produced.
 struct GtOutcome {
     std::uint64_t id = 0;
     int frameIndex = -1;
     tofmpi::GroundTruthParams params;
     std::shared_ptr<const tofmpi::GroundTruthResult> result; ///< null when the run failed
+    std::shared_ptr<const GtDisplay> display;                ///< with the result
     QString error;                                           ///< message of a failed run
     std::chrono::steady_clock::time_point requested;         ///< when request() was called
     double computeMs = 0;                                    ///< engine time of this run

@@ -425,25 +425,10 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
 
 QString MainWindow::projectPathFor(const QString& recordingPath, QString* note)
 {
-    const QString standard =
-        QString::fromStdString(tofmpi::ReviewProject::defaultPath(recordingPath.toStdString()));
-    const QFileInfo folder(QFileInfo(standard).absolutePath());
-    // A folder without any write permission bit (read-only media, shared data) keeps its
-    // recordings untouched even for root: the project then lives in the user's data folder.
-    const bool readOnly = !(folder.permissions() & (QFileDevice::WriteOwner | QFileDevice::WriteUser |
-                                                    QFileDevice::WriteGroup | QFileDevice::WriteOther));
-    if (QFileInfo::exists(standard) || !readOnly)
-        return standard;
-    const QString abs = QFileInfo(recordingPath).absoluteFilePath();
-    const QString tag = QString::fromLatin1(
-        QCryptographicHash::hash(abs.toUtf8(), QCryptographicHash::Sha1).toHex().left(10));
-    const QString dir = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
-                            .filePath(QStringLiteral("reviews"));
-    QDir().mkpath(dir);
-    const QString path = QDir(dir).filePath(
-        QStringLiteral("%1-%2.tofmpi.json").arg(QFileInfo(recordingPath).fileName(), tag));
+    std::string text;
+    const QString path = QString::fromStdString(tofmpi::reviewProjectPathFor(recordingPath.toStdString(), &text));
     if (note)
-        *note = tr("The recording's folder is read-only: the review project is kept in %1").arg(path);
+        *note = QString::fromStdString(text);
     return path;
 }
 

@@ -24,6 +24,7 @@
 
 #include <chrono>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -48,6 +49,7 @@ class FrameBrowser;
 class GroundTruthWorker;
 class ParameterPanel;
 struct GtOutcome;
+struct GtDisplay;
 
 class MainWindow : public QMainWindow, public ReviewTarget {
     Q_OBJECT
@@ -93,9 +95,7 @@ public:
     const tofmpi::Frame* frame() const { return frame_.get(); }
     /// The review project, or nullptr (no recording, or its project could not be read).
     const tofmpi::ReviewProject* project() const { return project_.get(); }
-    /// The review project of a recording: `<recording>.tofmpi.json`, or, when that does not
-    /// exist and the recording's folder is read-only, a file in the user's data folder (named
-    /// after the recording and a hash of its path; *note then says so).
+    /// The review project of a recording (tofmpi::reviewProjectPathFor).
     static QString projectPathFor(const QString& recordingPath, QString* note = nullptr);
     /// Why the review project could not be opened (empty when it was).
     QString projectError() const { return projectError_; }
@@ -186,7 +186,7 @@ private:
     void requestPreview(const tofmpi::GroundTruthParams& params);
     void onWorkerFinished(const GtOutcome& outcome);
     void showResult(std::shared_ptr<const tofmpi::GroundTruthResult> result,
-                    std::chrono::steady_clock::time_point requested);
+                    std::shared_ptr<const GtDisplay> display);
     void showFailure(const QString& message);
     void onRendered();
     void scheduleProjectSave();
@@ -211,11 +211,13 @@ private:
         int frame;
         QByteArray params;
         std::shared_ptr<const tofmpi::GroundTruthResult> result;
+        std::shared_ptr<const GtDisplay> display;
     };
     std::deque<CacheEntry> cache_;
     // Latency measurement: set when a change is made, read when the 3D view has rendered it.
     std::optional<std::chrono::steady_clock::time_point> previewStart_, stepStart_;
     bool previewDrawn_ = false, stepDrawn_ = false;
+    std::function<void()> afterStep_; ///< a cached ground truth waiting for the step's render
     double previewLatencyMs_ = 0, stepLatencyMs_ = 0;
 
     QUndoStack* undo_ = nullptr;

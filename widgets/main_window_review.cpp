@@ -38,18 +38,6 @@ double msSince(std::chrono::steady_clock::time_point t)
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-/// Per-pixel PointClass labels of a result.
-cv::Mat classLabels(const tofmpi::GroundTruthResult& r)
-{
-    cv::Mat labels(r.depth.size(), CV_8UC1, cv::Scalar(kClassOther));
-    if (!r.looseMask.empty())
-        labels.setTo(kClassLoose, r.looseMask);
-    if (!r.floorMask.empty())
-        labels.setTo(kClassFloor, r.floorMask);
-    if (!r.tightMask.empty())
-        labels.setTo(kClassTight, r.tightMask);
-    return labels;
-}
 } // namespace
 
 void MainWindow::showFrame(int index)
@@ -63,6 +51,7 @@ void MainWindow::showFrame(int index)
     }
     stepStart_ = std::chrono::steady_clock::now();
     stepDrawn_ = false;
+    afterStep_ = nullptr;
     current_ = index;
     shownResult_.reset();
     updateControls();
@@ -82,11 +71,11 @@ void MainWindow::showFrame(int index)
             showNotice(tr("Frame %1: no 3D view: %2").arg(index).arg(QString::fromStdString(e.what())));
         }
         frame_ = std::move(frame);
-        stepDrawn_ = true;
         const bool reviewed = project_ && index < project_->frameCount();
         const tofmpi::GroundTruthParams params = reviewed ? project_->paramsFor(index) : previewParams_;
         paramPanel_->setParams(params, reviewed && project_->frame(index).params.has_value());
         requestPreview(params);
+        stepDrawn_ = true;
     } catch (const std::exception& e) {
         const QString message = QString::fromStdString(e.what());
         frame_.reset();
@@ -112,8 +101,18 @@ void MainWindow::requestPreview(const tofmpi::GroundTruthParams& params)
     const QByteArray key = paramsKey(params);
     for (const CacheEntry& e : cache_)
         if (e.frame == current_ && e.params == key) {
+            // A step shows the raw frame first: the cached ground truth follows once the views
+            // have drawn it (onRendered), otherwise from the event loop.
             worker_->cancelAll();
-            showResult(e.result, *previewStart_);
+            const int frame = current_;
+            auto apply = [this, frame, key, result = e.result, display = e.display] {
+                if (frame == current_ && key == paramsKey(previewParams_) && shownResult_ != result)
+                    showResult(result, display);
+            };
+            if (stepStart_ && !stepDrawn_)
+                afterStep_ = apply; // showFrame sets stepDrawn_ once the raw views are set
+            else
+                QTimer::singleShot(0, this, apply);
             return;
         }
     worker_->request(current_, frame_, params);
@@ -122,33 +121,29 @@ void MainWindow::requestPreview(const tofmpi::GroundTruthParams& params)
 void MainWindow::onWorkerFinished(const GtOutcome& outcome)
 {
     if (outcome.result) {
-        cache_.push_front({outcome.frameIndex, paramsKey(outcome.params), outcome.result});
+        cache_.push_front({outcome.frameIndex, paramsKey(outcome.params), outcome.result, outcome.display});
         if (cache_.size() > kCacheSize)
             cache_.pop_back();
     }
     if (outcome.frameIndex != current_ || paramsKey(outcome.params) != paramsKey(previewParams_))
         return; // a frame or parameters no longer shown
     if (outcome.result)
-        showResult(outcome.result, outcome.requested);
+        showResult(outcome.result, outcome.display);
     else
         showFailure(outcome.error);
 }
 
 void MainWindow::showResult(std::shared_ptr<const tofmpi::GroundTruthResult> result,
-                            std::chrono::steady_clock::time_point)
+                            std::shared_ptr<const GtDisplay> display)
 {
     shownResult_ = std::move(result);
     const tofmpi::GroundTruthResult& r = *shownResult_;
     depthPanel_->setResult(r);
     try {
-        cv::Mat gt;
-        r.depth.convertTo(gt, CV_32FC1);
-        const tofmpi::PointCloud cloud = tofmpi::depthToCloud(gt, frame_->camera);
-        const cv::Mat labels = classLabels(r);
-        std::vector<PlanePatch> planes;
-        planes.push_back(planePatch(r.loose.plane, cloud, r.looseMask, QColor(255, 160, 40)));
-        planes.push_back(planePatch(r.tight.plane, cloud, r.floorMask, QColor(80, 220, 80)));
-        cloudView()->setGroundTruth(cloud, labels, planes);
+        if (display)
+            cloudView()->setGroundTruth(display->cloud, display->labels, display->planes);
+        else
+            cloudView()->clearGroundTruth();
     } catch (const std::exception& e) {
         cloudView()->clearGroundTruth();
         showNotice(tr("Frame %1: no ground-truth cloud: %2").arg(current_).arg(QString::fromStdString(e.what())));
@@ -167,6 +162,12 @@ void MainWindow::showResult(std::shared_ptr<const tofmpi::GroundTruthResult> res
         statusBar()->showMessage(tr("Frame %1: %2").arg(current_).arg(lines.join(QStringLiteral("; "))), 8000);
     }
     previewDrawn_ = true;
+    if (!cloudView()->groundTruthVisible()) {
+        // The 3D view shows the raw cloud and does not render again: done once 2D is drawn.
+        depthPanel_->rawView()->repaint();
+        depthPanel_->rightView()->repaint();
+        onRendered();
+    }
 }
 
 void MainWindow::showFailure(const QString& message)
@@ -189,6 +190,11 @@ void MainWindow::onRendered()
         stepLatencyMs_ = msSince(*stepStart_);
         stepStart_.reset();
         Q_EMIT stepShown(current_, stepLatencyMs_);
+        if (afterStep_) {
+            auto apply = std::move(afterStep_);
+            afterStep_ = nullptr;
+            QTimer::singleShot(0, this, apply);
+        }
     }
     if (previewStart_ && previewDrawn_) {
         previewLatencyMs_ = msSince(*previewStart_);

@@ -6,6 +6,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -100,6 +101,58 @@ private:
     bool updating_ = false;
 };
 
+/// The result numbers as painted text: changing them repaints this widget only, without the
+/// relayout of the whole panel that a QLabel's new text costs.
+class ResultView : public QWidget {
+public:
+    explicit ResultView(QWidget* parent) : QWidget(parent)
+    {
+        setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+        setMinimumHeight(kRows * 17 + 6);
+    }
+    void setRows(std::vector<std::pair<QString, QString>> rows, QString error)
+    {
+        rows_ = std::move(rows);
+        error_ = std::move(error);
+        update();
+    }
+    QString text() const
+    {
+        if (!error_.isEmpty())
+            return error_;
+        QStringList lines;
+        for (const auto& [name, value] : rows_)
+            lines << name + QStringLiteral(": ") + value;
+        return lines.join(QLatin1Char('\n'));
+    }
+    QSize sizeHint() const override { return {260, kRows * 17 + 6}; }
+
+protected:
+    void paintEvent(QPaintEvent*) override
+    {
+        QPainter p(this);
+        const int line = fontMetrics().height() + 2;
+        if (!error_.isEmpty()) {
+            p.setPen(QColor(192, 57, 43));
+            p.drawText(rect().adjusted(2, 2, -2, -2), Qt::TextWordWrap | Qt::AlignTop, error_);
+            return;
+        }
+        int y = 2;
+        for (const auto& [name, value] : rows_) {
+            const QRect r(2, y, width() - 4, line);
+            p.setPen(palette().color(QPalette::WindowText));
+            p.drawText(r, Qt::AlignLeft | Qt::AlignVCenter, name);
+            p.drawText(r, Qt::AlignRight | Qt::AlignVCenter, value);
+            y += line;
+        }
+    }
+
+private:
+    static constexpr int kRows = 10;
+    std::vector<std::pair<QString, QString>> rows_;
+    QString error_;
+};
+
 ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
 {
     auto* layout = new QVBoxLayout(this);
@@ -185,15 +238,11 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     busyBar_->setTextVisible(false);
     busyBar_->setMaximumHeight(10);
     busyLabel_ = new QLabel(tr("idle"), resultBox);
+    busyLabel_->setFixedWidth(busyLabel_->fontMetrics().horizontalAdvance(tr("computing\u2026")) + 12);
     busyRow->addWidget(busyBar_, 1);
     busyRow->addWidget(busyLabel_);
     resultLayout->addLayout(busyRow);
-    result_ = new QLabel(resultBox);
-    result_->setTextFormat(Qt::RichText);
-    result_->setWordWrap(true);
-    result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    result_->setMinimumHeight(130);
-    result_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    result_ = new ResultView(resultBox);
     resultLayout->addWidget(result_);
     layout->addWidget(resultBox);
     layout->addStretch(1);
@@ -318,28 +367,26 @@ void ParameterPanel::applyPreset(int index)
 void ParameterPanel::setResult(const tofmpi::ResultSummary& s, double latencyMs)
 {
     if (!s.valid) {
-        result_->setText(tr("<span style='color:#c0392b'><b>No ground truth:</b> %1</span>")
-                             .arg(QString::fromStdString(s.error).toHtmlEscaped()));
+        result_->setRows({}, tr("No ground truth: %1").arg(QString::fromStdString(s.error)));
         return;
     }
-    const QString row = QStringLiteral("<tr><td>%1</td><td align='right'>&nbsp;%2</td></tr>");
-    QString html = QStringLiteral("<table>");
-    html += row.arg(tr("Loose inliers"), QString::number(qulonglong(s.looseInliers)));
-    html += row.arg(tr("Tight inliers"), QString::number(qulonglong(s.tightInliers)));
-    html += row.arg(tr("Floor pixels"), QString::number(qulonglong(s.floorPixels)));
-    html += row.arg(tr("Changed pixels"), QString::number(qulonglong(s.changedPixels)));
-    html += row.arg(tr("Floor RMS raw"), tr("%1 mm").arg(s.floorRmsBeforeMm, 0, 'f', 2));
-    html += row.arg(tr("Floor RMS GT"), tr("%1 mm").arg(s.floorRmsAfterMm, 0, 'f', 2));
-    html += row.arg(tr("Fill rate"), tr("%1 %").arg(s.fillRate * 100.0, 0, 'f', 1));
-    html += row.arg(tr("Normals differ"), tr("%1\u00b0").arg(s.normalsAngleDeg, 0, 'f', 2));
-    html += row.arg(tr("Engine"), tr("%1 ms").arg(s.ms, 0, 'f', 1));
+    std::vector<std::pair<QString, QString>> rows = {
+        {tr("Loose inliers"), QString::number(qulonglong(s.looseInliers))},
+        {tr("Tight inliers"), QString::number(qulonglong(s.tightInliers))},
+        {tr("Floor pixels"), QString::number(qulonglong(s.floorPixels))},
+        {tr("Changed pixels"), QString::number(qulonglong(s.changedPixels))},
+        {tr("Floor RMS raw"), tr("%1 mm").arg(s.floorRmsBeforeMm, 0, 'f', 2)},
+        {tr("Floor RMS ground truth"), tr("%1 mm").arg(s.floorRmsAfterMm, 0, 'f', 2)},
+        {tr("Fill rate"), tr("%1 %").arg(s.fillRate * 100.0, 0, 'f', 1)},
+        {tr("Loose vs tight normal"), tr("%1\u00b0").arg(s.normalsAngleDeg, 0, 'f', 2)},
+        {tr("Engine"), tr("%1 ms").arg(s.ms, 0, 'f', 1)},
+    };
     if (latencyMs > 0)
-        html += row.arg(tr("Edit to view"), tr("%1 ms").arg(latencyMs, 0, 'f', 1));
-    html += QStringLiteral("</table>");
-    result_->setText(html);
+        rows.push_back({tr("Edit to view"), tr("%1 ms").arg(latencyMs, 0, 'f', 1)});
+    result_->setRows(std::move(rows), {});
 }
 
-void ParameterPanel::clearResult() { result_->setText(tr("No result yet.")); }
+void ParameterPanel::clearResult() { result_->setRows({}, tr("No result yet.")); }
 
 QString ParameterPanel::resultText() const { return result_->text(); }
 

@@ -25,6 +25,7 @@ class QSpinBox;
 
 namespace tofmpi::gui {
 
+class ResultView;
 class SliderSpin;
 
 class ParameterPanel : public QWidget {
@@ -84,7 +85,7 @@ private:
     QSpinBox* iterations_ = nullptr;
     QSpinBox* seed_ = nullptr;
     QLabel* ownLabel_ = nullptr;
-    QLabel* result_ = nullptr;
+    ResultView* result_ = nullptr;
     QProgressBar* busyBar_ = nullptr;
     QLabel* busyLabel_ = nullptr;
     tofmpi::GroundTruthParams shown_; ///< fields without a control are kept from here

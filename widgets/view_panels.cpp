@@ -136,8 +136,7 @@ void DepthPanel::showRight()
     }
     if (right_ == Right::GroundTruth) {
         rightView_->setTitle(tr("Ground truth"));
-        rightView_->setFixedRange(raw_->range()); // the raw view's colours, comparable
-        rightView_->setDepth(gtDepth_);
+        rightView_->setDepth(gtDepth_, raw_->range()); // the raw view's colours, comparable
     } else {
         rightView_->setTitle(tr("Difference GT \u2212 raw (changed pixels)"));
         rightView_->setSigned(correction_, 0, valid_);

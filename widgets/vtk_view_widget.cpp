@@ -1,9 +1,13 @@
 #include "vtk_view_widget.h"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLWindow>
+#include <QPainter>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <qopengl.h>
 
@@ -52,6 +56,46 @@ const char* keySymbol(int key)
 
 } // namespace
 
+/// The OpenGL window embedded in a VtkViewWidget: GL callbacks go to the widget, mouse and
+/// wheel events are handled by the widget, keys go to the top-level window (its shortcuts).
+class VtkGlWindow : public QOpenGLWindow {
+public:
+    explicit VtkGlWindow(VtkViewWidget* owner)
+        : QOpenGLWindow(QOpenGLWindow::PartialUpdateBlit), owner_(owner)
+    {
+        setFormat(VtkViewWidget::vtkSurfaceFormat());
+        setFlag(Qt::WindowDoesNotAcceptFocus);
+    }
+
+protected:
+    void initializeGL() override { owner_->initializeGL(); }
+    void resizeGL(int w, int h) override { owner_->resizeGL(w, h); }
+    void paintGL() override { owner_->paintGL(); }
+    bool event(QEvent* e) override
+    {
+        switch (e->type()) {
+        case QEvent::MouseButtonPress:
+        case QEvent::MouseButtonRelease:
+        case QEvent::MouseButtonDblClick:
+        case QEvent::MouseMove:
+        case QEvent::Wheel:
+        case QEvent::Enter:
+        case QEvent::Leave:
+            // The container fills the widget: window and widget coordinates are the same.
+            return QCoreApplication::sendEvent(owner_, e);
+        case QEvent::KeyPress:
+        case QEvent::KeyRelease:
+        case QEvent::ShortcutOverride:
+            return QCoreApplication::sendEvent(owner_->window(), e);
+        default:
+            return QOpenGLWindow::event(e);
+        }
+    }
+
+private:
+    VtkViewWidget* owner_;
+};
+
 QSurfaceFormat VtkViewWidget::vtkSurfaceFormat()
 {
     QSurfaceFormat fmt;
@@ -68,11 +112,17 @@ QSurfaceFormat VtkViewWidget::vtkSurfaceFormat()
     return fmt;
 }
 
-VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent)
+VtkViewWidget::VtkViewWidget(QWidget* parent) : QWidget(parent)
 {
-    setFormat(vtkSurfaceFormat());
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(64, 64);
+    gl_ = new VtkGlWindow(this);
+    container_ = QWidget::createWindowContainer(gl_, this);
+    container_->setFocusPolicy(Qt::NoFocus);
+    container_->setMinimumSize(16, 16);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(container_);
 
     callback_ = vtkSmartPointer<vtkCallbackCommand>::New();
     callback_->SetClientData(this);
@@ -100,10 +150,10 @@ VtkViewWidget::VtkViewWidget(QWidget* parent) : QOpenGLWidget(parent)
 
 VtkViewWidget::~VtkViewWidget()
 {
-    // The context may emit aboutToBeDestroyed from QOpenGLWidget's destructor, when this
-    // object is already gone: disconnect first, then clean up while the context is current.
-    if (context())
-        disconnect(context(), nullptr, this, nullptr);
+    // The context may emit aboutToBeDestroyed from the window's destructor, when this object
+    // is already gone: disconnect first, then clean up while the context is current.
+    if (gl_->context())
+        disconnect(gl_->context(), nullptr, this, nullptr);
     makeCurrent();
     releaseGraphics();
     if (interactor_) {
@@ -124,10 +174,56 @@ vtkRenderer* VtkViewWidget::renderer() const { return renderer_; }
 vtkGenericOpenGLRenderWindow* VtkViewWidget::renderWindow() const { return window_; }
 vtkGenericRenderWindowInteractor* VtkViewWidget::interactor() const { return interactor_; }
 
+void VtkViewWidget::makeCurrent()
+{
+    if (gl_->context())
+        gl_->makeCurrent();
+}
+
+void VtkViewWidget::doneCurrent()
+{
+    if (gl_->context())
+        gl_->doneCurrent();
+}
+
+void VtkViewWidget::update()
+{
+    gl_->update();
+}
+
+QImage VtkViewWidget::grabFramebuffer()
+{
+    if (!gl_->isValid())
+        return {};
+    return gl_->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+}
+
 QImage VtkViewWidget::grabImage()
 {
-    // grabFramebuffer() renders first when the widget is dirty.
-    return grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    if (!gl_->isValid())
+        return {};
+    gl_->makeCurrent(); // binds the window's framebuffer object
+    paintGL();
+    gl_->update();      // and show the same frame on screen
+    return gl_->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+}
+
+QImage VtkViewWidget::grabWithViews(QWidget* window)
+{
+    QImage image = window->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QPainter painter(&image);
+    const qreal dpr = image.devicePixelRatio();
+    for (VtkViewWidget* view : window->findChildren<VtkViewWidget*>()) {
+        if (!view->isVisible())
+            continue;
+        const QImage gl = view->grabImage();
+        if (gl.isNull())
+            continue;
+        const QPoint at = view->mapTo(window, QPoint(0, 0));
+        painter.drawImage(QRectF(QPointF(at) , QSizeF(view->size())), gl);
+    }
+    Q_UNUSED(dpr);
+    return image;
 }
 
 void VtkViewWidget::onVtkEvent(vtkObject* caller, unsigned long eventId, void* clientData,
@@ -142,13 +238,13 @@ void VtkViewWidget::handleVtkEvent(vtkObject*, unsigned long eventId, void* call
     case vtkCommand::WindowMakeCurrentEvent:
         // Only when needed: rebinding the current context resets Qt's framebuffer behind
         // VTK's state cache (garbage stripes).
-        if (context() && QOpenGLContext::currentContext() != context())
-            makeCurrent();
+        if (gl_->context() && QOpenGLContext::currentContext() != gl_->context())
+            gl_->makeCurrent();
         break;
     case vtkCommand::WindowIsCurrentEvent:
         if (callData)
             *static_cast<bool*>(callData) =
-                context() && QOpenGLContext::currentContext() == context();
+                gl_->context() && QOpenGLContext::currentContext() == gl_->context();
         break;
     case vtkCommand::WindowFrameEvent:
         break; // NoBlit: paintGL blits into Qt's framebuffer itself
@@ -170,7 +266,7 @@ void VtkViewWidget::initializeGL()
     window_->SetMapped(1);
     updateSize();
     initialized_ = true;
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    connect(gl_->context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
         makeCurrent();
         releaseGraphics();
         doneCurrent();
@@ -224,7 +320,7 @@ void VtkViewWidget::paintGL()
 
     // VTK rendered into its own framebuffers: copy its display buffer into Qt's.
     state->PushFramebufferBindings();
-    state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+    state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->defaultFramebufferObject());
     state->vtkglDisable(GL_SCISSOR_TEST);
     state->vtkglViewport(0, 0, w, h);
     window_->BlitDisplayFramebuffer(0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -274,7 +370,7 @@ void VtkViewWidget::mousePressEvent(QMouseEvent* event)
 {
     const unsigned long id = pressEventFor(event->button());
     if (id == vtkCommand::NoEvent)
-        return QOpenGLWidget::mousePressEvent(event);
+        return QWidget::mousePressEvent(event);
     setEventPosition(event->position(), event->modifiers());
     interactor_->InvokeEvent(id, event);
     event->accept();
@@ -284,7 +380,7 @@ void VtkViewWidget::mouseDoubleClickEvent(QMouseEvent* event)
 {
     const unsigned long id = pressEventFor(event->button());
     if (id == vtkCommand::NoEvent)
-        return QOpenGLWidget::mouseDoubleClickEvent(event);
+        return QWidget::mouseDoubleClickEvent(event);
     setEventPosition(event->position(), event->modifiers(), 1);
     interactor_->InvokeEvent(id, event);
     event->accept();
@@ -294,7 +390,7 @@ void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event)
 {
     const unsigned long id = releaseEventFor(event->button());
     if (id == vtkCommand::NoEvent)
-        return QOpenGLWidget::mouseReleaseEvent(event);
+        return QWidget::mouseReleaseEvent(event);
     setEventPosition(event->position(), event->modifiers());
     interactor_->InvokeEvent(id, event);
     event->accept();
@@ -363,13 +459,13 @@ void VtkViewWidget::enterEvent(QEnterEvent* event)
 {
     setEventPosition(event->position(), event->modifiers());
     interactor_->InvokeEvent(vtkCommand::EnterEvent, event);
-    QOpenGLWidget::enterEvent(event);
+    QWidget::enterEvent(event);
 }
 
 void VtkViewWidget::leaveEvent(QEvent* event)
 {
     interactor_->InvokeEvent(vtkCommand::LeaveEvent, event);
-    QOpenGLWidget::leaveEvent(event);
+    QWidget::leaveEvent(event);
 }
 
 } // namespace tofmpi::gui

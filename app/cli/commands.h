@@ -17,6 +17,7 @@ int runExport(const std::vector<std::string>& args);
 int runSynth(const std::vector<std::string>& args);
 int runGt(const std::vector<std::string>& args);
 int runMetrics(const std::vector<std::string>& args);
+int runReview(const std::vector<std::string>& args);
 
 /// Declares the ground-truth options (--preset, --mode, thresholds, angles, --axis...).
 void addGroundTruthOptions(Args& args);

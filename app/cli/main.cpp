@@ -25,6 +25,7 @@ const char* const kUsage =
     "  synth    write a synthetic ray-cast recording with a known floor\n"
     "  gt       make the ground truth of a frame (two-stage RANSAC floor rectification)\n"
     "  metrics  curvature gradient of the largest plane, raw and ground truth, histograms\n"
+    "  review   list or set the frames' review statuses (the studio's project file)\n"
     "\n"
     "Options:\n"
     "  --help       show this help\n"
@@ -83,6 +84,8 @@ int main(int argc, char** argv)
             return cli::runGt(sub);
         if (name == "metrics")
             return cli::runMetrics(sub);
+        if (name == "review")
+            return cli::runReview(sub);
         std::cerr << "tofmpi: unknown command '" << name << "'\n\n" << kUsage;
         return int(ErrorCode::Usage);
     } catch (const Error& e) {

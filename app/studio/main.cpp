@@ -117,6 +117,7 @@ QString samplePath()
     params.frames = 12;
     params.seed = 7;
     params.mpiAmplitudeMm = 50.0;
+    params.pitchDeg = 10.0; // within the default angles: the floor is found without tuning
     std::fprintf(stderr, "tofmpi-studio: synthesizing the sample recording %s\n",
                  path.toLocal8Bit().constData());
     QProgressDialog progress(QObject::tr("Synthesizing the sample recording..."), QString(), 0,

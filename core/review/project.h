@@ -202,6 +202,12 @@ struct FileHash {
 };
 FileHash hashRecordingFile(const std::string& path);
 
+/// The review project of a recording: `<recording>.tofmpi.json`, or, when that file does not
+/// exist and the recording's folder has no write permission at all (read-only media, shared
+/// data), `<data folder>/tofmpi/reviews/<name>-<hash of the absolute path>.tofmpi.json`
+/// (*note then says so). The studio and `tofmpi review` both use it.
+std::string reviewProjectPathFor(const std::string& recordingPath, std::string* note = nullptr);
+
 /// The OS user name (USER, LOGNAME, or the password database), "unknown" if none.
 std::string currentReviewer();
 /// Now as ISO 8601 UTC with milliseconds.

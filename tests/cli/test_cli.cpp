@@ -239,6 +239,54 @@ private Q_SLOTS:
         QCOMPARE(runCli({"metrics", sample_, "--bins", "0"}).code, 2);
     }
 
+    void reviewCommand()
+    {
+        // A recording of its own: the review project is created beside it.
+        const QString rec = dir_.filePath("review.bin");
+        QCOMPARE(runCli({"synth", "--out", rec, "--frames", "4", "--width", "160", "--height", "120",
+                         "--quiet"}).code, 0);
+        Run r = runCli({"review", rec});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("4 frames, 4 pending"), qPrintable(r.out));
+        QVERIFY(QFileInfo::exists(rec + ".tofmpi.json"));
+        r = runCli({"review", rec, "--frames", "1-2", "--set", "rejected", "--note", "box reflection"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = runCli({"review", rec, "--frames", "3", "--set", "accepted"});
+        QCOMPARE(r.code, 0);
+        r = runCli({"review", rec, "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(o["counts"].toObject()["rejected"].toInt(), 2);
+        QCOMPARE(o["counts"].toObject()["accepted"].toInt(), 1);
+        const QJsonArray frames = o["frames"].toArray();
+        QCOMPARE(frames.size(), 4);
+        QCOMPARE(frames[1].toObject()["status"].toString(), QStringLiteral("rejected"));
+        QCOMPARE(frames[1].toObject()["note"].toString(), QStringLiteral("box reflection"));
+        QCOMPARE(frames[0].toObject()["status"].toString(), QStringLiteral("pending"));
+        r = runCli({"review", rec, "--history"});
+        QCOMPARE(r.code, 0);
+        QCOMPARE(r.out.count(QLatin1Char('\n')), 3); // one line per decision
+        QVERIFY(r.out.contains("reject") && r.out.contains("accept"));
+        // Bad input: exit code 2 and the reason; the project is unchanged.
+        const QByteArray before = test::readBytes((rec + ".tofmpi.json").toStdString());
+        r = runCli({"review", rec, "--set", "accepted"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("--frames"));
+        r = runCli({"review", rec, "--frames", "0", "--set", "maybe"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("maybe"));
+        r = runCli({"review", rec, "--frames", "7", "--set", "accepted"});
+        QCOMPARE(r.code, 2);
+        QCOMPARE(test::readBytes((rec + ".tofmpi.json").toStdString()), before);
+        // A corrupt project is reported (naming it) and left as it is.
+        const QString bad = dir_.filePath("bad.tofmpi.json");
+        test::writeBytes(bad.toStdString(), "{ not json");
+        r = runCli({"review", rec, "--project", bad, "--frames", "0", "--set", "accepted"});
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("bad.tofmpi.json"), qPrintable(r.err));
+        QCOMPARE(test::readBytes(bad.toStdString()), QByteArray("{ not json"));
+    }
+
     void exitCodesAndMessages()
     {
         Run r = runCli({"info", dir_.filePath("nothing.bin")});

@@ -183,7 +183,7 @@ void TestReviewStudio::tuneDecideUndoReopen()
     QCOMPARE(w->cloudView()->visiblePlaneCount(), 2);
     QVERIFY(w->cloudView()->groundTruthPointCount() > 0);
     QTest::qWait(200);
-    saveShot(w->grab().toImage(), QStringLiteral("review_window_gt.png"));
+    saveShot(VtkViewWidget::grabWithViews(w.get()), QStringLiteral("review_window_gt.png"));
     QTest::keyClick(w.get(), Qt::Key_D);
     QCOMPARE(dp->right(), DepthPanel::Right::Difference);
     QCOMPARE(dp->rightView()->kind(), DepthView::Kind::Signed);
@@ -191,7 +191,7 @@ void TestReviewStudio::tuneDecideUndoReopen()
     w->cloudPanel()->showCombo()->setCurrentIndex(int(CloudView::Show::GroundTruth));
     w->cloudPanel()->colorCombo()->setCurrentIndex(int(CloudView::ColorBy::Depth));
     QTest::qWait(200);
-    saveShot(w->grab().toImage(), QStringLiteral("review_window_difference.png"));
+    saveShot(VtkViewWidget::grabWithViews(w.get()), QStringLiteral("review_window_difference.png"));
     QTest::keyClick(w.get(), Qt::Key_D);
 
     // Linked selection: hovering a raw pixel marks it in 3D; a 3D click marks it in 2D.
@@ -266,7 +266,7 @@ void TestReviewStudio::tuneDecideUndoReopen()
     QTest::keyClick(w.get(), Qt::Key_Right, Qt::ShiftModifier);
     QCOMPARE(w->currentFrame(), 2); // frames 0 and 1 are decided
     QVERIFY(waitSettled(*w));
-    saveShot(w->grab().toImage(), QStringLiteral("review_window_after_decisions.png"));
+    saveShot(VtkViewWidget::grabWithViews(w.get()), QStringLiteral("review_window_after_decisions.png"));
 
     // Close and reopen: the same statuses, parameters, note and frame.
     const auto expectedParams = *w->project()->frame(0).params;
@@ -300,6 +300,9 @@ void TestReviewStudio::latencies()
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.parameterPanel()->pitchSpin()->setValue(20.0);
     w.makeDefaults();
+    QVERIFY(waitSettled(w));
+    // Both views show the ground truth: the 3D view renders it after every edit.
+    w.cloudPanel()->showCombo()->setCurrentIndex(int(CloudView::Show::GroundTruth));
     QVERIFY(waitSettled(w));
 
     // Slider moves (each one a finished edit: saved, undoable, recomputed, both views drawn).

@@ -262,7 +262,7 @@ void TestStudio::opensRendersAndSteps()
     const QRgb bg = rgbOf(cloud->background());
     const QImage depth0 = depth->grab().toImage();
     const QImage cloud0 = cloud->grabFramebuffer();
-    const QImage window0 = w.grab().toImage();
+    const QImage window0 = VtkViewWidget::grabWithViews(&w);
     saveShot(depth0, QStringLiteral("frame0_depth.png"));
     saveShot(cloud0, QStringLiteral("frame0_cloud.png"));
     saveShot(window0, QStringLiteral("frame0_window.png"));
@@ -315,7 +315,7 @@ void TestStudio::opensRendersAndSteps()
     const QImage cloud1 = cloud->grabFramebuffer();
     saveShot(depth1, QStringLiteral("frame1_depth.png"));
     saveShot(cloud1, QStringLiteral("frame1_cloud.png"));
-    saveShot(w.grab().toImage(), QStringLiteral("frame1_window.png"));
+    saveShot(VtkViewWidget::grabWithViews(&w), QStringLiteral("frame1_window.png"));
     QVERIFY(imageStats(depth1).stddev > 15);
     QVERIFY(imageStats(cloud1).colours > 50);
     QVERIFY(foregroundFraction(cloud1, bg) > 0.2);
@@ -411,7 +411,7 @@ void TestStudio::truncatedTailOpensWithWarning()
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY(waitRendered(w.cloudView(), 1));
-    saveShot(w.grab().toImage(), QStringLiteral("truncated_notice.png"));
+    saveShot(VtkViewWidget::grabWithViews(&w), QStringLiteral("truncated_notice.png"));
     w.showFrame(5);
     QCOMPARE(w.currentFrame(), 1);
 }
@@ -484,7 +484,7 @@ void TestStudio::realAdsd3500Recording()
     const ImageStats depth = imageStats(w.depthView()->grab().toImage());
     const ImageStats cloud = imageStats(w.cloudView()->grabImage());
     QVERIFY2(depth.stddev > 5 && cloud.stddev > 5, "a view of the real frame is blank");
-    saveShot(w.grab().toImage(), QStringLiteral("adsd3500_window.png"));
+    saveShot(VtkViewWidget::grabWithViews(&w), QStringLiteral("adsd3500_window.png"));
 }
 
 void TestStudio::renderTime640x480()

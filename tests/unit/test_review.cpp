@@ -15,6 +15,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 
 #include <functional>
@@ -85,6 +86,33 @@ private Q_SLOTS:
         QCOMPARE(ReviewProject::defaultPath("/data/a/room.bin"), std::string("/data/a/room.bin.tofmpi.json"));
         QCOMPARE(ReviewProject::defaultPath("/data/pngs/"), std::string("/data/pngs.tofmpi.json"));
         QCOMPARE(ReviewProject::defaultPath("room.bin"), std::string("room.bin.tofmpi.json"));
+    }
+
+    void readOnlyFoldersKeepProjectsInTheDataFolder()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        std::string note;
+        QCOMPARE(reviewProjectPathFor(rec_, &note), ReviewProject::defaultPath(rec_));
+        QVERIFY(note.empty());
+        // No write bit on the folder (root ignores it, the rule does not).
+        const QString ro = tmp_.filePath("ro");
+        QVERIFY(QDir().mkpath(ro));
+        const std::string rec = (ro + "/cam.bin").toStdString();
+        writeBytes(rec, recordingBytes());
+        QVERIFY(::chmod(ro.toLocal8Bit().constData(), 0555) == 0);
+        const std::string p = reviewProjectPathFor(rec, &note);
+        const std::string p2 = reviewProjectPathFor(rec);
+        ::chmod(ro.toLocal8Bit().constData(), 0755);
+        QVERIFY2(p.find("/tofmpi/reviews/cam.bin-") != std::string::npos, p.c_str());
+        QCOMPARE(p2, p); // stable
+        QVERIFY(note.find("read-only") != std::string::npos);
+        QVERIFY(p.find(ro.toStdString()) == std::string::npos);
+        // An existing project beside the recording wins.
+        writeBytes(ReviewProject::defaultPath(rec), "{}");
+        QVERIFY(::chmod(ro.toLocal8Bit().constData(), 0555) == 0);
+        const std::string p3 = reviewProjectPathFor(rec);
+        ::chmod(ro.toLocal8Bit().constData(), 0755);
+        QCOMPARE(p3, ReviewProject::defaultPath(rec));
     }
 
     void createWritesAPendingProject()

@@ -1,0 +1,152 @@
+// tofmpi review: the review project of a recording from the command line - list the frames'
+// statuses, the counts and the audit trail; set statuses and notes (the same project file and
+// the same tofmpi::ReviewProject calls as the studio).
+
+#include "cli/commands.h"
+
+#include "common/error.h"
+#include "common/frame_range.h"
+#include "review/project.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cstdio>
+#include <iostream>
+
+namespace tofmpi::cli {
+
+namespace {
+QJsonObject frameJson(const FrameReview& f, const ReviewProject& project)
+{
+    QJsonObject o;
+    o["index"] = f.index;
+    o["status"] = QString::fromStdString(frameStatusName(f.status));
+    o["own_params"] = f.params.has_value();
+    o["params"] = paramsToJson(project.paramsFor(f.index));
+    o["summary"] = summaryToJson(f.summary);
+    o["note"] = QString::fromStdString(f.note);
+    o["reviewer"] = QString::fromStdString(f.reviewer);
+    o["timestamp"] = QString::fromStdString(f.timestamp);
+    return o;
+}
+} // namespace
+
+int runReview(const std::vector<std::string>& argv)
+{
+    Args a("tofmpi review",
+           "The review project of a recording (FILE.tofmpi.json, as the studio keeps it): lists the\n"
+           "frames' statuses, or sets them. A missing project is created with every frame pending.");
+    a.positional("FILE", "recording file, PNG folder or PCD file")
+        .option("project", "PROJECT", "the project file (default FILE.tofmpi.json)")
+        .option("frames", "A-B", "frames to list or set: N, A-B, A-, -B or all", "all")
+        .option("set", "STATUS", "set the frames' status: accepted, rejected, flagged or pending")
+        .option("note", "TEXT", "with --set: the note stored with the decision")
+        .flag("history", "print the audit trail instead of the frames")
+        .flag("json", "print JSON");
+    addOpenOptions(a);
+    a.epilog("Each decision is written at once, atomically, and appended to the project's history.\n"
+             "--set needs an explicit --frames.\n" +
+             exitCodesHelp());
+    if (!a.parse(argv))
+        return 0;
+    const std::string file = a.positionalValue("FILE");
+    if (a.has("note") && !a.has("set"))
+        throwUsageError("tofmpi review: --note goes with --set");
+    if (a.has("set") && !a.has("frames"))
+        throwUsageError("tofmpi review: --set needs --frames (N, A-B, A-, -B or all)");
+    const auto rec = openForCli(file, a);
+    std::string where;
+    const std::string projectPath = a.has("project") ? a.str("project") : reviewProjectPathFor(file, &where);
+    if (!where.empty())
+        std::cerr << "note: " << where << "\n";
+    ReviewProject project = ReviewProject::openOrCreate(file, rec->frameCount(), GroundTruthParams{}, projectPath);
+    if (!project.recordingCheck().matches && !project.recordingCheck().message.empty())
+        std::cerr << "warning: " << project.recordingCheck().message << "\n";
+    const FrameRange range = parseFrameRange(a.str("frames"), project.frameCount());
+
+    if (a.has("set")) {
+        FrameStatus status = FrameStatus::Pending;
+        try {
+            status = parseFrameStatus(a.str("set"), "tofmpi review --set");
+        } catch (const Error& e) {
+            throwUsageError(e.what());
+        }
+        for (int i = range.first; i <= range.last; ++i)
+            project.setDecision(i, status, a.str("note"));
+        std::cerr << "set frames " << range.first << "-" << range.last << " to "
+                  << frameStatusName(status) << " in " << project.path() << "\n";
+    }
+
+    if (a.has("history")) {
+        QJsonArray events;
+        for (const HistoryEvent& e : project.history()) {
+            QJsonObject o;
+            o["seq"] = double(e.seq);
+            o["time"] = QString::fromStdString(e.time);
+            o["reviewer"] = QString::fromStdString(e.reviewer);
+            o["action"] = QString::fromStdString(e.action);
+            QJsonArray frames;
+            for (int f : e.frames)
+                frames.append(f);
+            o["frames"] = frames;
+            if (e.to)
+                o["to"] = QString::fromStdString(frameStatusName(*e.to));
+            if (!e.note.empty())
+                o["note"] = QString::fromStdString(e.note);
+            events.append(o);
+        }
+        if (a.has("json")) {
+            std::cout << QJsonDocument(events).toJson(QJsonDocument::Indented).constData();
+        } else {
+            for (const auto& v : events) {
+                const QJsonObject o = v.toObject();
+                QStringList frames;
+                for (const auto& f : o["frames"].toArray())
+                    frames << QString::number(f.toInt());
+                std::printf("%5lld  %s  %-10s %-16s frames %s%s%s\n", qint64(o["seq"].toDouble()),
+                            qPrintable(o["time"].toString()), qPrintable(o["reviewer"].toString()),
+                            qPrintable(o["action"].toString()), qPrintable(frames.join(',')),
+                            o.contains("to") ? qPrintable(" -> " + o["to"].toString()) : "",
+                            o.contains("note") ? qPrintable("  \"" + o["note"].toString() + "\"") : "");
+            }
+        }
+        return 0;
+    }
+
+    const StatusCounts c = project.counts();
+    if (a.has("json")) {
+        QJsonObject out;
+        out["project"] = QString::fromStdString(project.path());
+        out["recording"] = QString::fromStdString(project.recordingPath());
+        out["recording_matches"] = project.recordingCheck().matches;
+        QJsonObject counts;
+        counts["pending"] = c.pending;
+        counts["accepted"] = c.accepted;
+        counts["rejected"] = c.rejected;
+        counts["flagged"] = c.flagged;
+        out["counts"] = counts;
+        QJsonArray frames;
+        for (int i = range.first; i <= range.last; ++i)
+            frames.append(frameJson(project.frame(i), project));
+        out["frames"] = frames;
+        std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).constData();
+        return 0;
+    }
+    std::printf("%s: %d frames, %d pending, %d accepted, %d rejected, %d flagged\n",
+                project.path().c_str(), c.total(), c.pending, c.accepted, c.rejected, c.flagged);
+    std::printf("frame  status    params    floor RMS mm (raw -> gt)  reviewer  note\n");
+    for (int i = range.first; i <= range.last; ++i) {
+        const FrameReview& f = project.frame(i);
+        char rms[64] = "-";
+        if (f.summary.valid)
+            std::snprintf(rms, sizeof rms, "%.2f -> %.2f", f.summary.floorRmsBeforeMm, f.summary.floorRmsAfterMm);
+        std::printf("%5d  %-9s %-9s %-25s %-9s %s\n", i, frameStatusName(f.status).c_str(),
+                    f.params ? "own" : "defaults", rms, f.reviewer.empty() ? "-" : f.reviewer.c_str(),
+                    f.note.c_str());
+    }
+    return 0;
+}
+
+} // namespace tofmpi::cli
