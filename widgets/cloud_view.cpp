@@ -587,6 +587,12 @@ void CloudView::mouseReleaseEvent(QMouseEvent* event)
     pressPos_ = {-1, -1};
 }
 
+void CloudView::setAdaptiveDetail(bool on)
+{
+    adaptiveDetail_ = on;
+    update();
+}
+
 void CloudView::setPointSize(float pixels)
 {
     basePointSize_ = std::max(1.f, pixels);
@@ -614,7 +620,7 @@ void CloudView::updatePointSize()
         // view already thins out at about one point per pixel.
         const std::size_t all = rawValid_ + (gt_->actor->GetVisibility() ? rawValid_ : 0);
         const bool slow = msPerPoint_ * double(all) > kSlowMs;
-        const int lod = (magnification < kLodMagnification || (slow && magnification < 1.1)) ? 2 : 1;
+        const int lod = adaptiveDetail_ && (magnification < kLodMagnification || (slow && magnification < 1.1)) ? 2 : 1;
         if (lod != lod_) {
             lod_ = lod;
             fillLayer(*raw_, rawCloud_, false);

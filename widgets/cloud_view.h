@@ -106,6 +106,9 @@ public:
     std::size_t drawnPointCount() const;
     /// 1 when every point is drawn, 2 when every other row and column.
     int levelOfDetail() const { return lod_; }
+    /// Thinning out dense views (on by default); off draws every point at every magnification.
+    void setAdaptiveDetail(bool on);
+    bool adaptiveDetail() const { return adaptiveDetail_; }
     /// Number of ground-truth points in the scene (0 when none or hidden).
     std::size_t groundTruthPointCount() const;
     /// Plane patches currently in the scene and visible.
@@ -184,6 +187,7 @@ private:
     int cloudColumns_ = 0;
     int lod_ = 1;            ///< 1: every point drawn; 2: every other row and column
     double msPerPoint_ = 0;  ///< render time per drawn point, from the last render
+    bool adaptiveDetail_ = true;
     float basePointSize_ = 2.f;
 };
 

@@ -305,15 +305,42 @@ void TestReviewStudio::latencies()
     w.cloudPanel()->showCombo()->setCurrentIndex(int(CloudView::Show::GroundTruth));
     QVERIFY(waitSettled(w));
 
-    // Slider moves (each one a finished edit: saved, undoable, recomputed, both views drawn).
-    std::vector<double> edit;
+    // Slider moves (each one a finished edit: saved, undoable, recomputed, both views drawn),
+    // then frame steps (the raw depth and cloud of the new frame in both views); measured with
+    // the 3D view's adaptive detail (the studio's default) and, as the baseline in the same run,
+    // with every point drawn.
     const double values[] = {12, 14, 11, 15, 10, 13, 9, 16, 12, 14};
-    for (double mm : values) {
-        w.parameterPanel()->tightThresholdSlider()->setValue(sliderPosFor(mm));
-        QVERIFY(waitGroundTruth(shown));
-        QVERIFY(waitSettled(w));
-        edit.push_back(w.lastPreviewLatencyMs());
-    }
+    struct Timings {
+        std::vector<double> edit, step;
+    };
+    auto measure = [&](bool adaptive) {
+        Timings t;
+        w.cloudView()->setAdaptiveDetail(adaptive);
+        for (double mm : values) {
+            w.parameterPanel()->tightThresholdSlider()->setValue(sliderPosFor(mm));
+            if (!waitGroundTruth(shown) || !waitSettled(w))
+                return t;
+            t.edit.push_back(w.lastPreviewLatencyMs());
+        }
+        for (int i = 0; i < 6; ++i) {
+            const int before = stepped.count();
+            QTest::keyClick(&w, i % 2 ? Qt::Key_Left : Qt::Key_Right);
+            if (!QTest::qWaitFor([&] { return stepped.count() > before; }, 10000) || !waitSettled(w))
+                return t;
+            t.step.push_back(w.lastStepLatencyMs());
+        }
+        return t;
+    };
+    const Timings full = measure(false);
+    const int fullLod = w.cloudView()->levelOfDetail();
+    const Timings adaptive = measure(true);
+    const int adaptiveLod = w.cloudView()->levelOfDetail();
+    QCOMPARE(int(full.edit.size()), 10);
+    QCOMPARE(int(adaptive.edit.size()), 10);
+    QCOMPARE(int(full.step.size()), 6);
+    QCOMPARE(int(adaptive.step.size()), 6);
+    QCOMPARE(fullLod, 1);
+
     // A drag: many values in a row, coalesced by the worker; the last one wins.
     const int coalescedBefore = w.worker()->coalescedRequests() + w.worker()->cancelledRuns();
     QSlider* slider = w.parameterPanel()->tightThresholdSlider();
@@ -327,21 +354,17 @@ void TestReviewStudio::latencies()
     QVERIFY(std::abs(w.result()->params.tightThresholdM * 1000 - w.parameterPanel()->tightThresholdSpin()->value()) < 1e-9);
     const double dragEnd = w.lastPreviewLatencyMs();
 
-    // Frame steps: the raw depth and cloud of the new frame in both views.
-    std::vector<double> step;
-    for (int i = 0; i < 5; ++i) {
-        const int before = stepped.count();
-        QTest::keyClick(&w, i % 2 ? Qt::Key_Left : Qt::Key_Right);
-        QVERIFY(QTest::qWaitFor([&] { return stepped.count() > before; }, 10000));
-        step.push_back(w.lastStepLatencyMs());
-        QVERIFY(waitSettled(w));
-    }
-    qInfo("edit to view (640x480, ground truth + 2D + 3D render): median %.1f ms, max %.1f ms over %zu edits; "
-          "end of a 30-step drag to view %.1f ms (%d requests coalesced or cancelled)",
-          median(edit), *std::max_element(edit.begin(), edit.end()), edit.size(), dragEnd, coalesced);
-    qInfo("frame step to view: median %.1f ms, max %.1f ms over %zu steps", median(step),
-          *std::max_element(step.begin(), step.end()), step.size());
-    QVERIFY(median(edit) > 0 && median(step) > 0);
+    auto maxOf = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); };
+    qInfo("edit to view (640x480, ground truth in 2D and 3D): adaptive detail (3D level %d) median %.1f ms, "
+          "max %.1f ms; baseline every point drawn median %.1f ms, max %.1f ms; ratio %.2f",
+          adaptiveLod, median(adaptive.edit), maxOf(adaptive.edit), median(full.edit), maxOf(full.edit),
+          median(adaptive.edit) / median(full.edit));
+    qInfo("frame step to view: adaptive median %.1f ms, max %.1f ms; baseline every point median %.1f ms, "
+          "max %.1f ms; ratio %.2f",
+          median(adaptive.step), maxOf(adaptive.step), median(full.step), maxOf(full.step),
+          median(adaptive.step) / median(full.step));
+    qInfo("end of a 30-step drag to view %.1f ms (%d requests coalesced or cancelled)", dragEnd, coalesced);
+    QVERIFY(median(adaptive.edit) > 0 && median(adaptive.step) > 0);
 }
 
 void TestReviewStudio::changedRecordingIsReported()
