@@ -71,6 +71,8 @@ if(TOFMPI_BUILD_GUI)
   vtk_module_autoinit(TARGETS test_studio MODULES ${VTK_LIBRARIES})
   tofmpi_test(test_review_studio GUI SOURCES gui/test_review_studio.cpp LIBS tofmpi_widgets LABELS gui)
   vtk_module_autoinit(TARGETS test_review_studio MODULES ${VTK_LIBRARIES})
+  target_compile_definitions(test_review_studio PRIVATE TOFMPI_STUDIO="$<TARGET_FILE:tofmpi-studio>")
+  add_dependencies(test_review_studio tofmpi-studio)
 endif()
 
 if(TOFMPI_BUILD_BENCHMARKS)

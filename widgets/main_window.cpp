@@ -774,6 +774,17 @@ void MainWindow::restoreLayout()
         restoreState(settings.value("window/state").toByteArray());
     if (settings.contains("window/splitter"))
         splitter_->restoreState(settings.value("window/splitter").toByteArray());
+    // View choices.
+    depthPanel_->setColorMap(ColorMap(std::clamp(settings.value("view/colorMap", 0).toInt(), 0, 2)));
+    depthPanel_->setRight(settings.value("view/difference", false).toBool() ? DepthPanel::Right::Difference
+                                                                           : DepthPanel::Right::GroundTruth);
+    depthPanel_->setSideBySide(settings.value("view/sideBySide", true).toBool());
+    for (int i = 0; i < 3; ++i)
+        depthPanel_->setOverlayVisible(DepthPanel::Overlay(i),
+                                       settings.value(QStringLiteral("view/overlay%1").arg(i), false).toBool());
+    cloudPanel_->showCombo()->setCurrentIndex(std::clamp(settings.value("view/cloudShow", 0).toInt(), 0, 2));
+    cloudPanel_->colorCombo()->setCurrentIndex(std::clamp(settings.value("view/cloudColor", 0).toInt(), 0, 1));
+    advanceAction_->setChecked(settings.value("review/advance", true).toBool());
 }
 
 void MainWindow::saveLayout()
@@ -782,6 +793,14 @@ void MainWindow::saveLayout()
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
     settings.setValue("window/splitter", splitter_->saveState());
+    settings.setValue("view/colorMap", int(depthPanel_->colorMap()));
+    settings.setValue("view/difference", depthPanel_->right() == DepthPanel::Right::Difference);
+    settings.setValue("view/sideBySide", depthPanel_->sideBySide());
+    for (int i = 0; i < 3; ++i)
+        settings.setValue(QStringLiteral("view/overlay%1").arg(i), depthPanel_->overlayVisible(DepthPanel::Overlay(i)));
+    settings.setValue("view/cloudShow", cloudPanel_->showCombo()->currentIndex());
+    settings.setValue("view/cloudColor", cloudPanel_->colorCombo()->currentIndex());
+    settings.setValue("review/advance", advanceAction_->isChecked());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -26,7 +26,7 @@
 namespace tofmpi::gui {
 
 namespace {
-constexpr std::size_t kCacheSize = 16;
+constexpr std::size_t kCacheSize = 8; // ~7 MB each (result images + display cloud)
 
 QByteArray paramsKey(const tofmpi::GroundTruthParams& p)
 {

@@ -1,14 +1,18 @@
 // tofmpi-studio: the desktop viewer of ToF recordings (depth image + point cloud).
 
 #include "main_window.h"
+#include "parameter_panel.h"
 #include "vtk_view_widget.h"
 
 #include "common/error.h"
 #include "common/memory.h"
+#include "io/recording.h"
 #include "synth/synth.h"
 #include "tofmpi/version.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
+#include <QImage>
 #include <QDir>
 #include <QFileInfo>
 #include <QProgressDialog>
@@ -42,6 +46,9 @@ const char* const kUsage =
     "\n"
     "Options:\n"
     "  --project PROJECT  use this review project file instead of FILE.tofmpi.json\n"
+    "  --frame N          start at frame N (default: where the review left off)\n"
+    "  --screenshot PNG   open, wait for the ground truth in both views, save the window\n"
+    "                     as an image and exit (for reports; needs a display or Xvfb)\n"
     "  -h, --help         print this help and exit\n"
     "  -v, --version      print the version and exit\n"
     "  Qt's own options (-platform NAME, -display DISPLAY, -style NAME...) are accepted.\n"
@@ -132,6 +139,31 @@ QString samplePath()
     return path;
 }
 
+/// --screenshot: waits for the ground truth in both views (at most 20 s), saves the window with
+/// its 3D view and returns the exit status (4 when the image cannot be written).
+int takeScreenshot(QApplication& app, tofmpi::gui::MainWindow& window, const QString& path)
+{
+    bool shown = false;
+    QObject::connect(&window, &tofmpi::gui::MainWindow::groundTruthShown, &app, [&shown] { shown = true; });
+    QElapsedTimer timer;
+    timer.start();
+    while (!(shown && window.result()) && timer.elapsed() < 20000 && !window.noticeText().contains("No ground truth"))
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    for (int i = 0; i < 5; ++i) // let the last paints land
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    const QImage image = tofmpi::gui::VtkViewWidget::grabWithViews(&window);
+    if (image.isNull() || !image.save(path)) {
+        std::fprintf(stderr, "tofmpi-studio: %s: cannot write the screenshot\n", path.toLocal8Bit().constData());
+        return 4;
+    }
+    if (!shown)
+        std::fprintf(stderr, "tofmpi-studio: the ground truth was not shown before the screenshot: %s\n",
+                     window.parameterPanel()->resultText().toLocal8Bit().constData());
+    std::fprintf(stderr, "tofmpi-studio: saved %s\n", path.toLocal8Bit().constData());
+    window.close();
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -175,7 +207,7 @@ int main(int argc, char** argv)
     // Qt removed its own options; what is left is ours.
     QStringList args = QApplication::arguments();
     args.removeFirst();
-    QString file, project;
+    QString file, project, screenshot, frameText;
     bool endOfOptions = false;
     for (int i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
@@ -183,15 +215,22 @@ int main(int argc, char** argv)
             endOfOptions = true;
             continue;
         }
-        if (!endOfOptions && (a == QLatin1String("--project") || a.startsWith(QLatin1String("--project=")))) {
+        bool matched = false;
+        for (auto [name, value] : {std::pair{"--project", &project}, std::pair{"--screenshot", &screenshot},
+                                   std::pair{"--frame", &frameText}}) {
+            const QString opt = QLatin1String(name);
+            if (endOfOptions || (a != opt && !a.startsWith(opt + QLatin1Char('='))))
+                continue;
             if (a.contains(QLatin1Char('=')))
-                project = a.section(QLatin1Char('='), 1);
+                *value = a.section(QLatin1Char('='), 1);
             else if (i + 1 < args.size())
-                project = args[++i];
-            if (project.isEmpty())
-                return usageError(QStringLiteral("--project needs a file name"));
-            continue;
+                *value = args[++i];
+            if (value->isEmpty())
+                return usageError(QStringLiteral("%1 needs a value").arg(opt));
+            matched = true;
         }
+        if (matched)
+            continue;
         if (!endOfOptions && a.startsWith(QLatin1Char('-')) && a != QLatin1String("-"))
             return usageError(QStringLiteral("unknown option '%1'").arg(a));
         if (!file.isEmpty())
@@ -203,11 +242,34 @@ int main(int argc, char** argv)
         tofmpi::gui::MainWindow window;
         const QString path = file.isEmpty() ? samplePath() : file;
         QString error;
+        int startFrame = -1;
+        if (!frameText.isEmpty()) {
+            bool ok = false;
+            startFrame = frameText.toInt(&ok);
+            if (!ok || startFrame < 0)
+                return usageError(QStringLiteral("--frame needs a frame index (0, 1, ...), not '%1'").arg(frameText));
+        }
+        if (startFrame >= 0) {
+            // Checked before the window opens the recording (and creates its review project).
+            int frames = 0;
+            try {
+                frames = tofmpi::openRecording(path.toStdString())->frameCount();
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "tofmpi-studio: %s\n", e.what());
+                return 3;
+            }
+            if (startFrame >= frames)
+                return usageError(QStringLiteral("--frame %1: the recording has %2 frames").arg(startFrame).arg(frames));
+        }
         if (!window.openRecording(path, tofmpi::OpenOptions{}, &error, project)) {
             std::fprintf(stderr, "tofmpi-studio: %s\n", error.toLocal8Bit().constData());
             return 3;
         }
+        if (startFrame >= 0)
+            window.showFrame(startFrame);
         window.show();
+        if (!screenshot.isEmpty())
+            return takeScreenshot(app, window, screenshot);
         return app.exec();
     } catch (const tofmpi::Error& e) {
         std::fprintf(stderr, "tofmpi-studio: %s\n", e.what());

@@ -24,8 +24,14 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QDialog>
 #include <QFile>
+#include <QInputDialog>
+#include <QSettings>
+#include <QTextBrowser>
+#include <QTimer>
 #include <QMouseEvent>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -103,6 +109,8 @@ private Q_SLOTS:
     void changedRecordingIsReported();
     void corruptProjectIsLeftUntouched();
     void shortcutsAreListed();
+    void flagAndNoteDialogsAndRecentFiles();
+    void studioCommandLine();
 
 private:
     QString makeRecording(const QString& name, int frames, int seed);
@@ -115,6 +123,7 @@ void TestReviewStudio::initTestCase()
     if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
         QSKIP("QOpenGLWidget needs a real display (run under xvfb-run)");
     QVERIFY(tmp_.isValid());
+    QSettings().clear(); // the studio's remembered view choices and recent files (test mode)
 }
 
 QString TestReviewStudio::makeRecording(const QString& name, int frames, int seed)
@@ -426,6 +435,97 @@ void TestReviewStudio::shortcutsAreListed()
     for (const char* s : {"Accept frame", "Reject frame", "Flag frame", "Next pending", "Undo", "Redo",
                           "Ctrl+Z", "Ctrl+Shift+Z", "Shift+Right"})
         QVERIFY2(text.contains(QLatin1String(s)), s);
+    // F1 opens the help dialog with the same text.
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    bool seen = false;
+    QTimer::singleShot(300, [&] {
+        for (QWidget* top : QApplication::topLevelWidgets())
+            if (auto* d = qobject_cast<QDialog*>(top); d && d->isVisible()) {
+                seen = d->windowTitle().contains(QStringLiteral("Keyboard shortcuts")) &&
+                       !d->findChildren<QTextBrowser*>().isEmpty() &&
+                       d->findChildren<QTextBrowser*>().front()->toPlainText().contains(QStringLiteral("Accept frame"));
+                d->reject();
+            }
+    });
+    QTest::keyClick(&w, Qt::Key_F1);
+    QVERIFY(seen);
+}
+
+void TestReviewStudio::flagAndNoteDialogsAndRecentFiles()
+{
+    const QString rec = makeRecording(QStringLiteral("flag.bin"), 3, 8);
+    MainWindow w;
+    QString error;
+    QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+    w.setAdvanceAfterDecision(false);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    // The file is first in File > Open recent (QSettings).
+    QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList().value(0), QFileInfo(rec).absoluteFilePath());
+    // F asks for the note; Enter flags.
+    auto answer = [](const QString& text) {
+        QTimer::singleShot(300, [text] {
+            for (QWidget* top : QApplication::topLevelWidgets())
+                if (auto* d = qobject_cast<QInputDialog*>(top); d && d->isVisible()) {
+                    d->setTextValue(text);
+                    d->accept();
+                }
+        });
+    };
+    answer(QStringLiteral("reflection on the left wall"));
+    QTest::keyClick(&w, Qt::Key_F);
+    QCOMPARE(w.project()->frame(0).status, FrameStatus::Flagged);
+    QCOMPARE(QString::fromStdString(w.project()->frame(0).note), QStringLiteral("reflection on the left wall"));
+    // N edits the note and keeps the status; undo restores the previous note.
+    answer(QStringLiteral("reflection on both walls"));
+    QTest::keyClick(&w, Qt::Key_N);
+    QCOMPARE(w.project()->frame(0).status, FrameStatus::Flagged);
+    QCOMPARE(QString::fromStdString(w.project()->frame(0).note), QStringLiteral("reflection on both walls"));
+    w.undoStack()->undo();
+    QCOMPARE(QString::fromStdString(w.project()->frame(0).note), QStringLiteral("reflection on the left wall"));
+    QCOMPARE(tofmpi::ReviewProject::load(w.project()->path()).frame(0).note, std::string("reflection on the left wall"));
+}
+
+void TestReviewStudio::studioCommandLine()
+{
+    auto run = [](const QStringList& args, QString* err = nullptr) {
+        QProcess p;
+        p.start(QStringLiteral(TOFMPI_STUDIO), args);
+        if (!p.waitForFinished(60000)) {
+            p.kill();
+            return -1;
+        }
+        if (err)
+            *err = QString::fromLocal8Bit(p.readAllStandardError());
+        return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    };
+    QString err;
+    QProcess help;
+    help.start(QStringLiteral(TOFMPI_STUDIO), {QStringLiteral("--help")});
+    QVERIFY(help.waitForFinished(20000));
+    const QString text = QString::fromLocal8Bit(help.readAllStandardOutput());
+    QVERIFY(text.contains(QStringLiteral("--project")) && text.contains(QStringLiteral("--screenshot")));
+    QCOMPARE(run({QStringLiteral("--project")}, &err), 2);
+    QVERIFY(err.contains(QStringLiteral("--project needs a value")));
+    const QString rec = makeRecording(QStringLiteral("cli.bin"), 3, 9);
+    QCOMPARE(run({QStringLiteral("--frame"), QStringLiteral("x"), rec}, &err), 2);
+    QCOMPARE(run({QStringLiteral("--frame"), QStringLiteral("7"), rec}, &err), 2);
+    QVERIFY2(err.contains(QStringLiteral("3 frames")), qPrintable(err));
+    // Open with its own project, wait for the ground truth, save the window, exit.
+    const QString project = tmp_.filePath(QStringLiteral("cli-review.json"));
+    const QString shot = tmp_.filePath(QStringLiteral("cli.png"));
+    QCOMPARE(run({QStringLiteral("--project"), project, QStringLiteral("--frame"), QStringLiteral("2"),
+                  QStringLiteral("--screenshot"), shot, rec}, &err), 0);
+    QVERIFY2(err.contains(QStringLiteral("saved")), qPrintable(err));
+    QVERIFY(!err.contains(QStringLiteral("not shown")));
+    const QImage image(shot);
+    QVERIFY(image.width() >= 800 && image.height() >= 500);
+    const tofmpi::ReviewProject p = tofmpi::ReviewProject::load(project.toStdString());
+    QCOMPARE(p.currentFrame(), 2);
+    QVERIFY(p.frame(2).summary.valid); // the ground truth was computed and kept with the frame
+    QVERIFY(!QFileInfo::exists(rec + QStringLiteral(".tofmpi.json")));
+    saveShot(image, QStringLiteral("studio_screenshot_option.png"));
 }
 
 QTEST_MAIN(TestReviewStudio)

@@ -19,6 +19,7 @@
 #include <QFile>
 #include <QMouseEvent>
 #include <QSet>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -197,6 +198,7 @@ void TestStudio::initTestCase()
     if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
         QSKIP("QOpenGLWidget needs a real display (run under xvfb-run)");
     QVERIFY(tmp_.isValid());
+    QSettings().clear(); // the studio's remembered view choices and recent files (test mode)
     tofmpi::SynthParams params;
     params.frames = 3;
     params.width = 320;
