@@ -520,8 +520,7 @@ void CloudView::updateMarker()
 
 QPoint CloudView::pickPixel(const QPointF& widgetPos)
 {
-    const Layer& layer = (show_ != Show::Raw && hasGroundTruth() && gt_->count) ? *gt_ : *raw_;
-    if (!layer.count || cloudRows_ <= 0)
+    if (cloudRows_ <= 0 || cloudColumns_ <= 0)
         return {-1, -1};
     vtkRenderer* ren = renderer();
     const qreal dpr = devicePixelRatioF();
@@ -538,32 +537,32 @@ QPoint CloudView::pickPixel(const QPointF& widgetPos)
     const Eigen::Vector3f a(float(w0[0] / w0[3]), float(w0[1] / w0[3]), float(w0[2] / w0[3]));
     const Eigen::Vector3f b(float(w1[0] / w1[3]), float(w1[1] / w1[3]), float(w1[2] / w1[3]));
     const Eigen::Vector3f dir = (b - a).normalized();
-    // Tolerance: the angle of 5 screen pixels.
+    // Tolerance: the angle of 5 screen pixels. Among the points within it, the nearest surface.
     vtkCamera* camera = ren->GetActiveCamera();
     const double pixelAngle = 2.0 * std::tan(camera->GetViewAngle() * M_PI / 360.0) / std::max(1, height());
     const float tol2 = float(std::pow(5.0 * pixelAngle, 2));
-    const float* xyz = layer.xyz->GetPointer(0);
-    float best = tol2;
-    std::int64_t bestK = -1;
-    float bestT = 0;
-    for (std::size_t k = 0; k < layer.count; ++k) {
-        const Eigen::Vector3f v = Eigen::Vector3f(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]) - a;
-        const float t = v.dot(dir);
-        if (t <= 0)
+    float best = tol2, bestT = 0;
+    std::int32_t bestPixel = -1;
+    for (const Layer* layer : {raw_.get(), gt_.get()}) { // every visible layer
+        if (!layer->actor->GetVisibility() || !layer->count)
             continue;
-        const float ratio = (v.squaredNorm() - t * t) / (t * t);
-        // Prefer the nearest surface among points within the tolerance.
-        if (ratio < tol2 && (bestK < 0 || t < bestT * 0.98f || (t < bestT * 1.02f && ratio < best))) {
-            best = ratio;
-            bestK = std::int64_t(k);
-            bestT = t;
+        const float* xyz = layer->xyz->GetPointer(0);
+        for (std::size_t k = 0; k < layer->count; ++k) {
+            const Eigen::Vector3f v = Eigen::Vector3f(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]) - a;
+            const float t = v.dot(dir);
+            if (t <= 0)
+                continue;
+            const float ratio = (v.squaredNorm() - t * t) / (t * t);
+            if (ratio < tol2 && (bestPixel < 0 || t < bestT * 0.98f || (t < bestT * 1.02f && ratio < best))) {
+                best = ratio;
+                bestT = t;
+                bestPixel = layer->pixelOf[k];
+            }
         }
     }
-    if (bestK < 0)
+    if (bestPixel < 0)
         return {-1, -1};
-    const int width = cloudColumns_;
-    const int pixel = layer.pixelOf[std::size_t(bestK)];
-    return width > 0 ? QPoint(pixel % width, pixel / width) : QPoint(-1, -1);
+    return QPoint(bestPixel % cloudColumns_, bestPixel / cloudColumns_);
 }
 
 void CloudView::mousePressEvent(QMouseEvent* event)

@@ -194,8 +194,10 @@ FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent)
     connect(next, &QPushButton::clicked, this, &FrameBrowser::nextPendingRequested);
     connect(filter_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
         const int s = filter_->itemData(i).toInt();
+        selecting_ = true;
         static_cast<StatusFilter*>(proxy_)->setStatus(
             s < 0 ? std::nullopt : std::optional<tofmpi::FrameStatus>(tofmpi::FrameStatus(s)));
+        selecting_ = false;
     });
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex& current) {
@@ -214,15 +216,19 @@ void FrameBrowser::setProject(const tofmpi::ReviewProject* project)
 
 void FrameBrowser::refresh(int frame)
 {
+    // Re-filtering may hide the current row, and Qt then moves the current index: that is not
+    // the user choosing a frame.
+    const bool wasSelecting = selecting_;
+    selecting_ = true;
     if (frame >= 0)
         model_->refreshRow(frame);
     else
         model_->refreshAll();
-    if (auto* f = static_cast<StatusFilter*>(proxy_))
-        f->setStatus(filter_->currentData().toInt() < 0
-                         ? std::nullopt
-                         : std::optional<tofmpi::FrameStatus>(
-                               tofmpi::FrameStatus(filter_->currentData().toInt())));
+    static_cast<StatusFilter*>(proxy_)->setStatus(
+        filter_->currentData().toInt() < 0
+            ? std::nullopt
+            : std::optional<tofmpi::FrameStatus>(tofmpi::FrameStatus(filter_->currentData().toInt())));
+    selecting_ = wasSelecting;
     if (!project_) {
         counts_->setText(tr("No review project"));
         return;
@@ -261,7 +267,7 @@ void FrameBrowser::setCurrentFrame(int frame)
             i, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
         table_->scrollTo(i);
     } else {
-        table_->selectionModel()->clearSelection();
+        table_->selectionModel()->setCurrentIndex(QModelIndex(), QItemSelectionModel::Clear);
     }
     selecting_ = false;
 }

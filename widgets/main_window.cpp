@@ -169,7 +169,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(browser_, &FrameBrowser::nextPendingRequested, this, &MainWindow::nextPending);
     connect(paramPanel_, &ParameterPanel::previewRequested, this, &MainWindow::requestPreview);
     connect(paramPanel_, &ParameterPanel::editFinished, this, [this](const tofmpi::GroundTruthParams& p) {
-        if (!project_ || current_ < 0)
+        if (!reviewed(current_))
             return;
         pushParams({current_}, p, "params", tr("Set the parameters of frame %1").arg(current_));
     });
@@ -439,9 +439,11 @@ void MainWindow::openProject(const QString& projectPath)
     projectNote_.clear();
     try {
         const QString path = projectPath.isEmpty() ? projectPathFor(path_, &projectNote_) : projectPath;
-        project_ = std::make_unique<tofmpi::ReviewProject>(tofmpi::ReviewProject::openOrCreate(
+        auto project = std::make_unique<tofmpi::ReviewProject>(tofmpi::ReviewProject::openOrCreate(
             path_.toStdString(), recording_->frameCount(), tofmpi::GroundTruthParams{},
             path.toStdString()));
+        project->lockForWriting(); // one writer at a time (a second studio, tofmpi review --set)
+        project_ = std::move(project);
     } catch (const std::exception& e) {
         // The file is left as it is; the recording is shown without review.
         projectError_ =
@@ -514,7 +516,7 @@ void MainWindow::nextPending()
     if (!project_)
         return;
     const int next = project_->nextPending(current_);
-    if (next < 0) {
+    if (next < 0 || next >= frameCount()) {
         statusBar()->showMessage(tr("No pending frame left"), 4000);
         return;
     }

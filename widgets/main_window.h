@@ -123,7 +123,7 @@ public:
                        const std::string& action) override;
     bool applyParams(const std::vector<int>& frames,
                      const std::optional<tofmpi::GroundTruthParams>& params,
-                     const std::string& action) override;
+                     const std::string& action, int focus) override;
     bool applyDefaults(const tofmpi::GroundTruthParams& params) override;
 
 public Q_SLOTS:
@@ -171,6 +171,8 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
 
 private:
+    /// A frame of the recording that the review project covers.
+    bool reviewed(int frame) const { return project_ && frame >= 0 && frame < project_->frameCount(); }
     void createActions();
     QWidget* createFrameControls();
     void updateControls();

@@ -93,6 +93,10 @@ void MainWindow::showFrame(int index)
 
 void MainWindow::requestPreview(const tofmpi::GroundTruthParams& params)
 {
+    // The result shown belongs to other parameters from now on: a decision made before the new
+    // one arrives must not store its summary.
+    if (shownResult_ && paramsKey(shownResult_->params) != paramsKey(params))
+        shownResult_.reset();
     previewParams_ = params;
     previewStart_ = std::chrono::steady_clock::now();
     previewDrawn_ = false;
@@ -124,6 +128,14 @@ void MainWindow::onWorkerFinished(const GtOutcome& outcome)
         cache_.push_front({outcome.frameIndex, paramsKey(outcome.params), outcome.result, outcome.display});
         if (cache_.size() > kCacheSize)
             cache_.pop_back();
+        // The summary of a frame's saved parameters is kept with it, even when the user has
+        // moved on (a decision made before the result arrived).
+        const int f = outcome.frameIndex;
+        if (reviewed(f) && paramsKey(outcome.params) == paramsKey(project_->paramsFor(f))) {
+            project_->setSummary(f, tofmpi::summarizeResult(*outcome.result));
+            browser_->refresh(f);
+            scheduleProjectSave();
+        }
     }
     if (outcome.frameIndex != current_ || paramsKey(outcome.params) != paramsKey(previewParams_))
         return; // a frame or parameters no longer shown
@@ -149,7 +161,7 @@ void MainWindow::showResult(std::shared_ptr<const tofmpi::GroundTruthResult> res
         showNotice(tr("Frame %1: no ground-truth cloud: %2").arg(current_).arg(QString::fromStdString(e.what())));
     }
     const tofmpi::ResultSummary summary = tofmpi::summarizeResult(r);
-    if (project_ && current_ < project_->frameCount()) {
+    if (reviewed(current_) && paramsKey(r.params) == paramsKey(project_->paramsFor(current_))) {
         project_->setSummary(current_, summary);
         browser_->refresh(current_);
         scheduleProjectSave();
@@ -176,7 +188,7 @@ void MainWindow::showFailure(const QString& message)
     depthPanel_->clearResult();
     cloudView()->clearGroundTruth();
     const tofmpi::ResultSummary summary = tofmpi::failedSummary(message.toStdString());
-    if (project_ && current_ < project_->frameCount()) {
+    if (reviewed(current_) && paramsKey(previewParams_) == paramsKey(project_->paramsFor(current_))) {
         project_->setSummary(current_, summary);
         browser_->refresh(current_);
     }
@@ -212,7 +224,7 @@ void MainWindow::reject() { decide(tofmpi::FrameStatus::Rejected, {}, true); }
 
 void MainWindow::flag()
 {
-    if (!project_ || current_ < 0 || current_ >= project_->frameCount())
+    if (!reviewed(current_))
         return;
     bool ok = false;
     const QString note = QInputDialog::getText(
@@ -226,7 +238,7 @@ void MainWindow::flagWithNote(const QString& note) { decide(tofmpi::FrameStatus:
 
 void MainWindow::editNote()
 {
-    if (!project_ || current_ < 0 || current_ >= project_->frameCount())
+    if (!reviewed(current_))
         return;
     const tofmpi::FrameReview& f = project_->frame(current_);
     bool ok = false;
@@ -235,24 +247,37 @@ void MainWindow::editNote()
                                                QString::fromStdString(f.note), &ok);
     if (!ok || note.toStdString() == f.note)
         return;
-    undo_->push(new DecisionCommand(this, current_, f.status, f.note, f.status, note.toStdString(), "note"));
+    const tofmpi::FrameStatus status = f.status;
+    const std::string before = f.note;
+    if (applyDecision(current_, status, note.toStdString(), "note"))
+        undo_->push(new DecisionCommand(this, current_, status, before, status, note.toStdString(), "note"));
 }
 
 void MainWindow::decide(tofmpi::FrameStatus status, const QString& note, bool keepNote)
 {
-    if (!project_ || current_ < 0 || current_ >= project_->frameCount())
+    if (!reviewed(current_)) {
+        if (project_ && current_ >= 0)
+            statusBar()->showMessage(tr("Frame %1 is not in the review project (%2 frames)")
+                                         .arg(current_)
+                                         .arg(project_->frameCount()),
+                                     5000);
         return;
+    }
     const tofmpi::FrameReview& f = project_->frame(current_);
     const std::string newNote = keepNote ? f.note : note.toStdString();
     const std::string action = status == tofmpi::FrameStatus::Accepted   ? "accept"
                                : status == tofmpi::FrameStatus::Rejected ? "reject"
                                : status == tofmpi::FrameStatus::Flagged  ? "flag"
                                                                          : "reset";
-    auto* command = new DecisionCommand(this, current_, f.status, f.note, status, newNote, action);
-    undo_->push(command); // runs redo(): saved, or dropped when the save failed
+    const tofmpi::FrameStatus fromStatus = f.status;
+    const std::string fromNote = f.note;
     const int decided = current_;
-    if (undo_->count() > 0 && undo_->command(undo_->index() - 1) == command && advanceAfterDecision() &&
-        decided < frameCount() - 1)
+    // Saved first; only a saved decision goes on the undo stack (its redo history stays intact
+    // when the save fails).
+    if (!applyDecision(decided, status, newNote, action))
+        return;
+    undo_->push(new DecisionCommand(this, decided, fromStatus, fromNote, status, newNote, action));
+    if (advanceAfterDecision() && decided < frameCount() - 1)
         showFrame(decided + 1);
 }
 
@@ -263,7 +288,8 @@ bool MainWindow::applyDecision(int frame, tofmpi::FrameStatus status, const std:
         return false;
     try {
         std::optional<tofmpi::ResultSummary> summary;
-        if (frame == current_ && shownResult_)
+        if (frame == current_ && shownResult_ &&
+            paramsKey(shownResult_->params) == paramsKey(project_->paramsFor(frame)))
             summary = tofmpi::summarizeResult(*shownResult_);
         project_->setDecision(frame, status, note, summary ? &*summary : nullptr, action);
     } catch (const std::exception& e) {
@@ -286,15 +312,19 @@ bool MainWindow::applyDecision(int frame, tofmpi::FrameStatus status, const std:
 void MainWindow::pushParams(std::vector<int> frames, std::optional<tofmpi::GroundTruthParams> params,
                             const std::string& action, const QString& text)
 {
-    if (!project_ || frames.empty())
+    if (!project_)
+        return;
+    frames.erase(std::remove_if(frames.begin(), frames.end(), [this](int f) { return !reviewed(f); }),
+                 frames.end());
+    if (frames.empty())
         return;
     std::vector<std::optional<tofmpi::GroundTruthParams>> before;
     bool changes = false;
-    const QByteArray after = params ? paramsKey(*params) : QByteArray();
+    // A change is a different effective parameter set, or going back to the defaults.
     for (int f : frames) {
         const auto& own = project_->frame(f).params;
         before.push_back(own);
-        changes = changes || (own ? paramsKey(*own) : QByteArray()) != after;
+        changes = changes || (params ? paramsKey(*params) != paramsKey(project_->paramsFor(f)) : own.has_value());
     }
     if (!changes)
         return;
@@ -306,12 +336,15 @@ void MainWindow::pushParams(std::vector<int> frames, std::optional<tofmpi::Groun
             return;
         }
     }
-    undo_->push(new ParamsCommand(this, std::move(frames), std::move(before), std::move(params), action, text));
+    const int focus = current_;
+    if (!applyParams(frames, params, action, focus))
+        return;
+    undo_->push(new ParamsCommand(this, std::move(frames), std::move(before), std::move(params), action, focus, text));
 }
 
 bool MainWindow::applyParams(const std::vector<int>& frames,
                              const std::optional<tofmpi::GroundTruthParams>& params,
-                             const std::string& action)
+                             const std::string& action, int focus)
 {
     if (!project_)
         return false;
@@ -330,8 +363,8 @@ bool MainWindow::applyParams(const std::vector<int>& frames,
         paramPanel_->setParams(p, project_->frame(current_).params.has_value());
         if (paramsKey(p) != paramsKey(previewParams_))
             requestPreview(p);
-    } else if (frames.size() == 1) {
-        showFrame(frames.front()); // undo / redo of another frame's edit: show it
+    } else if (focus >= 0 && focus != current_) {
+        showFrame(focus); // undo / redo of an edit made on another frame: show that frame
     }
     Q_EMIT projectSaved();
     return true;
@@ -339,7 +372,7 @@ bool MainWindow::applyParams(const std::vector<int>& frames,
 
 void MainWindow::copyFromPrevious()
 {
-    if (!project_ || current_ <= 0 || current_ >= project_->frameCount())
+    if (!reviewed(current_) || current_ == 0)
         return;
     pushParams({current_}, project_->frame(current_ - 1).params, "copy-previous",
                tr("Copy the parameters of frame %1 to frame %2").arg(current_ - 1).arg(current_));
@@ -347,7 +380,7 @@ void MainWindow::copyFromPrevious()
 
 void MainWindow::applyToFollowing()
 {
-    if (!project_ || current_ < 0)
+    if (!reviewed(current_))
         return;
     std::vector<int> frames{current_};
     int kept = 0;
@@ -367,7 +400,7 @@ void MainWindow::applyToFollowing()
 
 void MainWindow::resetToDefaults()
 {
-    if (!project_ || current_ < 0 || current_ >= project_->frameCount())
+    if (!reviewed(current_))
         return;
     pushParams({current_}, std::nullopt, "params-cleared",
                tr("Use the default parameters for frame %1").arg(current_));
@@ -386,7 +419,9 @@ void MainWindow::makeDefaults()
     }
     if (paramsKey(p) == paramsKey(project_->defaults()))
         return;
-    undo_->push(new DefaultsCommand(this, project_->defaults(), p, tr("Change the project's defaults")));
+    const tofmpi::GroundTruthParams before = project_->defaults();
+    if (applyDefaults(p))
+        undo_->push(new DefaultsCommand(this, before, p, tr("Change the project's defaults")));
 }
 
 bool MainWindow::applyDefaults(const tofmpi::GroundTruthParams& params)

@@ -48,8 +48,11 @@ public:
             setSpin(fromSlider(s));
             Q_EMIT valueChanged(spin_->value(), !slider_->isSliderDown());
         });
-        connect(slider_, &QSlider::sliderReleased, this,
-                [this] { Q_EMIT valueChanged(spin_->value(), true); });
+        connect(slider_, &QSlider::sliderPressed, this, [this] { pressValue_ = spin_->value(); });
+        connect(slider_, &QSlider::sliderReleased, this, [this] {
+            // Back where it was (or a click on the handle): a preview of that value, no edit.
+            Q_EMIT valueChanged(spin_->value(), spin_->value() != pressValue_);
+        });
         connect(spin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) {
             if (updating_)
                 return;
@@ -97,6 +100,7 @@ private:
     QSlider* slider_ = nullptr;
     QDoubleSpinBox* spin_ = nullptr;
     double min_, max_;
+    double pressValue_ = 0;
     bool log_;
     bool updating_ = false;
 };
@@ -189,7 +193,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     pitch_->setKeyboardTracking(false);
     pitch_->setToolTip(tr("Camera pitch, down positive: sets the expected floor normal"));
     iterations_ = new QSpinBox(fitBox);
-    iterations_->setRange(1, 1000000);
+    iterations_->setRange(1, 100000);
     iterations_->setSingleStep(100);
     iterations_->setKeyboardTracking(false);
     seed_ = new QSpinBox(fitBox);
@@ -302,7 +306,7 @@ void ParameterPanel::setParams(const tofmpi::GroundTruthParams& p, bool own)
     tightThreshold_->setValue(p.tightThresholdM * 1000.0);
     tightAngle_->setValue(p.tightAngleDeg);
     pitch_->setValue(pitchOfAxis(p.axis));
-    iterations_->setValue(std::clamp(p.maxIterations, 1, 1000000));
+    iterations_->setValue(std::clamp(p.maxIterations, 1, 100000));
     seed_->setValue(int(std::min<std::uint64_t>(p.seed, std::uint64_t(std::numeric_limits<int>::max()))));
     mode_->setCurrentIndex(mode_->findData(int(p.mode)));
     const int preset = matchingPreset(p);

@@ -30,40 +30,44 @@ DecisionCommand::DecisionCommand(ReviewTarget* target, int frame, tofmpi::FrameS
 
 void DecisionCommand::redo()
 {
-    const std::string action = first_ ? action_ : "redo:" + action_;
-    applied_ = target_->applyDecision(frame_, toStatus_, toNote_, action);
-    if (first_ && !applied_)
-        setObsolete(true); // not saved: the stack drops it
-    first_ = false;
+    if (first_) { // applied and saved before the push
+        first_ = false;
+        return;
+    }
+    if (!target_->applyDecision(frame_, toStatus_, toNote_, "redo:" + action_))
+        setObsolete(true);
 }
 
 void DecisionCommand::undo()
 {
-    target_->applyDecision(frame_, fromStatus_, fromNote_, "undo:" + action_);
+    if (!target_->applyDecision(frame_, fromStatus_, fromNote_, "undo:" + action_))
+        setObsolete(true);
 }
 
 ParamsCommand::ParamsCommand(ReviewTarget* target, std::vector<int> frames,
                              std::vector<std::optional<tofmpi::GroundTruthParams>> before,
                              std::optional<tofmpi::GroundTruthParams> after, std::string action,
-                             const QString& text)
+                             int focus, const QString& text)
     : target_(target), frames_(std::move(frames)), before_(std::move(before)),
-      after_(std::move(after)), action_(std::move(action))
+      after_(std::move(after)), action_(std::move(action)), focus_(focus)
 {
     setText(text);
 }
 
 void ParamsCommand::redo()
 {
-    const std::string action = first_ ? action_ : "redo:" + action_;
-    applied_ = target_->applyParams(frames_, after_, action);
-    if (first_ && !applied_)
+    if (first_) {
+        first_ = false;
+        return;
+    }
+    if (!target_->applyParams(frames_, after_, "redo:" + action_, focus_))
         setObsolete(true);
-    first_ = false;
 }
 
 void ParamsCommand::undo()
 {
-    // Frames that had the same parameters before are restored together (one history entry).
+    // Frames that had the same parameters before are restored together (one history entry
+    // per distinct value).
     std::map<QByteArray, std::vector<int>> groups;
     std::map<QByteArray, std::optional<tofmpi::GroundTruthParams>> values;
     for (std::size_t i = 0; i < frames_.size(); ++i) {
@@ -71,8 +75,11 @@ void ParamsCommand::undo()
         groups[k].push_back(frames_[i]);
         values[k] = before_[i];
     }
+    bool ok = true;
     for (const auto& [k, frames] : groups)
-        target_->applyParams(frames, values[k], "undo:" + action_);
+        ok = target_->applyParams(frames, values[k], "undo:" + action_, focus_) && ok;
+    if (!ok)
+        setObsolete(true);
 }
 
 DefaultsCommand::DefaultsCommand(ReviewTarget* target, tofmpi::GroundTruthParams before,
@@ -84,12 +91,18 @@ DefaultsCommand::DefaultsCommand(ReviewTarget* target, tofmpi::GroundTruthParams
 
 void DefaultsCommand::redo()
 {
-    const bool ok = target_->applyDefaults(after_);
-    if (first_ && !ok)
+    if (first_) {
+        first_ = false;
+        return;
+    }
+    if (!target_->applyDefaults(after_))
         setObsolete(true);
-    first_ = false;
 }
 
-void DefaultsCommand::undo() { target_->applyDefaults(before_); }
+void DefaultsCommand::undo()
+{
+    if (!target_->applyDefaults(before_))
+        setObsolete(true);
+}
 
 } // namespace tofmpi::gui

@@ -1,9 +1,12 @@
 #pragma once
 /// @file review_commands.h
 /// Undoable review edits for the studio's QUndoStack: a decision (status and note of one
-/// frame) and a parameter edit (the parameters of one or more frames). The commands change the
-/// review project through a ReviewTarget, which saves at once; undo and redo are written to the
-/// project's audit trail as "undo:ACTION" and "redo:ACTION" (the history is never rewritten).
+/// frame), a parameter edit (the parameters of one or more frames) and a change of the
+/// project's defaults. A command is pushed only after its change was saved (its first redo()
+/// does nothing), so a failed save leaves the stack - and its redo history - as it was. Undo
+/// and redo go through a ReviewTarget, which saves at once; they are written to the project's
+/// audit trail as "undo:ACTION" and "redo:ACTION" (the history is never rewritten). An undo or
+/// redo that cannot be saved makes its command obsolete (the stack drops it).
 
 #include "review/project.h"
 
@@ -22,9 +25,10 @@ public:
     virtual ~ReviewTarget() = default;
     virtual bool applyDecision(int frame, tofmpi::FrameStatus status, const std::string& note,
                                const std::string& action) = 0;
+    /// `focus`: the frame to show afterwards (the one the edit was made on).
     virtual bool applyParams(const std::vector<int>& frames,
                              const std::optional<tofmpi::GroundTruthParams>& params,
-                             const std::string& action) = 0;
+                             const std::string& action, int focus) = 0;
     virtual bool applyDefaults(const tofmpi::GroundTruthParams& params) = 0;
 };
 
@@ -35,8 +39,6 @@ public:
                     std::string action);
     void undo() override;
     void redo() override;
-    /// False after the first redo() failed to save (the stack then drops the command).
-    bool applied() const { return applied_; }
 
 private:
     ReviewTarget* target_;
@@ -44,19 +46,17 @@ private:
     tofmpi::FrameStatus fromStatus_, toStatus_;
     std::string fromNote_, toNote_, action_;
     bool first_ = true;
-    bool applied_ = false;
 };
 
 class ParamsCommand : public QUndoCommand {
 public:
-    /// `before[i]` is what frames[i] had (empty: the defaults).
+    /// `before[i]` is what frames[i] had (empty: the defaults); `focus` the frame it was made on.
     ParamsCommand(ReviewTarget* target, std::vector<int> frames,
                   std::vector<std::optional<tofmpi::GroundTruthParams>> before,
-                  std::optional<tofmpi::GroundTruthParams> after, std::string action,
+                  std::optional<tofmpi::GroundTruthParams> after, std::string action, int focus,
                   const QString& text);
     void undo() override;
     void redo() override;
-    bool applied() const { return applied_; }
 
 private:
     ReviewTarget* target_;
@@ -64,8 +64,8 @@ private:
     std::vector<std::optional<tofmpi::GroundTruthParams>> before_;
     std::optional<tofmpi::GroundTruthParams> after_;
     std::string action_;
+    int focus_;
     bool first_ = true;
-    bool applied_ = false;
 };
 
 /// The project's default parameters (used by every frame without its own).

@@ -73,8 +73,9 @@ int runReview(const std::vector<std::string>& argv)
         } catch (const Error& e) {
             throwUsageError(e.what());
         }
+        project.lockForWriting();
         for (int i = range.first; i <= range.last; ++i)
-            project.setDecision(i, status, a.str("note"));
+            project.setDecision(i, status, a.has("note") ? a.str("note") : project.frame(i).note);
         std::cerr << "set frames " << range.first << "-" << range.last << " to "
                   << frameStatusName(status) << " in " << project.path() << "\n";
     }

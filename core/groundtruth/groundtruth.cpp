@@ -27,7 +27,7 @@ struct StageOutcome {
 };
 
 StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double threshold, double angle,
-                      std::uint64_t seed, int refineRounds)
+                      std::uint64_t seed, int refineRounds, const CancelCheck& cancelled)
 {
     StageOutcome s;
     if (p.mode == GtMode::Reference) {
@@ -45,6 +45,7 @@ StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double th
         rs.probability = p.probability;
         rs.seed = seed;
         rs.refineRounds = refineRounds;
+        rs.cancelled = cancelled;
         auto r = ransacPlane(pts, rs);
         s.found = r.found;
         s.plane = r.plane;
@@ -117,7 +118,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     const bool robust = p.mode == GtMode::Robust;
     const int lsRounds = robust ? 0 : 1;
     const int tightLs = 1;
-    StageOutcome loose = fitStage(pts, p, p.looseThresholdM, p.looseAngleDeg, p.seed, lsRounds);
+    StageOutcome loose = fitStage(pts, p, p.looseThresholdM, p.looseAngleDeg, p.seed, lsRounds, cancelled);
     if (!loose.found || loose.inliers.size() < need)
         noPlane(ctx, "loose", p.looseThresholdM, p.looseAngleDeg, p, loose.inliers.size());
     r.loose = {loose.plane, loose.inliers.size(), loose.iterations, loose.plane.angleToAxisDeg(p.axis)};
@@ -160,17 +161,17 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         for (std::size_t k = 0; k < candidates.size(); k += stride)
             picked.push_back(candidates[k]);
         const StageOutcome onSample =
-            fitStage(pts.subset(picked), p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, tightLs);
+            fitStage(pts.subset(picked), p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, tightLs, cancelled);
         tight = onSample;
         if (onSample.found)
             tight.inliers = planeInliers(pts, candidates, onSample.plane, p.tightThresholdM);
     } else if (p.tightOnLooseInliers) {
         const PointSet sub = pts.subset(candidates);
-        tight = fitStage(sub, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, tightLs);
+        tight = fitStage(sub, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, tightLs, cancelled);
         for (auto& i : tight.inliers)
             i = candidates[i];
     } else {
-        tight = fitStage(pts, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, lsRounds);
+        tight = fitStage(pts, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, lsRounds, cancelled);
     }
     if (!tight.found || tight.inliers.size() < need)
         noPlane(ctx, "tight", p.tightThresholdM, p.tightAngleDeg, p, tight.inliers.size());

@@ -8,6 +8,7 @@
 /// inlier pixels are moved onto it and the result re-projected into a depth image. See
 /// params.h for the presets and modes, robust.h for what makes the robust mode robust.
 
+#include "common/cancel.h"
 #include "groundtruth/params.h"
 #include "groundtruth/plane.h"
 #include "io/frame.h"
@@ -23,13 +24,6 @@
 
 namespace tofmpi {
 
-/// Polled by computeGroundTruth between its stages; returning true abandons the run.
-using CancelCheck = std::function<bool()>;
-
-/// Thrown by computeGroundTruth when its CancelCheck asked it to stop (not an error).
-struct Cancelled : std::exception {
-    const char* what() const noexcept override { return "ground truth cancelled"; }
-};
 
 struct FittedPlane {
     Plane plane;              ///< normal towards the camera
@@ -67,7 +61,8 @@ struct GroundTruthResult {
 /// Makes the ground truth of one frame. Deterministic: same frame + same params = bit-identical
 /// result. Throws Error(Usage) for bad parameters and Error(InvalidInput) naming the frame for
 /// degenerate input (too few valid points, no plane within the angles). `cancelled`, when set,
-/// is polled between the stages; when it returns true the run throws Cancelled.
+/// is polled between the stages and within the RANSAC loops; when it returns true the run
+/// throws Cancelled.
 GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& params,
                                      const CancelCheck& cancelled = {});
 

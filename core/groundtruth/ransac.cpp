@@ -78,6 +78,8 @@ RansacOutcome ransacPlane(const PointSet& pts, const RansacSettings& s)
     int valid = 0, drawn = 0;
     const int maxDraws = std::max(1, s.maxIterations) * 20;
     while (valid < needed && drawn < maxDraws) {
+        if (s.cancelled && (drawn & 255) == 0 && s.cancelled())
+            throw Cancelled();
         ++drawn;
         const std::size_t a = rng.below(n), b = rng.below(n), c = rng.below(n);
         if (a == b || b == c || a == c)

@@ -9,6 +9,7 @@
 /// hypotheses are verified on every point. The winner is refined by least squares on its
 /// inliers and the inliers recounted (as PCL's SACSegmentation does with optimizeCoefficients).
 
+#include "common/cancel.h"
 #include "groundtruth/plane.h"
 
 #include <cstdint>
@@ -26,6 +27,7 @@ struct RansacSettings {
     std::size_t scoreSamples = 4096;   ///< candidates used to score hypotheses
     int verifyTop = 3;                 ///< best hypotheses verified on all candidates
     int refineRounds = 1;              ///< least squares + recount rounds (0 = none)
+    CancelCheck cancelled;             ///< polled every 256 hypotheses: true throws Cancelled
 };
 
 struct RansacOutcome {

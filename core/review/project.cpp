@@ -13,6 +13,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QLockFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -465,6 +466,12 @@ void ReviewProject::setDefaults(const GroundTruthParams& params)
         HistoryEvent e;
         e.action = "defaults";
         e.params = params;
+        // Decided frames keep the parameters they were decided with.
+        for (FrameReview& f : frames_)
+            if (f.status != FrameStatus::Pending && !f.params) {
+                f.params = defaults_;
+                e.frames.push_back(f.index);
+            }
         defaults_ = params;
         append(std::move(e));
         dirty_ = true;
@@ -491,8 +498,24 @@ void ReviewProject::setCurrentFrame(int index)
     }
 }
 
+void ReviewProject::rememberDiskState()
+{
+    const QFileInfo fi(QString::fromStdString(path_));
+    diskSize_ = fi.exists() ? fi.size() : -1;
+    diskMtimeMs_ = fi.exists() ? fi.lastModified().toMSecsSinceEpoch() : -1;
+}
+
 void ReviewProject::save()
 {
+    // Another program (a second studio, `tofmpi review --set`) may have written the file since
+    // it was read: overwriting it would lose that program's decisions.
+    if (diskSize_ >= 0) {
+        const QFileInfo fi(QString::fromStdString(path_));
+        if (fi.exists() && (fi.size() != diskSize_ || fi.lastModified().toMSecsSinceEpoch() != diskMtimeMs_))
+            throwOutputError(path_, "was changed on disk by another program since it was read (a second "
+                                    "tofmpi-studio or 'tofmpi review --set'?); this change was not saved "
+                                    "so as not to overwrite those decisions: reopen the recording");
+    }
     const std::string previous = modified_;
     modified_ = isoTimestampNow();
     try {
@@ -501,7 +524,26 @@ void ReviewProject::save()
         modified_ = previous;
         throw;
     }
+    rememberDiskState();
     dirty_ = false;
+}
+
+void ReviewProject::lockForWriting()
+{
+    if (lock_)
+        return;
+    auto lock = std::make_shared<QLockFile>(QString::fromStdString(path_ + ".lock"));
+    lock->setStaleLockTime(0); // stale only when its process is gone
+    if (!lock->tryLock(0)) {
+        qint64 pid = 0;
+        QString host, app;
+        if (lock->error() == QLockFile::LockFailedError && lock->getLockInfo(&pid, &host, &app))
+            throwInputError(path_, "is open in " + (app.isEmpty() ? std::string("another program") : app.toStdString()) +
+                                       " (process " + std::to_string(pid) + " on " + host.toStdString() +
+                                       "); close it there first");
+        throwInputError(path_, "cannot be locked for writing (" + path_ + ".lock)");
+    }
+    lock_ = std::move(lock);
 }
 
 } // namespace tofmpi

@@ -27,11 +27,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 class QJsonObject;
+class QLockFile;
 
 namespace tofmpi {
 
@@ -159,20 +161,28 @@ public:
     void setParams(const std::vector<int>& indices, const std::optional<GroundTruthParams>& params,
                    const std::string& action = "params");
     /// New defaults (validated, Error(Usage)); recorded as "defaults" with no frames.
+    /// New default parameters. Decided (not pending) frames that used the defaults keep the
+    /// old ones as their own (listed in the history event's frames).
     void setDefaults(const GroundTruthParams& params);
 
     // ---- Cheap updates kept in memory until the next save() or mutation.
     void setSummary(int index, const ResultSummary& summary);
     void setCurrentFrame(int index);
     bool dirty() const { return dirty_; }
-    /// Writes the project now (atomically); throws Error(Output).
+    /// Writes the project now (atomically); throws Error(Output), also when the file was
+    /// changed on disk by another program since this object read or wrote it.
     void save();
+    /// Takes `<project>.lock` for as long as this object (or a copy) lives, so that a second
+    /// studio or `tofmpi review --set` cannot write the same project; throws Error(InvalidInput)
+    /// naming the program and process that hold it. A lock left by a dead process is taken over.
+    void lockForWriting();
 
     QJsonObject toJson() const;
 
 private:
     ReviewProject() = default;
     void checkIndex(int index) const;
+    void rememberDiskState();
     void append(HistoryEvent event);
 
     std::string path_;
@@ -187,6 +197,8 @@ private:
     std::vector<HistoryEvent> history_;
     RecordingCheck check_;
     bool dirty_ = false;
+    std::int64_t diskSize_ = -1, diskMtimeMs_ = -1; ///< the file as last read or written
+    std::shared_ptr<QLockFile> lock_;
 };
 
 /// Hash of a recording as stored in projects: SHA-256 of the whole file up to 64 MiB;

@@ -364,6 +364,7 @@ ReviewProject ReviewProject::load(const std::string& projectPath)
         p.history_.push_back(std::move(e));
     }
     p.dirty_ = false;
+    p.rememberDiskState();
     return p;
 }
 

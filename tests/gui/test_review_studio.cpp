@@ -111,6 +111,7 @@ private Q_SLOTS:
     void shortcutsAreListed();
     void flagAndNoteDialogsAndRecentFiles();
     void studioCommandLine();
+    void edgeCasesOfTheReview();
 
 private:
     QString makeRecording(const QString& name, int frames, int seed);
@@ -526,6 +527,61 @@ void TestReviewStudio::studioCommandLine()
     QVERIFY(p.frame(2).summary.valid); // the ground truth was computed and kept with the frame
     QVERIFY(!QFileInfo::exists(rec + QStringLiteral(".tofmpi.json")));
     saveShot(image, QStringLiteral("studio_screenshot_option.png"));
+}
+
+void TestReviewStudio::edgeCasesOfTheReview()
+{
+    const QString rec = makeRecording(QStringLiteral("edges.bin"), 4, 12);
+    // A project made when the recording had 2 frames.
+    tofmpi::ReviewProject::openOrCreate(rec.toStdString(), 2);
+    MainWindow w;
+    QString error;
+    QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+    QCOMPARE(w.project()->frameCount(), 2);
+    QVERIFY2(w.noticeText().contains(QStringLiteral("no review")), qPrintable(w.noticeText()));
+    w.setAdvanceAfterDecision(false);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(waitSettled(w));
+
+    // A click on a slider handle that does not move it is no edit.
+    QSlider* slider = w.parameterPanel()->tightThresholdSlider();
+    Q_EMIT slider->sliderPressed();
+    Q_EMIT slider->sliderReleased();
+    QCOMPARE(w.undoStack()->count(), 0);
+    QVERIFY(!w.project()->frame(0).params);
+
+    // A decision right after an edit keeps no summary of the old parameters; the new result is
+    // stored with the frame when it arrives.
+    const std::size_t before = w.result()->tight.inliers;
+    slider->setValue(sliderPosFor(3.0));
+    w.accept();
+    QCOMPARE(w.project()->frame(0).status, FrameStatus::Accepted);
+    QVERIFY(QTest::qWaitFor([&] { return w.project()->frame(0).summary.valid &&
+                                         w.project()->frame(0).summary.tightInliers != before; }, 15000));
+    QVERIFY(waitSettled(w));
+    QCOMPARE(w.project()->frame(0).summary.tightInliers, w.result()->tight.inliers);
+
+    // Frames beyond the project: shown, but no decision or parameter edit (and no crash).
+    w.showFrame(3);
+    QCOMPARE(w.currentFrame(), 3);
+    w.parameterPanel()->tightThresholdSlider()->setValue(sliderPosFor(6.0));
+    w.applyToFollowing();
+    w.copyFromPrevious();
+    w.resetToDefaults();
+    QTest::keyClick(&w, Qt::Key_R);
+    QCOMPARE(w.project()->frameCount(), 2);
+    QCOMPARE(w.project()->frame(1).status, FrameStatus::Pending);
+
+    // The studio holds the project: `tofmpi review --set` is refused and changes nothing.
+    const QByteArray onDisk = tofmpi::test::readBytes(w.project()->path());
+    QProcess cli;
+    cli.start(QStringLiteral(TOFMPI_CLI), {QStringLiteral("review"), rec, QStringLiteral("--frames"),
+                                          QStringLiteral("1"), QStringLiteral("--set"), QStringLiteral("rejected")});
+    QVERIFY(cli.waitForFinished(30000));
+    QCOMPARE(cli.exitCode(), 3);
+    QVERIFY2(QString::fromLocal8Bit(cli.readAllStandardError()).contains(QStringLiteral("is open in")), "no lock message");
+    QCOMPARE(tofmpi::test::readBytes(w.project()->path()), onDisk);
 }
 
 QTEST_MAIN(TestReviewStudio)

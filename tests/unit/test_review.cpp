@@ -18,6 +18,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
+#include <algorithm>
 #include <functional>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -113,6 +114,60 @@ private Q_SLOTS:
         const std::string p3 = reviewProjectPathFor(rec);
         ::chmod(ro.toLocal8Bit().constData(), 0755);
         QCOMPARE(p3, ReviewProject::defaultPath(rec));
+    }
+
+    void defaultsKeepTheParametersOfDecidedFrames()
+    {
+        ReviewProject p = ReviewProject::openOrCreate(rec_, 3);
+        p.setDecision(0, FrameStatus::Accepted);
+        GroundTruthParams own;
+        own.tightAngleDeg = 12;
+        p.setParams({1}, own);
+        p.setDecision(1, FrameStatus::Rejected);
+        const GroundTruthParams old = p.defaults();
+        GroundTruthParams next;
+        next.tightThresholdM = 0.005;
+        p.setDefaults(next);
+        QCOMPARE(p.history().back().frames, std::vector<int>({0})); // frame 1 had its own
+        QVERIFY(p.frame(0).params && p.frame(0).params->tightThresholdM == old.tightThresholdM);
+        QCOMPARE(p.frame(1).params->tightAngleDeg, 12.0);
+        QVERIFY(!p.frame(2).params); // pending: follows the new defaults
+        QCOMPARE(p.paramsFor(2).tightThresholdM, 0.005);
+        QCOMPARE(ReviewProject::load(p.path()).frame(0).params->tightThresholdM, old.tightThresholdM);
+    }
+
+    void anotherWriterIsNotOverwritten()
+    {
+        ReviewProject a = ReviewProject::openOrCreate(rec_, 3);
+        ReviewProject b = ReviewProject::openOrCreate(rec_, 3);
+        QTest::qWait(20); // a later modification time
+        b.setDecision(1, FrameStatus::Rejected, "from b");
+        ErrorCode code{};
+        const std::string err = test::errorOf([&] { a.setDecision(0, FrameStatus::Accepted); }, &code);
+        QCOMPARE(code, ErrorCode::Output);
+        QVERIFY2(err.find("changed on disk by another program") != std::string::npos, err.c_str());
+        QCOMPARE(a.frame(0).status, FrameStatus::Pending); // rolled back
+        const ReviewProject disk = ReviewProject::load(a.path());
+        QCOMPARE(disk.frame(1).status, FrameStatus::Rejected); // b's decision survives
+        QCOMPARE(disk.frame(0).status, FrameStatus::Pending);
+        QCOMPARE(int(disk.history().size()), 1);
+    }
+
+    void theLockKeepsASecondWriterOut()
+    {
+        ReviewProject a = ReviewProject::openOrCreate(rec_, 3);
+        a.lockForWriting();
+        ReviewProject b = ReviewProject::openOrCreate(rec_, 3);
+        ErrorCode code{};
+        const std::string err = test::errorOf([&] { b.lockForWriting(); }, &code);
+        QCOMPARE(code, ErrorCode::InvalidInput);
+        QVERIFY2(err.find("is open in") != std::string::npos && err.find(std::to_string(QCoreApplication::applicationPid())) != std::string::npos,
+                 err.c_str());
+        {
+            const ReviewProject moved = std::move(a); // the lock goes with the object
+            QVERIFY(!test::errorOf([&] { b.lockForWriting(); }).empty());
+        }
+        QVERIFY(test::errorOf([&] { b.lockForWriting(); }).empty()); // released with its owner
     }
 
     void createWritesAPendingProject()
@@ -262,7 +317,16 @@ private Q_SLOTS:
         QCOMPARE(h[6].action, std::string("params-cleared"));
         QVERIFY(!h[6].params);
         QCOMPARE(h[7].action, std::string("defaults"));
-        QVERIFY(h[7].frames.empty());
+        // Decided frames that used the defaults keep the old ones (listed in the event).
+        for (const FrameReview& f : p.frames()) {
+            const bool pinned = std::find(h[7].frames.begin(), h[7].frames.end(), f.index) != h[7].frames.end();
+            if (pinned) {
+                QVERIFY(f.status != FrameStatus::Pending);
+                QVERIFY(f.params && f.params->tightAngleDeg != 10.0);
+            } else if (f.status != FrameStatus::Pending) {
+                QVERIFY(f.params.has_value()); // had its own already
+            }
+        }
         QCOMPARE(p.defaults().tightAngleDeg, 10.0);
 
         const ReviewProject q = ReviewProject::load(p.path());
