@@ -4,8 +4,13 @@
 
 #include <QCryptographicHash>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QStandardPaths>
+
+#if defined(__unix__)
+#include <unistd.h>
+#endif
 
 namespace tofmpi {
 
@@ -17,8 +22,13 @@ std::string reviewProjectPathFor(const std::string& recordingPath, std::string* 
     // A folder without any write permission bit (read-only media, shared data) keeps its
     // recordings untouched even for root: the project then lives in the user's data folder.
     // (WriteUser is left out: Qt asks access(2) for it, which always allows root.)
-    const bool readOnly =
+    // A read-only mount, or a folder this user cannot write to, counts too.
+    bool readOnly =
         !(folder.permissions() & (QFileDevice::WriteOwner | QFileDevice::WriteGroup | QFileDevice::WriteOther));
+#if defined(__unix__)
+    if (!readOnly && folder.exists())
+        readOnly = ::access(QFile::encodeName(folder.absoluteFilePath()).constData(), W_OK) != 0;
+#endif
     if (QFileInfo::exists(standard) || !readOnly)
         return standard.toStdString();
     const QString abs = QFileInfo(recording).absoluteFilePath();

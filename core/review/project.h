@@ -215,8 +215,8 @@ struct FileHash {
 FileHash hashRecordingFile(const std::string& path);
 
 /// The review project of a recording: `<recording>.tofmpi.json`, or, when that file does not
-/// exist and the recording's folder has no write permission at all (read-only media, shared
-/// data), `<data folder>/tofmpi/reviews/<name>-<hash of the absolute path>.tofmpi.json`
+/// exist and the recording's folder has no write permission at all (shared data), is on a
+/// read-only mount or cannot be written by this user, `<data folder>/tofmpi/reviews/<name>-<hash of the absolute path>.tofmpi.json`
 /// (*note then says so). The studio and `tofmpi review` both use it.
 std::string reviewProjectPathFor(const std::string& recordingPath, std::string* note = nullptr);
 
