@@ -12,6 +12,8 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QRandomGenerator>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -192,10 +194,9 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     pitch_->setSuffix(deg);
     pitch_->setKeyboardTracking(false);
     pitch_->setToolTip(tr("Camera pitch, down positive: sets the expected floor normal"));
-    iterations_ = new QSpinBox(fitBox);
-    iterations_->setRange(1, 100000);
-    iterations_->setSingleStep(100);
-    iterations_->setKeyboardTracking(false);
+    iterations_ = new SliderSpin(1, 100000, 100, 0, QString(), true, fitBox);
+    iterations_->setToolTip(tr("RANSAC hypotheses per stage at most (it stops earlier once the "
+                               "success probability is reached)"));
     seed_ = new QSpinBox(fitBox);
     seed_->setRange(0, std::numeric_limits<int>::max());
     seed_->setKeyboardTracking(false);
@@ -207,7 +208,17 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("Tight angle"), tightAngle_);
     form->addRow(tr("Camera pitch"), pitch_);
     form->addRow(tr("Iterations"), iterations_);
-    form->addRow(tr("Seed"), seed_);
+    auto* seedRow = new QHBoxLayout;
+    seedRow->setContentsMargins(0, 0, 0, 0);
+    auto* dice = new QToolButton(fitBox);
+    dice->setText(tr("New"));
+    dice->setToolTip(tr("Draw a new random seed (the result depends on it; it is saved with the frame)"));
+    seedRow->addWidget(seed_, 1);
+    seedRow->addWidget(dice);
+    form->addRow(tr("Seed"), seedRow);
+    connect(dice, &QToolButton::clicked, this, [this] {
+        seed_->setValue(int(QRandomGenerator::global()->bounded(1, std::numeric_limits<int>::max())));
+    });
     ownLabel_ = new QLabel(fitBox);
     ownLabel_->setStyleSheet(QStringLiteral("color: #888;"));
     form->addRow(ownLabel_);
@@ -254,7 +265,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     for (SliderSpin* s : {looseThreshold_, looseAngle_, tightThreshold_, tightAngle_})
         connect(s, &SliderSpin::valueChanged, this, [this](double, bool finished) { changed(finished); });
     connect(pitch_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { changed(true); });
-    connect(iterations_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { changed(true); });
+    connect(iterations_, &SliderSpin::valueChanged, this, [this](double, bool finished) { changed(finished); });
     connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { changed(true); });
     connect(mode_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { changed(true); });
     connect(preset_, qOverload<int>(&QComboBox::activated), this, &ParameterPanel::applyPreset);
@@ -269,6 +280,7 @@ QDoubleSpinBox* ParameterPanel::tightThresholdSpin() const { return tightThresho
 QSlider* ParameterPanel::tightThresholdSlider() const { return tightThreshold_->slider(); }
 QDoubleSpinBox* ParameterPanel::looseAngleSpin() const { return looseAngle_->spin(); }
 QDoubleSpinBox* ParameterPanel::tightAngleSpin() const { return tightAngle_->spin(); }
+QDoubleSpinBox* ParameterPanel::iterationsSpin() const { return iterations_->spin(); }
 
 double ParameterPanel::pitchOfAxis(const Eigen::Vector3d& axis)
 {
@@ -300,13 +312,13 @@ void ParameterPanel::setParams(const tofmpi::GroundTruthParams& p, bool own)
 {
     updating_ = true;
     shown_ = p;
-    const QSignalBlocker b1(pitch_), b2(iterations_), b3(seed_), b4(mode_);
+    const QSignalBlocker b1(pitch_), b3(seed_), b4(mode_);
     looseThreshold_->setValue(p.looseThresholdM * 1000.0);
     looseAngle_->setValue(p.looseAngleDeg);
     tightThreshold_->setValue(p.tightThresholdM * 1000.0);
     tightAngle_->setValue(p.tightAngleDeg);
     pitch_->setValue(pitchOfAxis(p.axis));
-    iterations_->setValue(std::clamp(p.maxIterations, 1, 100000));
+    iterations_->setValue(double(std::clamp(p.maxIterations, 1, 100000)));
     seed_->setValue(int(std::min<std::uint64_t>(p.seed, std::uint64_t(std::numeric_limits<int>::max()))));
     mode_->setCurrentIndex(mode_->findData(int(p.mode)));
     const int preset = matchingPreset(p);
@@ -326,7 +338,7 @@ tofmpi::GroundTruthParams ParameterPanel::params() const
     // Keep the exact axis unless the pitch was edited (the spin box rounds to 0.1 deg).
     if (std::abs(pitchOfAxis(shown_.axis) - pitch_->value()) > 0.049)
         p.axis = tofmpi::axisFromPitch(pitch_->value());
-    p.maxIterations = iterations_->value();
+    p.maxIterations = int(std::lround(iterations_->value()));
     if (std::uint64_t(seed_->value()) != std::min<std::uint64_t>(shown_.seed, std::uint64_t(std::numeric_limits<int>::max())))
         p.seed = std::uint64_t(seed_->value());
     p.mode = tofmpi::GtMode(mode_->currentData().toInt());

@@ -55,7 +55,7 @@ public:
     QDoubleSpinBox* looseAngleSpin() const;
     QDoubleSpinBox* tightAngleSpin() const;
     QDoubleSpinBox* pitchSpin() const { return pitch_; }
-    QSpinBox* iterationsSpin() const { return iterations_; }
+    QDoubleSpinBox* iterationsSpin() const;
     QSpinBox* seedSpin() const { return seed_; }
     QComboBox* presetCombo() const { return preset_; }
     QComboBox* modeCombo() const { return mode_; }
@@ -82,7 +82,7 @@ private:
     SliderSpin* tightThreshold_ = nullptr;
     SliderSpin* tightAngle_ = nullptr;
     QDoubleSpinBox* pitch_ = nullptr;
-    QSpinBox* iterations_ = nullptr;
+    SliderSpin* iterations_ = nullptr;
     QSpinBox* seed_ = nullptr;
     QLabel* ownLabel_ = nullptr;
     ResultView* result_ = nullptr;
