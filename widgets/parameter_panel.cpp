@@ -398,7 +398,7 @@ void ParameterPanel::setResult(const tofmpi::ResultSummary& s, double latencyMs)
         {tr("Engine"), tr("%1 ms").arg(s.ms, 0, 'f', 1)},
     };
     if (latencyMs > 0)
-        rows.push_back({tr("Edit to view"), tr("%1 ms").arg(latencyMs, 0, 'f', 1)});
+        rows.push_back({tr("Request to view"), tr("%1 ms").arg(latencyMs, 0, 'f', 1)});
     result_->setRows(std::move(rows), {});
 }
 
