@@ -14,6 +14,7 @@ endif()
 option(TOFMPI_BUILD_GUI "Build tofmpi-studio and the widgets library (needs VTK and Qt6 Widgets)" ON)
 option(TOFMPI_BUILD_TESTS "Build the Qt Test suite" ON)
 option(TOFMPI_BUILD_BENCHMARKS "Build Google Benchmark programs" ON)
+option(TOFMPI_WITH_MODEL "Build the FPN correction model (libtorch)" ON)
 
 # libtorch headers use the identifier 'slots'; use Q_SLOTS / Q_SIGNALS / Q_EMIT everywhere.
 add_compile_definitions(QT_NO_KEYWORDS)
@@ -22,6 +23,10 @@ add_compile_options(-Wall -Wextra)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+if(TOFMPI_WITH_MODEL)
+  find_package(Torch REQUIRED) # Debian's libtorch-dev (CPU)
+endif()
+
 # PCL before VTK: find_package(PCL) overwrites VTK_LIBRARIES with its own (Qt5) list.
 find_package(PCL 1.12 REQUIRED COMPONENTS common sample_consensus)
 

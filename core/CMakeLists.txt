@@ -47,3 +47,15 @@ target_link_libraries(tofmpi_core PUBLIC
   ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_COMMON_LIBRARIES})
 target_include_directories(tofmpi_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 set_target_properties(tofmpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# tofmpi_model: the FPN correction model (libtorch). A library of its own so that programs
+# without the model do not load libtorch (which pulls OpenCV's highgui and Qt5 libraries in).
+if(TOFMPI_WITH_MODEL)
+  add_library(tofmpi_model STATIC
+    model/fpn.cpp
+    model/loss.cpp
+    model/inference.cpp
+    model/model_file.cpp)
+  target_link_libraries(tofmpi_model PUBLIC tofmpi_core ${TORCH_LIBRARIES})
+  set_target_properties(tofmpi_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()

@@ -1,0 +1,204 @@
+#include "model/fpn.h"
+
+#include "common/error.h"
+
+namespace tofmpi {
+
+namespace nn = torch::nn;
+namespace F = torch::nn::functional;
+
+void FpnConfig::validate() const
+{
+    if (backbone != 18 && backbone != 34 && backbone != 50 && backbone != 101)
+        throwUsageError("backbone must be resnet18, resnet34, resnet50 or resnet101 (got " +
+                        std::to_string(backbone) + ")");
+}
+
+namespace {
+
+nn::Conv2d conv(int in, int out, int k, int stride = 1, int pad = 0, bool bias = true)
+{
+    return nn::Conv2d(nn::Conv2dOptions(in, out, k).stride(stride).padding(pad).bias(bias));
+}
+
+/// ResNet basic block (ResNet-18/34).
+class BasicBlockImpl : public nn::Module {
+public:
+    BasicBlockImpl(int in, int out, int stride)
+    {
+        conv1 = register_module("conv1", conv(in, out, 3, stride, 1, false));
+        bn1 = register_module("bn1", nn::BatchNorm2d(out));
+        conv2 = register_module("conv2", conv(out, out, 3, 1, 1, false));
+        bn2 = register_module("bn2", nn::BatchNorm2d(out));
+        if (stride != 1 || in != out)
+            downsample = register_module("downsample", nn::Sequential(conv(in, out, 1, stride, 0, false),
+                                                                      nn::BatchNorm2d(out)));
+    }
+    torch::Tensor forward(const torch::Tensor& x)
+    {
+        auto y = torch::relu(bn1(conv1(x)));
+        y = bn2(conv2(y));
+        return torch::relu(y + (downsample ? downsample->forward(x) : x));
+    }
+    nn::Conv2d conv1{nullptr}, conv2{nullptr};
+    nn::BatchNorm2d bn1{nullptr}, bn2{nullptr};
+    nn::Sequential downsample{nullptr};
+};
+TORCH_MODULE(BasicBlock);
+
+/// ResNet bottleneck block (ResNet-50/101), stride on the 3x3 conv as torchvision.
+class BottleneckImpl : public nn::Module {
+public:
+    BottleneckImpl(int in, int width, int stride)
+    {
+        const int out = width * 4;
+        conv1 = register_module("conv1", conv(in, width, 1, 1, 0, false));
+        bn1 = register_module("bn1", nn::BatchNorm2d(width));
+        conv2 = register_module("conv2", conv(width, width, 3, stride, 1, false));
+        bn2 = register_module("bn2", nn::BatchNorm2d(width));
+        conv3 = register_module("conv3", conv(width, out, 1, 1, 0, false));
+        bn3 = register_module("bn3", nn::BatchNorm2d(out));
+        if (stride != 1 || in != out)
+            downsample = register_module("downsample", nn::Sequential(conv(in, out, 1, stride, 0, false),
+                                                                      nn::BatchNorm2d(out)));
+    }
+    torch::Tensor forward(const torch::Tensor& x)
+    {
+        auto y = torch::relu(bn1(conv1(x)));
+        y = torch::relu(bn2(conv2(y)));
+        y = bn3(conv3(y));
+        return torch::relu(y + (downsample ? downsample->forward(x) : x));
+    }
+    nn::Conv2d conv1{nullptr}, conv2{nullptr}, conv3{nullptr};
+    nn::BatchNorm2d bn1{nullptr}, bn2{nullptr}, bn3{nullptr};
+    nn::Sequential downsample{nullptr};
+};
+TORCH_MODULE(Bottleneck);
+
+/// One ResNet stage of `blocks` blocks; returns its output channels through `channels`.
+nn::Sequential stage(bool bottleneck, int& channels, int width, int blocks, int stride)
+{
+    nn::Sequential s;
+    for (int i = 0; i < blocks; ++i) {
+        const int st = i == 0 ? stride : 1;
+        if (bottleneck) {
+            s->push_back(Bottleneck(channels, width, st));
+            channels = width * 4;
+        } else {
+            s->push_back(BasicBlock(channels, width, st));
+            channels = width;
+        }
+    }
+    return s;
+}
+
+nn::Sequential aggregation()
+{
+    return nn::Sequential(conv(256, 256, 3, 1, 1), nn::ReLU(), conv(256, 128, 3, 1, 1), nn::ReLU());
+}
+
+nn::Sequential upShuffle(int r)
+{
+    return nn::Sequential(conv(128, 128 * r * r, 3, 1, 1), nn::PixelShuffle(r), nn::ReLU());
+}
+
+torch::Tensor resizeTo(const torch::Tensor& x, const torch::Tensor& like)
+{
+    return F::interpolate(x, F::InterpolateFuncOptions()
+                                 .size(std::vector<std::int64_t>{like.size(2), like.size(3)})
+                                 .mode(torch::kBilinear)
+                                 .align_corners(false));
+}
+
+} // namespace
+
+FpnImpl::FpnImpl(const FpnConfig& config) : config_(config)
+{
+    config_.validate();
+    const bool bottleneck = config_.backbone >= 50;
+    std::vector<int> blocks;
+    switch (config_.backbone) {
+    case 18: blocks = {2, 2, 2, 2}; break;
+    case 34: blocks = {3, 4, 6, 3}; break;
+    case 50: blocks = {3, 4, 6, 3}; break;
+    default: blocks = {3, 4, 23, 3}; break;
+    }
+    layer0 = register_module("layer0", nn::Sequential(conv(3, 64, 7, 2, 3, false), nn::BatchNorm2d(64),
+                                                      nn::ReLU(),
+                                                      nn::MaxPool2d(nn::MaxPool2dOptions(3).stride(2).padding(1))));
+    int channels = 64;
+    layer1 = register_module("layer1", stage(bottleneck, channels, 64, blocks[0], 1));
+    const int c2 = channels;
+    layer2 = register_module("layer2", stage(bottleneck, channels, 128, blocks[1], 2));
+    const int c3 = channels;
+    layer3 = register_module("layer3", stage(bottleneck, channels, 256, blocks[2], 2));
+    const int c4 = channels;
+    layer4 = register_module("layer4", stage(bottleneck, channels, 512, blocks[3], 2));
+    const int c5 = channels;
+
+    toplayer = register_module("toplayer", conv(c5, 256, 1));
+    latlayer1 = register_module("latlayer1", conv(c4, 256, 1));
+    latlayer2 = register_module("latlayer2", conv(c3, 256, 1));
+    latlayer3 = register_module("latlayer3", conv(c2, 256, 1));
+    smooth1 = register_module("smooth1", conv(256, 256, 3, 1, 1));
+    smooth2 = register_module("smooth2", conv(256, 256, 3, 1, 1));
+    smooth3 = register_module("smooth3", conv(256, 256, 3, 1, 1));
+    agg1 = register_module("agg1", aggregation());
+    agg2 = register_module("agg2", aggregation());
+    agg3 = register_module("agg3", aggregation());
+    agg4 = register_module("agg4", aggregation());
+    up1 = register_module("up1", upShuffle(8));
+    up2 = register_module("up2", upShuffle(4));
+    up3 = register_module("up3", upShuffle(2));
+    predict1 = register_module("predict1", nn::Sequential(conv(512, 128, 3, 1, 1), nn::ReLU()));
+    predict2 = register_module("predict2", nn::Sequential(conv(128, 1, 3, 1, 1), nn::Sigmoid()));
+}
+
+torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& x)
+{
+    const auto c1 = layer0->forward(x);
+    const auto c2 = layer1->forward(c1);
+    const auto c3 = layer2->forward(c2);
+    const auto c4 = layer3->forward(c3);
+    const auto c5 = layer4->forward(c4);
+
+    auto upAdd = [](const torch::Tensor& top, const torch::Tensor& lateral) {
+        return resizeTo(top, lateral) + lateral;
+    };
+    const auto p5 = toplayer(c5);
+    const auto p4 = smooth1(upAdd(p5, latlayer1(c4)));
+    const auto p3 = smooth2(upAdd(p4, latlayer2(c3)));
+    const auto p2 = smooth3(upAdd(p3, latlayer3(c2)));
+
+    const auto d5 = up1->forward(agg1->forward(p5));
+    const auto d4 = up2->forward(agg2->forward(p4));
+    const auto d3 = up3->forward(agg3->forward(p3));
+    const auto d2 = agg4->forward(p2);
+    const auto cat = torch::cat({resizeTo(d5, d2), resizeTo(d4, d2), resizeTo(d3, d2), d2}, 1);
+    const auto out = predict2->forward(predict1->forward(cat));
+    return F::interpolate(out, F::InterpolateFuncOptions()
+                                   .size(std::vector<std::int64_t>{out.size(2) * 4, out.size(3) * 4})
+                                   .mode(torch::kBilinear)
+                                   .align_corners(false));
+}
+
+torch::Tensor FpnImpl::forward(const torch::Tensor& x)
+{
+    TORCH_CHECK(x.dim() == 4 && x.size(1) == 3, "the FPN takes [B, 3, H, W] input");
+    const std::int64_t h = x.size(2), w = x.size(3);
+    const std::int64_t ph = (32 - h % 32) % 32, pw = (32 - w % 32) % 32;
+    if (ph == 0 && pw == 0)
+        return forwardPadded(x);
+    const auto padded = F::pad(x, F::PadFuncOptions({0, pw, 0, ph}).mode(torch::kReplicate));
+    return forwardPadded(padded).slice(2, 0, h).slice(3, 0, w);
+}
+
+std::int64_t parameterCount(torch::nn::Module& module)
+{
+    std::int64_t n = 0;
+    for (const auto& p : module.parameters())
+        n += p.numel();
+    return n;
+}
+
+} // namespace tofmpi

@@ -1,0 +1,53 @@
+#pragma once
+/// @file fpn.h
+/// The paper's Feature Pyramid Network for depth correction, as the reference code builds it
+/// (MDF/model_fpn.py, class I2D; see shared/reference/paper-code.md section 4):
+///  - bottom-up: a ResNet (18, 34, 50 or 101; the paper uses 101), layer0 = conv1 + BN + ReLU +
+///    max pool, c2..c5 its four stages; no ImageNet normalization;
+///  - top-down: 1x1 laterals to 256 channels, bilinear upsample-add, 3x3 smoothing (no
+///    activation) giving p4, p3, p2;
+///  - head: per level two 3x3 convs (256->256->128, ReLU each, separate weights per level),
+///    PixelShuffle up-sampling of p5, p4, p3 by 8, 4, 2 (3x3 conv to 128 r^2, shuffle, ReLU),
+///    everything resized bilinearly to p2 and concatenated (512), 3x3 512->128 + ReLU,
+///    3x3 128->1 + Sigmoid, bilinear x4 (align_corners false).
+/// Inputs are padded to a multiple of 32 (replicating the border) and the output is cropped
+/// back, so any camera size works; the reference code needs H, W divisible by 4.
+
+#include <torch/torch.h>
+
+#include <string>
+
+namespace tofmpi {
+
+struct FpnConfig {
+    int backbone = 18; ///< ResNet depth: 18, 34, 50 or 101
+
+    /// Throws Error(Usage) for an unsupported backbone.
+    void validate() const;
+};
+
+class FpnImpl : public torch::nn::Module {
+public:
+    explicit FpnImpl(const FpnConfig& config = {});
+    /// x: [B, 3, H, W] (any H, W >= 1), values in [0, 1]; returns [B, 1, H, W] in (0, 1).
+    torch::Tensor forward(const torch::Tensor& x);
+    const FpnConfig& config() const { return config_; }
+
+private:
+    torch::Tensor forwardPadded(const torch::Tensor& x); // H, W multiples of 32
+
+    FpnConfig config_;
+    torch::nn::Sequential layer0{nullptr}, layer1{nullptr}, layer2{nullptr}, layer3{nullptr},
+        layer4{nullptr};
+    torch::nn::Conv2d toplayer{nullptr}, latlayer1{nullptr}, latlayer2{nullptr}, latlayer3{nullptr};
+    torch::nn::Conv2d smooth1{nullptr}, smooth2{nullptr}, smooth3{nullptr};
+    torch::nn::Sequential agg1{nullptr}, agg2{nullptr}, agg3{nullptr}, agg4{nullptr};
+    torch::nn::Sequential up1{nullptr}, up2{nullptr}, up3{nullptr};
+    torch::nn::Sequential predict1{nullptr}, predict2{nullptr};
+};
+TORCH_MODULE(Fpn);
+
+/// Number of trainable parameters.
+std::int64_t parameterCount(torch::nn::Module& module);
+
+} // namespace tofmpi

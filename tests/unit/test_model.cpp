@@ -1,0 +1,221 @@
+// The FPN correction model: architecture (sizes, parameter count of the reference head), the
+// loss of equation 6 against hand-computed values (both variants, masking, batches), a few
+// training steps on small synthetic frames that lower the loss, save -> load -> same output,
+// and clear errors for wrong or corrupt model files.
+
+#include "model/fpn.h"
+#include "model/inference.h"
+#include "model/loss.h"
+#include "model/model_file.h"
+
+#include "support/test_support.h"
+
+#include "geometry/camera.h"
+#include "geometry/cloud.h"
+#include "groundtruth/groundtruth.h"
+#include "io/frame.h"
+#include "synth/synth.h"
+
+#include <QTemporaryDir>
+
+#include <opencv2/core.hpp>
+
+#include <cmath>
+
+using namespace tofmpi;
+using tofmpi::test::errorOf;
+
+namespace {
+
+/// Rays of a small pinhole camera.
+RayTensors smallRays(int w, int h)
+{
+    CameraModel cam;
+    cam.width = w;
+    cam.height = h;
+    cam.K.fx = cam.K.fy = 50;
+    cam.K.cx = (w - 1) / 2.0;
+    cam.K.cy = (h - 1) / 2.0;
+    return RayTensors::from(*rayTableFor(cam));
+}
+
+} // namespace
+
+class TestModel : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        torch::manual_seed(1);
+        torch::set_num_threads(2);
+    }
+
+    void architectureAndSizes()
+    {
+        for (int depth : {18, 34, 50}) {
+            Fpn model(FpnConfig{depth});
+            model->eval();
+            torch::NoGradGuard ng;
+            // Any size: padded to a multiple of 32 and cropped back.
+            const auto out = model->forward(torch::rand({2, 3, 70, 100}));
+            QCOMPARE(out.size(0), 2);
+            QCOMPARE(out.size(1), 1);
+            QCOMPARE(out.size(2), 70);
+            QCOMPARE(out.size(3), 100);
+            QVERIFY(out.min().item<float>() > 0 && out.max().item<float>() < 1); // Sigmoid
+        }
+        // The reference head (FPN + aggregation + PixelShuffle head) has 19,282,945 parameters
+        // and ResNet-101 without fc 42,500,160 (paper-code.md 4): 61,783,105 in all.
+        Fpn r101(FpnConfig{101});
+        QCOMPARE(parameterCount(*r101), std::int64_t(61783105));
+        QVERIFY(!errorOf([] { Fpn(FpnConfig{20}); }).empty());
+    }
+
+    void lossAgainstHandValues()
+    {
+        // (float32 arithmetic: compared to 1e-4 relative.)
+        // 1 x 3 image, identity rays (x = y = 0 except one pixel, s = 1).
+        RayTensors rays;
+        rays.x = torch::tensor({{0.f, 0.5f, -0.5f}});
+        rays.y = torch::tensor({{0.f, 0.f, 1.f}});
+        rays.s = torch::ones({1, 3});
+        const auto gt = torch::tensor({1.0f, 2.0f, 0.0f}).view({1, 1, 1, 3});   // pixel 2 invalid in gt
+        const auto pred = torch::tensor({1.1f, 1.8f, 0.7f}).view({1, 1, 1, 3});
+        // Valid in both: pixels 0 and 1. dz = (-0.1, 0.2); dx = x*dz = (0, 0.1); dy = 0.
+        const double lz = (0.01 + 0.04) / 2, lx = (0 + 0.01) / 2, ly = 0;
+        const double rl = std::sqrt((std::pow(std::log(1.0) - std::log(1.1), 2) +
+                                     std::pow(std::log(2.0) - std::log(1.8), 2)) / 2);
+        const double paper = 1e5 * rl * std::abs(3 - std::exp(lx) - std::exp(ly) - std::exp(lz));
+        const double ref = 1e5 * rl * std::abs(10 * (3 - std::exp(std::sqrt(lx)) - std::exp(std::sqrt(ly)) -
+                                                    std::exp(std::sqrt(lz))));
+        const double got = planarLoss(pred, gt, rays, {}).item<double>();
+        QVERIFY2(std::abs(got - paper) < 1e-4 * paper, qPrintable(QString("%1 vs %2").arg(got).arg(paper)));
+        LossParams rp;
+        rp.variant = LossVariant::Reference;
+        const double gotRef = planarLoss(pred, gt, rays, rp).item<double>();
+        QVERIFY2(std::abs(gotRef - ref) < 1e-4 * ref, qPrintable(QString("%1 vs %2").arg(gotRef).arg(ref)));
+        // Equal clouds: 0. A batch is the mean of its samples.
+        QCOMPARE(planarLoss(gt, gt, rays, {}).item<double>(), 0.0);
+        const auto batchPred = torch::cat({pred, gt}, 0), batchGt = torch::cat({gt, gt}, 0);
+        QVERIFY(std::abs(planarLoss(batchPred, batchGt, rays, {}).item<double>() - paper / 2) < 1e-4 * paper);
+        // The gradient reaches the prediction.
+        auto p = pred.clone().requires_grad_(true);
+        planarLoss(p, gt, rays, {}).backward();
+        QVERIFY(p.grad().abs().sum().item<double>() > 0);
+        QCOMPARE(p.grad()[0][0][0][2].item<double>(), 0.0); // masked pixel
+        QVERIFY(!errorOf([&] { LossParams bad; bad.scale = -1; planarLoss(pred, gt, rays, bad); }).empty());
+    }
+
+    void aFewTrainingStepsLowerTheLoss()
+    {
+        // Small synthetic frames and their ground truth from the engine.
+        SynthParams sp;
+        sp.width = 96;
+        sp.height = 64;
+        sp.frames = 2;
+        sp.pitchDeg = 10;
+        sp.mpiAmplitudeMm = 60;
+        std::vector<torch::Tensor> inputs, targets, masks;
+        for (int i = 0; i < 2; ++i) {
+            const SynthFrame sf = renderSynthFrame(sp, i);
+            Frame frame;
+            frame.index = i;
+            frame.depth = sf.depth;
+            frame.camera = sp.camera();
+            GroundTruthParams gp;
+            gp.looseThresholdM = 0.10;
+            gp.minInliers = 50;
+            const GroundTruthResult gt = computeGroundTruth(frame, gp);
+            const NormalizedDepth n = normalizeDepth(frame.depth, "synthetic frame");
+            inputs.push_back(n.input);
+            masks.push_back(n.mask);
+            targets.push_back(normalizeLike(gt.depth, n.scaleMm));
+        }
+        const auto x = torch::cat(inputs, 0), mask = torch::cat(masks, 0), y = torch::cat(targets, 0);
+        const RayTensors rays = RayTensors::from(*rayTableFor(sp.camera()));
+        Fpn model(FpnConfig{18});
+        model->train();
+        torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(1e-4).weight_decay(4e-5));
+        std::vector<double> losses;
+        for (int step = 0; step < 12; ++step) {
+            adam.zero_grad();
+            const auto loss = planarLoss(model->forward(x) * mask, y, rays, {});
+            loss.backward();
+            adam.step();
+            losses.push_back(loss.item<double>());
+        }
+        qInfo("loss over 12 Adam steps (batch 2, 96x64): %.1f -> %.1f", losses.front(), losses.back());
+        QVERIFY(std::isfinite(losses.back()));
+        QVERIFY2(losses.back() < 0.5 * losses.front(), "the loss did not fall");
+    }
+
+    void saveLoadSameOutput()
+    {
+        Fpn model(FpnConfig{18});
+        model->eval();
+        ModelInfo info;
+        info.fpn.backbone = 18;
+        info.training["frames"] = 3;
+        const std::string path = tmp_.filePath("m.tofmpi-model").toStdString();
+        saveModel(path, model, info);
+        const LoadedModel loaded = loadModel(path);
+        QCOMPARE(loaded.info.fpn.backbone, 18);
+        QCOMPARE(loaded.info.training["frames"].toInt(), 3);
+        QVERIFY(!loaded.info.toolVersion.empty());
+        cv::Mat depth(48, 64, CV_32FC1, cv::Scalar(1500));
+        depth.at<float>(3, 5) = 0; // invalid stays invalid
+        Fpn m2 = loaded.model;
+        const cv::Mat a = correctDepth(model, depth, "test"), b = correctDepth(m2, depth, "test");
+        QCOMPARE(cv::norm(a, b, cv::NORM_INF), 0.0);
+        QCOMPARE(a.at<float>(3, 5), 0.f);
+        QVERIFY(a.at<float>(10, 10) > 0 && a.at<float>(10, 10) < 1500.f);
+    }
+
+    void badModelFilesAreReported()
+    {
+        ErrorCode code{};
+        const std::string missing = tmp_.filePath("none.tofmpi-model").toStdString();
+        QVERIFY(errorOf([&] { loadModel(missing); }, &code).find("none.tofmpi-model") != std::string::npos);
+        QCOMPARE(code, ErrorCode::InvalidInput);
+        const std::string junk = tmp_.filePath("junk.bin").toStdString();
+        test::writeBytes(junk, QByteArray(4096, 'x'));
+        std::string e = errorOf([&] { loadModel(junk); }, &code);
+        QVERIFY2(e.find("junk.bin") != std::string::npos && e.find("not a tofmpi model") != std::string::npos, e.c_str());
+        // Truncated model file.
+        Fpn model(FpnConfig{18});
+        const std::string good = tmp_.filePath("good.tofmpi-model").toStdString();
+        saveModel(good, model, ModelInfo{});
+        const QByteArray bytes = test::readBytes(good);
+        const std::string cut = tmp_.filePath("cut.tofmpi-model").toStdString();
+        test::writeBytes(cut, bytes.left(bytes.size() / 2));
+        e = errorOf([&] { loadModel(cut); }, &code);
+        QVERIFY2(e.find("cut.tofmpi-model") != std::string::npos, e.c_str());
+        QCOMPARE(code, ErrorCode::InvalidInput);
+        // Metadata that says resnet34 over resnet18 weights.
+        torch::serialize::OutputArchive archive;
+        model->save(archive);
+        archive.write("tofmpi_metadata", c10::IValue(std::string(
+            R"({"format":"tofmpi-fpn","version":1,"architecture":"fpn-resnet","backbone":34,"normalization":"input-max"})")));
+        const std::string lie = tmp_.filePath("lie.tofmpi-model").toStdString();
+        archive.save_to(lie);
+        e = errorOf([&] { loadModel(lie); }, &code);
+        QVERIFY2(e.find("do not fit a resnet34") != std::string::npos, e.c_str());
+        // Newer format.
+        torch::serialize::OutputArchive newer;
+        model->save(newer);
+        newer.write("tofmpi_metadata", c10::IValue(std::string(
+            R"({"format":"tofmpi-fpn","version":9,"architecture":"fpn-resnet","backbone":18,"normalization":"input-max"})")));
+        const std::string future = tmp_.filePath("future.tofmpi-model").toStdString();
+        newer.save_to(future);
+        e = errorOf([&] { loadModel(future); }, &code);
+        QVERIFY2(e.find("newer tofmpi") != std::string::npos, e.c_str());
+        // A frame without valid depth.
+        QVERIFY(errorOf([&] { correctDepth(model, cv::Mat(8, 8, CV_32FC1, cv::Scalar(0)), "frame 3"); })
+                    .find("frame 3") != std::string::npos);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestModel)
+#include "test_model.moc"
