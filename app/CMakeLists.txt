@@ -1,17 +1,25 @@
-# tofmpi: headless CLI (Qt Core only).
+# The option parsing shared by the command-line programs.
+add_library(tofmpi_cli_common STATIC cli/args.cpp cli/open_options.cpp cli/gt_options.cpp)
+target_include_directories(tofmpi_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tofmpi_cli_common PUBLIC tofmpi_core)
+
+# tofmpi: headless CLI (Qt Core only; never libtorch: `train` and `predict` run tofmpi-model).
 add_executable(tofmpi
   cli/main.cpp
-  cli/args.cpp
-  cli/open_options.cpp
   cli/cmd_info.cpp
   cli/cmd_export.cpp
   cli/cmd_synth.cpp
   cli/cmd_gt.cpp
   cli/cmd_metrics.cpp
-  cli/cmd_review.cpp
-  cli/gt_options.cpp)
-target_include_directories(tofmpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tofmpi PRIVATE tofmpi_core)
+  cli/cmd_review.cpp)
+target_link_libraries(tofmpi PRIVATE tofmpi_cli_common)
+
+if(TOFMPI_WITH_MODEL)
+  # tofmpi-model: train and predict (libtorch).
+  add_executable(tofmpi-model model/main.cpp)
+  target_link_libraries(tofmpi-model PRIVATE tofmpi_cli_common tofmpi_model)
+  add_dependencies(tofmpi tofmpi-model)
+endif()
 
 if(TOFMPI_BUILD_GUI)
   # tofmpi-studio: the desktop application.

@@ -55,7 +55,8 @@ if(TOFMPI_WITH_MODEL)
     model/fpn.cpp
     model/loss.cpp
     model/inference.cpp
-    model/model_file.cpp)
+    model/model_file.cpp
+    model/training.cpp)
   target_link_libraries(tofmpi_model PUBLIC tofmpi_core ${TORCH_LIBRARIES})
   set_target_properties(tofmpi_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()

@@ -8,6 +8,10 @@
 
 #include <QCoreApplication>
 
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
+
 #include <exception>
 #include <iostream>
 #include <opencv2/core/version.hpp>
@@ -26,11 +30,31 @@ const char* const kUsage =
     "  gt       make the ground truth of a frame (two-stage RANSAC floor rectification)\n"
     "  metrics  curvature gradient of the largest plane, raw and ground truth, histograms\n"
     "  review   list or set the frames' review statuses (the studio's project file)\n"
+    "  train    train the FPN correction model with the paper's 3D loss\n"
+    "  predict  correct frames with a model; corrected depth, timing, curvature gradient\n"
     "\n"
     "Options:\n"
     "  --help       show this help\n"
     "  --version    show the version\n"
     "\n";
+
+/// `tofmpi train|predict ...` runs `tofmpi-model train|predict ...` from the same folder (it
+/// replaces this process: same arguments, streams and exit status).
+int runModelProgram(int argc, char** argv)
+{
+    const std::string program =
+        (QCoreApplication::applicationDirPath() + QStringLiteral("/tofmpi-model")).toStdString();
+    std::vector<char*> args;
+    args.push_back(const_cast<char*>(program.c_str()));
+    for (int i = 1; i < argc; ++i)
+        args.push_back(argv[i]);
+    args.push_back(nullptr);
+    std::cout.flush();
+    ::execv(program.c_str(), args.data());
+    std::cerr << "error: " << program << ": cannot run it (" << std::strerror(errno)
+              << "); this tofmpi was built without the model (TOFMPI_WITH_MODEL=OFF)?\n";
+    return int(tofmpi::ErrorCode::Internal);
+}
 
 void printVersion()
 {
@@ -86,6 +110,8 @@ int main(int argc, char** argv)
             return cli::runMetrics(sub);
         if (name == "review")
             return cli::runReview(sub);
+        if (name == "train" || name == "predict")
+            return runModelProgram(argc, argv);
         std::cerr << "tofmpi: unknown command '" << name << "'\n\n" << kUsage;
         return int(ErrorCode::Usage);
     } catch (const Error& e) {

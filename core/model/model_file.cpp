@@ -48,8 +48,7 @@ LoadedModel loadModel(const std::string& path)
     try {
         archive.load_from(bytes.constData(), std::size_t(bytes.size()));
     } catch (const c10::Error&) {
-        throwInputError(path, "not a tofmpi model file (not a torch archive; TorchScript files are "
-                              "loaded with --torchscript)");
+        throwInputError(path, "not a tofmpi model file (not a torch archive written by 'tofmpi train')");
     }
     c10::IValue metaValue;
     if (!archive.try_read(kMetaKey, metaValue) || !metaValue.isString())

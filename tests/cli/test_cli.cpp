@@ -287,6 +287,47 @@ private Q_SLOTS:
         QCOMPARE(test::readBytes(bad.toStdString()), QByteArray("{ not json"));
     }
 
+    void trainAndPredict()
+    {
+        // A tiny run: 6 synthetic 64x64 frames (4 train, 2 validation), 2 epochs.
+        const QString model = dir_.filePath("tiny.model");
+        Run r = runCli({"train", "--synthetic", "6", "--size", "64x64", "--epochs", "2", "--checkpoint-every", "1",
+                        "--out", model, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(QFileInfo::exists(model) && QFileInfo::exists(model + ".ckpt") && QFileInfo::exists(model + ".epoch1.ckpt"));
+        const QString log = QString::fromUtf8(test::readBytes((model + ".log.csv").toStdString()));
+        QVERIFY2(log.startsWith("epoch,train_loss,validation_loss,lr,seconds\n1,") && log.contains("\n2,"), qPrintable(log));
+        // Resume from epoch 1 to 3.
+        r = runCli({"train", "--synthetic", "6", "--size", "64x64", "--epochs", "3", "--resume", model + ".epoch1.ckpt",
+                    "--out", model, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(QString::fromUtf8(test::readBytes((model + ".log.csv").toStdString())).contains("\n3,"));
+        // Predict: corrected 16-bit PNGs, timing and curvature gradient in JSON.
+        const QString rec = dir_.filePath("small.bin");
+        QCOMPARE(runCli({"synth", "--out", rec, "--frames", "2", "--width", "64", "--height", "64", "--quiet"}).code, 0);
+        r = runCli({"predict", rec, "--model", model, "--out", dir_.filePath("pred"), "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonArray frames = QJsonDocument::fromJson(r.out.toUtf8()).object()["frames"].toArray();
+        QCOMPARE(frames.size(), 2);
+        QVERIFY(frames[0].toObject()["ms"].toDouble() > 0);
+        QVERIFY(frames[0].toObject().contains("corrected_curvature_gradient"));
+        const cv::Mat png = cv::imread(dir_.filePath("pred/frame_000001_corrected.png").toStdString(), cv::IMREAD_UNCHANGED);
+        QCOMPARE(png.type(), CV_16UC1);
+        QCOMPARE(png.cols, 64);
+        // Bad input.
+        r = runCli({"predict", rec, "--model", rec, "--out", dir_.filePath("p2")});
+        QCOMPARE(r.code, 3);
+        QVERIFY(r.err.contains("small.bin") && r.err.contains("not a tofmpi model"));
+        r = runCli({"train", "--synthetic", "6", "--epochs", "2", "--resume", model + ".epoch1.ckpt",
+                    "--backbone", "resnet34", "--out", dir_.filePath("x.model"), "--quiet"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("resnet18"));
+        r = runCli({"train", "--synthetic", "6", "--backbone", "resnet20", "--out", dir_.filePath("x.model")});
+        QCOMPARE(r.code, 2);
+        r = runCli({"train", "--synthetic", "6", "--lr", "nan", "--out", dir_.filePath("x.model")});
+        QCOMPARE(r.code, 2);
+    }
+
     void exitCodesAndMessages()
     {
         Run r = runCli({"info", dir_.filePath("nothing.bin")});

@@ -1,0 +1,235 @@
+// tofmpi-model: the commands that need libtorch (train, predict). `tofmpi train` and
+// `tofmpi predict` run this program, so that the other commands start without loading libtorch.
+
+#include "cli/args.h"
+#include "cli/commands.h"
+
+#include "common/error.h"
+#include "common/files.h"
+#include "common/frame_range.h"
+#include "common/memory.h"
+#include "io/cloud_files.h"
+#include "metrics/curvature.h"
+#include "model/inference.h"
+#include "model/model_file.h"
+#include "model/training.h"
+#include "tofmpi/version.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+namespace tofmpi::cli {
+
+namespace {
+
+void printBar(const TrainProgress& p)
+{
+    const int width = 28;
+    const double f = double(p.step) / std::max(1, p.steps);
+    std::string bar(std::size_t(width * f), '#');
+    bar.resize(std::size_t(width), '.');
+    const int left = int(p.remainingS);
+    std::fprintf(stderr, "\repoch %d/%d [%s] %d/%d loss %.4g  %ds elapsed, %dm%02ds left   ", p.epoch, p.epochs,
+                 bar.c_str(), p.step, p.steps, p.loss, int(p.elapsedS), left / 60, left % 60);
+    std::fflush(stderr);
+}
+
+int runTrain(const std::vector<std::string>& argv)
+{
+    Args a("tofmpi train",
+           "Trains the FPN correction model with the paper's 3D point-cloud loss (equation 6) on\n"
+           "ground truth made by the tool, as the reference code does (Adam, L2 weight decay, lr / 10\n"
+           "every --lr-step epochs), and writes the model with its metadata.");
+    a.option("synthetic", "N", "train on N synthetic frames made on the fly (tofmpi synth + ground truth)")
+        .option("size", "WxH", "size of the synthetic frames", "320x240")
+        .option("validation-every", "K", "every K-th frame is held out for validation (the reference: 3)", "3")
+        .option("backbone", "resnet18|34|50|101", "ResNet depth of the bottom-up path", "resnet18")
+        .option("epochs", "E", "epochs", "25")
+        .option("batch", "B", "batch size", "1")
+        .option("lr", "RATE", "learning rate of the first epochs", "1e-4")
+        .option("lr-step", "K", "lr x 0.1 every K epochs (0: constant)", "6")
+        .option("weight-decay", "W", "Adam L2 weight decay", "4e-5")
+        .option("loss", "paper|reference", "loss variant (reference: RMSE per axis, bracket x 10)", "paper")
+        .option("loss-scale", "S", "the loss scale s", "1e5")
+        .option("seed", "S", "seed of the initialization, the data and the shuffling", "1")
+        .option("threads", "N", "CPU threads", "2")
+        .option("checkpoint-every", "K", "write OUT.epochK.ckpt every K epochs (0: none)", "4")
+        .option("resume", "CKPT", "go on from a checkpoint (OUT.ckpt or OUT.epochK.ckpt)")
+        .option("log", "CSV", "write the losses per epoch (default OUT.log.csv)")
+        .option("out", "MODEL", "the model file to write")
+        .flag("quiet", "no progress bar");
+    a.epilog(exitCodesHelp());
+    if (!a.parse(argv))
+        return 0;
+    if (!a.has("out"))
+        throwUsageError("tofmpi train: --out MODEL is required");
+    if (!a.has("synthetic"))
+        throwUsageError("tofmpi train: give --synthetic N (reading exported datasets comes with 'tofmpi export --dataset')");
+    TrainParams p;
+    std::string backbone = a.str("backbone");
+    if (backbone.rfind("resnet", 0) == 0)
+        backbone = backbone.substr(6);
+    try {
+        p.backbone = std::stoi(backbone);
+    } catch (...) {
+        throwUsageError("--backbone must be resnet18, resnet34, resnet50 or resnet101");
+    }
+    p.epochs = int(a.integer("epochs", 1, 100000));
+    p.batch = int(a.integer("batch", 1, 256));
+    p.lr = a.real("lr");
+    p.lrStep = int(a.integer("lr-step", 0, 100000));
+    p.weightDecay = a.real("weight-decay");
+    p.loss.variant = parseLossVariant(a.str("loss"));
+    p.loss.scale = a.real("loss-scale");
+    p.seed = std::uint64_t(a.integer("seed", 0, (1ll << 62)));
+    p.threads = int(a.integer("threads", 1, 256));
+    p.checkpointEvery = int(a.integer("checkpoint-every", 0, 100000));
+    p.validate();
+    int w = 0, h = 0;
+    if (std::sscanf(a.str("size").c_str(), "%dx%d", &w, &h) != 2)
+        throwUsageError("--size must be WxH, e.g. 320x240");
+    const std::string out = a.str("out");
+    const bool quiet = a.has("quiet");
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const Dataset data = makeSyntheticDataset(int(a.integer("synthetic", 2, 1000000)), w, h, p.seed,
+                                              int(a.integer("validation-every", 2, 1000)),
+                                              [quiet](int done, int total) {
+                                                  if (!quiet)
+                                                      std::fprintf(stderr, "\rmaking synthetic frames %d/%d", done, total);
+                                              });
+    if (!quiet)
+        std::fprintf(stderr, "\n%d training and %d validation frames (%d skipped without a floor) in %.1f s\n",
+                     int(data.train.size()), int(data.validation.size()), data.summary["skipped"].toInt(),
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+
+    const std::string logPath = a.has("log") ? a.str("log") : out + ".log.csv";
+    const bool appendLog = a.has("resume") && QFileInfo(QString::fromStdString(logPath)).size() > 0;
+    std::ofstream csv(logPath, appendLog ? std::ios::app : std::ios::trunc);
+    if (!csv)
+        throwOutputError(logPath, "cannot write the training log");
+    if (!appendLog)
+        csv << "epoch,train_loss,validation_loss,lr,seconds\n";
+    const auto history = trainModel(
+        data, p, out, a.str("resume"),
+        [quiet](const TrainProgress& pr) {
+            if (!quiet)
+                printBar(pr);
+        },
+        [&csv, quiet](const EpochStats& e) {
+            csv << e.epoch << ',' << e.trainLoss << ',' << e.validationLoss << ',' << e.lr << ',' << e.seconds << '\n';
+            csv.flush();
+            if (!quiet)
+                std::fprintf(stderr, "\repoch %d: train loss %.5g, validation loss %.5g, lr %.0e, %.1f s%30s\n",
+                             e.epoch, e.trainLoss, e.validationLoss, e.lr, e.seconds, "");
+        });
+    std::fprintf(stderr, "wrote %s (and %s.ckpt, log %s)\n", out.c_str(), out.c_str(), logPath.c_str());
+    return history.empty() ? 1 : 0;
+}
+
+int runPredict(const std::vector<std::string>& argv)
+{
+    Args a("tofmpi predict",
+           "Runs a correction model on frames of a recording and writes the corrected depth as 16-bit\n"
+           "PNG (mm); --json adds per-frame timing and the curvature gradient raw vs corrected.");
+    a.positional("FILE", "recording file, PNG folder or PCD file")
+        .option("model", "MODEL", "a model written by 'tofmpi train'")
+        .option("frames", "A-B", "frames: N, A-B, A-, -B or all", "all")
+        .option("out", "DIR", "folder for frame_NNNNNN_corrected.png")
+        .option("threads", "N", "CPU threads", "2")
+        .flag("json", "print JSON (timing, curvature gradient raw vs corrected)");
+    addOpenOptions(a);
+    a.epilog(exitCodesHelp());
+    if (!a.parse(argv))
+        return 0;
+    if (!a.has("model") || !a.has("out"))
+        throwUsageError("tofmpi predict: --model MODEL and --out DIR are required");
+    torch::set_num_threads(int(a.integer("threads", 1, 256)));
+    LoadedModel m = loadModel(a.str("model"));
+    const auto rec = openForCli(a.positionalValue("FILE"), a);
+    const FrameRange range = parseFrameRange(a.str("frames"), rec->frameCount());
+    const std::string dir = a.str("out");
+    ensureDirectory(dir);
+    QJsonArray frames;
+    int failures = 0;
+    CurvatureParams cp;
+    for (int i = range.first; i <= range.last; ++i) {
+        QJsonObject fo;
+        fo["index"] = i;
+        try {
+            const Frame frame = rec->readFrame(i);
+            const auto t = std::chrono::steady_clock::now();
+            const cv::Mat corrected = correctDepth(m.model, frame.depth, frameContext(frame));
+            fo["ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+            char name[64];
+            std::snprintf(name, sizeof name, "frame_%06d_corrected.png", i);
+            const std::string file = QDir(QString::fromStdString(dir)).filePath(name).toStdString();
+            writeDepthPng(file, corrected);
+            fo["file"] = QString::fromStdString(file);
+            if (a.has("json")) {
+                const auto raw = curvatureGradient(frame.depth, frame.camera, cp, frameContext(frame) + " raw");
+                const auto cor = curvatureGradient(corrected, frame.camera, cp, frameContext(frame) + " corrected");
+                fo["raw_curvature_gradient"] = raw.curvatureGradient;
+                fo["corrected_curvature_gradient"] = cor.curvatureGradient;
+                fo["raw_plane_rms_mm"] = raw.planeRms * 1000.0;
+                fo["corrected_plane_rms_mm"] = cor.planeRms * 1000.0;
+            }
+        } catch (const Error& e) {
+            ++failures;
+            fo["error"] = QString::fromStdString(e.what());
+            std::cerr << "error: " << e.what() << "\n";
+        }
+        frames.append(fo);
+    }
+    if (a.has("json")) {
+        QJsonObject out;
+        out["model"] = QString::fromStdString(a.str("model"));
+        out["backbone"] = m.info.fpn.backbone;
+        out["threads"] = int(a.integer("threads", 1, 256));
+        out["frames"] = frames;
+        std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).constData();
+    }
+    return failures ? int(ErrorCode::InvalidInput) : 0;
+}
+
+} // namespace
+
+} // namespace tofmpi::cli
+
+int main(int argc, char** argv)
+{
+    tofmpi::keepFreedFrameBuffers();
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName("tofmpi");
+    std::vector<std::string> args(argv + 1, argv + argc);
+    using namespace tofmpi;
+    try {
+        if (args.empty() || (args[0] != "train" && args[0] != "predict")) {
+            std::cerr << "Usage: tofmpi-model train|predict [options] (also as 'tofmpi train|predict')\n";
+            return int(ErrorCode::Usage);
+        }
+        const std::vector<std::string> sub(args.begin() + 1, args.end());
+        return args[0] == "train" ? cli::runTrain(sub) : cli::runPredict(sub);
+    } catch (const Error& e) {
+        std::cerr << "\nerror: " << e.what() << "\n";
+        return int(e.code());
+    } catch (const c10::Error& e) {
+        std::cerr << "\ninternal error (libtorch): " << e.what_without_backtrace() << "\n";
+        return int(ErrorCode::Internal);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "\nerror: out of memory\n";
+        return int(ErrorCode::Internal);
+    } catch (const std::exception& e) {
+        std::cerr << "\ninternal error: " << e.what() << "\n";
+        return int(ErrorCode::Internal);
+    }
+}

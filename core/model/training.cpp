@@ -1,0 +1,270 @@
+#include "model/training.h"
+
+#include "common/error.h"
+#include "common/files.h"
+#include "groundtruth/groundtruth.h"
+#include "model/inference.h"
+#include "model/model_file.h"
+#include "synth/synth.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace tofmpi {
+
+void TrainParams::validate() const
+{
+    FpnConfig{backbone}.validate();
+    auto check = [](bool ok, const std::string& what) {
+        if (!ok)
+            throwUsageError(what);
+    };
+    check(epochs >= 1 && epochs <= 100000, "epochs must be 1..100000");
+    check(batch >= 1 && batch <= 256, "batch must be 1..256");
+    check(std::isfinite(lr) && lr > 0 && lr < 1, "lr must be in (0, 1)");
+    check(lrStep >= 0, "lr-step must be >= 0");
+    check(std::isfinite(weightDecay) && weightDecay >= 0 && weightDecay < 1, "weight-decay must be in [0, 1)");
+    check(checkpointEvery >= 0, "checkpoint-every must be >= 0");
+    check(threads >= 1 && threads <= 256, "threads must be 1..256");
+    loss.validate();
+}
+
+double learningRateAt(const TrainParams& p, int epoch)
+{
+    return p.lrStep > 0 ? p.lr * std::pow(0.1, epoch / p.lrStep) : p.lr;
+}
+
+Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t seed, int validationEvery,
+                             const std::function<void(int, int)>& progress)
+{
+    if (count < 2)
+        throwUsageError("--synthetic needs at least 2 frames (one to train on, one to validate)");
+    if (width < 32 || height < 32 || width > 4096 || height > 4096)
+        throwUsageError("synthetic frames must be 32..4096 pixels wide and high");
+    Dataset d;
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    int skipped = 0;
+    for (int i = 0; i < count; ++i) {
+        // A scene per frame: pitch 8-22 deg, MPI 20-70 mm, 0-3 boxes.
+        SynthParams sp;
+        sp.width = width;
+        sp.height = height;
+        sp.frames = 1;
+        sp.seed = seed * 7919 + std::uint64_t(i);
+        sp.pitchDeg = 8 + 14 * uni(rng);
+        sp.pitchSweepDeg = 0;
+        sp.mpiAmplitudeMm = 20 + 50 * uni(rng);
+        sp.boxes = int(uni(rng) * 4) % 4;
+        const SynthFrame sf = renderSynthFrame(sp, 0);
+        Frame frame;
+        frame.index = i;
+        frame.depth = sf.depth;
+        frame.camera = sp.camera();
+        d.camera = frame.camera;
+        GroundTruthParams gp;
+        gp.looseThresholdM = 0.10;
+        gp.axis = axisFromPitch(sf.pitchDeg); // the rig's pitch, as a curator sets it
+        gp.minInliers = std::max(50, width * height / 200);
+        try {
+            const GroundTruthResult gt = computeGroundTruth(frame, gp);
+            const NormalizedDepth n = normalizeDepth(frame.depth, frameContext(frame));
+            Sample s{n.input, n.mask, normalizeLike(gt.depth, n.scaleMm), n.scaleMm, i};
+            ((validationEvery > 0 && i % validationEvery == validationEvery - 1) ? d.validation : d.train)
+                .push_back(std::move(s));
+        } catch (const Error&) {
+            ++skipped;
+        }
+        if (progress)
+            progress(i + 1, count);
+    }
+    if (d.train.empty() || d.validation.empty())
+        throwInputError("synthetic dataset", "too few frames with a ground truth to train and validate");
+    d.rays = RayTensors::from(*rayTableFor(d.camera));
+    d.summary["source"] = "synthetic";
+    d.summary["frames"] = count;
+    d.summary["skipped"] = skipped;
+    d.summary["train"] = int(d.train.size());
+    d.summary["validation"] = int(d.validation.size());
+    d.summary["width"] = width;
+    d.summary["height"] = height;
+    d.summary["seed"] = QString::number(seed);
+    return d;
+}
+
+namespace {
+
+torch::Tensor stackOf(const std::vector<const Sample*>& batch, torch::Tensor Sample::*member)
+{
+    std::vector<torch::Tensor> parts;
+    for (const Sample* s : batch)
+        parts.push_back(s->*member);
+    return torch::cat(parts, 0);
+}
+
+double evaluate(Fpn& model, const std::vector<Sample>& samples, const RayTensors& rays, const LossParams& loss)
+{
+    if (samples.empty())
+        return 0;
+    torch::NoGradGuard ng;
+    model->eval();
+    double sum = 0;
+    for (const Sample& s : samples)
+        sum += planarLoss(model->forward(s.input) * s.mask, s.target, rays, loss).item<double>();
+    return sum / double(samples.size());
+}
+
+void writeCheckpoint(const std::string& path, Fpn& model, torch::optim::Adam& adam, int epochsDone,
+                     const TrainParams& p, const QJsonObject& summary, const std::vector<EpochStats>& history)
+{
+    QJsonObject meta;
+    meta["format"] = "tofmpi-checkpoint";
+    meta["backbone"] = p.backbone;
+    meta["epochs_done"] = epochsDone;
+    meta["dataset"] = summary;
+    QJsonArray h;
+    for (const auto& e : history)
+        h.append(QJsonArray{e.epoch, e.trainLoss, e.validationLoss, e.lr, e.seconds});
+    meta["history"] = h;
+    std::ostringstream out;
+    torch::serialize::OutputArchive archive, modelArchive, optimArchive;
+    model->save(modelArchive);
+    adam.save(optimArchive);
+    archive.write("model", modelArchive);
+    archive.write("optimizer", optimArchive);
+    archive.write("tofmpi_checkpoint", c10::IValue(QJsonDocument(meta).toJson(QJsonDocument::Compact).toStdString()));
+    archive.save_to(out);
+    const std::string bytes = out.str();
+    writeFileAtomically(path, QByteArray(bytes.data(), qsizetype(bytes.size())));
+}
+
+} // namespace
+
+std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, const std::string& out,
+                                   const std::string& resume,
+                                   const std::function<void(const TrainProgress&)>& progress,
+                                   const std::function<void(const EpochStats&)>& log)
+{
+    p.validate();
+    if (data.train.empty())
+        throwInputError("dataset", "has no training samples");
+    torch::manual_seed(p.seed);
+    torch::set_num_threads(p.threads);
+    Fpn model(FpnConfig{p.backbone});
+    torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(p.lr)
+                                                     .betas({0.9, 0.999})
+                                                     .eps(1e-8)
+                                                     .weight_decay(p.weightDecay));
+    std::vector<EpochStats> history;
+    int start = 0;
+    if (!resume.empty()) {
+        const QByteArray bytes = readWholeFile(resume, std::int64_t(4) << 30);
+        torch::serialize::InputArchive archive, modelArchive, optimArchive;
+        c10::IValue metaValue;
+        try {
+            archive.load_from(bytes.constData(), std::size_t(bytes.size()));
+        } catch (const c10::Error&) {
+            throwInputError(resume, "not a tofmpi training checkpoint");
+        }
+        if (!archive.try_read("tofmpi_checkpoint", metaValue) || !metaValue.isString())
+            throwInputError(resume, "not a tofmpi training checkpoint (no checkpoint metadata)");
+        const QJsonObject meta = QJsonDocument::fromJson(QByteArray::fromStdString(metaValue.toStringRef())).object();
+        if (meta.value("backbone").toInt() != p.backbone)
+            throwUsageError(resume + ": the checkpoint is a resnet" + std::to_string(meta.value("backbone").toInt()) +
+                            ", not the resnet" + std::to_string(p.backbone) + " asked for (--backbone)");
+        try {
+            archive.read("model", modelArchive);
+            archive.read("optimizer", optimArchive);
+            model->load(modelArchive);
+            adam.load(optimArchive);
+        } catch (const c10::Error& e) {
+            throwInputError(resume, std::string("the checkpoint cannot be restored: ") + e.what_without_backtrace());
+        }
+        start = meta.value("epochs_done").toInt();
+        for (const auto& v : meta.value("history").toArray()) {
+            const QJsonArray a = v.toArray();
+            history.push_back({a[0].toInt(), a[1].toDouble(), a[2].toDouble(), a[3].toDouble(), a[4].toDouble()});
+        }
+    }
+
+    std::mt19937_64 rng(p.seed + std::uint64_t(start));
+    std::vector<std::size_t> order(data.train.size());
+    const auto t0 = std::chrono::steady_clock::now();
+    const int steps = int((data.train.size() + std::size_t(p.batch) - 1) / std::size_t(p.batch));
+    for (int epoch = start; epoch < p.epochs; ++epoch) {
+        const double lr = learningRateAt(p, epoch);
+        for (auto& group : adam.param_groups())
+            static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+        for (std::size_t i = 0; i < order.size(); ++i)
+            order[i] = i;
+        std::shuffle(order.begin(), order.end(), rng);
+        model->train();
+        const auto te = std::chrono::steady_clock::now();
+        double sum = 0;
+        for (int step = 0; step < steps; ++step) {
+            std::vector<const Sample*> batch;
+            for (std::size_t k = std::size_t(step) * std::size_t(p.batch);
+                 k < std::min(order.size(), std::size_t(step + 1) * std::size_t(p.batch)); ++k)
+                batch.push_back(&data.train[order[k]]);
+            adam.zero_grad();
+            const auto x = stackOf(batch, &Sample::input), m = stackOf(batch, &Sample::mask),
+                       y = stackOf(batch, &Sample::target);
+            const auto loss = planarLoss(model->forward(x) * m, y, data.rays, p.loss);
+            const double value = loss.item<double>();
+            if (!std::isfinite(value))
+                throwInputError("training", "the loss became " + std::to_string(value) + " at epoch " +
+                                                std::to_string(epoch) + " (lower --lr or --loss-scale)");
+            loss.backward();
+            adam.step();
+            sum += value;
+            if (progress) {
+                const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                const double done = double(epoch - start) * steps + step + 1;
+                const double total = double(p.epochs - start) * steps;
+                progress({epoch + 1, p.epochs, step + 1, steps, sum / (step + 1), elapsed,
+                          elapsed / done * (total - done)});
+            }
+        }
+        EpochStats e;
+        e.epoch = epoch + 1;
+        e.trainLoss = sum / steps;
+        e.validationLoss = evaluate(model, data.validation, data.rays, p.loss);
+        e.lr = lr;
+        e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
+        history.push_back(e);
+        if (log)
+            log(e);
+        if (p.checkpointEvery > 0 && (epoch + 1) % p.checkpointEvery == 0 && epoch + 1 < p.epochs)
+            writeCheckpoint(out + ".epoch" + std::to_string(epoch + 1) + ".ckpt", model, adam, epoch + 1, p,
+                            data.summary, history);
+    }
+    ModelInfo info;
+    info.fpn.backbone = p.backbone;
+    QJsonObject training;
+    training["dataset"] = data.summary;
+    training["epochs"] = p.epochs;
+    training["batch"] = p.batch;
+    training["lr"] = p.lr;
+    training["lr_step"] = p.lrStep;
+    training["weight_decay"] = p.weightDecay;
+    training["seed"] = QString::number(p.seed);
+    training["loss"] = QString::fromStdString(lossVariantName(p.loss.variant));
+    training["loss_scale"] = p.loss.scale;
+    if (!history.empty()) {
+        training["final_train_loss"] = history.back().trainLoss;
+        training["final_validation_loss"] = history.back().validationLoss;
+    }
+    info.training = training;
+    saveModel(out, model, info);
+    // The last checkpoint is kept too, so that training can go on from the final epoch.
+    writeCheckpoint(out + ".ckpt", model, adam, p.epochs, p, data.summary, history);
+    return history;
+}
+
+} // namespace tofmpi

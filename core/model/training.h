@@ -1,0 +1,80 @@
+#pragma once
+/// @file training.h
+/// Training the FPN with the 3D loss, as the reference code does it (paper-code.md 5) with its
+/// quirks made explicit: Adam (0.9, 0.999, eps 1e-8) with L2 weight decay 4e-5 on every
+/// parameter, lr 1e-4 divided by 10 every `lrStep` epochs (the reference's effective schedule),
+/// shuffled batches, a validation split, checkpoints every N epochs, resumable. The target is
+/// the ground truth the tool makes (GT-supervised, as the paper describes).
+
+#include "model/fpn.h"
+#include "model/loss.h"
+
+#include <QJsonObject>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tofmpi {
+
+struct TrainParams {
+    int backbone = 18;
+    int epochs = 25;
+    int batch = 1;
+    double lr = 1e-4;
+    int lrStep = 6;            ///< lr x 0.1 every lrStep epochs (0 = constant)
+    double weightDecay = 4e-5; ///< Adam L2 (not AdamW)
+    std::uint64_t seed = 1;
+    int checkpointEvery = 4;   ///< epochs (0 = only the final model)
+    int threads = 2;
+    LossParams loss;
+    /// Throws Error(Usage) naming the bad value.
+    void validate() const;
+};
+
+/// One training sample: normalized input, its mask and the normalized ground truth.
+struct Sample {
+    torch::Tensor input;  ///< [1, 3, H, W]
+    torch::Tensor mask;   ///< [1, 1, H, W]
+    torch::Tensor target; ///< [1, 1, H, W]
+    float scaleMm = 1;
+    int index = -1;       ///< frame number in its source
+};
+
+struct Dataset {
+    std::vector<Sample> train, validation;
+    RayTensors rays;      ///< one camera for the whole set
+    CameraModel camera;
+    QJsonObject summary;  ///< source, frame counts, size... (stored with the model)
+};
+
+/// `count` synthetic frames (tofmpi synth scenes, varied pitch, MPI and layout per frame) with
+/// their ground truth from the engine, every `validationEvery`-th frame held out (the
+/// reference splits 2:1: every 3rd). Frames whose ground truth fails are skipped.
+Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t seed, int validationEvery = 3,
+                             const std::function<void(int done, int total)>& progress = {});
+
+struct EpochStats {
+    int epoch = 0;
+    double trainLoss = 0, validationLoss = 0, lr = 0, seconds = 0;
+};
+
+struct TrainProgress {
+    int epoch = 0, epochs = 0;
+    int step = 0, steps = 0;   ///< within the epoch
+    double loss = 0;           ///< running mean of the epoch
+    double elapsedS = 0, remainingS = 0;
+};
+
+/// Trains (or resumes from `resume`, a checkpoint written by this function) and writes the
+/// model to `out`; checkpoints go to `out` + ".epochN.ckpt". `log` receives each epoch's stats.
+std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& params, const std::string& out,
+                                   const std::string& resume = {},
+                                   const std::function<void(const TrainProgress&)>& progress = {},
+                                   const std::function<void(const EpochStats&)>& log = {});
+
+/// The learning rate of an epoch (0-based): lr * 0.1^(epoch / lrStep).
+double learningRateAt(const TrainParams& params, int epoch);
+
+} // namespace tofmpi
