@@ -142,7 +142,7 @@ int runPredict(const std::vector<std::string>& argv)
            "Runs a correction model on frames of a recording and writes the corrected depth as 16-bit\n"
            "PNG (mm); --json adds per-frame timing and the curvature gradient raw vs corrected.");
     a.positional("FILE", "recording file, PNG folder or PCD file")
-        .option("model", "MODEL", "a model written by 'tofmpi train'")
+        .option("model", "MODEL", "a model written by 'tofmpi train', or a TorchScript file")
         .option("frames", "A-B", "frames: N, A-B, A-, -B or all", "all")
         .option("out", "DIR", "folder for frame_NNNNNN_corrected.png")
         .option("threads", "N", "CPU threads", "2")
@@ -154,7 +154,7 @@ int runPredict(const std::vector<std::string>& argv)
     if (!a.has("model") || !a.has("out"))
         throwUsageError("tofmpi predict: --model MODEL and --out DIR are required");
     torch::set_num_threads(int(a.integer("threads", 1, 256)));
-    LoadedModel m = loadModel(a.str("model"));
+    CorrectionModel m = CorrectionModel::load(a.str("model"));
     const auto rec = openForCli(a.positionalValue("FILE"), a);
     const FrameRange range = parseFrameRange(a.str("frames"), rec->frameCount());
     const std::string dir = a.str("out");
@@ -168,7 +168,7 @@ int runPredict(const std::vector<std::string>& argv)
         try {
             const Frame frame = rec->readFrame(i);
             const auto t = std::chrono::steady_clock::now();
-            const cv::Mat corrected = correctDepth(m.model, frame.depth, frameContext(frame));
+            const cv::Mat corrected = correctDepth(m, frame.depth, frameContext(frame));
             fo["ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
             char name[64];
             std::snprintf(name, sizeof name, "frame_%06d_corrected.png", i);
@@ -193,7 +193,7 @@ int runPredict(const std::vector<std::string>& argv)
     if (a.has("json")) {
         QJsonObject out;
         out["model"] = QString::fromStdString(a.str("model"));
-        out["backbone"] = m.info.fpn.backbone;
+        out["model_kind"] = QString::fromStdString(m.description());
         out["threads"] = int(a.integer("threads", 1, 256));
         out["frames"] = frames;
         std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).constData();

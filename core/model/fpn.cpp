@@ -75,10 +75,18 @@ public:
 };
 TORCH_MODULE(Bottleneck);
 
+/// A Sequential with a concrete forward, so that it can sit inside another Sequential.
+class StageImpl : public nn::SequentialImpl {
+public:
+    using nn::SequentialImpl::SequentialImpl;
+    torch::Tensor forward(torch::Tensor x) { return nn::SequentialImpl::forward(x); }
+};
+TORCH_MODULE(Stage);
+
 /// One ResNet stage of `blocks` blocks; returns its output channels through `channels`.
-nn::Sequential stage(bool bottleneck, int& channels, int width, int blocks, int stride)
+Stage stage(bool bottleneck, int& channels, int width, int blocks, int stride)
 {
-    nn::Sequential s;
+    Stage s;
     for (int i = 0; i < blocks; ++i) {
         const int st = i == 0 ? stride : 1;
         if (bottleneck) {
@@ -90,6 +98,14 @@ nn::Sequential stage(bool bottleneck, int& channels, int width, int blocks, int 
         }
     }
     return s;
+}
+
+/// A Sequential holding `inner` as its element 0 (nn::Sequential(inner) would copy it).
+nn::Sequential wrapped(Stage inner)
+{
+    nn::Sequential outer;
+    outer->push_back(inner);
+    return outer;
 }
 
 nn::Sequential aggregation()
@@ -126,14 +142,16 @@ FpnImpl::FpnImpl(const FpnConfig& config) : config_(config)
     layer0 = register_module("layer0", nn::Sequential(conv(3, 64, 7, 2, 3, false), nn::BatchNorm2d(64),
                                                       nn::ReLU(),
                                                       nn::MaxPool2d(nn::MaxPool2dOptions(3).stride(2).padding(1))));
+    // Each stage is wrapped once more (nn.Sequential(resnet.layerN) in the reference), so that
+    // the parameter names are the reference state dict's ("layer1.0.0.conv1.weight").
     int channels = 64;
-    layer1 = register_module("layer1", stage(bottleneck, channels, 64, blocks[0], 1));
+    layer1 = register_module("layer1", wrapped(stage(bottleneck, channels, 64, blocks[0], 1)));
     const int c2 = channels;
-    layer2 = register_module("layer2", stage(bottleneck, channels, 128, blocks[1], 2));
+    layer2 = register_module("layer2", wrapped(stage(bottleneck, channels, 128, blocks[1], 2)));
     const int c3 = channels;
-    layer3 = register_module("layer3", stage(bottleneck, channels, 256, blocks[2], 2));
+    layer3 = register_module("layer3", wrapped(stage(bottleneck, channels, 256, blocks[2], 2)));
     const int c4 = channels;
-    layer4 = register_module("layer4", stage(bottleneck, channels, 512, blocks[3], 2));
+    layer4 = register_module("layer4", wrapped(stage(bottleneck, channels, 512, blocks[3], 2)));
     const int c5 = channels;
 
     toplayer = register_module("toplayer", conv(c5, 256, 1));

@@ -1,6 +1,7 @@
 #include "model/inference.h"
 
 #include "common/error.h"
+#include "model/model_file.h"
 
 #include <opencv2/core.hpp>
 
@@ -55,15 +56,28 @@ NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& contex
     return n;
 }
 
-cv::Mat correctDepth(Fpn& model, const cv::Mat& depthMm, const std::string& context)
+namespace {
+template <typename Forward>
+cv::Mat correctWith(Forward&& forward, const cv::Mat& depthMm, const std::string& context)
 {
     const NormalizedDepth n = normalizeDepth(depthMm, context);
     torch::InferenceMode guard;
-    model->eval();
-    const auto out = (model->forward(n.input) * n.mask * n.scaleMm).contiguous();
+    const torch::Tensor out = (forward(n.input) * n.mask * n.scaleMm).to(torch::kFloat32).contiguous();
     cv::Mat result(depthMm.rows, depthMm.cols, CV_32FC1);
     std::memcpy(result.ptr<float>(), out.data_ptr<float>(), result.total() * sizeof(float));
     return result;
+}
+} // namespace
+
+cv::Mat correctDepth(Fpn& model, const cv::Mat& depthMm, const std::string& context)
+{
+    model->eval();
+    return correctWith([&](const torch::Tensor& x) { return model->forward(x); }, depthMm, context);
+}
+
+cv::Mat correctDepth(CorrectionModel& model, const cv::Mat& depthMm, const std::string& context)
+{
+    return correctWith([&](const torch::Tensor& x) { return model.forward(x); }, depthMm, context);
 }
 
 } // namespace tofmpi

@@ -28,5 +28,8 @@ torch::Tensor normalizeLike(const cv::Mat& depthMm, float scaleMm);
 /// Runs the model (inference mode, eval) on one depth image and returns the corrected depth,
 /// CV_32FC1 mm, 0 where the input was invalid.
 cv::Mat correctDepth(Fpn& model, const cv::Mat& depthMm, const std::string& context);
+class CorrectionModel;
+/// The same with a model of any kind (tofmpi or TorchScript).
+cv::Mat correctDepth(CorrectionModel& model, const cv::Mat& depthMm, const std::string& context);
 
 } // namespace tofmpi

@@ -6,6 +6,7 @@
 
 #include <QJsonDocument>
 
+#include <map>
 #include <sstream>
 
 namespace tofmpi {
@@ -87,6 +88,109 @@ LoadedModel loadModel(const std::string& path)
     }
     m.model->eval();
     return m;
+}
+
+void loadStateDict(Fpn& model, const std::string& path)
+{
+    const QByteArray bytes = readWholeFile(path, kMaxModelBytes);
+    c10::IValue value;
+    try {
+        value = torch::pickle_load(std::vector<char>(bytes.begin(), bytes.end()));
+    } catch (const c10::Error& e) {
+        throwInputError(path, std::string("not a PyTorch state dict (torch.save file): ") + e.what_without_backtrace());
+    }
+    if (!value.isGenericDict())
+        throwInputError(path, "holds no dict of tensors (a PyTorch state dict)");
+    c10::Dict<c10::IValue, c10::IValue> dict = value.toGenericDict();
+    for (const char* key : {"model", "state_dict", "model_state_dict"})
+        if (dict.contains(key) && dict.at(key).isGenericDict()) {
+            dict = dict.at(key).toGenericDict();
+            break;
+        }
+    std::map<std::string, torch::Tensor> tensors;
+    for (const auto& item : dict) {
+        if (!item.key().isString() || !item.value().isTensor())
+            continue;
+        std::string name = item.key().toStringRef();
+        if (name.rfind("module.", 0) == 0)
+            name = name.substr(7);
+        tensors[name] = item.value().toTensor();
+    }
+    torch::NoGradGuard ng;
+    std::size_t used = 0;
+    auto copy = [&](const std::string& name, torch::Tensor& target) {
+        const auto it = tensors.find(name);
+        if (it == tensors.end())
+            throwInputError(path, "has no '" + name + "' (not a resnet" + std::to_string(model->config().backbone) +
+                                      " I2D FPN state dict?)");
+        if (it->second.sizes() != target.sizes())
+            throwInputError(path, "'" + name + "' has the shape " + c10::str(it->second.sizes()) + ", the model " +
+                                      c10::str(target.sizes()) + " (another backbone?)");
+        target.copy_(it->second.to(target.dtype()));
+        ++used;
+    };
+    for (auto& p : model->named_parameters())
+        copy(p.key(), p.value());
+    for (auto& b : model->named_buffers())
+        copy(b.key(), b.value());
+    if (used < tensors.size())
+        for (const auto& [name, t] : tensors) {
+            const auto params = model->named_parameters();
+            const auto buffers = model->named_buffers();
+            if (!params.contains(name) && !buffers.contains(name))
+                throwInputError(path, "has '" + name + "', which the resnet" + std::to_string(model->config().backbone) +
+                                          " FPN does not (another architecture or backbone?)");
+        }
+    model->eval();
+}
+
+CorrectionModel CorrectionModel::load(const std::string& path)
+{
+    CorrectionModel m;
+    std::string ownError;
+    try {
+        LoadedModel own = loadModel(path);
+        m.fpn_ = own.model;
+        m.info_ = own.info;
+        return m;
+    } catch (const Error& e) {
+        ownError = e.what();
+        // A tofmpi archive that is damaged or does not match is reported as such.
+        if (ownError.find("not a tofmpi model file") == std::string::npos &&
+            ownError.find("without tofmpi metadata") == std::string::npos)
+            throw;
+    }
+    try {
+        m.script_ = std::make_shared<torch::jit::Module>(torch::jit::load(path));
+        m.script_->eval();
+    } catch (const c10::Error&) {
+        throwInputError(path, "neither a tofmpi model file (tofmpi train) nor a TorchScript file "
+                              "(torch.jit.trace / torch.jit.script, e.g. app/tools/tofmpi-fpn.py to-torchscript)");
+    }
+    m.info_.normalization = "input-max";
+    m.info_.fpn.backbone = 0;
+    return m;
+}
+
+torch::Tensor CorrectionModel::forward(const torch::Tensor& x)
+{
+    if (fpn_)
+        return fpn_->forward(x);
+    TORCH_CHECK(x.dim() == 4 && x.size(1) == 3, "the model takes [B, 3, H, W] input");
+    const std::int64_t h = x.size(2), w = x.size(3);
+    const std::int64_t ph = (32 - h % 32) % 32, pw = (32 - w % 32) % 32;
+    namespace F = torch::nn::functional;
+    const auto in = (ph || pw) ? F::pad(x, F::PadFuncOptions({0, pw, 0, ph}).mode(torch::kReplicate)) : x;
+    auto out = script_->forward({in}).toTensor();
+    if (out.dim() != 4 || out.size(1) != 1)
+        throw Error(ErrorCode::InvalidInput, "the TorchScript model returned " + c10::str(out.sizes()) +
+                                                 ", not [B, 1, H, W]");
+    return out.slice(2, 0, h).slice(3, 0, w);
+}
+
+std::string CorrectionModel::description() const
+{
+    return fpn_ ? "resnet" + std::to_string(info_.fpn.backbone) + " FPN (tofmpi model)" : "TorchScript";
 }
 
 } // namespace tofmpi

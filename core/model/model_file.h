@@ -8,6 +8,8 @@
 
 #include "model/fpn.h"
 
+#include <torch/script.h>
+
 #include <QJsonObject>
 
 #include <string>
@@ -31,5 +33,31 @@ struct LoadedModel {
 };
 /// Reads a model file; throws Error(InvalidInput) naming the file and the problem.
 LoadedModel loadModel(const std::string& path);
+
+/// Copies a PyTorch state dict into `model`: a `torch.save(model.state_dict())` file of the
+/// reference I2D (or of app/tools/tofmpi-fpn.py's), or a dict holding one under "model" /
+/// "state_dict"; DataParallel's "module." prefix is dropped. Throws Error(InvalidInput) naming
+/// the file and the first missing, unexpected or mis-shaped tensor.
+void loadStateDict(Fpn& model, const std::string& path);
+
+/// A correction model of any kind the tool runs: its own model files, or TorchScript
+/// (torch.jit.trace / script of the reference FPN, see app/tools/tofmpi-fpn.py).
+class CorrectionModel {
+public:
+    /// Loads `path`, whatever its kind; throws Error(InvalidInput) naming the file.
+    static CorrectionModel load(const std::string& path);
+    /// [B, 3, H, W] normalized depth -> [B, 1, H, W] in (0, 1); any H, W (padded to a multiple
+    /// of 32 and cropped back for TorchScript models too).
+    torch::Tensor forward(const torch::Tensor& x);
+    /// "resnet18 FPN (tofmpi model)" or "TorchScript".
+    std::string description() const;
+    bool isTorchScript() const { return script_ != nullptr; }
+    const ModelInfo& info() const { return info_; }
+
+private:
+    Fpn fpn_{nullptr};
+    std::shared_ptr<torch::jit::Module> script_;
+    ModelInfo info_;
+};
 
 } // namespace tofmpi

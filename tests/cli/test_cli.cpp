@@ -317,7 +317,7 @@ private Q_SLOTS:
         // Bad input.
         r = runCli({"predict", rec, "--model", rec, "--out", dir_.filePath("p2")});
         QCOMPARE(r.code, 3);
-        QVERIFY(r.err.contains("small.bin") && r.err.contains("not a tofmpi model"));
+        QVERIFY2(r.err.contains("small.bin") && r.err.contains("neither a tofmpi model file") && r.err.contains("TorchScript"), qPrintable(r.err));
         r = runCli({"train", "--synthetic", "6", "--epochs", "2", "--resume", model + ".epoch1.ckpt",
                     "--backbone", "resnet34", "--out", dir_.filePath("x.model"), "--quiet"});
         QCOMPARE(r.code, 2);
