@@ -190,6 +190,27 @@ def parity(args):
     print(f"wrote {args.dir}: resnet{args.backbone} {args.width}x{args.height}, output mean {float(y.mean()):.6f}")
 
 
+def bench(args):
+    """Median ms of eager inference (inference mode) on the weights of a parity folder."""
+    import time
+    torch.set_num_threads(args.threads)
+    model = I2D(args.backbone)
+    if args.weights:
+        model.load_state_dict(torch.load(args.weights, map_location="cpu"))
+    model.eval()
+    x = torch.rand(1, 3, args.height, args.width)
+    times = []
+    with torch.inference_mode():
+        model(x)
+        for _ in range(args.repeat):
+            t = time.perf_counter()
+            model(x)
+            times.append((time.perf_counter() - t) * 1000.0)
+    times.sort()
+    print(json.dumps({"backbone": args.backbone, "threads": args.threads, "width": args.width,
+                      "height": args.height, "median_ms": times[len(times) // 2], "times_ms": times}))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -205,7 +226,16 @@ def main():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--width", type=int, default=96)
     p.add_argument("--height", type=int, default=64)
+    b = sub.add_parser("bench", help="eager PyTorch inference time (the baseline of bench_model)")
+    b.add_argument("--backbone", type=int, default=18, choices=sorted(LAYOUTS))
+    b.add_argument("--weights", help="a state dict (parity folder's state_dict.pth)")
+    b.add_argument("--threads", type=int, default=2)
+    b.add_argument("--width", type=int, default=640)
+    b.add_argument("--height", type=int, default=480)
+    b.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args()
+    if args.command == "bench":
+        return bench(args)
     torch.set_num_threads(2)
     (to_torchscript if args.command == "to-torchscript" else parity)(args)
 
