@@ -13,6 +13,8 @@ add_library(tofmpi_widgets STATIC
   camera_dialog.cpp
   gt_worker.h
   gt_worker.cpp
+  model_runner.h
+  model_runner.cpp
   view_panels.h
   view_panels.cpp
   parameter_panel.h
@@ -31,8 +33,12 @@ qt_add_resources(tofmpi_widgets tofmpi_resources
   BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/tofmpi.svg)
 target_include_directories(tofmpi_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(NOT TOFMPI_WITH_MODEL)
+  message(FATAL_ERROR "tofmpi-studio needs the correction model: configure with TOFMPI_WITH_MODEL=ON")
+endif()
 target_link_libraries(tofmpi_widgets PUBLIC
   tofmpi_core
+  tofmpi_model
   Qt6::Widgets
   Qt6::OpenGLWidgets
   Qt6::OpenGL

@@ -9,6 +9,7 @@
 #include "depth_view.h"
 #include "frame_browser.h"
 #include "gt_worker.h"
+#include "model_runner.h"
 #include "parameter_panel.h"
 #include "view_panels.h"
 
@@ -74,6 +75,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
     undo_ = new QUndoStack(this);
     worker_ = new GroundTruthWorker(this);
+    model_ = new ModelRunner(this);
+    qRegisterMetaType<tofmpi::gui::ModelOutcome>();
     saveTimer_ = new QTimer(this);
     saveTimer_->setSingleShot(true);
     saveTimer_->setInterval(1500);
@@ -148,7 +151,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     // Linked selection: the hovered 2D pixel is marked in 3D and in the other 2D view; a point
     // picked in 3D is marked in 2D.
     connect(depthPanel_, &DepthPanel::hovered, this, [this](int u, int v, float d, bool right) {
-        const bool signedValue = right && depthPanel_->right() == DepthPanel::Right::Difference;
+        const bool signedValue = right && depthPanel_->rightView()->kind() == DepthView::Kind::Signed;
         hoverLabel_->setText(signedValue ? DepthView::formatSigned(u, v, d, true)
                                          : DepthView::formatValue(u, v, d));
         depthPanel_->setMarker(QPoint(u, v));
@@ -179,6 +182,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(paramPanel_, &ParameterPanel::makeDefaultsRequested, this, &MainWindow::makeDefaults);
     connect(worker_, &GroundTruthWorker::finished, this, &MainWindow::onWorkerFinished);
     connect(worker_, &GroundTruthWorker::busyChanged, paramPanel_, &ParameterPanel::setBusy);
+    connect(model_, &ModelRunner::finished, this, &MainWindow::onModelFinished);
 
     createActions();
     resize(1600, 900);
@@ -284,6 +288,17 @@ void MainWindow::createActions()
     add(view, tr("Reset 2D &zoom"), QKeySequence(Qt::Key_0), [this] {
         depthPanel_->rawView()->resetView();
         depthPanel_->rightView()->resetView();
+    });
+
+    QMenu* modelMenu = menuBar()->addMenu(tr("&Model"));
+    add(modelMenu, tr("&Load model..."), QKeySequence(Qt::CTRL | Qt::Key_M), &MainWindow::chooseModel);
+    add(modelMenu, tr("&Run on this frame"), QKeySequence(Qt::Key_M), &MainWindow::runModel, &recordingActions_);
+    autoModelAction_ = modelMenu->addAction(tr("Run on every frame &shown"));
+    autoModelAction_->setCheckable(true);
+    autoModelAction_->setChecked(true);
+    add(modelMenu, tr("Show the &corrected depth"), QKeySequence(Qt::Key_K), [this] {
+        depthPanel_->setRight(depthPanel_->right() == DepthPanel::Right::Corrected ? DepthPanel::Right::CorrectedMinusRaw
+                                                                                  : DepthPanel::Right::Corrected);
     });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -778,8 +793,7 @@ void MainWindow::restoreLayout()
         splitter_->restoreState(settings.value("window/splitter").toByteArray());
     // View choices.
     depthPanel_->setColorMap(ColorMap(std::clamp(settings.value("view/colorMap", 0).toInt(), 0, 2)));
-    depthPanel_->setRight(settings.value("view/difference", false).toBool() ? DepthPanel::Right::Difference
-                                                                           : DepthPanel::Right::GroundTruth);
+    depthPanel_->setRight(DepthPanel::Right(std::clamp(settings.value("view/right", 0).toInt(), 0, 4)));
     depthPanel_->setSideBySide(settings.value("view/sideBySide", true).toBool());
     for (int i = 0; i < 3; ++i)
         depthPanel_->setOverlayVisible(DepthPanel::Overlay(i),
@@ -796,7 +810,7 @@ void MainWindow::saveLayout()
     settings.setValue("window/state", saveState());
     settings.setValue("window/splitter", splitter_->saveState());
     settings.setValue("view/colorMap", int(depthPanel_->colorMap()));
-    settings.setValue("view/difference", depthPanel_->right() == DepthPanel::Right::Difference);
+    settings.setValue("view/right", int(depthPanel_->right()));
     settings.setValue("view/sideBySide", depthPanel_->sideBySide());
     for (int i = 0; i < 3; ++i)
         settings.setValue(QStringLiteral("view/overlay%1").arg(i), depthPanel_->overlayVisible(DepthPanel::Overlay(i)));

@@ -16,6 +16,8 @@
 #include "groundtruth/groundtruth.h"
 #include "io/frame.h"
 #include "io/recording.h"
+
+#include <opencv2/core/mat.hpp>
 #include "review/project.h"
 
 #include <QElapsedTimer>
@@ -47,6 +49,8 @@ class DepthPanel;
 class DepthView;
 class FrameBrowser;
 class GroundTruthWorker;
+class ModelRunner;
+struct ModelOutcome;
 class ParameterPanel;
 struct GtOutcome;
 struct GtDisplay;
@@ -104,6 +108,13 @@ public:
     /// The parameters the current frame is previewed with.
     const tofmpi::GroundTruthParams& previewParams() const { return previewParams_; }
 
+    /// Loads a correction model (tofmpi model or TorchScript) and runs it on the shown frame;
+    /// false with the message in *error (or a notice) when it cannot be loaded.
+    bool loadModel(const QString& path, QString* error = nullptr);
+    ModelRunner* modelRunner() const { return model_; }
+    /// The model's output for the shown frame (CV_32FC1 mm), empty until it arrived.
+    const cv::Mat& corrected() const { return corrected_; }
+
     /// Milliseconds from the last parameter change to both views showing its ground truth
     /// (3D rendered), and from the last frame step to both views showing the new frame.
     double lastPreviewLatencyMs() const { return previewLatencyMs_; }
@@ -150,6 +161,10 @@ public Q_SLOTS:
     void showRecordingInfo();
     void editCamera();
     void showShortcuts();
+    /// Model > Load model...: asks for a model file.
+    void chooseModel();
+    /// Model > Run on this frame (M).
+    void runModel();
     void showNotice(const QString& text);
     void hideNotice();
 
@@ -162,6 +177,8 @@ Q_SIGNALS:
     void stepShown(int index, double latencyMs);
     /// A decision or parameter edit was saved.
     void projectSaved();
+    /// The model's corrected depth of the shown frame is in the 2D view.
+    void correctedShown(int index, double ms);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -207,6 +224,12 @@ private:
     int current_ = -1;
 
     GroundTruthWorker* worker_ = nullptr;
+    ModelRunner* model_ = nullptr;
+    cv::Mat corrected_;
+    std::deque<std::pair<QString, cv::Mat>> modelCache_; ///< "model|frame" -> corrected
+    QAction* autoModelAction_ = nullptr;
+    void onModelFinished(const ModelOutcome& outcome);
+    void requestModel();
     tofmpi::GroundTruthParams previewParams_;
     std::shared_ptr<const tofmpi::GroundTruthResult> shownResult_;
     struct CacheEntry {

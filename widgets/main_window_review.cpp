@@ -7,11 +7,14 @@
 #include "depth_view.h"
 #include "frame_browser.h"
 #include "gt_worker.h"
+#include "model_runner.h"
 #include "parameter_panel.h"
 #include "view_panels.h"
 
 #include "common/error.h"
 
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QInputDialog>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -71,6 +74,9 @@ void MainWindow::showFrame(int index)
             showNotice(tr("Frame %1: no 3D view: %2").arg(index).arg(QString::fromStdString(e.what())));
         }
         frame_ = std::move(frame);
+        corrected_ = cv::Mat();
+        if (model_->hasModel() && autoModelAction_->isChecked())
+            requestModel();
         const bool reviewed = project_ && index < project_->frameCount();
         const tofmpi::GroundTruthParams params = reviewed ? project_->paramsFor(index) : previewParams_;
         paramPanel_->setParams(params, reviewed && project_->frame(index).params.has_value());
@@ -215,6 +221,75 @@ void MainWindow::onRendered()
             paramPanel_->setResult(tofmpi::summarizeResult(*shownResult_), previewLatencyMs_);
         Q_EMIT groundTruthShown(current_, previewLatencyMs_);
     }
+}
+
+// ---- correction model --------------------------------------------------------------------
+
+bool MainWindow::loadModel(const QString& path, QString* error)
+{
+    QString message;
+    if (!model_->load(path, &message)) {
+        showNotice(tr("Model not loaded: %1").arg(message));
+        if (error)
+            *error = message;
+        return false;
+    }
+    modelCache_.clear();
+    statusBar()->showMessage(tr("Model %1 loaded (%2)").arg(QFileInfo(path).fileName(), model_->description()), 5000);
+    if (depthPanel_->right() == DepthPanel::Right::GroundTruth || depthPanel_->right() == DepthPanel::Right::Difference)
+        depthPanel_->setRight(DepthPanel::Right::Corrected);
+    requestModel();
+    return true;
+}
+
+void MainWindow::chooseModel()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load correction model"), QString(),
+                                                      tr("Models (*.model *.pt *.pth *.ckpt);;All files (*)"));
+    if (!path.isEmpty())
+        loadModel(path);
+}
+
+void MainWindow::runModel()
+{
+    if (!model_->hasModel()) {
+        chooseModel();
+        return;
+    }
+    requestModel();
+}
+
+void MainWindow::requestModel()
+{
+    if (!frame_ || !model_->hasModel())
+        return;
+    const QString key = model_->modelPath() + QLatin1Char('|') + QString::number(current_);
+    for (const auto& [k, mat] : modelCache_)
+        if (k == key) {
+            corrected_ = mat;
+            depthPanel_->setCorrected(mat);
+            Q_EMIT correctedShown(current_, 0);
+            return;
+        }
+    statusBar()->showMessage(tr("Running the model on frame %1...").arg(current_));
+    model_->request(current_, frame_);
+}
+
+void MainWindow::onModelFinished(const ModelOutcome& o)
+{
+    if (!o.error.isEmpty()) {
+        showNotice(tr("Model: %1").arg(o.error));
+        return;
+    }
+    modelCache_.push_front({o.modelPath + QLatin1Char('|') + QString::number(o.frameIndex), o.corrected});
+    if (modelCache_.size() > 6)
+        modelCache_.pop_back();
+    if (o.frameIndex != current_ || o.modelPath != model_->modelPath())
+        return;
+    corrected_ = o.corrected;
+    depthPanel_->setCorrected(o.corrected);
+    statusBar()->showMessage(tr("Frame %1 corrected by %2 in %3 ms").arg(o.frameIndex).arg(model_->description()).arg(o.ms, 0, 'f', 0), 5000);
+    Q_EMIT correctedShown(o.frameIndex, o.ms);
 }
 
 // ---- decisions -----------------------------------------------------------------------------

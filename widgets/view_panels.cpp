@@ -33,6 +33,9 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
     rightCombo_ = new QComboBox(this);
     rightCombo_->addItem(tr("Ground truth"));
     rightCombo_->addItem(tr("Difference GT \u2212 raw"));
+    rightCombo_->addItem(tr("Corrected (model)"));
+    rightCombo_->addItem(tr("Corrected \u2212 raw"));
+    rightCombo_->addItem(tr("Corrected \u2212 GT"));
     rightCombo_->setToolTip(tr("What the second view shows"));
     sideBySideBox_ = new QCheckBox(tr("Side by side"), this);
     sideBySideBox_->setChecked(true);
@@ -92,7 +95,20 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
 void DepthPanel::setRaw(const cv::Mat& depthMm)
 {
     raw_->setDepth(depthMm);
+    corrected_ = cv::Mat();
     clearResult();
+}
+
+void DepthPanel::setCorrected(const cv::Mat& correctedMm)
+{
+    corrected_ = correctedMm;
+    showRight();
+}
+
+void DepthPanel::clearCorrected()
+{
+    corrected_ = cv::Mat();
+    showRight();
 }
 
 void DepthPanel::setResult(const tofmpi::GroundTruthResult& r)
@@ -127,19 +143,51 @@ void DepthPanel::clear()
     clearResult();
 }
 
+namespace {
+/// a - b where both are valid (> 0), and the mask of those pixels.
+void signedDifference(const cv::Mat& a, const cv::Mat& b, cv::Mat& diff, cv::Mat& valid)
+{
+    diff = cv::Mat(a.size(), CV_32FC1, cv::Scalar(0));
+    valid = cv::Mat(a.size(), CV_8UC1, cv::Scalar(0));
+    for (int v = 0; v < a.rows; ++v)
+        for (int u = 0; u < a.cols; ++u) {
+            const float x = a.at<float>(v, u), y = b.at<float>(v, u);
+            if (x > 0 && y > 0) {
+                diff.at<float>(v, u) = x - y;
+                valid.at<std::uint8_t>(v, u) = 255;
+            }
+        }
+}
+} // namespace
+
 void DepthPanel::showRight()
 {
-    if (!hasResult_) {
+    const bool needsGt = right_ == Right::GroundTruth || right_ == Right::Difference || right_ == Right::CorrectedMinusGt;
+    const bool needsModel = right_ == Right::Corrected || right_ == Right::CorrectedMinusRaw || right_ == Right::CorrectedMinusGt;
+    static const char* const titles[] = {QT_TR_NOOP("Ground truth"), QT_TR_NOOP("Difference GT \u2212 raw (changed pixels)"),
+                                         QT_TR_NOOP("Corrected (model)"), QT_TR_NOOP("Corrected \u2212 raw"),
+                                         QT_TR_NOOP("Corrected \u2212 GT")};
+    const QString title = tr(titles[int(right_)]);
+    if ((needsGt && !hasResult_) || (needsModel && corrected_.empty())) {
         rightView_->clear();
-        rightView_->setTitle(right_ == Right::GroundTruth ? tr("Ground truth") : tr("Difference"));
+        rightView_->setTitle(needsModel && corrected_.empty() ? tr("%1: no model result (Model > Load model)").arg(title)
+                                                              : title);
         return;
     }
-    if (right_ == Right::GroundTruth) {
-        rightView_->setTitle(tr("Ground truth"));
-        rightView_->setDepth(gtDepth_, raw_->range()); // the raw view's colours, comparable
-    } else {
-        rightView_->setTitle(tr("Difference GT \u2212 raw (changed pixels)"));
-        rightView_->setSigned(correction_, 0, valid_);
+    rightView_->setTitle(title);
+    cv::Mat diff, valid;
+    switch (right_) {
+    case Right::GroundTruth: rightView_->setDepth(gtDepth_, raw_->range()); break; // the raw view's colours
+    case Right::Difference: rightView_->setSigned(correction_, 0, valid_); break;
+    case Right::Corrected: rightView_->setDepth(corrected_, raw_->range()); break;
+    case Right::CorrectedMinusRaw:
+        signedDifference(corrected_, raw_->depth(), diff, valid);
+        rightView_->setSigned(diff, 0, valid);
+        break;
+    case Right::CorrectedMinusGt:
+        signedDifference(corrected_, gtDepth_, diff, valid);
+        rightView_->setSigned(diff, 0, valid);
+        break;
     }
     if (raw_->zoom() > 1.0)
         rightView_->setView(raw_->zoom(), raw_->viewCenter());

@@ -21,7 +21,7 @@ class DepthPanel : public QWidget {
     Q_OBJECT
 public:
     enum Overlay { LooseOverlay = 0, TightOverlay = 1, ChangedOverlay = 2 };
-    enum class Right { GroundTruth, Difference };
+    enum class Right { GroundTruth, Difference, Corrected, CorrectedMinusRaw, CorrectedMinusGt };
 
     explicit DepthPanel(QWidget* parent = nullptr);
 
@@ -30,6 +30,10 @@ public:
     /// The ground truth of the shown frame.
     void setResult(const tofmpi::GroundTruthResult& result);
     void clearResult();
+    /// The correction model's output for the shown frame (CV_32FC1 mm).
+    void setCorrected(const cv::Mat& correctedMm);
+    void clearCorrected();
+    bool hasCorrected() const { return !corrected_.empty(); }
     void clear();
 
     void setRight(Right right);
@@ -71,7 +75,7 @@ private:
     QComboBox* rightCombo_ = nullptr;
     QCheckBox* sideBySideBox_ = nullptr;
     QCheckBox* overlayBoxes_[3] = {};
-    cv::Mat gtDepth_, correction_, valid_;
+    cv::Mat gtDepth_, correction_, valid_, corrected_;
     Right right_ = Right::GroundTruth;
     bool sideBySide_ = true;
     bool showingRight_ = false;

@@ -1,6 +1,7 @@
 // tofmpi-studio: the desktop viewer of ToF recordings (depth image + point cloud).
 
 #include "main_window.h"
+#include "model_runner.h"
 #include "parameter_panel.h"
 #include "vtk_view_widget.h"
 
@@ -47,6 +48,8 @@ const char* const kUsage =
     "Options:\n"
     "  --project PROJECT  use this review project file instead of FILE.tofmpi.json\n"
     "  --frame N          start at frame N (default: where the review left off)\n"
+    "  --model MODEL      load a correction model (tofmpi train, or TorchScript) and show\n"
+    "                     the corrected depth of every frame\n"
     "  --screenshot PNG   open, wait for the ground truth in both views, save the window\n"
     "                     as an image and exit (for reports; needs a display or Xvfb)\n"
     "  -h, --help         print this help and exit\n"
@@ -147,7 +150,8 @@ int takeScreenshot(QApplication& app, tofmpi::gui::MainWindow& window, const QSt
     QObject::connect(&window, &tofmpi::gui::MainWindow::groundTruthShown, &app, [&shown] { shown = true; });
     QElapsedTimer timer;
     timer.start();
-    while (!(shown && window.result()) && timer.elapsed() < 20000 && !window.noticeText().contains("No ground truth"))
+    while (((!(shown && window.result())) || (window.modelRunner()->hasModel() && window.corrected().empty())) &&
+           timer.elapsed() < 30000 && !window.noticeText().contains("No ground truth"))
         QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     for (int i = 0; i < 5; ++i) // let the last paints land
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
@@ -207,7 +211,7 @@ int main(int argc, char** argv)
     // Qt removed its own options; what is left is ours.
     QStringList args = QApplication::arguments();
     args.removeFirst();
-    QString file, project, screenshot, frameText;
+    QString file, project, screenshot, frameText, modelPath;
     bool endOfOptions = false;
     for (int i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
@@ -217,7 +221,7 @@ int main(int argc, char** argv)
         }
         bool matched = false;
         for (auto [name, value] : {std::pair{"--project", &project}, std::pair{"--screenshot", &screenshot},
-                                   std::pair{"--frame", &frameText}}) {
+                                   std::pair{"--frame", &frameText}, std::pair{"--model", &modelPath}}) {
             const QString opt = QLatin1String(name);
             if (endOfOptions || (a != opt && !a.startsWith(opt + QLatin1Char('='))))
                 continue;
@@ -267,6 +271,10 @@ int main(int argc, char** argv)
         }
         if (startFrame >= 0)
             window.showFrame(startFrame);
+        if (!modelPath.isEmpty() && !window.loadModel(modelPath, &error)) {
+            std::fprintf(stderr, "tofmpi-studio: %s\n", error.toLocal8Bit().constData());
+            return 3;
+        }
         window.show();
         if (!screenshot.isEmpty())
             return takeScreenshot(app, window, screenshot);

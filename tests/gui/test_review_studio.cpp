@@ -17,6 +17,9 @@
 #include "support/test_support.h"
 
 #include "common/memory.h"
+#include "model/fpn.h"
+#include "model/model_file.h"
+#include "model_runner.h"
 #include "review/project.h"
 #include "synth/synth.h"
 
@@ -112,6 +115,7 @@ private Q_SLOTS:
     void flagAndNoteDialogsAndRecentFiles();
     void studioCommandLine();
     void edgeCasesOfTheReview();
+    void correctionModelInTheStudio();
 
 private:
     QString makeRecording(const QString& name, int frames, int seed);
@@ -582,6 +586,52 @@ void TestReviewStudio::edgeCasesOfTheReview()
     QCOMPARE(cli.exitCode(), 3);
     QVERIFY2(QString::fromLocal8Bit(cli.readAllStandardError()).contains(QStringLiteral("is open in")), "no lock message");
     QCOMPARE(tofmpi::test::readBytes(w.project()->path()), onDisk);
+}
+
+void TestReviewStudio::correctionModelInTheStudio()
+{
+    const QString rec = makeRecording(QStringLiteral("model.bin"), 2, 13);
+    // A resnet18 model (random weights: what matters here is the plumbing).
+    torch::manual_seed(3);
+    tofmpi::Fpn fpn(tofmpi::FpnConfig{18});
+    const QString modelPath = tmp_.filePath(QStringLiteral("r18.model"));
+    tofmpi::saveModel(modelPath.toStdString(), fpn, tofmpi::ModelInfo{});
+    MainWindow w;
+    QSignalSpy corrected(&w, &MainWindow::correctedShown);
+    QString error;
+    QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(!w.loadModel(rec, &error)); // not a model: refused with the reason
+    QVERIFY2(error.contains(QStringLiteral("model.bin")), qPrintable(error));
+    QVERIFY2(w.loadModel(modelPath, &error), qPrintable(error));
+    QVERIFY(QTest::qWaitFor([&] { return corrected.count() >= 1; }, 60000));
+    const cv::Mat& c = w.corrected();
+    QCOMPARE(c.rows, 480);
+    QCOMPARE(c.type(), CV_32FC1);
+    QCOMPARE(w.depthPanel()->right(), DepthPanel::Right::Corrected);
+    QVERIFY(w.depthPanel()->rightView()->title().startsWith(QStringLiteral("Corrected")));
+    QVERIFY(!w.depthPanel()->rightView()->depth().empty());
+    // Invalid input pixels stay invalid.
+    const cv::Mat& raw = w.frame()->depth;
+    int leaked = 0;
+    for (int v = 0; v < raw.rows; ++v)
+        for (int u = 0; u < raw.cols; ++u)
+            leaked += raw.at<float>(v, u) <= 0 && c.at<float>(v, u) != 0 ? 1 : 0;
+    QCOMPARE(leaked, 0);
+    w.depthPanel()->setRight(DepthPanel::Right::CorrectedMinusRaw);
+    QCOMPARE(w.depthPanel()->rightView()->kind(), DepthView::Kind::Signed);
+    QVERIFY(waitSettled(w));
+    w.depthPanel()->setRight(DepthPanel::Right::CorrectedMinusGt);
+    QCOMPARE(w.depthPanel()->rightView()->kind(), DepthView::Kind::Signed);
+    saveShot(VtkViewWidget::grabWithViews(&w), QStringLiteral("studio_model_corrected_minus_gt.png"));
+    // Stepping runs the model on the next frame; stepping back uses the cache.
+    QTest::keyClick(&w, Qt::Key_Right);
+    QVERIFY(QTest::qWaitFor([&] { return corrected.count() >= 2; }, 60000));
+    QCOMPARE(corrected.last().at(0).toInt(), 1);
+    QTest::keyClick(&w, Qt::Key_Left);
+    QVERIFY(QTest::qWaitFor([&] { return corrected.count() >= 3; }, 5000));
+    QCOMPARE(corrected.last().at(1).toDouble(), 0.0); // from the cache
 }
 
 QTEST_MAIN(TestReviewStudio)

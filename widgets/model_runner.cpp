@@ -1,0 +1,149 @@
+#include "model_runner.h"
+
+#include "common/error.h"
+#include "model/inference.h"
+#include "model/model_file.h"
+
+#include <QMetaObject>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace tofmpi::gui {
+
+struct ModelRunner::Impl {
+    struct Job {
+        std::uint64_t id = 0;
+        int frameIndex = -1;
+        std::shared_ptr<const tofmpi::Frame> frame;
+        std::shared_ptr<tofmpi::CorrectionModel> model;
+        QString path;
+    };
+    std::mutex mutex;
+    std::condition_variable wake;
+    std::optional<Job> pending;
+    bool stop = false;
+    std::atomic<std::uint64_t> latest{0};
+    std::shared_ptr<tofmpi::CorrectionModel> model; // GUI thread
+    QString path, description;
+    std::thread thread;
+};
+
+ModelRunner::ModelRunner(QObject* parent) : QObject(parent), d_(std::make_unique<Impl>())
+{
+    d_->thread = std::thread([this] {
+        for (;;) {
+            Impl::Job job;
+            {
+                std::unique_lock<std::mutex> lock(d_->mutex);
+                d_->wake.wait(lock, [this] { return d_->stop || d_->pending.has_value(); });
+                if (d_->stop)
+                    return;
+                job = std::move(*d_->pending);
+                d_->pending.reset();
+            }
+            ModelOutcome o;
+            o.id = job.id;
+            o.frameIndex = job.frameIndex;
+            o.modelPath = job.path;
+            const auto t0 = std::chrono::steady_clock::now();
+            try {
+                o.corrected = tofmpi::correctDepth(*job.model, job.frame->depth, tofmpi::frameContext(*job.frame));
+            } catch (const std::exception& e) {
+                o.error = QString::fromStdString(e.what());
+            }
+            o.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            if (d_->latest.load() != job.id)
+                continue;
+            QMetaObject::invokeMethod(this, [this, o = std::move(o)]() mutable { deliver(std::move(o)); },
+                                      Qt::QueuedConnection);
+        }
+    });
+}
+
+ModelRunner::~ModelRunner()
+{
+    {
+        std::lock_guard<std::mutex> lock(d_->mutex);
+        d_->stop = true;
+        d_->pending.reset();
+    }
+    d_->wake.notify_all();
+    d_->thread.join(); // waits for a forward pass in progress
+}
+
+bool ModelRunner::load(const QString& path, QString* error, int threads)
+{
+    try {
+        torch::set_num_threads(threads);
+        auto model = std::make_shared<tofmpi::CorrectionModel>(tofmpi::CorrectionModel::load(path.toStdString()));
+        cancelAll();
+        d_->model = std::move(model);
+        d_->path = path;
+        d_->description = QString::fromStdString(d_->model->description());
+        return true;
+    } catch (const std::exception& e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+void ModelRunner::unload()
+{
+    cancelAll();
+    d_->model.reset();
+    d_->path.clear();
+    d_->description.clear();
+}
+
+bool ModelRunner::hasModel() const { return bool(d_->model); }
+QString ModelRunner::modelPath() const { return d_->path; }
+QString ModelRunner::description() const { return d_->description; }
+
+std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame)
+{
+    if (!d_->model || !frame)
+        return 0;
+    Impl::Job job{0, frameIndex, std::move(frame), d_->model, d_->path};
+    {
+        std::lock_guard<std::mutex> lock(d_->mutex);
+        job.id = d_->latest.fetch_add(1) + 1;
+        d_->pending = std::move(job);
+    }
+    d_->wake.notify_one();
+    setBusy(true);
+    return d_->latest.load();
+}
+
+void ModelRunner::cancelAll()
+{
+    {
+        std::lock_guard<std::mutex> lock(d_->mutex);
+        d_->pending.reset();
+    }
+    d_->latest.fetch_add(1);
+    setBusy(false);
+}
+
+void ModelRunner::setBusy(bool busy)
+{
+    if (busy == busy_)
+        return;
+    busy_ = busy;
+    Q_EMIT busyChanged(busy);
+}
+
+void ModelRunner::deliver(ModelOutcome outcome)
+{
+    if (outcome.id != d_->latest.load())
+        return;
+    setBusy(false);
+    Q_EMIT finished(outcome);
+}
+
+} // namespace tofmpi::gui
