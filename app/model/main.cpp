@@ -49,7 +49,8 @@ int runTrain(const std::vector<std::string>& argv)
            "Trains the FPN correction model with the paper's 3D point-cloud loss (equation 6) on\n"
            "ground truth made by the tool, as the reference code does (Adam, L2 weight decay, lr / 10\n"
            "every --lr-step epochs), and writes the model with its metadata.");
-    a.option("synthetic", "N", "train on N synthetic frames made on the fly (tofmpi synth + ground truth)")
+    a.option("dataset", "DIR", "a dataset in the reference layout (combined_ddd/, depth_gt/, camera.json)")
+        .option("synthetic", "N", "train on N synthetic frames made on the fly (tofmpi synth + ground truth)")
         .option("size", "WxH", "size of the synthetic frames", "320x240")
         .option("validation-every", "K", "every K-th frame is held out for validation (the reference: 3)", "3")
         .option("backbone", "resnet18|34|50|101", "ResNet depth of the bottom-up path", "resnet18")
@@ -72,8 +73,8 @@ int runTrain(const std::vector<std::string>& argv)
         return 0;
     if (!a.has("out"))
         throwUsageError("tofmpi train: --out MODEL is required");
-    if (!a.has("synthetic"))
-        throwUsageError("tofmpi train: give --synthetic N (reading exported datasets comes with 'tofmpi export --dataset')");
+    if (a.has("synthetic") == a.has("dataset"))
+        throwUsageError("tofmpi train: give --dataset DIR or --synthetic N");
     TrainParams p;
     std::string backbone = a.str("backbone");
     if (backbone.rfind("resnet", 0) == 0)
@@ -101,12 +102,14 @@ int runTrain(const std::vector<std::string>& argv)
     const bool quiet = a.has("quiet");
 
     const auto t0 = std::chrono::steady_clock::now();
-    const Dataset data = makeSyntheticDataset(int(a.integer("synthetic", 2, 1000000)), w, h, p.seed,
-                                              int(a.integer("validation-every", 2, 1000)),
-                                              [quiet](int done, int total) {
-                                                  if (!quiet)
-                                                      std::fprintf(stderr, "\rmaking synthetic frames %d/%d", done, total);
-                                              });
+    const auto show = [quiet](int done, int total) {
+        if (!quiet)
+            std::fprintf(stderr, "\rreading frames %d/%d", done, total);
+    };
+    const Dataset data = a.has("dataset")
+                             ? loadReferenceDataset(a.str("dataset"), show)
+                             : makeSyntheticDataset(int(a.integer("synthetic", 2, 1000000)), w, h, p.seed,
+                                                    int(a.integer("validation-every", 2, 1000)), show);
     if (!quiet)
         std::fprintf(stderr, "\n%d training and %d validation frames (%d skipped without a floor) in %.1f s\n",
                      int(data.train.size()), int(data.validation.size()), data.summary["skipped"].toInt(),

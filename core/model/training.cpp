@@ -5,7 +5,14 @@
 #include "groundtruth/groundtruth.h"
 #include "model/inference.h"
 #include "model/model_file.h"
+#include "geometry/sidecar.h"
 #include "synth/synth.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -95,6 +102,68 @@ Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t see
     d.summary["width"] = width;
     d.summary["height"] = height;
     d.summary["seed"] = QString::number(seed);
+    return d;
+}
+
+Dataset loadReferenceDataset(const std::string& dirPath, const std::function<void(int, int)>& progress)
+{
+    const QDir dir(QString::fromStdString(dirPath));
+    if (!dir.exists())
+        throwInputError(dirPath, "no such dataset folder");
+    const std::string cameraFile = dir.filePath("camera.json").toStdString();
+    if (!QFileInfo::exists(QString::fromStdString(cameraFile)))
+        throwInputError(cameraFile, "missing: the 3D loss needs the camera's intrinsics (a tofmpi camera.json, as "
+                                    "'tofmpi export' and the studio's camera dialog write)");
+    Dataset d;
+    d.camera = readCameraJson(cameraFile);
+    int total = 0, done = 0;
+    QStringList names[2];
+    const char* parts[2] = {"train", "test"};
+    for (int k = 0; k < 2; ++k) {
+        const QDir in(dir.filePath(QStringLiteral("combined_ddd/%1").arg(parts[k])));
+        const QDir gt(dir.filePath(QStringLiteral("depth_gt/%1").arg(parts[k])));
+        if (!in.exists() || !gt.exists())
+            throwInputError(dirPath, std::string("needs combined_ddd/") + parts[k] + " and depth_gt/" + parts[k]);
+        names[k] = in.entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+        const QStringList gtNames = gt.entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+        if (names[k] != gtNames)
+            throwInputError(gt.absolutePath().toStdString(),
+                            "does not hold the same PNG names as " + in.absolutePath().toStdString() + " (" +
+                                std::to_string(gtNames.size()) + " vs " + std::to_string(names[k].size()) + " files)");
+        total += int(names[k].size());
+    }
+    for (int k = 0; k < 2; ++k) {
+        for (const QString& name : names[k]) {
+            const std::string inFile = dir.filePath(QStringLiteral("combined_ddd/%1/%2").arg(parts[k], name)).toStdString();
+            const std::string gtFile = dir.filePath(QStringLiteral("depth_gt/%1/%2").arg(parts[k], name)).toStdString();
+            const cv::Mat in = cv::imread(inFile, cv::IMREAD_UNCHANGED), gt = cv::imread(gtFile, cv::IMREAD_UNCHANGED);
+            if (in.empty() || in.depth() != CV_16U)
+                throwInputError(inFile, "not a 16-bit PNG");
+            if (gt.empty() || gt.type() != CV_16UC1)
+                throwInputError(gtFile, "not a 1-channel 16-bit PNG");
+            if (in.size() != gt.size() || in.cols != d.camera.width || in.rows != d.camera.height)
+                throwInputError(inFile, "its size does not match its ground truth or camera.json (" +
+                                            std::to_string(d.camera.width) + "x" + std::to_string(d.camera.height) + ")");
+            cv::Mat depth;
+            if (in.channels() == 1)
+                depth = in;
+            else
+                cv::extractChannel(in, depth, 0);
+            const NormalizedDepth n = normalizeDepth(depth, inFile);
+            Sample s{n.input, n.mask, normalizeLike(gt, n.scaleMm), n.scaleMm, done};
+            (k == 0 ? d.train : d.validation).push_back(std::move(s));
+            if (progress)
+                progress(++done, total);
+        }
+    }
+    if (d.train.empty())
+        throwInputError(dirPath, "combined_ddd/train has no PNG");
+    d.rays = RayTensors::from(*rayTableFor(d.camera));
+    d.summary["source"] = QString::fromStdString(dirPath);
+    d.summary["train"] = int(d.train.size());
+    d.summary["validation"] = int(d.validation.size());
+    d.summary["width"] = d.camera.width;
+    d.summary["height"] = d.camera.height;
     return d;
 }
 

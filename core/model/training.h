@@ -55,6 +55,13 @@ struct Dataset {
 Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t seed, int validationEvery = 3,
                              const std::function<void(int done, int total)>& progress = {});
 
+/// A dataset on disk in the reference code's layout (paper-code.md 3): `DIR/combined_ddd/train`
+/// and `DIR/combined_ddd/test` with 3-channel 16-bit depth PNGs (mm in every channel),
+/// `DIR/depth_gt/train` and `DIR/depth_gt/test` with the 1-channel 16-bit ground truth of the same
+/// names, and `DIR/camera.json` (tofmpi's camera sidecar: the loss needs the intrinsics). "test"
+/// is the validation set. Throws Error(InvalidInput) naming the file or folder at fault.
+Dataset loadReferenceDataset(const std::string& dir, const std::function<void(int done, int total)>& progress = {});
+
 struct EpochStats {
     int epoch = 0;
     double trainLoss = 0, validationLoss = 0, lr = 0, seconds = 0;

@@ -7,18 +7,23 @@
 #include "model/inference.h"
 #include "model/loss.h"
 #include "model/model_file.h"
+#include "model/training.h"
 
 #include "support/test_support.h"
 
 #include "geometry/camera.h"
 #include "geometry/cloud.h"
+#include "geometry/sidecar.h"
 #include "groundtruth/groundtruth.h"
 #include "io/frame.h"
 #include "synth/synth.h"
 
+#include <QDir>
+#include <QFile>
 #include <QTemporaryDir>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 
@@ -149,6 +154,53 @@ private Q_SLOTS:
         qInfo("loss over 12 Adam steps (batch 2, 96x64): %.1f -> %.1f", losses.front(), losses.back());
         QVERIFY(std::isfinite(losses.back()));
         QVERIFY2(losses.back() < 0.5 * losses.front(), "the loss did not fall");
+    }
+
+    void referenceLayoutDataset()
+    {
+        // combined_ddd/{train,test} (3-channel 16-bit), depth_gt/{train,test}, camera.json.
+        const QString root = tmp_.filePath("ds");
+        for (const char* sub : {"combined_ddd/train", "combined_ddd/test", "depth_gt/train", "depth_gt/test"})
+            QVERIFY(QDir().mkpath(root + "/" + sub));
+        SynthParams sp;
+        sp.width = 64;
+        sp.height = 64;
+        sp.pitchDeg = 10;
+        for (int i = 0; i < 3; ++i) {
+            const SynthFrame sf = renderSynthFrame(sp, i);
+            Frame frame;
+            frame.depth = sf.depth;
+            frame.camera = sp.camera();
+            GroundTruthParams gp;
+            gp.looseThresholdM = 0.1;
+            gp.minInliers = 50;
+            const GroundTruthResult gt = computeGroundTruth(frame, gp);
+            cv::Mat ddd;
+            cv::merge(std::vector<cv::Mat>{sf.depth, sf.depth, sf.depth}, ddd);
+            const QString part = i < 2 ? "train" : "test";
+            const QString name = QString("%1.png").arg(i, 5, 10, QChar('0'));
+            QVERIFY(cv::imwrite((root + "/combined_ddd/" + part + "/" + name).toStdString(), ddd));
+            QVERIFY(cv::imwrite((root + "/depth_gt/" + part + "/" + name).toStdString(), gt.depth));
+        }
+        ErrorCode code{};
+        std::string e = errorOf([&] { loadReferenceDataset(root.toStdString()); }, &code);
+        QVERIFY2(e.find("camera.json") != std::string::npos && code == ErrorCode::InvalidInput, e.c_str());
+        writeCameraJson((root + "/camera.json").toStdString(), sp.camera());
+        const Dataset d = loadReferenceDataset(root.toStdString());
+        QCOMPARE(int(d.train.size()), 2);
+        QCOMPARE(int(d.validation.size()), 1);
+        QCOMPARE(d.train[0].input.size(3), 64);
+        TrainParams tp;
+        tp.epochs = 1;
+        tp.checkpointEvery = 0;
+        const auto h = trainModel(d, tp, tmp_.filePath("ds.model").toStdString());
+        QCOMPARE(int(h.size()), 1);
+        QVERIFY(std::isfinite(h[0].validationLoss) && h[0].validationLoss > 0);
+        QCOMPARE(loadModel(tmp_.filePath("ds.model").toStdString()).info.training["dataset"].toObject()["train"].toInt(), 2);
+        // A ground truth missing for an input is reported.
+        QFile::remove(root + "/depth_gt/test/00002.png");
+        e = errorOf([&] { loadReferenceDataset(root.toStdString()); });
+        QVERIFY2(e.find("depth_gt/test") != std::string::npos, e.c_str());
     }
 
     void saveLoadSameOutput()
