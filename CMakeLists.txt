@@ -31,7 +31,7 @@ endif()
 find_package(PCL 1.12 REQUIRED COMPONENTS common sample_consensus)
 
 if(TOFMPI_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Charts Svg)
   # Name the VTK modules we use; never GUISupportQt (Debian builds it against Qt5).
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel RenderingCore RenderingOpenGL2

@@ -15,6 +15,8 @@ add_library(tofmpi_widgets STATIC
   gt_worker.cpp
   model_runner.h
   model_runner.cpp
+  histogram_dialog.h
+  histogram_dialog.cpp
   view_panels.h
   view_panels.cpp
   parameter_panel.h
@@ -41,6 +43,8 @@ target_link_libraries(tofmpi_widgets PUBLIC
   tofmpi_model
   Qt6::Widgets
   Qt6::OpenGLWidgets
+  Qt6::Charts
+  Qt6::Svg
   Qt6::OpenGL
   ${VTK_LIBRARIES})
 # Executables linking this library call vtk_module_autoinit themselves; the library needs it

@@ -9,6 +9,7 @@
 #include "depth_view.h"
 #include "frame_browser.h"
 #include "gt_worker.h"
+#include "histogram_dialog.h"
 #include "model_runner.h"
 #include "parameter_panel.h"
 #include "view_panels.h"
@@ -296,6 +297,12 @@ void MainWindow::createActions()
     autoModelAction_ = modelMenu->addAction(tr("Run on every frame &shown"));
     autoModelAction_->setCheckable(true);
     autoModelAction_->setChecked(true);
+    add(modelMenu, tr("Curvature-gradient &histograms..."), QKeySequence(Qt::CTRL | Qt::Key_H), [this] {
+        if (!recording_)
+            return;
+        HistogramDialog dialog(*recording_, project_.get(), model_, this);
+        dialog.exec();
+    }, &recordingActions_);
     add(modelMenu, tr("Show the &corrected depth"), QKeySequence(Qt::Key_K), [this] {
         depthPanel_->setRight(depthPanel_->right() == DepthPanel::Right::Corrected ? DepthPanel::Right::CorrectedMinusRaw
                                                                                   : DepthPanel::Right::Corrected);

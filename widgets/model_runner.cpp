@@ -24,6 +24,7 @@ struct ModelRunner::Impl {
         QString path;
     };
     std::mutex mutex;
+    std::mutex runMutex; ///< one forward pass at a time on the model
     std::condition_variable wake;
     std::optional<Job> pending;
     bool stop = false;
@@ -52,6 +53,7 @@ ModelRunner::ModelRunner(QObject* parent) : QObject(parent), d_(std::make_unique
             o.modelPath = job.path;
             const auto t0 = std::chrono::steady_clock::now();
             try {
+                std::lock_guard<std::mutex> run(d_->runMutex);
                 o.corrected = tofmpi::correctDepth(*job.model, job.frame->depth, tofmpi::frameContext(*job.frame));
             } catch (const std::exception& e) {
                 o.error = QString::fromStdString(e.what());
@@ -118,6 +120,15 @@ std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi:
     d_->wake.notify_one();
     setBusy(true);
     return d_->latest.load();
+}
+
+cv::Mat ModelRunner::correctNow(const tofmpi::Frame& frame)
+{
+    if (!d_->model)
+        throw tofmpi::Error(tofmpi::ErrorCode::Usage, "no correction model is loaded");
+    const auto model = d_->model;
+    std::lock_guard<std::mutex> run(d_->runMutex);
+    return tofmpi::correctDepth(*model, frame.depth, tofmpi::frameContext(frame));
 }
 
 void ModelRunner::cancelAll()

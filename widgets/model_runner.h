@@ -42,6 +42,9 @@ public:
     QString description() const;
 
     std::uint64_t request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame);
+    /// Runs the model now on the calling thread (waits for a run in progress); throws
+    /// tofmpi::Error. For batch work such as the histograms.
+    cv::Mat correctNow(const tofmpi::Frame& frame);
     void cancelAll();
     bool busy() const { return busy_; }
 

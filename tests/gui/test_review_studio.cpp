@@ -19,6 +19,7 @@
 #include "common/memory.h"
 #include "model/fpn.h"
 #include "model/model_file.h"
+#include "histogram_dialog.h"
 #include "model_runner.h"
 #include "review/project.h"
 #include "synth/synth.h"
@@ -632,6 +633,31 @@ void TestReviewStudio::correctionModelInTheStudio()
     QTest::keyClick(&w, Qt::Key_Left);
     QVERIFY(QTest::qWaitFor([&] { return corrected.count() >= 3; }, 5000));
     QCOMPARE(corrected.last().at(1).toDouble(), 0.0); // from the cache
+
+    // Curvature-gradient histograms of raw, ground truth and corrected over the frames.
+    tofmpi::gui::HistogramDialog hist(*w.recording(), w.project(), w.modelRunner(), &w);
+    hist.setFrames(tofmpi::gui::HistogramDialog::Frames::All);
+    hist.show();
+    QVERIFY(hist.compute());
+    for (int s = 0; s < 3; ++s)
+        QCOMPARE(int(hist.values(s).size()) + hist.failures(), 2);
+    QVERIFY(hist.histogramOf(0).n >= 1);
+    QVERIFY2(hist.summaryText().contains(QStringLiteral("raw: mean")) && hist.summaryText().contains(QStringLiteral("corrected: mean")),
+             qPrintable(hist.summaryText()));
+    const QString png = tmp_.filePath(QStringLiteral("h.png")), svg = tmp_.filePath(QStringLiteral("h.svg")),
+                  csv = tmp_.filePath(QStringLiteral("h.csv"));
+    QVERIFY(hist.exportPng(png) && hist.exportSvg(svg) && hist.exportCsv(csv));
+    QVERIFY(QImage(png).width() > 300);
+    QVERIFY(tofmpi::test::readBytes(svg.toStdString()).contains("<svg"));
+    const QString table = QString::fromUtf8(tofmpi::test::readBytes(csv.toStdString()));
+    QVERIFY2(table.startsWith(QStringLiteral("bin_lo,bin_hi,raw,ground_truth,corrected\n")) && table.contains(QStringLiteral("\nmean,")),
+             qPrintable(table));
+    QCOMPARE(table.count(QLatin1Char('\n')), 1 + 10 + 3);
+    saveShot(hist.grab().toImage(), QStringLiteral("studio_histograms.png"));
+    // Accepted frames only: none accepted yet.
+    hist.setFrames(tofmpi::gui::HistogramDialog::Frames::Accepted);
+    QVERIFY(hist.compute());
+    QVERIFY(hist.values(0).empty());
 }
 
 QTEST_MAIN(TestReviewStudio)

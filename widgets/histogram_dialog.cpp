@@ -1,0 +1,271 @@
+#include "histogram_dialog.h"
+
+#include "model_runner.h"
+
+#include "common/error.h"
+#include "groundtruth/groundtruth.h"
+#include "io/recording.h"
+#include "review/project.h"
+
+#include <QBarCategoryAxis>
+#include <QBarSeries>
+#include <QBarSet>
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPainter>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSvgGenerator>
+#include <QTextStream>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace tofmpi::gui {
+
+namespace {
+constexpr int kBins = 10;
+const char* const kSeriesNames[3] = {QT_TRANSLATE_NOOP("HistogramDialog", "raw"),
+                                     QT_TRANSLATE_NOOP("HistogramDialog", "ground truth"),
+                                     QT_TRANSLATE_NOOP("HistogramDialog", "corrected")};
+const QColor kSeriesColors[3] = {QColor(220, 90, 60), QColor(60, 170, 80), QColor(60, 110, 220)};
+} // namespace
+
+HistogramDialog::HistogramDialog(const tofmpi::Recording& recording, const tofmpi::ReviewProject* project,
+                                 ModelRunner* model, QWidget* parent)
+    : QDialog(parent), recording_(recording), project_(project), model_(model)
+{
+    setWindowTitle(tr("Curvature-gradient histograms"));
+    auto* layout = new QVBoxLayout(this);
+    auto* top = new QHBoxLayout;
+    which_ = new QComboBox(this);
+    which_->addItem(tr("Accepted frames"), int(Frames::Accepted));
+    which_->addItem(tr("All frames"), int(Frames::All));
+    which_->addItem(tr("Range"), int(Frames::Range));
+    if (!project_)
+        which_->setCurrentIndex(1);
+    first_ = new QSpinBox(this);
+    last_ = new QSpinBox(this);
+    first_->setRange(0, std::max(0, recording_.frameCount() - 1));
+    last_->setRange(0, std::max(0, recording_.frameCount() - 1));
+    last_->setValue(recording_.frameCount() - 1);
+    auto* run = new QPushButton(tr("Compute"), this);
+    top->addWidget(new QLabel(tr("Frames"), this));
+    top->addWidget(which_);
+    top->addWidget(first_);
+    top->addWidget(new QLabel(QStringLiteral("\u2013"), this));
+    top->addWidget(last_);
+    top->addWidget(run);
+    top->addStretch(1);
+    layout->addLayout(top);
+    chart_ = new QChartView(this);
+    chart_->setRenderHint(QPainter::Antialiasing);
+    chart_->setMinimumSize(640, 380);
+    layout->addWidget(chart_, 1);
+    summary_ = new QLabel(this);
+    summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    summary_->setMinimumHeight(4 * summary_->fontMetrics().height() + 6);
+    summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    layout->addWidget(summary_);
+    auto* buttons = new QHBoxLayout;
+    for (const auto& [label, kind] : {std::pair{tr("Save PNG..."), 0}, std::pair{tr("Save SVG..."), 1},
+                                      std::pair{tr("Save CSV..."), 2}}) {
+        auto* b = new QPushButton(label, this);
+        buttons->addWidget(b);
+        connect(b, &QPushButton::clicked, this, [this, kind = kind] {
+            const QString filter = kind == 0 ? tr("PNG (*.png)") : kind == 1 ? tr("SVG (*.svg)") : tr("CSV (*.csv)");
+            const QString path = QFileDialog::getSaveFileName(this, tr("Save the histograms"), QString(), filter);
+            if (!path.isEmpty())
+                kind == 0 ? exportPng(path) : kind == 1 ? exportSvg(path) : exportCsv(path);
+        });
+    }
+    buttons->addStretch(1);
+    auto* close = new QPushButton(tr("Close"), this);
+    connect(close, &QPushButton::clicked, this, &QDialog::accept);
+    buttons->addWidget(close);
+    layout->addLayout(buttons);
+    connect(run, &QPushButton::clicked, this, &HistogramDialog::compute);
+    rebuildChart();
+    resize(760, 560);
+}
+
+HistogramDialog::~HistogramDialog() = default;
+
+void HistogramDialog::setFrames(Frames which, int first, int last)
+{
+    which_->setCurrentIndex(which_->findData(int(which)));
+    first_->setValue(first);
+    last_->setValue(last < 0 ? recording_.frameCount() - 1 : last);
+}
+
+std::vector<int> HistogramDialog::chosenFrames() const
+{
+    std::vector<int> frames;
+    const auto which = Frames(which_->currentData().toInt());
+    const int n = recording_.frameCount();
+    for (int i = 0; i < n; ++i) {
+        if (which == Frames::Range && (i < first_->value() || i > last_->value()))
+            continue;
+        if (which == Frames::Accepted &&
+            (!project_ || i >= project_->frameCount() || project_->frame(i).status != tofmpi::FrameStatus::Accepted))
+            continue;
+        frames.push_back(i);
+    }
+    return frames;
+}
+
+bool HistogramDialog::compute()
+{
+    frames_ = chosenFrames();
+    for (auto& v : values_)
+        v.clear();
+    failures_ = 0;
+    QProgressDialog progress(tr("Curvature gradient of %1 frames...").arg(frames_.size()), tr("Cancel"), 0,
+                             int(frames_.size()), this);
+    progress.setMinimumDuration(300);
+    const tofmpi::CurvatureParams cp;
+    bool cancelled = false;
+    for (std::size_t k = 0; k < frames_.size(); ++k) {
+        progress.setValue(int(k));
+        QCoreApplication::processEvents();
+        if (progress.wasCanceled()) {
+            cancelled = true;
+            break;
+        }
+        const int i = frames_[k];
+        try {
+            const tofmpi::Frame frame = recording_.readFrame(i);
+            values_[0].push_back(tofmpi::curvatureGradient(frame, cp).curvatureGradient);
+            const tofmpi::GroundTruthParams gp = project_ && i < project_->frameCount() ? project_->paramsFor(i)
+                                                                                      : tofmpi::GroundTruthParams{};
+            const auto gt = tofmpi::computeGroundTruth(frame, gp);
+            values_[1].push_back(
+                tofmpi::curvatureGradient(gt.depth, frame.camera, cp, tofmpi::frameContext(frame) + " ground truth")
+                    .curvatureGradient);
+            if (model_ && model_->hasModel())
+                values_[2].push_back(tofmpi::curvatureGradient(model_->correctNow(frame), frame.camera, cp,
+                                                               tofmpi::frameContext(frame) + " corrected")
+                                         .curvatureGradient);
+        } catch (const std::exception&) {
+            ++failures_; // reported in the summary
+        }
+    }
+    progress.setValue(int(frames_.size()));
+    rebuildChart();
+    return !cancelled;
+}
+
+tofmpi::Histogram HistogramDialog::histogramOf(int series) const
+{
+    return tofmpi::histogram(values_[std::size_t(series)], kBins, 0.0, 1.0);
+}
+
+QString HistogramDialog::summaryText() const { return summary_->text(); }
+
+void HistogramDialog::rebuildChart()
+{
+    auto* chart = new QChart;
+    auto* series = new QBarSeries;
+    QStringList lines;
+    std::size_t maxCount = 1;
+    for (int s = 0; s < 3; ++s) {
+        if (values_[s].empty())
+            continue;
+        const tofmpi::Histogram h = histogramOf(s);
+        for (const auto c : h.counts)
+            maxCount = std::max(maxCount, c);
+        auto* set = new QBarSet(tr(kSeriesNames[s]));
+        set->setColor(kSeriesColors[s]);
+        for (const auto c : h.counts)
+            *set << double(c);
+        series->append(set);
+        lines << tr("%1: mean %2, std %3 (%4 frames)")
+                     .arg(tr(kSeriesNames[s]))
+                     .arg(h.mean, 0, 'f', 3)
+                     .arg(h.stddev, 0, 'f', 3)
+                     .arg(h.n);
+    }
+    chart->addSeries(series);
+    QStringList bins;
+    for (int b = 0; b < kBins; ++b)
+        bins << QStringLiteral("%1").arg(double(b) / kBins + 0.5 / kBins, 0, 'f', 2);
+    auto* x = new QBarCategoryAxis;
+    x->append(bins);
+    x->setTitleText(tr("curvature gradient (bin centres)"));
+    auto* y = new QValueAxis;
+    y->setTitleText(tr("frames"));
+    y->setLabelFormat(QStringLiteral("%d"));
+    y->setRange(0, double(maxCount));
+    if (maxCount <= 10)
+        y->setTickCount(int(maxCount) + 1); // whole frames
+    else
+        y->applyNiceNumbers();
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    series->attachAxis(x);
+    series->attachAxis(y);
+    chart->setTitle(frames_.empty() ? tr("Press Compute") : tr("Curvature gradient, %1 frames").arg(frames_.size()));
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    QChart* old = chart_->chart();
+    chart_->setChart(chart);
+    delete old;
+    if (failures_)
+        lines << tr("%1 frames left out (no plane or no ground truth)").arg(failures_);
+    summary_->setText(lines.join(QLatin1Char('\n')));
+}
+
+bool HistogramDialog::exportPng(const QString& path) const { return chart_->grab().save(path, "PNG"); }
+
+bool HistogramDialog::exportSvg(const QString& path) const
+{
+    QSvgGenerator svg;
+    svg.setFileName(path);
+    svg.setSize(chart_->size());
+    svg.setViewBox(QRect(QPoint(0, 0), chart_->size()));
+    svg.setTitle(tr("Curvature-gradient histograms"));
+    QPainter painter(&svg);
+    if (!painter.isActive())
+        return false;
+    chart_->render(&painter);
+    return true;
+}
+
+bool HistogramDialog::exportCsv(const QString& path) const
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
+        return false;
+    QTextStream out(&f);
+    out << "bin_lo,bin_hi,raw,ground_truth,corrected\n";
+    tofmpi::Histogram h[3];
+    for (int s = 0; s < 3; ++s)
+        h[s] = histogramOf(s);
+    for (int b = 0; b < kBins; ++b) {
+        out << double(b) / kBins << ',' << double(b + 1) / kBins;
+        for (int s = 0; s < 3; ++s)
+            out << ',' << (values_[s].empty() ? QString() : QString::number(qulonglong(h[s].counts[std::size_t(b)])));
+        out << '\n';
+    }
+    for (const char* stat : {"mean", "stddev", "n"}) {
+        out << stat << ',';
+        for (int s = 0; s < 3; ++s) {
+            out << ',';
+            if (!values_[s].empty())
+                out << (QString(stat) == "mean" ? QString::number(h[s].mean, 'f', 6)
+                        : QString(stat) == "stddev" ? QString::number(h[s].stddev, 'f', 6)
+                                                    : QString::number(qulonglong(h[s].n)));
+        }
+        out << '\n';
+    }
+    return f.error() == QFile::NoError;
+}
+
+} // namespace tofmpi::gui

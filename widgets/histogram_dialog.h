@@ -1,0 +1,70 @@
+#pragma once
+/// @file histogram_dialog.h
+/// Curvature-gradient histograms (the paper's equation 5 on the largest plane, Qt Charts) of
+/// the raw depth, its ground truth and the correction model's output over the accepted frames,
+/// all frames or a range, with mean and standard deviation per series; exportable as PNG, SVG
+/// and CSV. The values come from the same functions as `tofmpi metrics` and `tofmpi predict`.
+
+#include "metrics/curvature.h"
+
+#include <QDialog>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+class QChartView;
+class QComboBox;
+class QLabel;
+class QSpinBox;
+
+namespace tofmpi {
+class Recording;
+class ReviewProject;
+} // namespace tofmpi
+
+namespace tofmpi::gui {
+
+class ModelRunner;
+
+class HistogramDialog : public QDialog {
+    Q_OBJECT
+public:
+    /// `project` and `model` may be null (no accepted-frames choice; no corrected series).
+    HistogramDialog(const tofmpi::Recording& recording, const tofmpi::ReviewProject* project,
+                    ModelRunner* model, QWidget* parent = nullptr);
+    ~HistogramDialog() override;
+
+    enum class Frames { Accepted, All, Range };
+    void setFrames(Frames which, int first = 0, int last = -1);
+    /// Computes over the chosen frames (a progress dialog with cancel); false when cancelled.
+    bool compute();
+
+    /// Values per series: raw, ground truth, corrected (empty when not computed).
+    const std::vector<double>& values(int series) const { return values_[std::size_t(series)]; }
+    tofmpi::Histogram histogramOf(int series) const;
+    int failures() const { return failures_; }
+    QString summaryText() const;
+
+    bool exportPng(const QString& path) const;
+    bool exportSvg(const QString& path) const;
+    bool exportCsv(const QString& path) const;
+
+private:
+    void rebuildChart();
+    std::vector<int> chosenFrames() const;
+
+    const tofmpi::Recording& recording_;
+    const tofmpi::ReviewProject* project_;
+    ModelRunner* model_;
+    QComboBox* which_ = nullptr;
+    QSpinBox* first_ = nullptr;
+    QSpinBox* last_ = nullptr;
+    QChartView* chart_ = nullptr;
+    QLabel* summary_ = nullptr;
+    std::vector<double> values_[3];
+    std::vector<int> frames_;
+    int failures_ = 0;
+};
+
+} // namespace tofmpi::gui
