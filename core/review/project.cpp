@@ -383,6 +383,19 @@ void ReviewProject::append(HistoryEvent event)
     history_.push_back(std::move(event));
 }
 
+void ReviewProject::commit(const std::function<void()>& change)
+{
+    const ReviewProject before = *this;
+    try {
+        change();
+        dirty_ = true;
+        save();
+    } catch (...) {
+        *this = before; // the project in memory stays as it was saved
+        throw;
+    }
+}
+
 namespace {
 void touch(FrameReview& f, const HistoryEvent& e)
 {
@@ -396,8 +409,7 @@ void ReviewProject::setDecision(int index, FrameStatus status, const std::string
                                 const ResultSummary* summary, const std::string& action)
 {
     checkIndex(index);
-    const ReviewProject before = *this;
-    try {
+    commit([&] {
         FrameReview& f = frames_[std::size_t(index)];
         HistoryEvent e;
         e.time = isoTimestampNow();
@@ -413,12 +425,7 @@ void ReviewProject::setDecision(int index, FrameStatus status, const std::string
             f.summary = *summary;
         touch(f, e);
         append(std::move(e));
-        dirty_ = true;
-        save();
-    } catch (...) {
-        *this = before;
-        throw;
-    }
+    });
 }
 
 void ReviewProject::setParams(const std::vector<int>& indices,
@@ -434,8 +441,7 @@ void ReviewProject::setParams(const std::vector<int>& indices,
     std::sort(frames.begin(), frames.end());
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
 
-    const ReviewProject before = *this;
-    try {
+    commit([&] {
         HistoryEvent e;
         e.time = isoTimestampNow();
         e.reviewer = currentReviewer();
@@ -450,19 +456,13 @@ void ReviewProject::setParams(const std::vector<int>& indices,
             touch(f, e);
         }
         append(std::move(e));
-        dirty_ = true;
-        save();
-    } catch (...) {
-        *this = before;
-        throw;
-    }
+    });
 }
 
 void ReviewProject::setDefaults(const GroundTruthParams& params)
 {
     params.validate();
-    const ReviewProject before = *this;
-    try {
+    commit([&] {
         HistoryEvent e;
         e.action = "defaults";
         e.params = params;
@@ -474,12 +474,7 @@ void ReviewProject::setDefaults(const GroundTruthParams& params)
             }
         defaults_ = params;
         append(std::move(e));
-        dirty_ = true;
-        save();
-    } catch (...) {
-        *this = before;
-        throw;
-    }
+    });
 }
 
 void ReviewProject::setSummary(int index, const ResultSummary& summary)

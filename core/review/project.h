@@ -27,6 +27,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -184,6 +185,8 @@ private:
     void checkIndex(int index) const;
     void rememberDiskState();
     void append(HistoryEvent event);
+    /// Applies `change`, then saves; on any failure restores the state before and rethrows.
+    void commit(const std::function<void()>& change);
 
     std::string path_;
     std::string recordingRelative_;
