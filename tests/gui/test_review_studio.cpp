@@ -14,7 +14,7 @@
 #include "view_panels.h"
 #include "vtk_view_widget.h"
 
-#include "support/test_support.h"
+#include "support/gui_test_support.h"
 
 #include "common/memory.h"
 #include "model/fpn.h"
@@ -57,13 +57,6 @@ using tofmpi::gui::VtkViewWidget;
 
 namespace {
 
-void saveShot(const QImage& image, const QString& name)
-{
-    const QString dir = QDir(tofmpi::test::buildDir()).filePath(QStringLiteral("screenshots"));
-    QDir().mkpath(dir);
-    if (!image.save(QDir(dir).filePath(name)))
-        qWarning("could not save %s", qPrintable(name));
-}
 
 /// Waits for the next groundTruthShown of the window (the ground truth in both views).
 bool waitGroundTruth(QSignalSpy& spy, int timeoutMs = 15000)
@@ -99,12 +92,7 @@ int sliderPosFor(double mm) // the panel's log scale: 0.5 mm .. 1000 mm over 0 .
 class TestReviewStudio : public QObject {
     Q_OBJECT
 public:
-    static void initMain()
-    {
-        QSurfaceFormat::setDefaultFormat(VtkViewWidget::vtkSurfaceFormat());
-        QStandardPaths::setTestModeEnabled(true); // QSettings of the tests stay apart
-        tofmpi::keepFreedFrameBuffers();          // as tofmpi-studio's main() does
-    }
+    static void initMain() { tofmpi::test::initGuiTestProcess(); }
 
 private Q_SLOTS:
     void initTestCase();
@@ -198,7 +186,7 @@ void TestReviewStudio::tuneDecideUndoReopen()
     QCOMPARE(w->cloudView()->visiblePlaneCount(), 2);
     QVERIFY(w->cloudView()->groundTruthPointCount() > 0);
     QTest::qWait(200);
-    saveShot(VtkViewWidget::grabWithViews(w.get()), QStringLiteral("review_window_gt.png"));
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(w.get()), QStringLiteral("review_window_gt.png"));
     QTest::keyClick(w.get(), Qt::Key_D);
     QCOMPARE(dp->right(), DepthPanel::Right::Difference);
     QCOMPARE(dp->rightView()->kind(), DepthView::Kind::Signed);
@@ -206,7 +194,7 @@ void TestReviewStudio::tuneDecideUndoReopen()
     w->cloudPanel()->showCombo()->setCurrentIndex(int(CloudView::Show::GroundTruth));
     w->cloudPanel()->colorCombo()->setCurrentIndex(int(CloudView::ColorBy::Depth));
     QTest::qWait(200);
-    saveShot(VtkViewWidget::grabWithViews(w.get()), QStringLiteral("review_window_difference.png"));
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(w.get()), QStringLiteral("review_window_difference.png"));
     QTest::keyClick(w.get(), Qt::Key_D);
 
     // Linked selection: hovering a raw pixel marks it in 3D; a 3D click marks it in 2D.
@@ -281,7 +269,7 @@ void TestReviewStudio::tuneDecideUndoReopen()
     QTest::keyClick(w.get(), Qt::Key_Right, Qt::ShiftModifier);
     QCOMPARE(w->currentFrame(), 2); // frames 0 and 1 are decided
     QVERIFY(waitSettled(*w));
-    saveShot(VtkViewWidget::grabWithViews(w.get()), QStringLiteral("review_window_after_decisions.png"));
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(w.get()), QStringLiteral("review_window_after_decisions.png"));
 
     // Close and reopen: the same statuses, parameters, note and frame.
     const auto expectedParams = *w->project()->frame(0).params;
@@ -531,7 +519,7 @@ void TestReviewStudio::studioCommandLine()
     QCOMPARE(p.currentFrame(), 2);
     QVERIFY(p.frame(2).summary.valid); // the ground truth was computed and kept with the frame
     QVERIFY(!QFileInfo::exists(rec + QStringLiteral(".tofmpi.json")));
-    saveShot(image, QStringLiteral("studio_screenshot_option.png"));
+    tofmpi::test::saveScreenshot(image, QStringLiteral("studio_screenshot_option.png"));
 }
 
 void TestReviewStudio::edgeCasesOfTheReview()
@@ -625,7 +613,7 @@ void TestReviewStudio::correctionModelInTheStudio()
     QVERIFY(waitSettled(w));
     w.depthPanel()->setRight(DepthPanel::Right::CorrectedMinusGt);
     QCOMPARE(w.depthPanel()->rightView()->kind(), DepthView::Kind::Signed);
-    saveShot(VtkViewWidget::grabWithViews(&w), QStringLiteral("studio_model_corrected_minus_gt.png"));
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(&w), QStringLiteral("studio_model_corrected_minus_gt.png"));
     // Stepping runs the model on the next frame; stepping back uses the cache.
     QTest::keyClick(&w, Qt::Key_Right);
     QVERIFY(QTest::qWaitFor([&] { return corrected.count() >= 2; }, 60000));
@@ -653,7 +641,7 @@ void TestReviewStudio::correctionModelInTheStudio()
     QVERIFY2(table.startsWith(QStringLiteral("bin_lo,bin_hi,raw,ground_truth,corrected\n")) && table.contains(QStringLiteral("\nmean,")),
              qPrintable(table));
     QCOMPARE(table.count(QLatin1Char('\n')), 1 + 10 + 3);
-    saveShot(hist.grab().toImage(), QStringLiteral("studio_histograms.png"));
+    tofmpi::test::saveScreenshot(hist.grab().toImage(), QStringLiteral("studio_histograms.png"));
     // Accepted frames only: none accepted yet.
     hist.setFrames(tofmpi::gui::HistogramDialog::Frames::Accepted);
     QVERIFY(hist.compute());

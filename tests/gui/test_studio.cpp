@@ -8,7 +8,7 @@
 #include "main_window.h"
 #include "vtk_view_widget.h"
 
-#include "support/test_support.h"
+#include "support/gui_test_support.h"
 
 #include "common/memory.h"
 #include "geometry/cloud.h"
@@ -128,19 +128,6 @@ double meanAbsDifference(const QImage& a, const QImage& b)
     return sum / std::max(1.0, double(x.width()) * x.height());
 }
 
-QString screenshotDir()
-{
-    const QString dir = QDir(tofmpi::test::buildDir()).filePath(QStringLiteral("screenshots"));
-    QDir().mkpath(dir);
-    return dir;
-}
-
-void saveShot(const QImage& image, const QString& name)
-{
-    const QString path = QDir(screenshotDir()).filePath(name);
-    if (!image.save(path))
-        qWarning("could not save %s", qPrintable(path));
-}
 
 /// Waits until the view has rendered at least `count` frames.
 bool waitRendered(VtkViewWidget* view, int count, int timeoutMs = 10000)
@@ -166,12 +153,7 @@ class TestStudio : public QObject {
     Q_OBJECT
 public:
     /// Called by QTEST_MAIN before the QApplication exists.
-    static void initMain()
-    {
-        QSurfaceFormat::setDefaultFormat(VtkViewWidget::vtkSurfaceFormat());
-        QStandardPaths::setTestModeEnabled(true); // QSettings of the tests stay apart
-        tofmpi::keepFreedFrameBuffers();          // as tofmpi-studio's main() does
-    }
+    static void initMain() { tofmpi::test::initGuiTestProcess(); }
 
 private Q_SLOTS:
     void initTestCase();
@@ -265,9 +247,9 @@ void TestStudio::opensRendersAndSteps()
     const QImage depth0 = depth->grab().toImage();
     const QImage cloud0 = cloud->grabFramebuffer();
     const QImage window0 = VtkViewWidget::grabWithViews(&w);
-    saveShot(depth0, QStringLiteral("frame0_depth.png"));
-    saveShot(cloud0, QStringLiteral("frame0_cloud.png"));
-    saveShot(window0, QStringLiteral("frame0_window.png"));
+    tofmpi::test::saveScreenshot(depth0, QStringLiteral("frame0_depth.png"));
+    tofmpi::test::saveScreenshot(cloud0, QStringLiteral("frame0_cloud.png"));
+    tofmpi::test::saveScreenshot(window0, QStringLiteral("frame0_window.png"));
 
     const ImageStats ds = imageStats(depth0), cs = imageStats(cloud0);
     qInfo("frame 0: depth view stddev %.1f, %d colours; 3D view stddev %.1f, %d colours, "
@@ -315,9 +297,9 @@ void TestStudio::opensRendersAndSteps()
     QTest::qWait(100);
     const QImage depth1 = depth->grab().toImage();
     const QImage cloud1 = cloud->grabFramebuffer();
-    saveShot(depth1, QStringLiteral("frame1_depth.png"));
-    saveShot(cloud1, QStringLiteral("frame1_cloud.png"));
-    saveShot(VtkViewWidget::grabWithViews(&w), QStringLiteral("frame1_window.png"));
+    tofmpi::test::saveScreenshot(depth1, QStringLiteral("frame1_depth.png"));
+    tofmpi::test::saveScreenshot(cloud1, QStringLiteral("frame1_cloud.png"));
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(&w), QStringLiteral("frame1_window.png"));
     QVERIFY(imageStats(depth1).stddev > 15);
     QVERIFY(imageStats(cloud1).colours > 50);
     QVERIFY(foregroundFraction(cloud1, bg) > 0.2);
@@ -344,7 +326,7 @@ void TestStudio::opensRendersAndSteps()
                      std::abs(moved[2] - position0[2]) > 1e-3,
              "dragging did not rotate the camera");
     const QImage rotated = cloud->grabFramebuffer();
-    saveShot(rotated, QStringLiteral("frame1_cloud_rotated.png"));
+    tofmpi::test::saveScreenshot(rotated, QStringLiteral("frame1_cloud_rotated.png"));
     QVERIFY(foregroundFraction(rotated, bg) > 0.05);
     cloud->resetCamera();
     QVERIFY(renderOnce(cloud) >= 0);
@@ -413,7 +395,7 @@ void TestStudio::truncatedTailOpensWithWarning()
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY(waitRendered(w.cloudView(), 1));
-    saveShot(VtkViewWidget::grabWithViews(&w), QStringLiteral("truncated_notice.png"));
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(&w), QStringLiteral("truncated_notice.png"));
     w.showFrame(5);
     QCOMPARE(w.currentFrame(), 1);
 }
@@ -436,7 +418,7 @@ void TestStudio::cameraIntrinsicsFromTheGui()
     QVERIFY(std::abs(dialog.camera().K.fx - before.K.fx) < 1e-6);
     dialog.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dialog));
-    saveShot(dialog.grab().toImage(), QStringLiteral("camera_dialog.png"));
+    tofmpi::test::saveScreenshot(dialog.grab().toImage(), QStringLiteral("camera_dialog.png"));
     dialog.hide();
     dialog.setIntrinsics(300, 301, 150, 110);
     dialog.setDepthKind(tofmpi::DepthKind::Z);
@@ -486,7 +468,7 @@ void TestStudio::realAdsd3500Recording()
     const ImageStats depth = imageStats(w.depthView()->grab().toImage());
     const ImageStats cloud = imageStats(w.cloudView()->grabImage());
     QVERIFY2(depth.stddev > 5 && cloud.stddev > 5, "a view of the real frame is blank");
-    saveShot(VtkViewWidget::grabWithViews(&w), QStringLiteral("adsd3500_window.png"));
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(&w), QStringLiteral("adsd3500_window.png"));
 }
 
 void TestStudio::renderTime640x480()
@@ -528,7 +510,7 @@ void TestStudio::renderTime640x480()
     view.setAxesVisible(true);
     qInfo("without the orientation axes: %.1f ms; point size %.0f px", median(noAxes),
           double(view.renderedPointSize()));
-    saveShot(view.grabFramebuffer(), QStringLiteral("cloud_640x480.png"));
+    tofmpi::test::saveScreenshot(view.grabFramebuffer(), QStringLiteral("cloud_640x480.png"));
     QVERIFY(*std::min_element(still.begin(), still.end()) >= 0);
     QVERIFY(view.pointCount() > 200000);
     QVERIFY(foregroundFraction(view.grabFramebuffer(), rgbOf(view.background())) > 0.2);
