@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace tofmpi {
@@ -42,18 +43,24 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
     writeFileAtomically(path, QByteArray(bytes.data(), qsizetype(bytes.size())));
 }
 
-LoadedModel loadModel(const std::string& path)
+namespace {
+/// The model of a tofmpi model file; std::nullopt when `path` is not one at all (no torch
+/// archive, or one without tofmpi metadata). A tofmpi model that does not load is an error.
+std::optional<LoadedModel> loadIfTofmpiModel(const std::string& path, std::string* notOurs)
 {
     const QByteArray bytes = readWholeFile(path, kMaxModelBytes);
     torch::serialize::InputArchive archive;
     try {
         archive.load_from(bytes.constData(), std::size_t(bytes.size()));
     } catch (const c10::Error&) {
-        throwInputError(path, "not a tofmpi model file (not a torch archive written by 'tofmpi train')");
+        *notOurs = "not a tofmpi model file (not a torch archive written by 'tofmpi train')";
+        return std::nullopt;
     }
     c10::IValue metaValue;
-    if (!archive.try_read(kMetaKey, metaValue) || !metaValue.isString())
-        throwInputError(path, "a torch archive without tofmpi metadata: not a tofmpi model file");
+    if (!archive.try_read(kMetaKey, metaValue) || !metaValue.isString()) {
+        *notOurs = "a torch archive without tofmpi metadata: not a tofmpi model file";
+        return std::nullopt;
+    }
     QJsonParseError err{};
     const QJsonObject meta = QJsonDocument::fromJson(QByteArray::fromStdString(metaValue.toStringRef()), &err).object();
     if (err.error != QJsonParseError::NoError || meta.value("format").toString() != QLatin1String(kFormat))
@@ -88,6 +95,16 @@ LoadedModel loadModel(const std::string& path)
     }
     m.model->eval();
     return m;
+}
+} // namespace
+
+LoadedModel loadModel(const std::string& path)
+{
+    std::string notOurs;
+    std::optional<LoadedModel> m = loadIfTofmpiModel(path, &notOurs);
+    if (!m)
+        throwInputError(path, notOurs);
+    return std::move(*m);
 }
 
 void loadStateDict(Fpn& model, const std::string& path)
@@ -147,18 +164,11 @@ void loadStateDict(Fpn& model, const std::string& path)
 CorrectionModel CorrectionModel::load(const std::string& path)
 {
     CorrectionModel m;
-    std::string ownError;
-    try {
-        LoadedModel own = loadModel(path);
-        m.fpn_ = own.model;
-        m.info_ = own.info;
+    std::string notOurs;
+    if (std::optional<LoadedModel> own = loadIfTofmpiModel(path, &notOurs)) {
+        m.fpn_ = own->model;
+        m.info_ = own->info;
         return m;
-    } catch (const Error& e) {
-        ownError = e.what();
-        // A tofmpi archive that is damaged or does not match is reported as such.
-        if (ownError.find("not a tofmpi model file") == std::string::npos &&
-            ownError.find("without tofmpi metadata") == std::string::npos)
-            throw;
     }
     try {
         m.script_ = std::make_shared<torch::jit::Module>(torch::jit::load(path));
