@@ -27,6 +27,7 @@ add_library(tofmpi_widgets STATIC
   review_commands.cpp
   main_window.h
   main_window.cpp
+  main_window_menus.cpp
   main_window_review.cpp)
 set_target_properties(tofmpi_widgets PROPERTIES AUTOMOC ON)
 # Application icon and other resources from resources/, compiled in as :/tofmpi/...

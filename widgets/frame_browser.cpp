@@ -224,10 +224,11 @@ void FrameBrowser::refresh(int frame)
         model_->refreshRow(frame);
     else
         model_->refreshAll();
-    static_cast<StatusFilter*>(proxy_)->setStatus(
-        filter_->currentData().toInt() < 0
-            ? std::nullopt
-            : std::optional<tofmpi::FrameStatus>(tofmpi::FrameStatus(filter_->currentData().toInt())));
+    // A status change can move a row in or out of a status filter (the proxy does not watch
+    // the role it filters on); without a filter there is nothing to redo.
+    const int status = filter_->currentData().toInt();
+    if (status >= 0)
+        static_cast<StatusFilter*>(proxy_)->setStatus(tofmpi::FrameStatus(status));
     selecting_ = wasSelecting;
     if (!project_) {
         counts_->setText(tr("No review project"));

@@ -99,8 +99,6 @@ public:
     const tofmpi::Frame* frame() const { return frame_.get(); }
     /// The review project, or nullptr (no recording, or its project could not be read).
     const tofmpi::ReviewProject* project() const { return project_.get(); }
-    /// The review project of a recording (tofmpi::reviewProjectPathFor).
-    static QString projectPathFor(const QString& recordingPath, QString* note = nullptr);
     /// Why the review project could not be opened (empty when it was).
     QString projectError() const { return projectError_; }
     /// The ground truth shown (of the current frame and parameters), or nullptr.
