@@ -15,8 +15,8 @@ add_executable(tofmpi
 target_link_libraries(tofmpi PRIVATE tofmpi_cli_common)
 
 if(TOFMPI_WITH_MODEL)
-  # tofmpi-model: train and predict (libtorch).
-  add_executable(tofmpi-model model/main.cpp)
+  # tofmpi-model: train, predict and eval (libtorch).
+  add_executable(tofmpi-model model/main.cpp model/cmd_eval.cpp)
   target_link_libraries(tofmpi-model PRIVATE tofmpi_cli_common tofmpi_model)
   add_dependencies(tofmpi tofmpi-model)
 endif()

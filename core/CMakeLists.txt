@@ -30,6 +30,7 @@ add_library(tofmpi_core STATIC
   groundtruth/rectify.cpp
   groundtruth/groundtruth.cpp
   metrics/curvature.cpp
+  metrics/histogram_plot.cpp
   review/project.cpp
   review/locate.cpp
   review/project_json.cpp
@@ -56,7 +57,8 @@ if(TOFMPI_WITH_MODEL)
     model/loss.cpp
     model/inference.cpp
     model/model_file.cpp
-    model/training.cpp)
+    model/training.cpp
+    model/evaluate.cpp)
   target_link_libraries(tofmpi_model PUBLIC tofmpi_core ${TORCH_LIBRARIES})
   set_target_properties(tofmpi_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()

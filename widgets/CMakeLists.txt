@@ -15,6 +15,8 @@ add_library(tofmpi_widgets STATIC
   gt_worker.cpp
   model_runner.h
   model_runner.cpp
+  model_bar.h
+  model_bar.cpp
   histogram_dialog.h
   histogram_dialog.cpp
   view_panels.h

@@ -366,7 +366,7 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
 
     if (!hadCloud_ && n) {
         hadCloud_ = true;
-        resetPending_ = true;
+        resetPending_ = !follower_;
     }
     lastUpdateMs_ = timer.nsecsElapsed() * 1e-6;
     update();
@@ -651,8 +651,29 @@ void CloudView::setAxesVisible(bool visible)
 
 void CloudView::resetCamera()
 {
+    if (follower_)
+        return; // the leader frames the shared camera
     resetPending_ = true;
     update();
+}
+
+void CloudView::shareCameraOf(CloudView* leader)
+{
+    renderer()->SetActiveCamera(leader->renderer()->GetActiveCamera());
+    follower_ = true;
+    resetPending_ = false;
+    update();
+}
+
+std::array<double, 10> CloudView::cameraPose() const
+{
+    vtkCamera* c = renderer()->GetActiveCamera();
+    std::array<double, 10> pose{};
+    c->GetPosition(&pose[0]);
+    c->GetFocalPoint(&pose[3]);
+    c->GetViewUp(&pose[6]);
+    pose[9] = c->GetViewAngle();
+    return pose;
 }
 
 void CloudView::applyCameraReset()

@@ -26,6 +26,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -127,6 +128,13 @@ public:
     void setBackground(const QColor& color);
     QColor background() const { return background_; }
     void setAxesVisible(bool visible);
+    /// Makes this view use `leader`'s camera (the same vtkCamera): both show the scene from the
+    /// same viewpoint, and only the leader frames a new cloud. Renders of either view that
+    /// moved the camera are followed by a render of the other (see CloudPanel).
+    void shareCameraOf(CloudView* leader);
+    bool followsCamera() const { return follower_; }
+    /// Position, focal point, view-up and view angle of the camera (not the clipping range).
+    std::array<double, 10> cameraPose() const;
 
     QSize sizeHint() const override { return {560, 480}; }
     QSize minimumSizeHint() const override { return {160, 160}; }
@@ -181,6 +189,7 @@ private:
 
     bool hadCloud_ = false;
     bool resetPending_ = false;
+    bool follower_ = false;
     // What the camera reset frames: tan of the half angles (x / z, y / z) and the median Z.
     double tanHalfX_ = 0.6, tanHalfY_ = 0.45, medianZ_ = 2.0;
     int cloudRows_ = 0;      ///< height of the last organized cloud (its angular resolution)

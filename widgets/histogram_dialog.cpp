@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "groundtruth/groundtruth.h"
 #include "io/recording.h"
+#include "metrics/histogram_plot.h"
 #include "review/project.h"
 
 #include <QBarCategoryAxis>
@@ -13,13 +14,15 @@
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QEventLoop>
+#include <QMetaObject>
+#include <QProgressBar>
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
-#include <QProgressDialog>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSvgGenerator>
@@ -36,6 +39,7 @@ constexpr int kBins = 10;
 const char* const kSeriesNames[3] = {QT_TRANSLATE_NOOP("HistogramDialog", "raw"),
                                      QT_TRANSLATE_NOOP("HistogramDialog", "ground truth"),
                                      QT_TRANSLATE_NOOP("HistogramDialog", "corrected")};
+const char* const kCsvNames[3] = {"raw", "ground_truth", "corrected"};
 const QColor kSeriesColors[3] = {QColor(220, 90, 60), QColor(60, 170, 80), QColor(60, 110, 220)};
 } // namespace
 
@@ -57,13 +61,20 @@ HistogramDialog::HistogramDialog(const tofmpi::Recording& recording, const tofmp
     first_->setRange(0, std::max(0, recording_.frameCount() - 1));
     last_->setRange(0, std::max(0, recording_.frameCount() - 1));
     last_->setValue(recording_.frameCount() - 1);
-    auto* run = new QPushButton(tr("Compute"), this);
+    computeButton_ = new QPushButton(tr("Compute"), this);
+    progress_ = new QProgressBar(this);
+    progress_->setMaximumWidth(160);
+    progress_->hide();
+    cancelButton_ = new QPushButton(tr("Cancel"), this);
+    cancelButton_->hide();
     top->addWidget(new QLabel(tr("Frames"), this));
     top->addWidget(which_);
     top->addWidget(first_);
     top->addWidget(new QLabel(QStringLiteral("\u2013"), this));
     top->addWidget(last_);
-    top->addWidget(run);
+    top->addWidget(computeButton_);
+    top->addWidget(progress_);
+    top->addWidget(cancelButton_);
     top->addStretch(1);
     layout->addLayout(top);
     chart_ = new QChartView(this);
@@ -92,12 +103,24 @@ HistogramDialog::HistogramDialog(const tofmpi::Recording& recording, const tofmp
     connect(close, &QPushButton::clicked, this, &QDialog::accept);
     buttons->addWidget(close);
     layout->addLayout(buttons);
-    connect(run, &QPushButton::clicked, this, &HistogramDialog::compute);
+    connect(computeButton_, &QPushButton::clicked, this, &HistogramDialog::start);
+    connect(cancelButton_, &QPushButton::clicked, this, &HistogramDialog::cancel);
     rebuildChart();
     resize(760, 560);
 }
 
-HistogramDialog::~HistogramDialog() = default;
+HistogramDialog::~HistogramDialog()
+{
+    cancel();
+    if (worker_.joinable())
+        worker_.join(); // its queued results are dropped with the dialog
+}
+
+void HistogramDialog::reject()
+{
+    cancel(); // closing (Esc, the window's close button) stops a computation
+    QDialog::reject();
+}
 
 void HistogramDialog::setFrames(Frames which, int first, int last)
 {
@@ -124,43 +147,102 @@ std::vector<int> HistogramDialog::chosenFrames() const
 
 bool HistogramDialog::compute()
 {
+    start();
+    if (running_) {
+        QEventLoop loop; // the dialog (and its Cancel) stay responsive while the worker runs
+        connect(this, &HistogramDialog::computed, &loop, &QEventLoop::quit);
+        loop.exec();
+    }
+    return lastComplete_;
+}
+
+void HistogramDialog::start()
+{
+    if (running_)
+        return;
     frames_ = chosenFrames();
     for (auto& v : values_)
         v.clear();
     failures_ = 0;
-    QProgressDialog progress(tr("Curvature gradient of %1 frames...").arg(frames_.size()), tr("Cancel"), 0,
-                             int(frames_.size()), this);
-    progress.setMinimumDuration(300);
-    const tofmpi::CurvatureParams cp;
-    bool cancelled = false;
-    for (std::size_t k = 0; k < frames_.size(); ++k) {
-        progress.setValue(int(k));
-        QCoreApplication::processEvents();
-        if (progress.wasCanceled()) {
-            cancelled = true;
-            break;
+    // Everything the worker needs is taken here, on the GUI thread: the frames, their
+    // parameters, and the active model (held by the corrector while it runs).
+    struct Job {
+        int index;
+        tofmpi::GroundTruthParams params;
+    };
+    std::vector<Job> jobs;
+    for (int i : frames_)
+        jobs.push_back({i, project_ && i < project_->frameCount() ? project_->paramsFor(i) : tofmpi::GroundTruthParams{}});
+    std::function<cv::Mat(const tofmpi::Frame&)> correct;
+    if (model_ && model_->hasModel())
+        correct = model_->activeCorrector();
+    running_ = true;
+    cancel_ = std::make_shared<std::atomic<bool>>(false);
+    progress_->setRange(0, int(jobs.size()));
+    progress_->setValue(0);
+    progress_->show();
+    cancelButton_->show();
+    computeButton_->setEnabled(false);
+    const tofmpi::Recording* recording = &recording_;
+    worker_ = std::thread([this, jobs = std::move(jobs), correct = std::move(correct), recording, cancel = cancel_] {
+        const tofmpi::CurvatureParams cp;
+        std::array<std::vector<double>, 3> values;
+        int failures = 0;
+        bool complete = true;
+        for (std::size_t k = 0; k < jobs.size(); ++k) {
+            if (cancel->load()) {
+                complete = false;
+                break;
+            }
+            try {
+                const tofmpi::Frame frame = recording->readFrame(jobs[k].index);
+                const std::string context = tofmpi::frameContext(frame);
+                const double raw = tofmpi::curvatureGradient(frame, cp).curvatureGradient;
+                const auto gt = tofmpi::computeGroundTruth(frame, jobs[k].params);
+                const double truth =
+                    tofmpi::curvatureGradient(gt.depth, frame.camera, cp, context + " ground truth").curvatureGradient;
+                double corrected = 0;
+                if (correct)
+                    corrected = tofmpi::curvatureGradient(correct(frame), frame.camera, cp, context + " corrected")
+                                    .curvatureGradient;
+                values[0].push_back(raw);
+                values[1].push_back(truth);
+                if (correct)
+                    values[2].push_back(corrected);
+            } catch (const std::exception&) {
+                ++failures; // reported in the summary
+            }
+            QMetaObject::invokeMethod(this, [this, done = int(k + 1)] { progress_->setValue(done); }, Qt::QueuedConnection);
         }
-        const int i = frames_[k];
-        try {
-            const tofmpi::Frame frame = recording_.readFrame(i);
-            values_[0].push_back(tofmpi::curvatureGradient(frame, cp).curvatureGradient);
-            const tofmpi::GroundTruthParams gp = project_ && i < project_->frameCount() ? project_->paramsFor(i)
-                                                                                      : tofmpi::GroundTruthParams{};
-            const auto gt = tofmpi::computeGroundTruth(frame, gp);
-            values_[1].push_back(
-                tofmpi::curvatureGradient(gt.depth, frame.camera, cp, tofmpi::frameContext(frame) + " ground truth")
-                    .curvatureGradient);
-            if (model_ && model_->hasModel())
-                values_[2].push_back(tofmpi::curvatureGradient(model_->correctNow(frame), frame.camera, cp,
-                                                               tofmpi::frameContext(frame) + " corrected")
-                                         .curvatureGradient);
-        } catch (const std::exception&) {
-            ++failures_; // reported in the summary
-        }
-    }
-    progress.setValue(int(frames_.size()));
+        QMetaObject::invokeMethod(
+            this,
+            [this, values = std::move(values), failures, complete]() mutable {
+                finish(std::move(values), failures, complete);
+            },
+            Qt::QueuedConnection);
+    });
+}
+
+void HistogramDialog::cancel()
+{
+    if (cancel_)
+        cancel_->store(true);
+}
+
+void HistogramDialog::finish(std::array<std::vector<double>, 3> values, int failures, bool complete)
+{
+    if (worker_.joinable())
+        worker_.join();
+    running_ = false;
+    for (int s = 0; s < 3; ++s)
+        values_[s] = std::move(values[std::size_t(s)]);
+    failures_ = failures;
+    lastComplete_ = complete;
+    progress_->hide();
+    cancelButton_->hide();
+    computeButton_->setEnabled(true);
     rebuildChart();
-    return !cancelled;
+    Q_EMIT computed(complete);
 }
 
 tofmpi::Histogram HistogramDialog::histogramOf(int series) const
@@ -240,32 +322,16 @@ bool HistogramDialog::exportSvg(const QString& path) const
 
 bool HistogramDialog::exportCsv(const QString& path) const
 {
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
-        return false;
-    QTextStream out(&f);
-    out << "bin_lo,bin_hi,raw,ground_truth,corrected\n";
-    tofmpi::Histogram h[3];
+    std::vector<tofmpi::HistogramSeries> series;
     for (int s = 0; s < 3; ++s)
-        h[s] = histogramOf(s);
-    for (int b = 0; b < kBins; ++b) {
-        out << double(b) / kBins << ',' << double(b + 1) / kBins;
-        for (int s = 0; s < 3; ++s)
-            out << ',' << (values_[s].empty() ? QString() : QString::number(qulonglong(h[s].counts[std::size_t(b)])));
-        out << '\n';
+        if (!values_[s].empty())
+            series.push_back({kCsvNames[s], histogramOf(s), tofmpi::seriesColor(s)});
+    try {
+        tofmpi::writeHistogramCsv(path.toStdString(), series);
+        return true;
+    } catch (const std::exception&) {
+        return false;
     }
-    for (const char* stat : {"mean", "stddev", "n"}) {
-        out << stat << ',';
-        for (int s = 0; s < 3; ++s) {
-            out << ',';
-            if (!values_[s].empty())
-                out << (QString(stat) == "mean" ? QString::number(h[s].mean, 'f', 6)
-                        : QString(stat) == "stddev" ? QString::number(h[s].stddev, 'f', 6)
-                                                    : QString::number(qulonglong(h[s].n)));
-        }
-        out << '\n';
-    }
-    return f.error() == QFile::NoError;
 }
 
 } // namespace tofmpi::gui

@@ -9,13 +9,19 @@
 
 #include <QDialog>
 
+#include <array>
+#include <atomic>
 #include <functional>
+#include <memory>
+#include <thread>
 #include <optional>
 #include <vector>
 
 class QChartView;
 class QComboBox;
 class QLabel;
+class QProgressBar;
+class QPushButton;
 class QSpinBox;
 
 namespace tofmpi {
@@ -37,8 +43,14 @@ public:
 
     enum class Frames { Accepted, All, Range };
     void setFrames(Frames which, int first = 0, int last = -1);
-    /// Computes over the chosen frames (a progress dialog with cancel); false when cancelled.
+    /// Computes over the chosen frames on a worker thread (progress and Cancel in the dialog)
+    /// and waits for it, the dialog staying responsive; false when cancelled.
     bool compute();
+    /// Starts the computation and returns; computed() tells when it is done.
+    void start();
+    /// Stops a running computation after the frame in progress.
+    void cancel();
+    bool running() const { return running_; }
 
     /// Values per series: raw, ground truth, corrected (empty when not computed).
     const std::vector<double>& values(int series) const { return values_[std::size_t(series)]; }
@@ -50,7 +62,14 @@ public:
     bool exportSvg(const QString& path) const;
     bool exportCsv(const QString& path) const;
 
+Q_SIGNALS:
+    void computed(bool complete);
+
+protected:
+    void reject() override;
+
 private:
+    void finish(std::array<std::vector<double>, 3> values, int failures, bool complete);
     void rebuildChart();
     std::vector<int> chosenFrames() const;
 
@@ -65,6 +84,12 @@ private:
     std::vector<double> values_[3];
     std::vector<int> frames_;
     int failures_ = 0;
+    QPushButton* computeButton_ = nullptr;
+    QPushButton* cancelButton_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    std::thread worker_;
+    std::shared_ptr<std::atomic<bool>> cancel_;
+    bool running_ = false, lastComplete_ = true;
 };
 
 } // namespace tofmpi::gui

@@ -9,6 +9,7 @@
 #include "depth_view.h"
 #include "frame_browser.h"
 #include "gt_worker.h"
+#include "model_bar.h"
 #include "model_runner.h"
 #include "parameter_panel.h"
 #include "view_panels.h"
@@ -171,6 +172,28 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(worker_, &GroundTruthWorker::finished, this, &MainWindow::onWorkerFinished);
     connect(worker_, &GroundTruthWorker::busyChanged, paramPanel_, &ParameterPanel::setBusy);
     connect(model_, &ModelRunner::finished, this, &MainWindow::onModelFinished);
+    modelBar_ = new ModelBar(model_, this);
+    addToolBar(Qt::TopToolBarArea, modelBar_);
+    connect(modelBar_, &ModelBar::loadRequested, this, &MainWindow::chooseModel);
+    connect(modelBar_, &ModelBar::runRequested, this, &MainWindow::runModel);
+    connect(modelBar_, &ModelBar::activeModelChanged, this, [this] {
+        clearCorrected();
+        requestModel();
+    });
+    connect(modelBar_, &ModelBar::cancelled, this, [this] {
+        statusBar()->showMessage(tr("Model run cancelled"), 4000);
+    });
+    // The corrected cloud beside the main one: same colours, marker and picking.
+    CloudView* correctedView = cloudPanel_->correctedView();
+    connect(depthPanel_, &DepthPanel::colorMapChanged, correctedView, &CloudView::setColorMap);
+    connect(depthPanel_, &DepthPanel::hovered, correctedView,
+            [correctedView](int u, int v) { correctedView->setMarker(QPoint(u, v)); });
+    connect(correctedView, &CloudView::pointPicked, this, [this](int u, int v) {
+        depthPanel_->setMarker(QPoint(u, v));
+        cloudView()->setMarker(QPoint(u, v));
+        const float d = corrected_.empty() ? 0.f : corrected_.at<float>(v, u);
+        hoverLabel_->setText(tr("3D pick (corrected) %1").arg(DepthView::formatValue(u, v, d)));
+    });
 
     createActions();
     resize(1600, 900);

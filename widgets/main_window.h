@@ -49,6 +49,7 @@ class DepthPanel;
 class DepthView;
 class FrameBrowser;
 class GroundTruthWorker;
+class ModelBar;
 class ModelRunner;
 struct ModelOutcome;
 class ParameterPanel;
@@ -110,6 +111,7 @@ public:
     /// false with the message in *error (or a notice) when it cannot be loaded.
     bool loadModel(const QString& path, QString* error = nullptr);
     ModelRunner* modelRunner() const { return model_; }
+    ModelBar* modelBar() const { return modelBar_; }
     /// The model's output for the shown frame (CV_32FC1 mm), empty until it arrived.
     const cv::Mat& corrected() const { return corrected_; }
 
@@ -223,8 +225,16 @@ private:
 
     GroundTruthWorker* worker_ = nullptr;
     ModelRunner* model_ = nullptr;
+    ModelBar* modelBar_ = nullptr;
     cv::Mat corrected_;
-    std::deque<std::pair<QString, cv::Mat>> modelCache_; ///< "model|frame" -> corrected
+    struct ModelCacheEntry {
+        QString key; ///< "model|frame"
+        cv::Mat corrected;
+        std::shared_ptr<const tofmpi::PointCloud> cloud;
+    };
+    std::deque<ModelCacheEntry> modelCache_; ///< per frame and model, most recent first
+    void showCorrected(const cv::Mat& corrected, const std::shared_ptr<const tofmpi::PointCloud>& cloud);
+    void clearCorrected();
     QAction* autoModelAction_ = nullptr;
     void onModelFinished(const ModelOutcome& outcome);
     void requestModel();

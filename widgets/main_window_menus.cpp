@@ -21,6 +21,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStatusBar>
 #include <QSplitter>
 #include <QTextBrowser>
 #include <QUndoStack>
@@ -137,6 +138,14 @@ void MainWindow::createActions()
         HistogramDialog dialog(*recording_, project_.get(), model_, this);
         dialog.exec();
     }, &recordingActions_);
+    add(modelMenu, tr("&Cancel the run"), QKeySequence(Qt::Key_Escape), [this] {
+        if (model_->busy()) {
+            model_->cancelAll();
+            statusBar()->showMessage(tr("Model run cancelled"), 4000);
+        }
+    });
+    add(modelMenu, tr("3D: corrected cloud &beside (linked cameras)"), QKeySequence(Qt::Key_B),
+        [this] { cloudPanel_->setCorrectedBeside(!cloudPanel_->correctedBeside()); });
     add(modelMenu, tr("Show the &corrected depth"), QKeySequence(Qt::Key_K), [this] {
         depthPanel_->setRight(depthPanel_->right() == DepthPanel::Right::Corrected ? DepthPanel::Right::CorrectedMinusRaw
                                                                                   : DepthPanel::Right::Corrected);
@@ -261,6 +270,7 @@ void MainWindow::restoreLayout()
                                        settings.value(QStringLiteral("view/overlay%1").arg(i), false).toBool());
     cloudPanel_->showCombo()->setCurrentIndex(std::clamp(settings.value("view/cloudShow", 0).toInt(), 0, 2));
     cloudPanel_->colorCombo()->setCurrentIndex(std::clamp(settings.value("view/cloudColor", 0).toInt(), 0, 1));
+    cloudPanel_->setCorrectedBeside(settings.value("view/correctedBeside", false).toBool());
     advanceAction_->setChecked(settings.value("review/advance", true).toBool());
 }
 
@@ -277,6 +287,7 @@ void MainWindow::saveLayout()
         settings.setValue(QStringLiteral("view/overlay%1").arg(i), depthPanel_->overlayVisible(DepthPanel::Overlay(i)));
     settings.setValue("view/cloudShow", cloudPanel_->showCombo()->currentIndex());
     settings.setValue("view/cloudColor", cloudPanel_->colorCombo()->currentIndex());
+    settings.setValue("view/correctedBeside", cloudPanel_->correctedBeside());
     settings.setValue("review/advance", advanceAction_->isChecked());
 }
 

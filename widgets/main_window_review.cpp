@@ -7,6 +7,7 @@
 #include "depth_view.h"
 #include "frame_browser.h"
 #include "gt_worker.h"
+#include "model_bar.h"
 #include "model_runner.h"
 #include "parameter_panel.h"
 #include "view_panels.h"
@@ -74,7 +75,7 @@ void MainWindow::showFrame(int index)
             showNotice(tr("Frame %1: no 3D view: %2").arg(index).arg(QString::fromStdString(e.what())));
         }
         frame_ = std::move(frame);
-        corrected_ = cv::Mat();
+        clearCorrected();
         if (model_->hasModel() && autoModelAction_->isChecked())
             requestModel();
         const bool reviewed = project_ && index < project_->frameCount();
@@ -234,10 +235,15 @@ bool MainWindow::loadModel(const QString& path, QString* error)
             *error = message;
         return false;
     }
-    modelCache_.clear();
+    // Results of an earlier load of the same file may be of other weights.
+    const QString prefix = path + QLatin1Char('|');
+    modelCache_.erase(std::remove_if(modelCache_.begin(), modelCache_.end(),
+                                     [&](const ModelCacheEntry& e) { return e.key.startsWith(prefix); }),
+                      modelCache_.end());
     statusBar()->showMessage(tr("Model %1 loaded (%2)").arg(QFileInfo(path).fileName(), model_->description()), 5000);
     if (depthPanel_->right() == DepthPanel::Right::GroundTruth || depthPanel_->right() == DepthPanel::Right::Difference)
         depthPanel_->setRight(DepthPanel::Right::Corrected);
+    clearCorrected();
     requestModel();
     return true;
 }
@@ -245,7 +251,7 @@ bool MainWindow::loadModel(const QString& path, QString* error)
 void MainWindow::chooseModel()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Load correction model"), QString(),
-                                                      tr("Models (*.model *.pt *.pth *.ckpt);;All files (*)"));
+                                                      tr("Models (*.model *.tofmpi *.pt *.pth *.ckpt);;All files (*)"));
     if (!path.isEmpty())
         loadModel(path);
 }
@@ -259,15 +265,31 @@ void MainWindow::runModel()
     requestModel();
 }
 
+void MainWindow::showCorrected(const cv::Mat& corrected, const std::shared_ptr<const tofmpi::PointCloud>& cloud)
+{
+    corrected_ = corrected;
+    depthPanel_->setCorrected(corrected);
+    if (cloud && frame_)
+        cloudPanel_->setCorrectedCloud(*cloud, frame_->camera.depthKind, depthView()->range());
+    else
+        cloudPanel_->clearCorrected();
+}
+
+void MainWindow::clearCorrected()
+{
+    corrected_ = cv::Mat();
+    depthPanel_->clearCorrected();
+    cloudPanel_->clearCorrected();
+}
+
 void MainWindow::requestModel()
 {
     if (!frame_ || !model_->hasModel())
         return;
     const QString key = model_->modelPath() + QLatin1Char('|') + QString::number(current_);
-    for (const auto& [k, mat] : modelCache_)
-        if (k == key) {
-            corrected_ = mat;
-            depthPanel_->setCorrected(mat);
+    for (const ModelCacheEntry& e : modelCache_)
+        if (e.key == key) {
+            showCorrected(e.corrected, e.cloud);
             Q_EMIT correctedShown(current_, 0);
             return;
         }
@@ -281,14 +303,15 @@ void MainWindow::onModelFinished(const ModelOutcome& o)
         showNotice(tr("Model: %1").arg(o.error));
         return;
     }
-    modelCache_.push_front({o.modelPath + QLatin1Char('|') + QString::number(o.frameIndex), o.corrected});
-    if (modelCache_.size() > 6)
+    modelCache_.push_front({o.modelPath + QLatin1Char('|') + QString::number(o.frameIndex), o.corrected, o.cloud});
+    if (modelCache_.size() > 16)
         modelCache_.pop_back();
     if (o.frameIndex != current_ || o.modelPath != model_->modelPath())
         return;
-    corrected_ = o.corrected;
-    depthPanel_->setCorrected(o.corrected);
-    statusBar()->showMessage(tr("Frame %1 corrected by %2 in %3 ms").arg(o.frameIndex).arg(model_->description()).arg(o.ms, 0, 'f', 0), 5000);
+    showCorrected(o.corrected, o.cloud);
+    const QString took = tr("%1 ms").arg(o.ms, 0, 'f', 0);
+    modelBar_->setLastRun(took);
+    statusBar()->showMessage(tr("Frame %1 corrected by %2 in %3").arg(o.frameIndex).arg(model_->description(), took), 5000);
     Q_EMIT correctedShown(o.frameIndex, o.ms);
 }
 

@@ -6,6 +6,8 @@
 
 #include <QMetaObject>
 
+#include <algorithm>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -29,8 +31,12 @@ struct ModelRunner::Impl {
     std::optional<Job> pending;
     bool stop = false;
     std::atomic<std::uint64_t> latest{0};
-    std::shared_ptr<tofmpi::CorrectionModel> model; // GUI thread
-    QString path, description;
+    struct Loaded {
+        QString path, description;
+        std::shared_ptr<tofmpi::CorrectionModel> model;
+    };
+    std::vector<Loaded> models; // GUI thread; the active one is last
+    const Loaded* active() const { return models.empty() ? nullptr : &models.back(); }
     std::thread thread;
 };
 
@@ -55,6 +61,9 @@ ModelRunner::ModelRunner(QObject* parent) : QObject(parent), d_(std::make_unique
             try {
                 std::lock_guard<std::mutex> run(d_->runMutex);
                 o.corrected = tofmpi::correctDepth(*job.model, job.frame->depth, tofmpi::frameContext(*job.frame));
+                if (d_->latest.load() == job.id)
+                    o.cloud = std::make_shared<const tofmpi::PointCloud>(
+                        tofmpi::depthToCloud(o.corrected, job.frame->camera));
             } catch (const std::exception& e) {
                 o.error = QString::fromStdString(e.what());
             }
@@ -84,9 +93,11 @@ bool ModelRunner::load(const QString& path, QString* error, int threads)
         torch::set_num_threads(threads);
         auto model = std::make_shared<tofmpi::CorrectionModel>(tofmpi::CorrectionModel::load(path.toStdString()));
         cancelAll();
-        d_->model = std::move(model);
-        d_->path = path;
-        d_->description = QString::fromStdString(d_->model->description());
+        d_->models.erase(std::remove_if(d_->models.begin(), d_->models.end(),
+                                        [&](const Impl::Loaded& m) { return m.path == path; }),
+                         d_->models.end());
+        d_->models.push_back({path, QString::fromStdString(model->description()), std::move(model)});
+        Q_EMIT modelsChanged();
         return true;
     } catch (const std::exception& e) {
         if (error)
@@ -97,21 +108,53 @@ bool ModelRunner::load(const QString& path, QString* error, int threads)
 
 void ModelRunner::unload()
 {
+    if (d_->models.empty())
+        return;
     cancelAll();
-    d_->model.reset();
-    d_->path.clear();
-    d_->description.clear();
+    d_->models.pop_back();
+    Q_EMIT modelsChanged();
 }
 
-bool ModelRunner::hasModel() const { return bool(d_->model); }
-QString ModelRunner::modelPath() const { return d_->path; }
-QString ModelRunner::description() const { return d_->description; }
+bool ModelRunner::setActive(const QString& path)
+{
+    const auto it = std::find_if(d_->models.begin(), d_->models.end(),
+                                 [&](const Impl::Loaded& m) { return m.path == path; });
+    if (it == d_->models.end())
+        return false;
+    if (it + 1 != d_->models.end()) {
+        cancelAll();
+        std::rotate(it, it + 1, d_->models.end());
+        Q_EMIT modelsChanged();
+    }
+    return true;
+}
+
+QStringList ModelRunner::modelPaths() const
+{
+    QStringList paths;
+    for (const auto& m : d_->models)
+        paths << m.path;
+    return paths;
+}
+
+bool ModelRunner::hasModel() const { return d_->active() != nullptr; }
+QString ModelRunner::modelPath() const { return d_->active() ? d_->active()->path : QString(); }
+QString ModelRunner::description() const { return d_->active() ? d_->active()->description : QString(); }
+
+QString ModelRunner::descriptionOf(const QString& path) const
+{
+    for (const auto& m : d_->models)
+        if (m.path == path)
+            return m.description;
+    return {};
+}
 
 std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame)
 {
-    if (!d_->model || !frame)
+    const Impl::Loaded* active = d_->active();
+    if (!active || !frame)
         return 0;
-    Impl::Job job{0, frameIndex, std::move(frame), d_->model, d_->path};
+    Impl::Job job{0, frameIndex, std::move(frame), active->model, active->path};
     {
         std::lock_guard<std::mutex> lock(d_->mutex);
         job.id = d_->latest.fetch_add(1) + 1;
@@ -124,11 +167,23 @@ std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi:
 
 cv::Mat ModelRunner::correctNow(const tofmpi::Frame& frame)
 {
-    if (!d_->model)
+    if (!d_->active())
         throw tofmpi::Error(tofmpi::ErrorCode::Usage, "no correction model is loaded");
-    const auto model = d_->model;
+    const auto model = d_->active()->model;
     std::lock_guard<std::mutex> run(d_->runMutex);
     return tofmpi::correctDepth(*model, frame.depth, tofmpi::frameContext(frame));
+}
+
+std::function<cv::Mat(const tofmpi::Frame&)> ModelRunner::activeCorrector() const
+{
+    if (!d_->active())
+        return {};
+    std::shared_ptr<tofmpi::CorrectionModel> model = d_->active()->model;
+    Impl* impl = d_.get();
+    return [model, impl](const tofmpi::Frame& frame) {
+        std::lock_guard<std::mutex> run(impl->runMutex);
+        return tofmpi::correctDepth(*model, frame.depth, tofmpi::frameContext(frame));
+    };
 }
 
 void ModelRunner::cancelAll()

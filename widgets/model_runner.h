@@ -1,18 +1,23 @@
 #pragma once
 /// @file model_runner.h
-/// Runs a correction model (tofmpi::CorrectionModel: a tofmpi model file or TorchScript) on
-/// frames on a worker thread for the studio. The latest request wins: a waiting request is
-/// replaced, and the outcome of a run that a newer request made stale is dropped (a forward
-/// pass itself cannot be interrupted). libtorch stays out of this header.
+/// Runs correction models (tofmpi::CorrectionModel: tofmpi model files, training checkpoints or
+/// TorchScript) on frames on a worker thread for the studio. Several models can be loaded; one
+/// is active, and requests run it. The latest request wins: a waiting request is replaced, and
+/// cancelAll() or a newer request drops the outcome of the run in progress (a forward pass
+/// itself cannot be interrupted: the worker finishes it and throws the result away). The
+/// corrected cloud is built on the worker too. libtorch stays out of this header.
 
+#include "geometry/cloud.h"
 #include "io/frame.h"
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 #include <opencv2/core/mat.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 namespace tofmpi::gui {
@@ -22,6 +27,7 @@ struct ModelOutcome {
     int frameIndex = -1;
     QString modelPath;
     cv::Mat corrected; ///< CV_32FC1 mm (0 where the input was invalid); empty on error
+    std::shared_ptr<const tofmpi::PointCloud> cloud; ///< the corrected depth back-projected
     double ms = 0;     ///< inference time
     QString error;
 };
@@ -32,25 +38,40 @@ public:
     explicit ModelRunner(QObject* parent = nullptr);
     ~ModelRunner() override;
 
-    /// Loads a model (replacing the current one); false with the message (naming the file) in
-    /// *error when it cannot be loaded. `threads`: libtorch's CPU threads.
+    /// Loads a model and makes it the active one (a model of the same path is loaded again);
+    /// false with the message (naming the file) in *error when it cannot be loaded.
+    /// `threads`: libtorch's CPU threads.
     bool load(const QString& path, QString* error, int threads = 2);
+    /// Removes the active model; the most recently loaded other one becomes active.
     void unload();
     bool hasModel() const;
+    /// The loaded models' paths, in the order they were loaded.
+    QStringList modelPaths() const;
+    /// Makes a loaded model the active one (false when `path` is not loaded).
+    bool setActive(const QString& path);
+    /// The active model's path ("" when none).
     QString modelPath() const;
-    /// "resnet18 FPN (tofmpi model)", "TorchScript".
+    /// "resnet18 FPN (tofmpi model)", "TorchScript", of the active model or of `path`.
     QString description() const;
+    QString descriptionOf(const QString& path) const;
 
+    /// Runs the active model on `frame` (the frame's number `frameIndex`); returns the id.
     std::uint64_t request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame);
     /// Runs the model now on the calling thread (waits for a run in progress); throws
     /// tofmpi::Error. For batch work such as the histograms.
     cv::Mat correctNow(const tofmpi::Frame& frame);
+    /// A function that runs the active model (held by the function) on a frame, from any
+    /// thread, one forward pass at a time with the worker. For batch work on a thread of its own.
+    std::function<cv::Mat(const tofmpi::Frame&)> activeCorrector() const;
+    /// Drops the waiting request and the outcome of the run in progress.
     void cancelAll();
     bool busy() const { return busy_; }
 
 Q_SIGNALS:
     void finished(const tofmpi::gui::ModelOutcome& outcome);
     void busyChanged(bool busy);
+    /// The loaded models or the active one changed.
+    void modelsChanged();
 
 private:
     struct Impl;

@@ -281,11 +281,25 @@ CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
     bar->addWidget(showCombo_);
     bar->addWidget(colorCombo_);
     bar->addWidget(planesBox_);
+    besideBox_ = new QCheckBox(tr("Corrected beside"), this);
+    besideBox_->setToolTip(tr("The correction model's cloud in a second view with the same camera (B)"));
     bar->addWidget(reset);
+    bar->addWidget(besideBox_);
     bar->addStretch(1);
     layout->addLayout(bar);
-    view_ = new CloudView(this);
-    layout->addWidget(view_, 1);
+    auto* views = new QSplitter(Qt::Horizontal, this);
+    view_ = new CloudView(views);
+    corrected_ = new CloudView(views);
+    corrected_->shareCameraOf(view_);
+    corrected_->setAxesVisible(false);
+    corrected_->hide();
+    views->addWidget(view_);
+    views->addWidget(corrected_);
+    layout->addWidget(views, 1);
+    // Linked cameras: a render of one view that moved the shared camera renders the other.
+    connect(view_, &CloudView::rendered, this, [this] { followCamera(view_, corrected_); });
+    connect(corrected_, &CloudView::rendered, this, [this] { followCamera(corrected_, view_); });
+    connect(besideBox_, &QCheckBox::toggled, this, &CloudPanel::setCorrectedBeside);
 
     connect(showCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this,
             [this](int i) { view_->setShowMode(CloudView::Show(i)); });
@@ -296,5 +310,33 @@ CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
 }
 
 void CloudPanel::cycleShow() { showCombo_->setCurrentIndex((showCombo_->currentIndex() + 1) % 3); }
+
+void CloudPanel::followCamera(CloudView* from, CloudView* to)
+{
+    const auto pose = from->cameraPose();
+    if (pose == lastPose_)
+        return;
+    lastPose_ = pose;
+    if (to->isVisible())
+        to->update();
+}
+
+void CloudPanel::setCorrectedCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colourBy,
+                                   const DepthRange& range)
+{
+    corrected_->setCloud(cloud, colourBy, range);
+}
+
+void CloudPanel::clearCorrected() { corrected_->clear(); }
+
+void CloudPanel::setCorrectedBeside(bool on)
+{
+    if (besideBox_->isChecked() != on)
+        besideBox_->setChecked(on); // comes back here through toggled()
+    else
+        corrected_->setVisible(on);
+}
+
+bool CloudPanel::correctedBeside() const { return !corrected_->isHidden(); }
 
 } // namespace tofmpi::gui

@@ -82,21 +82,36 @@ private:
     bool hasResult_ = false;
 };
 
+/// The 3D half: the cloud view (raw, ground truth or both) and, beside it on demand, the
+/// correction model's cloud in a second view with the same camera (linked: turning, zooming or
+/// resetting one moves both).
 class CloudPanel : public QWidget {
     Q_OBJECT
 public:
     explicit CloudPanel(QWidget* parent = nullptr);
     CloudView* view() const { return view_; }
+    CloudView* correctedView() const { return corrected_; }
     QComboBox* showCombo() const { return showCombo_; }
     QComboBox* colorCombo() const { return colorCombo_; }
+    QCheckBox* besideBox() const { return besideBox_; }
     /// Cycles Raw -> Ground truth -> Both.
     void cycleShow();
+    /// The corrected cloud of the shown frame, coloured over the raw cloud's range.
+    void setCorrectedCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colourBy, const DepthRange& range);
+    void clearCorrected();
+    /// Shows the corrected view beside the main one.
+    void setCorrectedBeside(bool on);
+    bool correctedBeside() const;
 
 private:
+    void followCamera(CloudView* from, CloudView* to);
     CloudView* view_ = nullptr;
+    CloudView* corrected_ = nullptr;
     QComboBox* showCombo_ = nullptr;
     QComboBox* colorCombo_ = nullptr;
     QCheckBox* planesBox_ = nullptr;
+    QCheckBox* besideBox_ = nullptr;
+    std::array<double, 10> lastPose_{};
 };
 
 } // namespace tofmpi::gui

@@ -32,13 +32,14 @@ const char* const kUsage =
     "  review   list or set the frames' review statuses (the studio's project file)\n"
     "  train    train the FPN correction model with the paper's 3D loss\n"
     "  predict  correct frames with a model; corrected depth, timing, curvature gradient\n"
+    "  eval     a model on held-out synthetic frames or a dataset: floor RMS, histograms\n"
     "\n"
     "Options:\n"
     "  --help       show this help\n"
     "  --version    show the version\n"
     "\n";
 
-/// `tofmpi train|predict ...` runs `tofmpi-model train|predict ...` from the same folder (it
+/// `tofmpi train|predict|eval ...` runs `tofmpi-model train|predict|eval ...` from the same folder (it
 /// replaces this process: same arguments, streams and exit status).
 int runModelProgram(int argc, char** argv)
 {
@@ -110,7 +111,7 @@ int main(int argc, char** argv)
             return cli::runMetrics(sub);
         if (name == "review")
             return cli::runReview(sub);
-        if (name == "train" || name == "predict")
+        if (name == "train" || name == "predict" || name == "eval")
             return runModelProgram(argc, argv);
         std::cerr << "tofmpi: unknown command '" << name << "'\n\n" << kUsage;
         return int(ErrorCode::Usage);

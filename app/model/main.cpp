@@ -1,5 +1,5 @@
-// tofmpi-model: the commands that need libtorch (train, predict). `tofmpi train` and
-// `tofmpi predict` run this program, so that the other commands start without loading libtorch.
+// tofmpi-model: the commands that need libtorch (train, predict; eval in cmd_eval.cpp). `tofmpi train`,
+// `tofmpi predict` and `tofmpi eval` run this program, so that the other commands start without loading libtorch.
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -29,6 +29,8 @@
 
 namespace tofmpi::cli {
 
+int runEval(const std::vector<std::string>& argv); // cmd_eval.cpp
+
 namespace {
 
 void printBar(const TrainProgress& p)
@@ -55,7 +57,8 @@ int runTrain(const std::vector<std::string>& argv)
         .option("validation-every", "K", "every K-th frame is held out for validation (the reference: 3)", "3")
         .option("backbone", "resnet18|34|50|101", "ResNet depth of the bottom-up path", "resnet18")
         .option("epochs", "E", "epochs", "25")
-        .option("batch", "B", "batch size", "1")
+        .option("batch", "B", "batch size (on the CPU, 1 is ~4x slower a frame for frames up to ~400x300:\n"
+                              "libtorch's native kernel for small batch-1 convolutions)", "2")
         .option("lr", "RATE", "learning rate of the first epochs", "1e-4")
         .option("lr-step", "K", "lr x 0.1 every K epochs (0: constant)", "6")
         .option("weight-decay", "W", "Adam L2 weight decay", "4e-5")
@@ -216,11 +219,13 @@ int main(int argc, char** argv)
     std::vector<std::string> args(argv + 1, argv + argc);
     using namespace tofmpi;
     try {
-        if (args.empty() || (args[0] != "train" && args[0] != "predict")) {
-            std::cerr << "Usage: tofmpi-model train|predict [options] (also as 'tofmpi train|predict')\n";
+        if (args.empty() || (args[0] != "train" && args[0] != "predict" && args[0] != "eval")) {
+            std::cerr << "Usage: tofmpi-model train|predict|eval [options] (also as 'tofmpi train|predict|eval')\n";
             return int(ErrorCode::Usage);
         }
         const std::vector<std::string> sub(args.begin() + 1, args.end());
+        if (args[0] == "eval")
+            return cli::runEval(sub);
         return args[0] == "train" ? cli::runTrain(sub) : cli::runPredict(sub);
     } catch (const Error& e) {
         std::cerr << "\nerror: " << e.what() << "\n";

@@ -64,7 +64,8 @@ public:
     virtual ~Recording() = default;
     const RecordingInfo& info() const { return info_; }
     int frameCount() const { return info_.frames; }
-    /// Reads frame `index` (0-based). Throws Error(InvalidInput) for an index out of range or
+    /// Reads frame `index` (0-based); const and safe to call from several threads at once
+    /// (readers keep no mutable state: files are memory-mapped or opened per call). Throws Error(InvalidInput) for an index out of range or
     /// a frame whose content is inconsistent (the message names file, frame and offset).
     Frame readFrame(int index) const;
 

@@ -44,7 +44,37 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
 }
 
 namespace {
-/// The model of a tofmpi model file; std::nullopt when `path` is not one at all (no torch
+/// The model inside a training checkpoint (`tofmpi train` writes OUT.ckpt and OUT.epochN.ckpt),
+/// so that intermediate epochs can be evaluated and run like model files.
+LoadedModel loadCheckpointModel(const std::string& path, torch::serialize::InputArchive& archive,
+                                const std::string& metaText)
+{
+    const QJsonObject meta = QJsonDocument::fromJson(QByteArray::fromStdString(metaText)).object();
+    if (meta.value("format").toString() != QLatin1String("tofmpi-checkpoint"))
+        throwInputError(path, "its checkpoint metadata is not that of a tofmpi training checkpoint");
+    LoadedModel m;
+    m.info.fpn.backbone = meta.value("backbone").toInt(-1);
+    try {
+        m.info.fpn.validate();
+    } catch (const Error& e) {
+        throwInputError(path, std::string("the checkpoint names an unsupported backbone: ") + e.what());
+    }
+    m.info.training["dataset"] = meta.value("dataset");
+    m.info.training["checkpoint_epoch"] = meta.value("epochs_done");
+    m.model = Fpn(m.info.fpn);
+    try {
+        torch::serialize::InputArchive weights;
+        archive.read("model", weights);
+        m.model->load(weights);
+    } catch (const c10::Error& e) {
+        throwInputError(path, "the checkpoint's weights do not fit a resnet" + std::to_string(m.info.fpn.backbone) +
+                                  " FPN: " + e.what_without_backtrace());
+    }
+    m.model->eval();
+    return m;
+}
+
+/// The model of a tofmpi model file (or training checkpoint); std::nullopt when `path` is not one at all (no torch
 /// archive, or one without tofmpi metadata). A tofmpi model that does not load is an error.
 std::optional<LoadedModel> loadIfTofmpiModel(const std::string& path, std::string* notOurs)
 {
@@ -57,6 +87,8 @@ std::optional<LoadedModel> loadIfTofmpiModel(const std::string& path, std::strin
         return std::nullopt;
     }
     c10::IValue metaValue;
+    if (archive.try_read("tofmpi_checkpoint", metaValue) && metaValue.isString())
+        return loadCheckpointModel(path, archive, metaValue.toStringRef());
     if (!archive.try_read(kMetaKey, metaValue) || !metaValue.isString()) {
         *notOurs = "a torch archive without tofmpi metadata: not a tofmpi model file";
         return std::nullopt;
@@ -200,7 +232,12 @@ torch::Tensor CorrectionModel::forward(const torch::Tensor& x)
 
 std::string CorrectionModel::description() const
 {
-    return fpn_ ? "resnet" + std::to_string(info_.fpn.backbone) + " FPN (tofmpi model)" : "TorchScript";
+    if (!fpn_)
+        return "TorchScript";
+    const std::string kind = info_.training.contains("checkpoint_epoch")
+                                 ? "tofmpi checkpoint, epoch " + std::to_string(info_.training["checkpoint_epoch"].toInt())
+                                 : std::string("tofmpi model");
+    return "resnet" + std::to_string(info_.fpn.backbone) + " FPN (" + kind + ")";
 }
 
 } // namespace tofmpi

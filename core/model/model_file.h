@@ -31,7 +31,8 @@ struct LoadedModel {
     Fpn model{nullptr};
     ModelInfo info;
 };
-/// Reads a model file; throws Error(InvalidInput) naming the file and the problem.
+/// Reads a model file, or the model inside a training checkpoint (OUT.ckpt, OUT.epochN.ckpt);
+/// throws Error(InvalidInput) naming the file and the problem.
 LoadedModel loadModel(const std::string& path);
 
 /// Copies a PyTorch state dict into `model`: a `torch.save(model.state_dict())` file of the
@@ -49,7 +50,7 @@ public:
     /// [B, 3, H, W] normalized depth -> [B, 1, H, W] in (0, 1); any H, W (padded to a multiple
     /// of 32 and cropped back for TorchScript models too).
     torch::Tensor forward(const torch::Tensor& x);
-    /// "resnet18 FPN (tofmpi model)" or "TorchScript".
+    /// "resnet18 FPN (tofmpi model)", "resnet18 FPN (tofmpi checkpoint, epoch 5)" or "TorchScript".
     std::string description() const;
     bool isTorchScript() const { return script_ != nullptr; }
     const ModelInfo& info() const { return info_; }

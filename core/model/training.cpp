@@ -47,17 +47,15 @@ double learningRateAt(const TrainParams& p, int epoch)
     return p.lrStep > 0 ? p.lr * std::pow(0.1, epoch / p.lrStep) : p.lr;
 }
 
-Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t seed, int validationEvery,
-                             const std::function<void(int, int)>& progress)
+std::vector<SynthParams> syntheticScenes(int count, int width, int height, std::uint64_t seed)
 {
-    if (count < 2)
-        throwUsageError("--synthetic needs at least 2 frames (one to train on, one to validate)");
+    if (count < 1 || count > 10000000)
+        throwUsageError("the number of synthetic frames must be 1..10000000");
     if (width < 32 || height < 32 || width > 4096 || height > 4096)
         throwUsageError("synthetic frames must be 32..4096 pixels wide and high");
-    Dataset d;
+    std::vector<SynthParams> scenes;
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
-    int skipped = 0;
     for (int i = 0; i < count; ++i) {
         // A scene per frame: pitch 8-22 deg, MPI 20-70 mm, 0-3 boxes.
         SynthParams sp;
@@ -69,18 +67,38 @@ Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t see
         sp.pitchSweepDeg = 0;
         sp.mpiAmplitudeMm = 20 + 50 * uni(rng);
         sp.boxes = int(uni(rng) * 4) % 4;
+        scenes.push_back(sp);
+    }
+    return scenes;
+}
+
+GroundTruthParams syntheticGroundTruthParams(const SynthParams& scene, double pitchDeg)
+{
+    GroundTruthParams gp;
+    gp.looseThresholdM = 0.10;
+    gp.axis = axisFromPitch(pitchDeg); // the rig's pitch, as a curator sets it
+    gp.minInliers = std::max(50, scene.width * scene.height / 200);
+    return gp;
+}
+
+Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t seed, int validationEvery,
+                             const std::function<void(int, int)>& progress)
+{
+    if (count < 2)
+        throwUsageError("--synthetic needs at least 2 frames (one to train on, one to validate)");
+    const std::vector<SynthParams> scenes = syntheticScenes(count, width, height, seed);
+    Dataset d;
+    int skipped = 0;
+    for (int i = 0; i < count; ++i) {
+        const SynthParams& sp = scenes[std::size_t(i)];
         const SynthFrame sf = renderSynthFrame(sp, 0);
         Frame frame;
         frame.index = i;
         frame.depth = sf.depth;
         frame.camera = sp.camera();
         d.camera = frame.camera;
-        GroundTruthParams gp;
-        gp.looseThresholdM = 0.10;
-        gp.axis = axisFromPitch(sf.pitchDeg); // the rig's pitch, as a curator sets it
-        gp.minInliers = std::max(50, width * height / 200);
         try {
-            const GroundTruthResult gt = computeGroundTruth(frame, gp);
+            const GroundTruthResult gt = computeGroundTruth(frame, syntheticGroundTruthParams(sp, sf.pitchDeg));
             const NormalizedDepth n = normalizeDepth(frame.depth, frameContext(frame));
             Sample s{n.input, n.mask, normalizeLike(gt.depth, n.scaleMm), n.scaleMm, i};
             ((validationEvery > 0 && i % validationEvery == validationEvery - 1) ? d.validation : d.train)
@@ -105,51 +123,66 @@ Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t see
     return d;
 }
 
-Dataset loadReferenceDataset(const std::string& dirPath, const std::function<void(int, int)>& progress)
+std::vector<DatasetFiles> listReferenceSplit(const std::string& dirPath, const std::string& split)
 {
     const QDir dir(QString::fromStdString(dirPath));
     if (!dir.exists())
         throwInputError(dirPath, "no such dataset folder");
-    const std::string cameraFile = dir.filePath("camera.json").toStdString();
+    const QString part = QString::fromStdString(split);
+    const QDir in(dir.filePath(QStringLiteral("combined_ddd/%1").arg(part)));
+    const QDir gt(dir.filePath(QStringLiteral("depth_gt/%1").arg(part)));
+    if (!in.exists() || !gt.exists())
+        throwInputError(dirPath, "needs combined_ddd/" + split + " and depth_gt/" + split);
+    const QStringList names = in.entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+    const QStringList gtNames = gt.entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+    if (names != gtNames)
+        throwInputError(gt.absolutePath().toStdString(),
+                        "does not hold the same PNG names as " + in.absolutePath().toStdString() + " (" +
+                            std::to_string(gtNames.size()) + " vs " + std::to_string(names.size()) + " files)");
+    std::vector<DatasetFiles> files;
+    for (const QString& name : names)
+        files.push_back({in.filePath(name).toStdString(), gt.filePath(name).toStdString(), name.toStdString()});
+    return files;
+}
+
+CameraModel readDatasetCamera(const std::string& dirPath)
+{
+    const std::string cameraFile = QDir(QString::fromStdString(dirPath)).filePath("camera.json").toStdString();
     if (!QFileInfo::exists(QString::fromStdString(cameraFile)))
         throwInputError(cameraFile, "missing: the 3D loss needs the camera's intrinsics (a tofmpi camera.json, as "
                                     "'tofmpi export' and the studio's camera dialog write)");
+    return readCameraJson(cameraFile);
+}
+
+void readDatasetPair(const DatasetFiles& f, const CameraModel& camera, cv::Mat& depth, cv::Mat& groundTruth)
+{
+    const cv::Mat in = cv::imread(f.input, cv::IMREAD_UNCHANGED);
+    groundTruth = cv::imread(f.groundTruth, cv::IMREAD_UNCHANGED);
+    if (in.empty() || in.depth() != CV_16U)
+        throwInputError(f.input, "not a 16-bit PNG");
+    if (groundTruth.empty() || groundTruth.type() != CV_16UC1)
+        throwInputError(f.groundTruth, "not a 1-channel 16-bit PNG");
+    if (in.size() != groundTruth.size() || in.cols != camera.width || in.rows != camera.height)
+        throwInputError(f.input, "its size does not match its ground truth or camera.json (" +
+                                     std::to_string(camera.width) + "x" + std::to_string(camera.height) + ")");
+    if (in.channels() == 1)
+        depth = in;
+    else
+        cv::extractChannel(in, depth, 0);
+}
+
+Dataset loadReferenceDataset(const std::string& dirPath, const std::function<void(int, int)>& progress)
+{
     Dataset d;
-    d.camera = readCameraJson(cameraFile);
-    int total = 0, done = 0;
-    QStringList names[2];
-    const char* parts[2] = {"train", "test"};
+    d.camera = readDatasetCamera(dirPath);
+    const std::vector<DatasetFiles> splits[2] = {listReferenceSplit(dirPath, "train"), listReferenceSplit(dirPath, "test")};
+    const int total = int(splits[0].size() + splits[1].size());
+    int done = 0;
     for (int k = 0; k < 2; ++k) {
-        const QDir in(dir.filePath(QStringLiteral("combined_ddd/%1").arg(parts[k])));
-        const QDir gt(dir.filePath(QStringLiteral("depth_gt/%1").arg(parts[k])));
-        if (!in.exists() || !gt.exists())
-            throwInputError(dirPath, std::string("needs combined_ddd/") + parts[k] + " and depth_gt/" + parts[k]);
-        names[k] = in.entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
-        const QStringList gtNames = gt.entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
-        if (names[k] != gtNames)
-            throwInputError(gt.absolutePath().toStdString(),
-                            "does not hold the same PNG names as " + in.absolutePath().toStdString() + " (" +
-                                std::to_string(gtNames.size()) + " vs " + std::to_string(names[k].size()) + " files)");
-        total += int(names[k].size());
-    }
-    for (int k = 0; k < 2; ++k) {
-        for (const QString& name : names[k]) {
-            const std::string inFile = dir.filePath(QStringLiteral("combined_ddd/%1/%2").arg(parts[k], name)).toStdString();
-            const std::string gtFile = dir.filePath(QStringLiteral("depth_gt/%1/%2").arg(parts[k], name)).toStdString();
-            const cv::Mat in = cv::imread(inFile, cv::IMREAD_UNCHANGED), gt = cv::imread(gtFile, cv::IMREAD_UNCHANGED);
-            if (in.empty() || in.depth() != CV_16U)
-                throwInputError(inFile, "not a 16-bit PNG");
-            if (gt.empty() || gt.type() != CV_16UC1)
-                throwInputError(gtFile, "not a 1-channel 16-bit PNG");
-            if (in.size() != gt.size() || in.cols != d.camera.width || in.rows != d.camera.height)
-                throwInputError(inFile, "its size does not match its ground truth or camera.json (" +
-                                            std::to_string(d.camera.width) + "x" + std::to_string(d.camera.height) + ")");
-            cv::Mat depth;
-            if (in.channels() == 1)
-                depth = in;
-            else
-                cv::extractChannel(in, depth, 0);
-            const NormalizedDepth n = normalizeDepth(depth, inFile);
+        for (const DatasetFiles& f : splits[k]) {
+            cv::Mat depth, gt;
+            readDatasetPair(f, d.camera, depth, gt);
+            const NormalizedDepth n = normalizeDepth(depth, f.input);
             Sample s{n.input, n.mask, normalizeLike(gt, n.scaleMm), n.scaleMm, done};
             (k == 0 ? d.train : d.validation).push_back(std::move(s));
             if (progress)
@@ -184,8 +217,12 @@ double evaluate(Fpn& model, const std::vector<Sample>& samples, const RayTensors
     torch::NoGradGuard ng;
     model->eval();
     double sum = 0;
-    for (const Sample& s : samples)
-        sum += planarLoss(model->forward(s.input) * s.mask, s.target, rays, loss).item<double>();
+    for (const Sample& s : samples) {
+        // Two copies: the batch-1 forward would take libtorch's slow kernels (see inference.cpp);
+        // in eval mode the first copy's output is the batch-1 output.
+        const torch::Tensor y = model->forward(torch::cat({s.input, s.input}, 0)).slice(0, 0, 1);
+        sum += planarLoss(y * s.mask, s.target, rays, loss).item<double>();
+    }
     return sum / double(samples.size());
 }
 

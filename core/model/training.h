@@ -6,8 +6,10 @@
 /// shuffled batches, a validation split, checkpoints every N epochs, resumable. The target is
 /// the ground truth the tool makes (GT-supervised, as the paper describes).
 
+#include "groundtruth/params.h"
 #include "model/fpn.h"
 #include "model/loss.h"
+#include "synth/synth.h"
 
 #include <QJsonObject>
 
@@ -21,7 +23,7 @@ namespace tofmpi {
 struct TrainParams {
     int backbone = 18;
     int epochs = 25;
-    int batch = 1;
+    int batch = 2;             ///< batch 1 is ~4x slower a frame on the CPU (inference.cpp)
     double lr = 1e-4;
     int lrStep = 6;            ///< lr x 0.1 every lrStep epochs (0 = constant)
     double weightDecay = 4e-5; ///< Adam L2 (not AdamW)
@@ -49,6 +51,14 @@ struct Dataset {
     QJsonObject summary;  ///< source, frame counts, size... (stored with the model)
 };
 
+/// The scenes of `count` synthetic frames (one single-frame tofmpi synth recording each, pitch
+/// 8-22 deg, MPI 20-70 mm and 0-3 boxes drawn from `seed`). Another seed gives other scenes:
+/// that is how `tofmpi eval --synthetic` holds frames out of a training set.
+std::vector<SynthParams> syntheticScenes(int count, int width, int height, std::uint64_t seed);
+/// The engine parameters used on them: the rig's pitch as the floor axis (as a curator sets it),
+/// a 100 mm loose threshold and a minimum inlier count scaled to the frame size.
+GroundTruthParams syntheticGroundTruthParams(const SynthParams& scene, double pitchDeg);
+
 /// `count` synthetic frames (tofmpi synth scenes, varied pitch, MPI and layout per frame) with
 /// their ground truth from the engine, every `validationEvery`-th frame held out (the
 /// reference splits 2:1: every 3rd). Frames whose ground truth fails are skipped.
@@ -61,6 +71,19 @@ Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t see
 /// names, and `DIR/camera.json` (tofmpi's camera sidecar: the loss needs the intrinsics). "test"
 /// is the validation set. Throws Error(InvalidInput) naming the file or folder at fault.
 Dataset loadReferenceDataset(const std::string& dir, const std::function<void(int done, int total)>& progress = {});
+
+/// One input / ground-truth pair of a reference-layout dataset (`name` is the PNG's name).
+struct DatasetFiles {
+    std::string input, groundTruth, name;
+};
+/// The pairs of one split ("train" or "test"), sorted by name; throws Error(InvalidInput) when
+/// a folder is missing or the two folders do not hold the same names.
+std::vector<DatasetFiles> listReferenceSplit(const std::string& dir, const std::string& split);
+/// DIR/camera.json; throws Error(InvalidInput) naming it when missing or invalid.
+CameraModel readDatasetCamera(const std::string& dir);
+/// Reads a pair: the depth (channel 0 of the input, CV_16UC1 mm) and the ground truth, checked
+/// against each other and the camera's size; throws Error(InvalidInput) naming the file.
+void readDatasetPair(const DatasetFiles& files, const CameraModel& camera, cv::Mat& depth, cv::Mat& groundTruth);
 
 struct EpochStats {
     int epoch = 0;

@@ -314,6 +314,29 @@ private Q_SLOTS:
         const cv::Mat png = cv::imread(dir_.filePath("pred/frame_000001_corrected.png").toStdString(), cv::IMREAD_UNCHANGED);
         QCOMPARE(png.type(), CV_16UC1);
         QCOMPARE(png.cols, 64);
+        // Eval on held-out synthetic frames: the report, the per-frame CSV and the histograms.
+        const QString evalDir = dir_.filePath("eval");
+        r = runCli({"eval", "--model", model, "--synthetic", "3", "--size", "64x64", "--seed", "9", "--out", evalDir,
+                    "--json", "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject report = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(report["frames_total"].toInt(), 3);
+        QVERIFY(report["mean_raw_rms_mm"].toDouble() > 0 && report["mean_corrected_rms_mm"].toDouble() > 0);
+        QCOMPARE(report["overlaps_training"].toBool(), false);
+        QCOMPARE(report["raw_curvature_gradient"].toObject()["n"].toInt() +
+                     report["corrected_curvature_gradient"].toObject()["n"].toInt() > 0, true);
+        for (const char* f : {"eval.csv", "eval.json", "cg_histogram.csv", "cg_histogram.svg", "cg_histogram.png"})
+            QVERIFY2(QFileInfo(evalDir + "/" + f).size() > 0, f);
+        QCOMPARE(QString::fromUtf8(test::readBytes((evalDir + "/eval.csv").toStdString())).count('\n'), 4);
+        // The training frames themselves are flagged; a checkpoint evaluates like a model.
+        r = runCli({"eval", "--model", model + ".epoch1.ckpt", "--synthetic", "2", "--size", "64x64", "--seed", "1"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("training frames") && r.out.contains("checkpoint, epoch 1"), qPrintable(r.err + r.out));
+        r = runCli({"eval", "--model", model, "--dataset", dir_.filePath("no-dataset")});
+        QCOMPARE(r.code, 3);
+        QVERIFY(r.err.contains("no-dataset"));
+        r = runCli({"eval", "--model", model});
+        QCOMPARE(r.code, 2);
         // Bad input.
         r = runCli({"predict", rec, "--model", rec, "--out", dir_.filePath("p2")});
         QCOMPARE(r.code, 3);

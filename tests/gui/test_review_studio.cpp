@@ -20,6 +20,7 @@
 #include "model/fpn.h"
 #include "model/model_file.h"
 #include "histogram_dialog.h"
+#include "model_bar.h"
 #include "model_runner.h"
 #include "review/project.h"
 #include "synth/synth.h"
@@ -33,7 +34,9 @@
 #include <QInputDialog>
 #include <QSettings>
 #include <QTextBrowser>
+#include <QProgressBar>
 #include <QTimer>
+#include <QToolButton>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QSignalSpy>
@@ -44,6 +47,11 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <opencv2/core.hpp>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include <algorithm>
 #include <vector>
@@ -621,6 +629,57 @@ void TestReviewStudio::correctionModelInTheStudio()
     QTest::keyClick(&w, Qt::Key_Left);
     QVERIFY(QTest::qWaitFor([&] { return corrected.count() >= 3; }, 5000));
     QCOMPARE(corrected.last().at(1).toDouble(), 0.0); // from the cache
+    const cv::Mat firstModelFrame0 = w.corrected().clone();
+
+    // The corrected cloud beside the main view, with the same camera.
+    tofmpi::gui::CloudPanel* panel = w.cloudPanel();
+    panel->setCorrectedBeside(true);
+    QVERIFY(panel->correctedBeside());
+    QVERIFY(QTest::qWaitFor([&] { return panel->correctedView()->pointCount() > 100000; }, 5000));
+    QSignalSpy followerRendered(panel->correctedView(), &CloudView::rendered);
+    w.cloudView()->renderer()->GetActiveCamera()->Azimuth(25.0);
+    w.cloudView()->update();
+    QVERIFY(QTest::qWaitFor([&] { return followerRendered.count() >= 1; }, 5000));
+    QCOMPARE(panel->correctedView()->cameraPose(), w.cloudView()->cameraPose());
+    QVERIFY(panel->correctedView()->followsCamera());
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(&w), QStringLiteral("studio_model_cloud_beside.png"));
+    // Turning the corrected view turns the main one too.
+    QSignalSpy leaderRendered(w.cloudView(), &CloudView::rendered);
+    panel->correctedView()->renderer()->GetActiveCamera()->Elevation(10.0);
+    panel->correctedView()->update();
+    QVERIFY(QTest::qWaitFor([&] { return leaderRendered.count() >= 1; }, 5000));
+
+    // A second model: it becomes the active one and runs on the shown frame; switching back
+    // shows the first model's cached result.
+    torch::manual_seed(4);
+    tofmpi::Fpn other(tofmpi::FpnConfig{18});
+    const QString otherPath = tmp_.filePath(QStringLiteral("r18-other.model"));
+    tofmpi::saveModel(otherPath.toStdString(), other, tofmpi::ModelInfo{});
+    const int before = int(corrected.count());
+    QVERIFY2(w.loadModel(otherPath, &error), qPrintable(error));
+    QVERIFY(QTest::qWaitFor([&] { return corrected.count() > before; }, 60000));
+    QCOMPARE(w.modelRunner()->modelPaths(), QStringList({modelPath, otherPath}));
+    QCOMPARE(w.modelRunner()->modelPath(), otherPath);
+    QCOMPARE(w.modelBar()->modelCombo()->count(), 2);
+    QVERIFY(cv::norm(w.corrected(), firstModelFrame0, cv::NORM_INF) > 1.0);
+    QVERIFY(w.modelRunner()->setActive(modelPath));
+    Q_EMIT w.modelBar()->activeModelChanged();
+    QCOMPARE(corrected.last().at(1).toDouble(), 0.0); // cached per frame and model
+    QCOMPARE(cv::norm(w.corrected(), firstModelFrame0, cv::NORM_INF), 0.0);
+    // Cancel: the run started by stepping is dropped.
+    QVERIFY(w.modelRunner()->setActive(otherPath));
+    Q_EMIT w.modelBar()->activeModelChanged();
+    const int beforeCancel = int(corrected.count());
+    QTest::keyClick(&w, Qt::Key_Right);
+    QVERIFY(w.modelRunner()->busy());
+    QVERIFY(w.modelBar()->cancelButton()->isEnabled() && w.modelBar()->busyBar()->isVisible());
+    w.modelBar()->cancelButton()->click();
+    QVERIFY(!w.modelRunner()->busy());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.modelBar()->busyBar()->isVisible(), 1000);
+    QTest::qWait(2500); // longer than a forward pass
+    QCOMPARE(int(corrected.count()), beforeCancel);
+    QVERIFY(w.corrected().empty());
+    QTest::keyClick(&w, Qt::Key_Left);
 
     // Curvature-gradient histograms of raw, ground truth and corrected over the frames.
     tofmpi::gui::HistogramDialog hist(*w.recording(), w.project(), w.modelRunner(), &w);
@@ -640,7 +699,7 @@ void TestReviewStudio::correctionModelInTheStudio()
     const QString table = QString::fromUtf8(tofmpi::test::readBytes(csv.toStdString()));
     QVERIFY2(table.startsWith(QStringLiteral("bin_lo,bin_hi,raw,ground_truth,corrected\n")) && table.contains(QStringLiteral("\nmean,")),
              qPrintable(table));
-    QCOMPARE(table.count(QLatin1Char('\n')), 1 + 10 + 3);
+    QCOMPARE(table.count(QLatin1Char('\n')), 1 + 10 + 4); // bins, n, outside, mean, std
     tofmpi::test::saveScreenshot(hist.grab().toImage(), QStringLiteral("studio_histograms.png"));
     // Accepted frames only: none accepted yet.
     hist.setFrames(tofmpi::gui::HistogramDialog::Frames::Accepted);

@@ -5,9 +5,16 @@
 #include "geometry/cloud.h"
 #include "io/recording.h"
 #include "metrics/curvature.h"
+#include "metrics/histogram_plot.h"
 #include "support/test_support.h"
 
 #include <Eigen/Geometry>
+
+#include <QTemporaryDir>
+#include <QXmlStreamReader>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <random>
 
@@ -185,6 +192,50 @@ private Q_SLOTS:
         QCOMPARE(int(histogram({0.5}, 4).counts[2]), 1);
         QVERIFY_THROWS_EXCEPTION(Error, histogram({0.5}, 0));
         QVERIFY_THROWS_EXCEPTION(Error, histogram({0.5}, 10, 1, 1));
+    }
+
+    void histogramFiles()
+    {
+        QTemporaryDir tmp;
+        const std::vector<HistogramSeries> series = {
+            {"raw", histogram({0.42, 0.45, 0.61}, 10), seriesColor(0)},
+            {"corrected & <gt>", histogram({0.5, 0.52, 0.55}, 10), seriesColor(2)}};
+        const std::string csv = tmp.filePath("h.csv").toStdString(), svg = tmp.filePath("h.svg").toStdString(),
+                          png = tmp.filePath("h.png").toStdString();
+        writeHistogramCsv(csv, series);
+        const QStringList lines = QString::fromUtf8(test::readBytes(csv)).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 1 + 10 + 4);
+        QCOMPARE(lines[0], QString("bin_lo,bin_hi,raw,corrected & <gt>"));
+        QCOMPARE(lines[5], QString("0.4000,0.5000,2,0"));
+        QCOMPARE(lines[6], QString("0.5000,0.6000,0,3"));
+        QCOMPARE(lines[11], QString("n,,3,3"));
+        writeHistogramSvg(svg, "title", series);
+        QXmlStreamReader xml(test::readBytes(svg));
+        int rects = 0;
+        QStringList texts;
+        while (!xml.atEnd()) {
+            if (xml.readNext() == QXmlStreamReader::StartElement) {
+                rects += xml.name() == QLatin1String("rect");
+                if (xml.name() == QLatin1String("text"))
+                    texts << xml.readElementText();
+            }
+        }
+        QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+        QCOMPARE(rects, 1 + 3 + 2); // background, the 3 non-empty bars, legend swatches
+        QVERIFY(texts.contains("title"));
+        QVERIFY(texts.filter("corrected & <gt>:  n 3,  mean 0.523").size() == 1);
+        writeHistogramPng(png, "title", series, 640, 400);
+        const cv::Mat img = cv::imread(png, cv::IMREAD_COLOR);
+        QCOMPARE(img.cols, 640);
+        QCOMPARE(img.rows, 400);
+        // Some pixels have the corrected series' colour (orange: B 30, G 120, R 230).
+        cv::Mat orange;
+        cv::inRange(img, cv::Scalar(30, 120, 230), cv::Scalar(30, 120, 230), orange);
+        QVERIFY(cv::countNonZero(orange) > 1000);
+        // Series with other bins, and an unwritable file, are errors.
+        const std::vector<HistogramSeries> mixed = {series[0], {"x", histogram({0.5}, 5), seriesColor(1)}};
+        QVERIFY_THROWS_EXCEPTION(Error, writeHistogramCsv(csv, mixed));
+        QVERIFY_THROWS_EXCEPTION(Error, writeHistogramPng(tmp.filePath("no/such/dir/h.png").toStdString(), "t", series));
     }
 };
 

@@ -5,6 +5,7 @@
 
 #include "model/fpn.h"
 #include "model/inference.h"
+#include "model/evaluate.h"
 #include "model/loss.h"
 #include "model/model_file.h"
 #include "model/training.h"
@@ -32,17 +33,6 @@ using tofmpi::test::errorOf;
 
 namespace {
 
-/// Rays of a small pinhole camera.
-RayTensors smallRays(int w, int h)
-{
-    CameraModel cam;
-    cam.width = w;
-    cam.height = h;
-    cam.K.fx = cam.K.fy = 50;
-    cam.K.cx = (w - 1) / 2.0;
-    cam.K.cy = (h - 1) / 2.0;
-    return RayTensors::from(*rayTableFor(cam));
-}
 
 } // namespace
 
@@ -223,6 +213,98 @@ private Q_SLOTS:
         QCOMPARE(cv::norm(a, b, cv::NORM_INF), 0.0);
         QCOMPARE(a.at<float>(3, 5), 0.f);
         QVERIFY(a.at<float>(10, 10) > 0 && a.at<float>(10, 10) < 1500.f);
+    }
+
+    void smallFramesTakeTheFastPathWithTheSameOutput()
+    {
+        // correctDepth runs a 64x48 frame as a batch of two copies (see inference.cpp); the
+        // result must be the batch-1 forward's.
+        Fpn model(FpnConfig{18});
+        model->eval();
+        cv::Mat depth(48, 64, CV_32FC1);
+        cv::randu(depth, 500, 4000);
+        depth.at<float>(7, 9) = 0;
+        const cv::Mat fast = correctDepth(model, depth, "test");
+        const NormalizedDepth n = normalizeDepth(depth, "test");
+        torch::NoGradGuard ng;
+        const torch::Tensor direct = (model->forward(n.input) * n.mask * n.scaleMm).contiguous();
+        const cv::Mat slow(48, 64, CV_32FC1, direct.data_ptr<float>());
+        QVERIFY2(cv::norm(fast, slow, cv::NORM_INF) < 1e-3, "batch-of-two output differs from batch 1");
+        QCOMPARE(fast.at<float>(7, 9), 0.f);
+    }
+
+    void evaluationMatchesAnIndependentCount()
+    {
+        Fpn fpn(FpnConfig{18});
+        const std::string path = tmp_.filePath("eval.tofmpi-model").toStdString();
+        ModelInfo info;
+        info.fpn.backbone = 18;
+        saveModel(path, fpn, info);
+        CorrectionModel model = CorrectionModel::load(path);
+        EvalParams p;
+        p.synthetic = 3;
+        p.width = 96;
+        p.height = 72;
+        p.seed = 77;
+        const EvaluationReport r = evaluateModel(model, p);
+        QCOMPARE(int(r.frames.size()), 3);
+        QCOMPARE(r.failed, 0);
+        // Frame 1 recomputed here: the floor's RMS against the exact geometry, raw and corrected.
+        const SynthParams scene = syntheticScenes(3, 96, 72, 77)[1];
+        const SynthFrame sf = renderSynthFrame(scene, 0);
+        const cv::Mat corrected = correctDepth(model, sf.depth, "frame 1");
+        cv::Mat raw, truth = sf.trueDepthF;
+        sf.depth.convertTo(raw, CV_32FC1);
+        const cv::Mat floor = (sf.labels == LabelFloor) & (raw > 0) & (truth > 0);
+        cv::Mat dr, dc;
+        cv::subtract(raw, truth, dr);
+        cv::subtract(corrected, truth, dc);
+        const int n = cv::countNonZero(floor);
+        const double rawRms = cv::norm(dr, cv::NORM_L2, floor) / std::sqrt(double(n));
+        const double corRms = cv::norm(dc, cv::NORM_L2, floor) / std::sqrt(double(n));
+        const FrameEvaluation& e = r.frames[1];
+        QCOMPARE(int(e.pixels), n);
+        QVERIFY2(std::abs(e.rawRmsMm - rawRms) < 1e-3, qPrintable(QString("%1 vs %2").arg(e.rawRmsMm).arg(rawRms)));
+        QVERIFY(std::abs(e.correctedRmsMm - corRms) < 1e-3);
+        // An untrained model is far worse than raw; the ground truth is better than raw.
+        QVERIFY(e.correctedRmsMm > e.rawRmsMm);
+        QVERIFY(r.meanGroundTruthRmsMm < r.meanRawRmsMm);
+        QVERIFY(r.reduction < 0);
+        double sum = 0;
+        for (const auto& f : r.frames)
+            sum += f.rawRmsMm;
+        QVERIFY(std::abs(r.meanRawRmsMm - sum / 3) < 1e-9);
+        QCOMPARE(int(r.rawCg.n + r.correctedCg.n), 6);
+        // A dataset needs its test split; the frames come from one source only.
+        EvalParams both = p;
+        both.dataset = tmp_.path().toStdString();
+        QVERIFY(errorOf([&] { evaluateModel(model, both); }).find("one of the two") != std::string::npos);
+        EvalParams none;
+        none.dataset = tmp_.filePath("no-such-dataset").toStdString();
+        QVERIFY(errorOf([&] { evaluateModel(model, none); }).find("no-such-dataset") != std::string::npos);
+    }
+
+    void checkpointsLoadAsModels()
+    {
+        Dataset d = makeSyntheticDataset(3, 64, 48, 5);
+        TrainParams tp;
+        tp.epochs = 1;
+        tp.batch = 2;
+        tp.checkpointEvery = 0;
+        const std::string out = tmp_.filePath("ck.tofmpi-model").toStdString();
+        trainModel(d, tp, out);
+        CorrectionModel m = CorrectionModel::load(out), c = CorrectionModel::load(out + ".ckpt");
+        QVERIFY2(c.description().find("checkpoint, epoch 1") != std::string::npos, c.description().c_str());
+        QCOMPARE(c.info().fpn.backbone, 18);
+        cv::Mat depth(48, 64, CV_32FC1, cv::Scalar(2000));
+        QCOMPARE(cv::norm(correctDepth(m, depth, "t"), correctDepth(c, depth, "t"), cv::NORM_INF), 0.0);
+        // A checkpoint whose metadata is not a checkpoint's is reported, naming the file.
+        torch::serialize::OutputArchive bad;
+        bad.write("tofmpi_checkpoint", c10::IValue(std::string(R"({"format":"other"})")));
+        const std::string badPath = tmp_.filePath("bad.ckpt").toStdString();
+        bad.save_to(badPath);
+        const std::string e = errorOf([&] { CorrectionModel::load(badPath); });
+        QVERIFY2(e.find("bad.ckpt") != std::string::npos && e.find("checkpoint") != std::string::npos, e.c_str());
     }
 
     void badModelFilesAreReported()

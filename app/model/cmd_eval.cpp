@@ -1,0 +1,154 @@
+// tofmpi eval: a correction model on held-out synthetic frames (against the exact geometry) or
+// on a dataset's test split (against its ground truth); per-frame CSV and JSON, histograms.
+
+#include "cli/args.h"
+#include "cli/commands.h"
+
+#include "common/error.h"
+#include "common/files.h"
+#include "metrics/histogram_plot.h"
+#include "model/evaluate.h"
+#include "model/model_file.h"
+
+#include <QDir>
+#include <QJsonDocument>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace tofmpi::cli {
+
+namespace {
+
+std::string csvNumber(double v)
+{
+    if (!std::isfinite(v))
+        return {};
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", v);
+    return buf;
+}
+
+std::string csvText(const std::string& s)
+{
+    std::string out = "\"";
+    for (char c : s)
+        out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+
+void writeFramesCsv(const std::string& path, const EvaluationReport& r)
+{
+    std::ostringstream out;
+    out << "index,name,pixels,raw_rms_mm,ground_truth_rms_mm,corrected_rms_mm,raw_all_rms_mm,corrected_all_rms_mm,"
+           "raw_cg,ground_truth_cg,corrected_cg,inference_ms,error\n";
+    for (const FrameEvaluation& e : r.frames)
+        out << e.index << ',' << csvText(e.name) << ',' << e.pixels << ',' << csvNumber(e.rawRmsMm) << ','
+            << csvNumber(e.groundTruthRmsMm) << ',' << csvNumber(e.correctedRmsMm) << ',' << csvNumber(e.rawAllRmsMm)
+            << ',' << csvNumber(e.correctedAllRmsMm) << ',' << csvNumber(e.rawCg) << ','
+            << csvNumber(e.groundTruthCg) << ',' << csvNumber(e.correctedCg) << ',' << csvNumber(e.inferenceMs)
+            << ',' << (e.error.empty() ? std::string() : csvText(e.error)) << '\n';
+    const std::string s = out.str();
+    writeFileAtomically(path, QByteArray(s.data(), qsizetype(s.size())));
+}
+
+/// Warns when synthetic evaluation frames are the model's own training frames.
+bool overlapsTraining(const CorrectionModel& m, const EvalParams& p)
+{
+    const QJsonObject data = m.info().training.value("dataset").toObject();
+    return p.synthetic > 0 && data.value("source").toString() == "synthetic" &&
+           data.value("seed").toString() == QString::number(p.seed) && data.value("width").toInt() == p.width &&
+           data.value("height").toInt() == p.height;
+}
+
+} // namespace
+
+int runEval(const std::vector<std::string>& argv)
+{
+    Args a("tofmpi eval",
+           "Evaluates a correction model on frames it was not trained on. With --synthetic N it renders\n"
+           "N synthetic frames from --seed (another seed than the training's) and measures the floor's\n"
+           "RMS error against the exact geometry for the raw depth, the engine's ground truth and the\n"
+           "correction. With --dataset DIR it uses the test split of a reference-layout dataset and\n"
+           "measures raw and corrected against the ground truth. Both report the curvature gradient\n"
+           "of raw, ground truth and corrected, with histograms.");
+    a.option("model", "MODEL", "a model written by 'tofmpi train', or a TorchScript file")
+        .option("synthetic", "N", "evaluate on N synthetic frames")
+        .option("size", "WxH", "size of the synthetic frames", "320x240")
+        .option("seed", "S", "seed of the synthetic scenes (the training's default is 1)", "1000")
+        .option("dataset", "DIR", "evaluate on DIR/combined_ddd/test against DIR/depth_gt/test")
+        .option("bins", "N", "histogram bins over [0, 1]", "10")
+        .option("threads", "N", "CPU threads", "2")
+        .option("out", "DIR", "write eval.csv, eval.json and cg_histogram.{csv,svg,png} there")
+        .flag("json", "print the report as JSON")
+        .flag("quiet", "no progress");
+    a.epilog(exitCodesHelp());
+    if (!a.parse(argv))
+        return 0;
+    if (!a.has("model"))
+        throwUsageError("tofmpi eval: --model MODEL is required");
+    EvalParams p;
+    if (a.has("synthetic"))
+        p.synthetic = int(a.integer("synthetic", 1, 1000000));
+    if (a.has("dataset"))
+        p.dataset = a.str("dataset");
+    if (std::sscanf(a.str("size").c_str(), "%dx%d", &p.width, &p.height) != 2)
+        throwUsageError("--size must be WxH, e.g. 320x240");
+    p.seed = std::uint64_t(a.integer("seed", 0, (1ll << 62)));
+    p.bins = int(a.integer("bins", 1, 1000));
+    p.validate();
+    const std::string outDir = a.has("out") ? a.str("out") : std::string();
+    if (!outDir.empty())
+        ensureDirectory(outDir);
+    torch::set_num_threads(int(a.integer("threads", 1, 256)));
+    CorrectionModel model = CorrectionModel::load(a.str("model"));
+    const bool overlap = overlapsTraining(model, p);
+    if (overlap)
+        std::cerr << "warning: seed " << p.seed << " and this size are the model's training frames; pass another "
+                  << "--seed to hold frames out\n";
+    const bool quiet = a.has("quiet");
+    const EvaluationReport r = evaluateModel(model, p, [quiet](int done, int total) {
+        if (!quiet)
+            std::fprintf(stderr, "\revaluating %d/%d", done, total);
+    });
+    if (!quiet)
+        std::fprintf(stderr, "\n");
+    for (const FrameEvaluation& e : r.frames)
+        if (!e.error.empty())
+            std::cerr << "error: frame " << e.index << ": " << e.error << "\n";
+    QJsonObject json = r.toJson();
+    json["overlaps_training"] = overlap;
+    const std::vector<HistogramSeries> series = {{"raw", r.rawCg, seriesColor(0)},
+                                                 {"ground truth", r.groundTruthCg, seriesColor(1)},
+                                                 {"corrected", r.correctedCg, seriesColor(2)}};
+    if (!outDir.empty()) {
+        const QDir dir(QString::fromStdString(outDir));
+        const auto file = [&dir](const char* name) { return dir.filePath(QString::fromLatin1(name)).toStdString(); };
+        writeFramesCsv(file("eval.csv"), r);
+        writeFileAtomically(file("eval.json"), QJsonDocument(json).toJson(QJsonDocument::Indented));
+        writeHistogramCsv(file("cg_histogram.csv"), series);
+        const std::string title = "Curvature gradient: " + r.source;
+        writeHistogramSvg(file("cg_histogram.svg"), title, series);
+        writeHistogramPng(file("cg_histogram.png"), title, series);
+    }
+    if (a.has("json")) {
+        std::cout << QJsonDocument(json).toJson(QJsonDocument::Indented).constData();
+    } else {
+        std::printf("%s, model %s\n", r.source.c_str(), r.model.c_str());
+        std::printf("RMS against the %s, mean over %d frames:\n", r.reference.c_str(),
+                    int(r.frames.size()) - r.failed);
+        std::printf("  raw          %8.3f mm\n", r.meanRawRmsMm);
+        if (std::isfinite(r.meanGroundTruthRmsMm))
+            std::printf("  ground truth %8.3f mm\n", r.meanGroundTruthRmsMm);
+        std::printf("  corrected    %8.3f mm  (%+.1f %% vs raw)\n", r.meanCorrectedRmsMm, -100.0 * r.reduction);
+        std::printf("curvature gradient mean (std): raw %.4f (%.4f), ground truth %.4f (%.4f), corrected %.4f (%.4f)\n",
+                    r.rawCg.mean, r.rawCg.stddev, r.groundTruthCg.mean, r.groundTruthCg.stddev, r.correctedCg.mean,
+                    r.correctedCg.stddev);
+        std::printf("inference %.1f ms a frame; %d frame(s) failed\n", r.meanInferenceMs, r.failed);
+    }
+    return r.failed ? int(ErrorCode::InvalidInput) : 0;
+}
+
+} // namespace tofmpi::cli

@@ -1,0 +1,241 @@
+#include "model/evaluate.h"
+
+#include "common/error.h"
+#include "geometry/camera.h"
+#include "groundtruth/groundtruth.h"
+#include "io/frame.h"
+#include "model/inference.h"
+#include "model/model_file.h"
+#include "model/training.h"
+#include "synth/synth.h"
+
+#include <QJsonArray>
+
+#include <chrono>
+#include <cmath>
+
+namespace tofmpi {
+
+void EvalParams::validate() const
+{
+    if (synthetic < 0 || synthetic > 1000000)
+        throwUsageError("the number of synthetic frames must be 1..1000000");
+    if ((synthetic > 0) == !dataset.empty())
+        throwUsageError("evaluate on --synthetic N frames or on a --dataset DIR, one of the two");
+    if (bins < 1 || bins > 1000)
+        throwUsageError("--bins must be 1..1000");
+    if (synthetic > 0 && (width < 32 || height < 32 || width > 4096 || height > 4096))
+        throwUsageError("synthetic frames must be 32..4096 pixels wide and high");
+    curvature.validate();
+}
+
+namespace {
+
+struct Rms {
+    double sum = 0;
+    std::size_t n = 0;
+    void add(double d) { sum += d * d, ++n; }
+    double value() const { return n ? std::sqrt(sum / double(n)) : FrameEvaluation::kNone; }
+};
+
+float at(const cv::Mat& m, int v, int u)
+{
+    return m.type() == CV_32FC1 ? m.at<float>(v, u) : float(m.at<std::uint16_t>(v, u));
+}
+
+double cgOf(const cv::Mat& depth, const CameraModel& camera, const CurvatureParams& p, const std::string& context)
+{
+    try {
+        return curvatureGradient(depth, camera, p, context).curvatureGradient;
+    } catch (const Error&) {
+        return FrameEvaluation::kNone; // no plane: left out of the histogram
+    }
+}
+
+template <typename Fn>
+double timed(Fn&& fn)
+{
+    const auto t = std::chrono::steady_clock::now();
+    fn();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+FrameEvaluation evaluateSynthetic(CorrectionModel& model, const SynthParams& scene, int index,
+                                  const CurvatureParams& cp)
+{
+    FrameEvaluation e;
+    e.index = index;
+    e.name = "synthetic " + std::to_string(index);
+    const SynthFrame sf = renderSynthFrame(scene, 0);
+    Frame frame;
+    frame.index = index;
+    frame.depth = sf.depth;
+    frame.camera = scene.camera();
+    const std::string context = "synthetic frame " + std::to_string(index);
+    const GroundTruthResult gt = computeGroundTruth(frame, syntheticGroundTruthParams(scene, sf.pitchDeg));
+    cv::Mat corrected;
+    e.inferenceMs = timed([&] { corrected = correctDepth(model, frame.depth, context); });
+    Rms raw, truth, cor;
+    for (int v = 0; v < frame.depth.rows; ++v)
+        for (int u = 0; u < frame.depth.cols; ++u) {
+            const double t = sf.trueDepthF.at<float>(v, u), r = at(frame.depth, v, u);
+            const double g = at(gt.depth, v, u), c = corrected.at<float>(v, u);
+            if (sf.labels.at<std::uint16_t>(v, u) != LabelFloor || !(t > 0) || !(r > 0) || !(g > 0) || !(c > 0))
+                continue;
+            raw.add(r - t), truth.add(g - t), cor.add(c - t);
+        }
+    if (raw.n == 0)
+        throwInputError(context, "has no valid floor pixel");
+    e.pixels = raw.n;
+    e.rawRmsMm = raw.value(), e.groundTruthRmsMm = truth.value(), e.correctedRmsMm = cor.value();
+    e.rawCg = cgOf(frame.depth, frame.camera, cp, context + " raw");
+    e.groundTruthCg = cgOf(gt.depth, frame.camera, cp, context + " ground truth");
+    e.correctedCg = cgOf(corrected, frame.camera, cp, context + " corrected");
+    return e;
+}
+
+FrameEvaluation evaluatePair(CorrectionModel& model, const DatasetFiles& files, const CameraModel& camera, int index,
+                             const CurvatureParams& cp)
+{
+    FrameEvaluation e;
+    e.index = index;
+    e.name = files.name;
+    cv::Mat depth, gt, corrected;
+    readDatasetPair(files, camera, depth, gt);
+    e.inferenceMs = timed([&] { corrected = correctDepth(model, depth, files.input); });
+    Rms changedRaw, changedCor, allRaw, allCor;
+    for (int v = 0; v < depth.rows; ++v)
+        for (int u = 0; u < depth.cols; ++u) {
+            const double r = depth.at<std::uint16_t>(v, u), g = gt.at<std::uint16_t>(v, u),
+                         c = corrected.at<float>(v, u);
+            if (!(r > 0) || !(g > 0))
+                continue;
+            allRaw.add(r - g), allCor.add(c - g);
+            if (r != g)
+                changedRaw.add(r - g), changedCor.add(c - g);
+        }
+    if (allRaw.n == 0)
+        throwInputError(files.input, "has no pixel valid in both the depth and the ground truth");
+    e.pixels = changedRaw.n;
+    e.rawRmsMm = changedRaw.value(), e.correctedRmsMm = changedCor.value();
+    e.rawAllRmsMm = allRaw.value(), e.correctedAllRmsMm = allCor.value();
+    e.rawCg = cgOf(depth, camera, cp, files.input + " raw");
+    e.groundTruthCg = cgOf(gt, camera, cp, files.groundTruth);
+    e.correctedCg = cgOf(corrected, camera, cp, files.input + " corrected");
+    return e;
+}
+
+QJsonValue number(double v)
+{
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
+
+} // namespace
+
+EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& p,
+                               const std::function<void(int, int)>& progress)
+{
+    p.validate();
+    EvaluationReport r;
+    r.model = model.description();
+    std::vector<SynthParams> scenes;
+    std::vector<DatasetFiles> files;
+    CameraModel camera;
+    if (p.synthetic > 0) {
+        scenes = syntheticScenes(p.synthetic, p.width, p.height, p.seed);
+        r.source = std::to_string(p.synthetic) + " synthetic " + std::to_string(p.width) + "x" +
+                   std::to_string(p.height) + " frames, seed " + std::to_string(p.seed);
+        r.reference = "synthetic truth (floor pixels)";
+    } else {
+        camera = readDatasetCamera(p.dataset);
+        files = listReferenceSplit(p.dataset, "test");
+        if (files.empty())
+            throwInputError(p.dataset, "combined_ddd/test has no PNG to evaluate on");
+        r.source = p.dataset + " (test split, " + std::to_string(files.size()) + " frames)";
+        r.reference = "ground truth (rectified pixels)";
+    }
+    const int total = p.synthetic > 0 ? p.synthetic : int(files.size());
+    std::vector<double> rawCg, gtCg, corCg;
+    double rawSum = 0, gtSum = 0, corSum = 0, msSum = 0;
+    int ok = 0, withGt = 0;
+    for (int i = 0; i < total; ++i) {
+        FrameEvaluation e;
+        try {
+            e = p.synthetic > 0 ? evaluateSynthetic(model, scenes[std::size_t(i)], i, p.curvature)
+                                : evaluatePair(model, files[std::size_t(i)], camera, i, p.curvature);
+        } catch (const Error& err) {
+            e = FrameEvaluation{};
+            e.index = i;
+            e.name = p.synthetic > 0 ? "synthetic " + std::to_string(i) : files[std::size_t(i)].name;
+            e.error = err.what();
+            ++r.failed;
+        }
+        if (e.error.empty()) {
+            rawCg.push_back(e.rawCg), gtCg.push_back(e.groundTruthCg), corCg.push_back(e.correctedCg);
+            msSum += e.inferenceMs;
+            if (std::isfinite(e.rawRmsMm) && std::isfinite(e.correctedRmsMm)) {
+                rawSum += e.rawRmsMm, corSum += e.correctedRmsMm, ++ok;
+                if (std::isfinite(e.groundTruthRmsMm))
+                    gtSum += e.groundTruthRmsMm, ++withGt;
+            }
+        }
+        r.frames.push_back(std::move(e));
+        if (progress)
+            progress(i + 1, total);
+    }
+    if (ok > 0) {
+        r.meanRawRmsMm = rawSum / ok, r.meanCorrectedRmsMm = corSum / ok;
+        r.reduction = r.meanRawRmsMm > 0 ? 1.0 - r.meanCorrectedRmsMm / r.meanRawRmsMm : 0.0;
+    }
+    r.meanGroundTruthRmsMm = withGt ? gtSum / withGt : FrameEvaluation::kNone;
+    const int done = total - r.failed;
+    r.meanInferenceMs = done ? msSum / done : 0;
+    r.rawCg = histogram(rawCg, p.bins), r.groundTruthCg = histogram(gtCg, p.bins);
+    r.correctedCg = histogram(corCg, p.bins);
+    return r;
+}
+
+QJsonObject EvaluationReport::toJson() const
+{
+    QJsonObject o;
+    o["source"] = QString::fromStdString(source);
+    o["reference"] = QString::fromStdString(reference);
+    o["model"] = QString::fromStdString(model);
+    o["frames_total"] = int(frames.size());
+    o["frames_failed"] = failed;
+    o["mean_raw_rms_mm"] = number(meanRawRmsMm);
+    o["mean_ground_truth_rms_mm"] = number(meanGroundTruthRmsMm);
+    o["mean_corrected_rms_mm"] = number(meanCorrectedRmsMm);
+    o["rms_reduction"] = number(reduction);
+    o["mean_inference_ms"] = number(meanInferenceMs);
+    o["raw_curvature_gradient"] = histogramToJson(rawCg);
+    o["ground_truth_curvature_gradient"] = histogramToJson(groundTruthCg);
+    o["corrected_curvature_gradient"] = histogramToJson(correctedCg);
+    QJsonArray list;
+    for (const FrameEvaluation& e : frames) {
+        QJsonObject f;
+        f["index"] = e.index;
+        f["name"] = QString::fromStdString(e.name);
+        if (!e.error.empty()) {
+            f["error"] = QString::fromStdString(e.error);
+        } else {
+            f["pixels"] = double(e.pixels);
+            f["raw_rms_mm"] = number(e.rawRmsMm);
+            f["ground_truth_rms_mm"] = number(e.groundTruthRmsMm);
+            f["corrected_rms_mm"] = number(e.correctedRmsMm);
+            if (std::isfinite(e.rawAllRmsMm)) {
+                f["raw_all_rms_mm"] = number(e.rawAllRmsMm);
+                f["corrected_all_rms_mm"] = number(e.correctedAllRmsMm);
+            }
+            f["raw_cg"] = number(e.rawCg);
+            f["ground_truth_cg"] = number(e.groundTruthCg);
+            f["corrected_cg"] = number(e.correctedCg);
+            f["inference_ms"] = number(e.inferenceMs);
+        }
+        list.append(f);
+    }
+    o["frames"] = list;
+    return o;
+}
+
+} // namespace tofmpi

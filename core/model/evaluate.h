@@ -1,0 +1,69 @@
+#pragma once
+/// @file evaluate.h
+/// `tofmpi eval`: how a correction model does on frames it was not trained on.
+/// - On synthetic frames (`--synthetic N`, scenes drawn from a seed other than the training's),
+///   the exact geometry is known: the floor's RMS error against the truth (mm, along the ray,
+///   over the floor pixels valid in the measured depth) is reported for the raw depth, the
+///   engine's ground truth and the model's correction.
+/// - On a reference-layout dataset (`--dataset DIR`, its test split), the ground truth is the
+///   reference: the RMS of raw and corrected against it, over all valid pixels and over the
+///   pixels the ground truth rectified.
+/// Both give the curvature gradient (equation 5) of raw, ground truth and corrected per frame,
+/// their histograms, and per-frame inference time. A frame that fails is reported and skipped.
+
+#include "metrics/curvature.h"
+
+#include <QJsonObject>
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace tofmpi {
+
+class CorrectionModel;
+
+struct EvalParams {
+    int synthetic = 0;               ///< > 0: this many synthetic frames (else `dataset`)
+    std::string dataset;             ///< a reference-layout folder (its test split)
+    int width = 320, height = 240;   ///< synthetic frame size
+    std::uint64_t seed = 1000;       ///< synthetic scenes (use another than the training's)
+    int bins = 10;                   ///< histogram bins over [0, 1]
+    CurvatureParams curvature;
+    /// Throws Error(Usage) naming the bad value.
+    void validate() const;
+};
+
+struct FrameEvaluation {
+    static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+    int index = -1;
+    std::string name;                ///< the dataset PNG, or "synthetic N"
+    std::string error;               ///< non-empty: the frame failed (and the rest is unset)
+    std::size_t pixels = 0;          ///< pixels the RMS values are taken over (floor or changed)
+    double rawRmsMm = kNone, groundTruthRmsMm = kNone, correctedRmsMm = kNone; ///< against the reference
+    double rawAllRmsMm = kNone, correctedAllRmsMm = kNone; ///< dataset: over all valid pixels
+    double rawCg = kNone, groundTruthCg = kNone, correctedCg = kNone;
+    double inferenceMs = kNone;
+};
+
+struct EvaluationReport {
+    std::string source;              ///< description of the frames
+    std::string reference;           ///< "synthetic truth" or "ground truth"
+    std::string model;               ///< the model's description
+    std::vector<FrameEvaluation> frames;
+    int failed = 0;
+    double meanRawRmsMm = 0, meanGroundTruthRmsMm = 0, meanCorrectedRmsMm = 0;
+    double reduction = 0;            ///< 1 - corrected / raw (of the mean RMS): 0.3 = 30 % lower
+    double meanInferenceMs = 0;
+    Histogram rawCg, groundTruthCg, correctedCg;
+    QJsonObject toJson() const;
+};
+
+/// Runs the model on the frames `params` describes; `progress(done, total)` after each frame.
+/// Throws Error for bad parameters or an unreadable dataset; single bad frames are reported.
+EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& params,
+                               const std::function<void(int done, int total)>& progress = {});
+
+} // namespace tofmpi
