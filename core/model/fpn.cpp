@@ -211,6 +211,14 @@ torch::Tensor FpnImpl::forward(const torch::Tensor& x)
     return forwardPadded(padded).slice(2, 0, h).slice(3, 0, w);
 }
 
+void useChannelsLast(torch::nn::Module& module)
+{
+    torch::NoGradGuard ng;
+    for (auto& p : module.parameters())
+        if (p.dim() == 4)
+            p.set_data(p.contiguous(torch::MemoryFormat::ChannelsLast));
+}
+
 std::int64_t parameterCount(torch::nn::Module& module)
 {
     std::int64_t n = 0;

@@ -50,4 +50,9 @@ TORCH_MODULE(Fpn);
 /// Number of trainable parameters.
 std::int64_t parameterCount(torch::nn::Module& module);
 
+/// Stores the 4-D weights (convolutions) channels-last (NHWC) for inference: with an NHWC input
+/// oneDNN's convolutions skip their layout conversions (640x480 resnet18, 2 threads: ~570 vs
+/// ~640-850 ms in eager PyTorch on this machine). The output is the same up to float rounding.
+void useChannelsLast(torch::nn::Module& module);
+
 } // namespace tofmpi

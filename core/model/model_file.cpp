@@ -199,6 +199,7 @@ CorrectionModel CorrectionModel::load(const std::string& path)
     std::string notOurs;
     if (std::optional<LoadedModel> own = loadIfTofmpiModel(path, &notOurs)) {
         m.fpn_ = own->model;
+        useChannelsLast(*m.fpn_);
         m.info_ = own->info;
         return m;
     }
@@ -217,7 +218,7 @@ CorrectionModel CorrectionModel::load(const std::string& path)
 torch::Tensor CorrectionModel::forward(const torch::Tensor& x)
 {
     if (fpn_)
-        return fpn_->forward(x);
+        return fpn_->forward(x.contiguous(torch::MemoryFormat::ChannelsLast)).contiguous();
     TORCH_CHECK(x.dim() == 4 && x.size(1) == 3, "the model takes [B, 3, H, W] input");
     const std::int64_t h = x.size(2), w = x.size(3);
     const std::int64_t ph = (32 - h % 32) % 32, pw = (32 - w % 32) % 32;

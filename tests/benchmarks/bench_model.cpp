@@ -1,25 +1,36 @@
 // Inference speed of the FPN correction model on a 640x480 frame with 2 threads (inference
-// mode), backbone 18 and 101: the C++ model, and the same network in eager PyTorch (Python,
-// app/tools/tofmpi-fpn.py bench) as the baseline measured in the same run.
+// mode), backbone 18 and 101: the C++ model alone, and interleaved with the same network on the
+// same weights in eager PyTorch (Python, app/tools/tofmpi-fpn.py bench), the baseline.
 //   bench_model [--benchmark_filter=...]    (set TOFMPI_BENCH_PYTHON=0 to skip the baseline)
 
 #include "model/fpn.h"
 #include "model/inference.h"
+#include "model/model_file.h"
 
 #include "common/memory.h"
 
 #include <QProcess>
+#include <QTemporaryDir>
 #include <QJsonDocument>
 #include <QJsonObject>
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <vector>
 #include <cstdlib>
 
 using namespace tofmpi;
 
 namespace {
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
 
 void cppForward(benchmark::State& state)
 {
@@ -37,27 +48,64 @@ void cppForward(benchmark::State& state)
 }
 BENCHMARK(cppForward)->Arg(18)->Arg(101)->Unit(benchmark::kMillisecond)->Iterations(5);
 
-void pythonEagerBaseline(benchmark::State& state)
+/// C++ and eager PyTorch on the same weights, interleaved: `rounds` times the median of 5 C++
+/// forwards, then a Python process timing the median of 5 eager forwards (after a warm-up) on
+/// the same state dict. Interleaving spreads the machine's drift over both; the counters hold
+/// the medians over the rounds and their ratio (C++ / PyTorch: below 1 = C++ faster).
+void interleavedSameWeights(benchmark::State& state)
 {
     const int backbone = int(state.range(0));
+    const int rounds = 5;
     if (const char* e = std::getenv("TOFMPI_BENCH_PYTHON"); e && std::string(e) == "0") {
         state.SkipWithError("TOFMPI_BENCH_PYTHON=0");
         return;
     }
-    for (auto _ : state) {
-        QProcess py;
-        py.start(TOFMPI_PYTHON, {TOFMPI_FPN_SCRIPT, "bench", "--backbone", QString::number(backbone), "--threads",
-                                 "2", "--repeat", "5"});
-        if (!py.waitForFinished(600000) || py.exitCode() != 0) {
-            state.SkipWithError("python3-torch not available");
-            return;
-        }
-        const QJsonObject o = QJsonDocument::fromJson(py.readAllStandardOutput()).object();
-        state.SetIterationTime(o["median_ms"].toDouble() / 1000.0);
+    QTemporaryDir dir;
+    QProcess make;
+    make.start(TOFMPI_PYTHON, {TOFMPI_FPN_SCRIPT, "parity", dir.path(), "--backbone", QString::number(backbone),
+                               "--width", "64", "--height", "64"});
+    if (!make.waitForFinished(600000) || make.exitCode() != 0) {
+        state.SkipWithError("python3-torch not available");
+        return;
     }
-    state.SetLabel("PyTorch eager (Python), 2 threads, 640x480, median of 5");
+    const QString weights = dir.filePath("state_dict.pth");
+    torch::set_num_threads(2);
+    Fpn model(FpnConfig{backbone});
+    loadStateDict(model, weights.toStdString());
+    model->eval();
+    useChannelsLast(*model); // as CorrectionModel runs tofmpi models
+    const auto x = torch::rand({1, 3, 480, 640}).contiguous(torch::MemoryFormat::ChannelsLast);
+    std::vector<double> cpp, py;
+    for (auto _ : state) {
+        torch::InferenceMode guard;
+        model->forward(x); // warm-up
+        for (int r = 0; r < rounds; ++r) {
+            std::vector<double> t;
+            for (int k = 0; k < 5; ++k) {
+                const auto t0 = std::chrono::steady_clock::now();
+                benchmark::DoNotOptimize(model->forward(x));
+                t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+            }
+            cpp.push_back(median(t));
+            QProcess p;
+            p.start(TOFMPI_PYTHON, {TOFMPI_FPN_SCRIPT, "bench", "--backbone", QString::number(backbone), "--weights",
+                                    weights, "--threads", "2", "--repeat", "5"});
+            if (!p.waitForFinished(600000) || p.exitCode() != 0) {
+                state.SkipWithError("the PyTorch baseline failed");
+                return;
+            }
+            py.push_back(QJsonDocument::fromJson(p.readAllStandardOutput()).object()["median_ms"].toDouble());
+            std::fprintf(stderr, "resnet%d round %d: C++ %.1f ms, PyTorch eager %.1f ms\n", backbone, r, cpp.back(),
+                         py.back());
+        }
+        state.SetIterationTime(median(cpp) / 1000.0);
+    }
+    state.counters["cpp_ms"] = median(cpp);
+    state.counters["pytorch_ms"] = median(py);
+    state.counters["cpp_over_pytorch"] = median(cpp) / median(py);
+    state.SetLabel("same weights, 640x480, 2 threads, medians of 5 interleaved rounds");
 }
-BENCHMARK(pythonEagerBaseline)->Arg(18)->Arg(101)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
+BENCHMARK(interleavedSameWeights)->Arg(18)->Arg(101)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
 
 } // namespace
 

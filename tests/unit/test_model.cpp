@@ -31,11 +31,6 @@
 using namespace tofmpi;
 using tofmpi::test::errorOf;
 
-namespace {
-
-
-} // namespace
-
 class TestModel : public QObject {
     Q_OBJECT
     QTemporaryDir tmp_;
