@@ -81,6 +81,7 @@ int runEval(const std::vector<std::string>& argv)
         .option("dataset", "DIR", "evaluate on DIR/combined_ddd/test against DIR/depth_gt/test")
         .option("bins", "N", "histogram bins over [0, 1]", "10")
         .option("threads", "N", "CPU threads", "2")
+        .option("device", "auto|cpu|cuda", "where to run the model (auto: CUDA when this libtorch has it)", "auto")
         .option("out", "DIR", "write eval.csv, eval.json and cg_histogram.{csv,svg,png} there")
         .flag("json", "print the report as JSON")
         .flag("quiet", "no progress");
@@ -103,7 +104,7 @@ int runEval(const std::vector<std::string>& argv)
     if (!outDir.empty())
         ensureDirectory(outDir);
     torch::set_num_threads(int(a.integer("threads", 1, 256)));
-    CorrectionModel model = CorrectionModel::load(a.str("model"));
+    CorrectionModel model = CorrectionModel::load(a.str("model"), modelDevice(a.str("device")));
     const bool overlap = overlapsTraining(model, p);
     if (overlap)
         std::cerr << "warning: seed " << p.seed << " and this size are the model's training frames; pass another "
@@ -120,6 +121,7 @@ int runEval(const std::vector<std::string>& argv)
             std::cerr << "error: frame " << e.index << ": " << e.error << "\n";
     QJsonObject json = r.toJson();
     json["overlaps_training"] = overlap;
+    json["device"] = QString::fromStdString(model.device().str());
     const std::vector<HistogramSeries> series = {{"raw", r.rawCg, seriesColor(0)},
                                                  {"ground truth", r.groundTruthCg, seriesColor(1)},
                                                  {"corrected", r.correctedCg, seriesColor(2)}};

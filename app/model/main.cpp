@@ -66,6 +66,7 @@ int runTrain(const std::vector<std::string>& argv)
         .option("loss-scale", "S", "the loss scale s", "1e5")
         .option("seed", "S", "seed of the initialization, the data and the shuffling", "1")
         .option("threads", "N", "CPU threads", "2")
+        .option("device", "auto|cpu|cuda", "where to train (auto: CUDA when this libtorch has it)", "auto")
         .option("checkpoint-every", "K", "write OUT.epochK.ckpt every K epochs (0: none)", "4")
         .option("resume", "CKPT", "go on from a checkpoint (OUT.ckpt or OUT.epochK.ckpt)")
         .option("log", "CSV", "write the losses per epoch (default OUT.log.csv)")
@@ -96,6 +97,7 @@ int runTrain(const std::vector<std::string>& argv)
     p.loss.scale = a.real("loss-scale");
     p.seed = std::uint64_t(a.integer("seed", 0, (1ll << 62)));
     p.threads = int(a.integer("threads", 1, 256));
+    p.device = a.str("device");
     p.checkpointEvery = int(a.integer("checkpoint-every", 0, 100000));
     p.validate();
     int w = 0, h = 0;
@@ -152,6 +154,7 @@ int runPredict(const std::vector<std::string>& argv)
         .option("frames", "A-B", "frames: N, A-B, A-, -B or all", "all")
         .option("out", "DIR", "folder for frame_NNNNNN_corrected.png")
         .option("threads", "N", "CPU threads", "2")
+        .option("device", "auto|cpu|cuda", "where to run the model (auto: CUDA when this libtorch has it)", "auto")
         .flag("json", "print JSON (timing, curvature gradient raw vs corrected)");
     addOpenOptions(a);
     a.epilog(exitCodesHelp());
@@ -160,7 +163,7 @@ int runPredict(const std::vector<std::string>& argv)
     if (!a.has("model") || !a.has("out"))
         throwUsageError("tofmpi predict: --model MODEL and --out DIR are required");
     torch::set_num_threads(int(a.integer("threads", 1, 256)));
-    CorrectionModel m = CorrectionModel::load(a.str("model"));
+    CorrectionModel m = CorrectionModel::load(a.str("model"), modelDevice(a.str("device")));
     const auto rec = openForCli(a.positionalValue("FILE"), a);
     const FrameRange range = parseFrameRange(a.str("frames"), rec->frameCount());
     const std::string dir = a.str("out");
@@ -201,6 +204,7 @@ int runPredict(const std::vector<std::string>& argv)
         out["model"] = QString::fromStdString(a.str("model"));
         out["model_kind"] = QString::fromStdString(m.description());
         out["threads"] = int(a.integer("threads", 1, 256));
+        out["device"] = QString::fromStdString(m.device().str());
         out["frames"] = frames;
         std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).constData();
     }

@@ -211,6 +211,27 @@ torch::Tensor FpnImpl::forward(const torch::Tensor& x)
     return forwardPadded(padded).slice(2, 0, h).slice(3, 0, w);
 }
 
+torch::Device modelDevice(const std::string& name)
+{
+    const bool cuda = torch::cuda::is_available();
+    if (name == "auto")
+        return cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
+    if (name == "cpu")
+        return torch::Device(torch::kCPU);
+    if (name == "cuda") {
+        if (!cuda)
+            throwUsageError("--device cuda: this libtorch has no CUDA, or no GPU is present (use cpu or auto)");
+        return torch::Device(torch::kCUDA);
+    }
+    throwUsageError("--device must be auto, cpu or cuda, not '" + name + "'");
+}
+
+torch::Device deviceOf(torch::nn::Module& module)
+{
+    const auto params = module.parameters();
+    return params.empty() ? torch::Device(torch::kCPU) : params.front().device();
+}
+
 void useChannelsLast(torch::nn::Module& module)
 {
     torch::NoGradGuard ng;

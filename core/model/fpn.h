@@ -50,6 +50,13 @@ TORCH_MODULE(Fpn);
 /// Number of trainable parameters.
 std::int64_t parameterCount(torch::nn::Module& module);
 
+/// The device the model commands run on: "auto" (CUDA when the libtorch in use has it and a
+/// GPU is present, else the CPU), "cpu" or "cuda". Throws Error(Usage) for another name, or for
+/// "cuda" with a libtorch or machine without CUDA (Debian's libtorch is CPU-only).
+torch::Device modelDevice(const std::string& name = "auto");
+/// The device of a module's parameters (the CPU for a module without any).
+torch::Device deviceOf(torch::nn::Module& module);
+
 /// Stores the 4-D weights (convolutions) channels-last (NHWC) for inference: with an NHWC input
 /// oneDNN's convolutions skip their layout conversions (640x480 resnet18, 2 threads: ~570 vs
 /// ~640-850 ms in eager PyTorch on this machine). The output is the same up to float rounding.

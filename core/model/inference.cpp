@@ -80,7 +80,9 @@ cv::Mat correctWith(Forward&& forward, const cv::Mat& depthMm, const std::string
 cv::Mat correctDepth(Fpn& model, const cv::Mat& depthMm, const std::string& context)
 {
     model->eval();
-    return correctWith([&](const torch::Tensor& x) { return model->forward(x); }, depthMm, context);
+    const torch::Device device = deviceOf(*model);
+    return correctWith([&](const torch::Tensor& x) { return model->forward(x.to(device)).to(torch::kCPU); }, depthMm,
+                       context);
 }
 
 cv::Mat correctDepth(CorrectionModel& model, const cv::Mat& depthMm, const std::string& context)

@@ -81,7 +81,7 @@ std::optional<LoadedModel> loadIfTofmpiModel(const std::string& path, std::strin
     const QByteArray bytes = readWholeFile(path, kMaxModelBytes);
     torch::serialize::InputArchive archive;
     try {
-        archive.load_from(bytes.constData(), std::size_t(bytes.size()));
+        archive.load_from(bytes.constData(), std::size_t(bytes.size()), torch::Device(torch::kCPU));
     } catch (const c10::Error&) {
         *notOurs = "not a tofmpi model file (not a torch archive written by 'tofmpi train')";
         return std::nullopt;
@@ -193,18 +193,20 @@ void loadStateDict(Fpn& model, const std::string& path)
     model->eval();
 }
 
-CorrectionModel CorrectionModel::load(const std::string& path)
+CorrectionModel CorrectionModel::load(const std::string& path, const torch::Device& device)
 {
     CorrectionModel m;
+    m.device_ = device;
     std::string notOurs;
     if (std::optional<LoadedModel> own = loadIfTofmpiModel(path, &notOurs)) {
         m.fpn_ = own->model;
+        m.fpn_->to(device);
         useChannelsLast(*m.fpn_);
         m.info_ = own->info;
         return m;
     }
     try {
-        m.script_ = std::make_shared<torch::jit::Module>(torch::jit::load(path));
+        m.script_ = std::make_shared<torch::jit::Module>(torch::jit::load(path, device));
         m.script_->eval();
     } catch (const c10::Error&) {
         throwInputError(path, "neither a tofmpi model file (tofmpi train) nor a TorchScript file "
@@ -218,13 +220,13 @@ CorrectionModel CorrectionModel::load(const std::string& path)
 torch::Tensor CorrectionModel::forward(const torch::Tensor& x)
 {
     if (fpn_)
-        return fpn_->forward(x.contiguous(torch::MemoryFormat::ChannelsLast)).contiguous();
+        return fpn_->forward(x.to(device_).contiguous(torch::MemoryFormat::ChannelsLast)).to(torch::kCPU).contiguous();
     TORCH_CHECK(x.dim() == 4 && x.size(1) == 3, "the model takes [B, 3, H, W] input");
     const std::int64_t h = x.size(2), w = x.size(3);
     const std::int64_t ph = (32 - h % 32) % 32, pw = (32 - w % 32) % 32;
     namespace F = torch::nn::functional;
     const auto in = (ph || pw) ? F::pad(x, F::PadFuncOptions({0, pw, 0, ph}).mode(torch::kReplicate)) : x;
-    auto out = script_->forward({in}).toTensor();
+    auto out = script_->forward({in.to(device_)}).toTensor().to(torch::kCPU);
     if (out.dim() != 4 || out.size(1) != 1)
         throw Error(ErrorCode::InvalidInput, "the TorchScript model returned " + c10::str(out.sizes()) +
                                                  ", not [B, 1, H, W]");

@@ -45,10 +45,12 @@ void loadStateDict(Fpn& model, const std::string& path);
 /// (torch.jit.trace / script of the reference FPN, see app/tools/tofmpi-fpn.py).
 class CorrectionModel {
 public:
-    /// Loads `path`, whatever its kind; throws Error(InvalidInput) naming the file.
-    static CorrectionModel load(const std::string& path);
-    /// [B, 3, H, W] normalized depth -> [B, 1, H, W] in (0, 1); any H, W (padded to a multiple
-    /// of 32 and cropped back for TorchScript models too).
+    /// Loads `path`, whatever its kind, onto `device` (modelDevice(): CUDA when available);
+    /// throws Error(InvalidInput) naming the file.
+    static CorrectionModel load(const std::string& path, const torch::Device& device = modelDevice());
+    const torch::Device& device() const { return device_; }
+    /// [B, 3, H, W] normalized depth -> [B, 1, H, W] in (0, 1), on the CPU whatever the model's
+    /// device; any H, W (padded to a multiple of 32 and cropped back for TorchScript models too).
     torch::Tensor forward(const torch::Tensor& x);
     /// "resnet18 FPN (tofmpi model)", "resnet18 FPN (tofmpi checkpoint, epoch 5)" or "TorchScript".
     std::string description() const;
@@ -59,6 +61,7 @@ private:
     Fpn fpn_{nullptr};
     std::shared_ptr<torch::jit::Module> script_;
     ModelInfo info_;
+    torch::Device device_{torch::kCPU};
 };
 
 } // namespace tofmpi

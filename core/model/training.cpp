@@ -39,6 +39,7 @@ void TrainParams::validate() const
     check(std::isfinite(weightDecay) && weightDecay >= 0 && weightDecay < 1, "weight-decay must be in [0, 1)");
     check(checkpointEvery >= 0, "checkpoint-every must be >= 0");
     check(threads >= 1 && threads <= 256, "threads must be 1..256");
+    modelDevice(device); // throws for an unknown name or a missing CUDA
     loss.validate();
 }
 
@@ -210,8 +211,14 @@ torch::Tensor stackOf(const std::vector<const Sample*>& batch, torch::Tensor Sam
     return torch::cat(parts, 0);
 }
 
+RayTensors raysOn(const RayTensors& r, const torch::Device& device)
+{
+    return {r.x.to(device), r.y.to(device), r.s.to(device)};
+}
+
 double evaluate(Fpn& model, const std::vector<Sample>& samples, const RayTensors& rays, const LossParams& loss)
 {
+    const torch::Device device = deviceOf(*model);
     if (samples.empty())
         return 0;
     torch::NoGradGuard ng;
@@ -220,8 +227,9 @@ double evaluate(Fpn& model, const std::vector<Sample>& samples, const RayTensors
     for (const Sample& s : samples) {
         // Two copies: the batch-1 forward would take libtorch's slow kernels (see inference.cpp);
         // in eval mode the first copy's output is the batch-1 output.
-        const torch::Tensor y = model->forward(torch::cat({s.input, s.input}, 0)).slice(0, 0, 1);
-        sum += planarLoss(y * s.mask, s.target, rays, loss).item<double>();
+        const torch::Tensor x = s.input.to(device);
+        const torch::Tensor y = model->forward(torch::cat({x, x}, 0)).slice(0, 0, 1);
+        sum += planarLoss(y * s.mask.to(device), s.target.to(device), rays, loss).item<double>();
     }
     return sum / double(samples.size());
 }
@@ -262,7 +270,10 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         throwInputError("dataset", "has no training samples");
     torch::manual_seed(p.seed);
     torch::set_num_threads(p.threads);
+    const torch::Device device = modelDevice(p.device);
     Fpn model(FpnConfig{p.backbone});
+    model->to(device);
+    const RayTensors rays = raysOn(data.rays, device);
     torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(p.lr)
                                                      .betas({0.9, 0.999})
                                                      .eps(1e-8)
@@ -274,7 +285,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         torch::serialize::InputArchive archive, modelArchive, optimArchive;
         c10::IValue metaValue;
         try {
-            archive.load_from(bytes.constData(), std::size_t(bytes.size()));
+            archive.load_from(bytes.constData(), std::size_t(bytes.size()), device);
         } catch (const c10::Error&) {
             throwInputError(resume, "not a tofmpi training checkpoint");
         }
@@ -288,6 +299,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
             archive.read("model", modelArchive);
             archive.read("optimizer", optimArchive);
             model->load(modelArchive);
+            model->to(device);
             adam.load(optimArchive);
         } catch (const c10::Error& e) {
             throwInputError(resume, std::string("the checkpoint cannot be restored: ") + e.what_without_backtrace());
@@ -319,9 +331,9 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
                  k < std::min(order.size(), std::size_t(step + 1) * std::size_t(p.batch)); ++k)
                 batch.push_back(&data.train[order[k]]);
             adam.zero_grad();
-            const auto x = stackOf(batch, &Sample::input), m = stackOf(batch, &Sample::mask),
-                       y = stackOf(batch, &Sample::target);
-            const auto loss = planarLoss(model->forward(x) * m, y, data.rays, p.loss);
+            const auto x = stackOf(batch, &Sample::input).to(device), m = stackOf(batch, &Sample::mask).to(device),
+                       y = stackOf(batch, &Sample::target).to(device);
+            const auto loss = planarLoss(model->forward(x) * m, y, rays, p.loss);
             const double value = loss.item<double>();
             if (!std::isfinite(value))
                 throwInputError("training", "the loss became " + std::to_string(value) + " at epoch " +
@@ -340,7 +352,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         EpochStats e;
         e.epoch = epoch + 1;
         e.trainLoss = sum / steps;
-        e.validationLoss = evaluate(model, data.validation, data.rays, p.loss);
+        e.validationLoss = evaluate(model, data.validation, rays, p.loss);
         e.lr = lr;
         e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
         history.push_back(e);
@@ -367,6 +379,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         training["final_validation_loss"] = history.back().validationLoss;
     }
     info.training = training;
+    model->to(torch::kCPU); // model files load on any machine
     saveModel(out, model, info);
     // The last checkpoint is kept too, so that training can go on from the final epoch.
     writeCheckpoint(out + ".ckpt", model, adam, p.epochs, p, data.summary, history);

@@ -30,6 +30,7 @@ struct TrainParams {
     std::uint64_t seed = 1;
     int checkpointEvery = 4;   ///< epochs (0 = only the final model)
     int threads = 2;
+    std::string device = "auto"; ///< auto (CUDA when available), cpu or cuda
     LossParams loss;
     /// Throws Error(Usage) naming the bad value.
     void validate() const;

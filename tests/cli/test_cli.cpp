@@ -314,6 +314,18 @@ private Q_SLOTS:
         const cv::Mat png = cv::imread(dir_.filePath("pred/frame_000001_corrected.png").toStdString(), cv::IMREAD_UNCHANGED);
         QCOMPARE(png.type(), CV_16UC1);
         QCOMPARE(png.cols, 64);
+        // The device: the CPU on request; CUDA only where this libtorch and machine have it.
+        r = runCli({"predict", rec, "--model", model, "--frames", "0", "--out", dir_.filePath("pcpu"), "--device", "cpu", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["device"].toString(), QString("cpu"));
+        r = runCli({"predict", rec, "--model", model, "--frames", "0", "--out", dir_.filePath("pcuda"), "--device", "cuda", "--json"});
+        if (r.code == 0)
+            QVERIFY(QJsonDocument::fromJson(r.out.toUtf8()).object()["device"].toString().startsWith("cuda"));
+        else
+            QVERIFY2(r.code == 2 && r.err.contains("no CUDA"), qPrintable(r.err));
+        r = runCli({"predict", rec, "--model", model, "--out", dir_.filePath("ptpu"), "--device", "tpu"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("auto, cpu or cuda"));
         // Eval on held-out synthetic frames: the report, the per-frame CSV and the histograms.
         const QString evalDir = dir_.filePath("eval");
         r = runCli({"eval", "--model", model, "--synthetic", "3", "--size", "64x64", "--seed", "9", "--out", evalDir,
