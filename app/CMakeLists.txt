@@ -43,3 +43,15 @@ set(TOFMPI_SAMPLE ${TOFMPI_SAMPLE} PARENT_SCOPE)
 if(TOFMPI_BUILD_GUI)
   target_compile_definitions(tofmpi-studio PRIVATE TOFMPI_SAMPLE_PATH="${TOFMPI_SAMPLE}")
 endif()
+
+# Installed programs: tofmpi runs tofmpi-model from its own folder. The PyTorch tools script
+# (to-torchscript, parity, bench; Debian's python3-torch) is installed as tofmpi-fpn.
+include(GNUInstallDirs)
+install(TARGETS tofmpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TOFMPI_WITH_MODEL)
+  install(TARGETS tofmpi-model RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+if(TOFMPI_BUILD_GUI)
+  install(TARGETS tofmpi-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(PROGRAMS tools/tofmpi-fpn.py DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME tofmpi-fpn)

@@ -49,6 +49,7 @@ target_include_directories(test_plane_real SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 tofmpi_test(test_groundtruth SOURCES unit/test_groundtruth.cpp LABELS unit)
 tofmpi_test(test_metrics SOURCES unit/test_metrics.cpp LABELS unit data)
 tofmpi_test(test_cli SOURCES cli/test_cli.cpp LABELS cli)
+target_compile_definitions(test_cli PRIVATE TOFMPI_CMAKE="${CMAKE_COMMAND}")
 if(TOFMPI_WITH_MODEL)
   tofmpi_test(test_model SOURCES unit/test_model.cpp LIBS tofmpi_model LABELS unit TIMEOUT 600)
   # Debian's python3-torch (the system interpreter: a pyenv python3 would not see it).

@@ -363,6 +363,29 @@ private Q_SLOTS:
         QCOMPARE(r.code, 2);
     }
 
+    void installedPrograms()
+    {
+        // `cmake --install` into a scratch prefix: tofmpi finds tofmpi-model beside itself, and
+        // the PyTorch tools script is installed as tofmpi-fpn.
+        const QString prefix = dir_.filePath("inst");
+        QProcess install;
+        install.start(TOFMPI_CMAKE, {"--install", TOFMPI_BUILD_DIR, "--prefix", prefix});
+        QVERIFY(install.waitForFinished(120000));
+        QVERIFY2(install.exitCode() == 0, install.readAllStandardError().constData());
+        QProcess p;
+        p.start(prefix + "/bin/tofmpi", {"--version"});
+        QVERIFY(p.waitForFinished(30000));
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY(p.readAllStandardOutput().startsWith("tofmpi "));
+        if (QFileInfo::exists(QString(TOFMPI_BUILD_DIR) + "/app/tofmpi-model")) {
+            p.start(prefix + "/bin/tofmpi", {"eval", "--help"});
+            QVERIFY(p.waitForFinished(60000));
+            QCOMPARE(p.exitCode(), 0);
+            QVERIFY(p.readAllStandardOutput().contains("--synthetic"));
+        }
+        QVERIFY(QFileInfo(prefix + "/bin/tofmpi-fpn").isExecutable());
+    }
+
     void exitCodesAndMessages()
     {
         Run r = runCli({"info", dir_.filePath("nothing.bin")});
