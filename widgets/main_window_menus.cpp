@@ -144,6 +144,8 @@ void MainWindow::createActions()
             statusBar()->showMessage(tr("Model run cancelled"), 4000);
         }
     });
+    add(modelMenu, tr("2D: corrected depth as a &third view"), QKeySequence(Qt::Key_J),
+        [this] { depthPanel_->setThirdVisible(!depthPanel_->thirdVisible()); });
     add(modelMenu, tr("3D: corrected cloud &beside (linked cameras)"), QKeySequence(Qt::Key_B),
         [this] { cloudPanel_->setCorrectedBeside(!cloudPanel_->correctedBeside()); });
     add(modelMenu, tr("Show the &corrected depth"), QKeySequence(Qt::Key_K), [this] {
@@ -271,6 +273,7 @@ void MainWindow::restoreLayout()
     cloudPanel_->showCombo()->setCurrentIndex(std::clamp(settings.value("view/cloudShow", 0).toInt(), 0, 2));
     cloudPanel_->colorCombo()->setCurrentIndex(std::clamp(settings.value("view/cloudColor", 0).toInt(), 0, 1));
     cloudPanel_->setCorrectedBeside(settings.value("view/correctedBeside", false).toBool());
+    depthPanel_->setThirdVisible(settings.value("view/correctedThird", false).toBool());
     advanceAction_->setChecked(settings.value("review/advance", true).toBool());
 }
 
@@ -288,6 +291,7 @@ void MainWindow::saveLayout()
     settings.setValue("view/cloudShow", cloudPanel_->showCombo()->currentIndex());
     settings.setValue("view/cloudColor", cloudPanel_->colorCombo()->currentIndex());
     settings.setValue("view/correctedBeside", cloudPanel_->correctedBeside());
+    settings.setValue("view/correctedThird", depthPanel_->thirdVisible());
     settings.setValue("review/advance", advanceAction_->isChecked());
 }
 

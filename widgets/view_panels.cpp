@@ -40,10 +40,13 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
     sideBySideBox_ = new QCheckBox(tr("Side by side"), this);
     sideBySideBox_->setChecked(true);
     sideBySideBox_->setToolTip(tr("Off: one view, T toggles raw and ground truth"));
+    thirdBox_ = new QCheckBox(tr("+ Corrected"), this);
+    thirdBox_->setToolTip(tr("A third view with the model's corrected depth: raw | second view | corrected (J)"));
     bar->addWidget(new QLabel(tr("2D"), this));
     bar->addWidget(mapCombo_);
     bar->addWidget(rightCombo_);
     bar->addWidget(sideBySideBox_);
+    bar->addWidget(thirdBox_);
     bar->addSpacing(8);
     const QString names[3] = {tr("Loose"), tr("Tight"), tr("Changed")};
     const QString tips[3] = {tr("Loose inliers of stage 1 (1)"), tr("Tight inliers of stage 2 (2)"),
@@ -64,13 +67,15 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
     auto* views = new QSplitter(Qt::Horizontal, this);
     raw_ = new DepthView(views);
     rightView_ = new DepthView(views);
+    third_ = new DepthView(views);
     raw_->setTitle(tr("Raw"));
     rightView_->setTitle(tr("Ground truth"));
     views->addWidget(raw_);
     views->addWidget(rightView_);
+    views->addWidget(third_);
     views->setChildrenCollapsible(false);
     layout->addWidget(views, 1);
-    for (DepthView* v : {raw_, rightView_})
+    for (DepthView* v : {raw_, rightView_, third_})
         for (int i = 0; i < 3; ++i)
             v->setOverlayVisible(i, false);
 
@@ -79,10 +84,13 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
     connect(rightCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this,
             [this](int i) { setRight(Right(i)); });
     connect(sideBySideBox_, &QCheckBox::toggled, this, &DepthPanel::setSideBySide);
+    connect(thirdBox_, &QCheckBox::toggled, this, &DepthPanel::setThirdVisible);
     // Linked zoom and pan.
-    connect(raw_, &DepthView::viewChanged, rightView_, &DepthView::setView);
-    connect(rightView_, &DepthView::viewChanged, raw_, &DepthView::setView);
-    for (DepthView* v : {raw_, rightView_}) {
+    for (DepthView* a : {raw_, rightView_, third_})
+        for (DepthView* b : {raw_, rightView_, third_})
+            if (a != b)
+                connect(a, &DepthView::viewChanged, b, &DepthView::setView);
+    for (DepthView* v : {raw_, rightView_, third_}) {
         const bool isRight = v == rightView_;
         connect(v, &DepthView::hovered, this,
                 [this, isRight](int u, int vv, float d) { Q_EMIT hovered(u, vv, d, isRight); });
@@ -160,8 +168,32 @@ void signedDifference(const cv::Mat& a, const cv::Mat& b, cv::Mat& diff, cv::Mat
 }
 } // namespace
 
+void DepthPanel::showThird()
+{
+    if (corrected_.empty()) {
+        third_->clear();
+        third_->setTitle(tr("Corrected: no model result (Model > Load model)"));
+        return;
+    }
+    third_->setTitle(tr("Corrected (model)"));
+    third_->setDepth(corrected_, raw_->range());
+    if (raw_->zoom() > 1.0)
+        third_->setView(raw_->zoom(), raw_->viewCenter());
+}
+
+void DepthPanel::setThirdVisible(bool on)
+{
+    if (thirdBox_->isChecked() != on)
+        thirdBox_->setChecked(on); // comes back here through toggled()
+    else
+        updateVisibility();
+}
+
+bool DepthPanel::thirdVisible() const { return thirdBox_->isChecked(); }
+
 void DepthPanel::showRight()
 {
+    showThird();
     const bool needsGt = right_ == Right::GroundTruth || right_ == Right::Difference || right_ == Right::CorrectedMinusGt;
     const bool needsModel = right_ == Right::Corrected || right_ == Right::CorrectedMinusRaw || right_ == Right::CorrectedMinusGt;
     static const char* const titles[] = {QT_TR_NOOP("Ground truth"), QT_TR_NOOP("Difference GT \u2212 raw (changed pixels)"),
@@ -221,6 +253,7 @@ void DepthPanel::updateVisibility()
 {
     raw_->setVisible(sideBySide_ || !showingRight_);
     rightView_->setVisible(sideBySide_ || showingRight_);
+    third_->setVisible(sideBySide_ && thirdBox_->isChecked());
 }
 
 void DepthPanel::setOverlayVisible(Overlay overlay, bool visible)
@@ -241,6 +274,7 @@ void DepthPanel::setColorMap(ColorMap map)
         return;
     raw_->setColorMap(map);
     rightView_->setColorMap(map);
+    third_->setColorMap(map);
     showRight();
     Q_EMIT colorMapChanged(map);
 }
@@ -251,6 +285,7 @@ void DepthPanel::setMarker(const QPoint& pixel)
 {
     raw_->setMarker(pixel);
     rightView_->setMarker(pixel);
+    third_->setMarker(pixel);
 }
 
 // ------------------------------------------------------------------------------------------

@@ -1,7 +1,8 @@
 #pragma once
 /// @file view_panels.h
 /// The two halves of the studio's centre: the 2D panel (raw depth and, beside it or toggled
-/// with it, the ground truth or the difference image; colour map; overlays of loose inliers,
+/// with it, the ground truth, the correction or a difference image, and optionally a third view
+/// with the correction; colour map; overlays of loose inliers,
 /// tight inliers and changed pixels; linked zoom and pan) and the 3D panel (the cloud view with
 /// its show / colour / planes controls).
 
@@ -54,6 +55,10 @@ public:
 
     DepthView* rawView() const { return raw_; }
     DepthView* rightView() const { return rightView_; }
+    /// The third view (raw | second view | corrected), shown side by side when asked for.
+    DepthView* thirdView() const { return third_; }
+    void setThirdVisible(bool on);
+    bool thirdVisible() const;
     QComboBox* rightCombo() const { return rightCombo_; }
 
     /// Overlay colours.
@@ -67,10 +72,13 @@ Q_SIGNALS:
 
 private:
     void showRight();
+    void showThird();
     void updateVisibility();
 
     DepthView* raw_ = nullptr;
     DepthView* rightView_ = nullptr;
+    DepthView* third_ = nullptr;
+    QCheckBox* thirdBox_ = nullptr;
     QComboBox* mapCombo_ = nullptr;
     QComboBox* rightCombo_ = nullptr;
     QCheckBox* sideBySideBox_ = nullptr;

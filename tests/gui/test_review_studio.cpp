@@ -631,6 +631,19 @@ void TestReviewStudio::correctionModelInTheStudio()
     QCOMPARE(corrected.last().at(1).toDouble(), 0.0); // from the cache
     const cv::Mat firstModelFrame0 = w.corrected().clone();
 
+    // Raw | second view | corrected in 2D, with linked zoom.
+    w.depthPanel()->setRight(DepthPanel::Right::GroundTruth);
+    w.depthPanel()->setThirdVisible(true);
+    QVERIFY(waitSettled(w));
+    QVERIFY2(!w.depthPanel()->rightView()->depth().empty(), qPrintable(w.depthPanel()->rightView()->title()));
+    DepthView* third = w.depthPanel()->thirdView();
+    QVERIFY(third->isVisible());
+    QCOMPARE(cv::norm(third->depth(), w.corrected(), cv::NORM_INF), 0.0);
+    w.depthPanel()->rawView()->zoomAt(w.depthPanel()->rawView()->rect().center(), 1.5);
+    QCOMPARE(third->zoom(), w.depthPanel()->rawView()->zoom());
+    third->zoomAt(third->rect().center(), 1.0 / 1.5);
+    QCOMPARE(w.depthPanel()->rightView()->zoom(), third->zoom());
+
     // The corrected cloud beside the main view, with the same camera.
     tofmpi::gui::CloudPanel* panel = w.cloudPanel();
     panel->setCorrectedBeside(true);
