@@ -17,7 +17,6 @@
 
 #include <QCoreApplication>
 #include <QDir>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -121,12 +120,12 @@ int runTrain(const std::vector<std::string>& argv)
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 
     const std::string logPath = a.has("log") ? a.str("log") : out + ".log.csv";
-    const bool appendLog = a.has("resume") && QFileInfo(QString::fromStdString(logPath)).size() > 0;
-    std::ofstream csv(logPath, appendLog ? std::ios::app : std::ios::trunc);
+    // Rewritten from the start: a resumed run logs the checkpoint's epochs first (not the lines
+    // an interrupted run may have added after that checkpoint).
+    std::ofstream csv(logPath, std::ios::trunc);
     if (!csv)
         throwOutputError(logPath, "cannot write the training log");
-    if (!appendLog)
-        csv << "epoch,train_loss,validation_loss,lr,seconds\n";
+    csv << "epoch,train_loss,validation_loss,lr,seconds\n";
     const auto history = trainModel(
         data, p, out, a.str("resume"),
         [quiet](const TrainProgress& pr) {

@@ -308,6 +308,8 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         for (const auto& v : meta.value("history").toArray()) {
             const QJsonArray a = v.toArray();
             history.push_back({a[0].toInt(), a[1].toDouble(), a[2].toDouble(), a[3].toDouble(), a[4].toDouble()});
+            if (log)
+                log(history.back()); // the log restarts from the checkpoint's own history
         }
     }
 

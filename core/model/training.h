@@ -99,7 +99,8 @@ struct TrainProgress {
 };
 
 /// Trains (or resumes from `resume`, a checkpoint written by this function) and writes the
-/// model to `out`; checkpoints go to `out` + ".epochN.ckpt". `log` receives each epoch's stats.
+/// model to `out`; checkpoints go to `out` + ".epochN.ckpt". `log` receives each epoch's stats
+/// (when resuming, first those of the checkpoint's epochs, so a log written from it is complete).
 std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& params, const std::string& out,
                                    const std::string& resume = {},
                                    const std::function<void(const TrainProgress&)>& progress = {},

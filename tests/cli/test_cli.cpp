@@ -301,7 +301,10 @@ private Q_SLOTS:
         r = runCli({"train", "--synthetic", "6", "--size", "64x64", "--epochs", "3", "--resume", model + ".epoch1.ckpt",
                     "--out", model, "--quiet"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        QVERIFY(QString::fromUtf8(test::readBytes((model + ".log.csv").toStdString())).contains("\n3,"));
+        const QString resumedLog = QString::fromUtf8(test::readBytes((model + ".log.csv").toStdString()));
+        QVERIFY2(resumedLog.contains("\n1,") && resumedLog.contains("\n2,") && resumedLog.contains("\n3,") &&
+                     resumedLog.count('\n') == 4,
+                 qPrintable(resumedLog)); // epoch 1 from the checkpoint, 2 and 3 trained again
         // Predict: corrected 16-bit PNGs, timing and curvature gradient in JSON.
         const QString rec = dir_.filePath("small.bin");
         QCOMPARE(runCli({"synth", "--out", rec, "--frames", "2", "--width", "64", "--height", "64", "--quiet"}).code, 0);
