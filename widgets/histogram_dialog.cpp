@@ -40,7 +40,6 @@ const char* const kSeriesNames[3] = {QT_TRANSLATE_NOOP("HistogramDialog", "raw")
                                      QT_TRANSLATE_NOOP("HistogramDialog", "ground truth"),
                                      QT_TRANSLATE_NOOP("HistogramDialog", "corrected")};
 const char* const kCsvNames[3] = {"raw", "ground_truth", "corrected"};
-const QColor kSeriesColors[3] = {QColor(220, 90, 60), QColor(60, 170, 80), QColor(60, 110, 220)};
 } // namespace
 
 HistogramDialog::HistogramDialog(const tofmpi::Recording& recording, const tofmpi::ReviewProject* project,
@@ -148,7 +147,7 @@ std::vector<int> HistogramDialog::chosenFrames() const
 bool HistogramDialog::compute()
 {
     start();
-    if (running_) {
+    if (running()) {
         QEventLoop loop; // the dialog (and its Cancel) stay responsive while the worker runs
         connect(this, &HistogramDialog::computed, &loop, &QEventLoop::quit);
         loop.exec();
@@ -158,7 +157,7 @@ bool HistogramDialog::compute()
 
 void HistogramDialog::start()
 {
-    if (running_)
+    if (running())
         return;
     frames_ = chosenFrames();
     for (auto& v : values_)
@@ -176,7 +175,6 @@ void HistogramDialog::start()
     std::function<cv::Mat(const tofmpi::Frame&)> correct;
     if (model_ && model_->hasModel())
         correct = model_->activeCorrector();
-    running_ = true;
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     progress_->setRange(0, int(jobs.size()));
     progress_->setValue(0);
@@ -233,7 +231,6 @@ void HistogramDialog::finish(std::array<std::vector<double>, 3> values, int fail
 {
     if (worker_.joinable())
         worker_.join();
-    running_ = false;
     for (int s = 0; s < 3; ++s)
         values_[s] = std::move(values[std::size_t(s)]);
     failures_ = failures;
@@ -265,7 +262,8 @@ void HistogramDialog::rebuildChart()
         for (const auto c : h.counts)
             maxCount = std::max(maxCount, c);
         auto* set = new QBarSet(tr(kSeriesNames[s]));
-        set->setColor(kSeriesColors[s]);
+        const auto rgb = tofmpi::seriesColor(s); // the colours of `tofmpi eval`'s plots
+        set->setColor(QColor(rgb[0], rgb[1], rgb[2]));
         for (const auto c : h.counts)
             *set << double(c);
         series->append(set);

@@ -50,7 +50,7 @@ public:
     void start();
     /// Stops a running computation after the frame in progress.
     void cancel();
-    bool running() const { return running_; }
+    bool running() const { return worker_.joinable(); } ///< until finish() joins the worker
 
     /// Values per series: raw, ground truth, corrected (empty when not computed).
     const std::vector<double>& values(int series) const { return values_[std::size_t(series)]; }
@@ -89,7 +89,7 @@ private:
     QProgressBar* progress_ = nullptr;
     std::thread worker_;
     std::shared_ptr<std::atomic<bool>> cancel_;
-    bool running_ = false, lastComplete_ = true;
+    bool lastComplete_ = true;
 };
 
 } // namespace tofmpi::gui

@@ -165,15 +165,6 @@ std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi:
     return d_->latest.load();
 }
 
-cv::Mat ModelRunner::correctNow(const tofmpi::Frame& frame)
-{
-    if (!d_->active())
-        throw tofmpi::Error(tofmpi::ErrorCode::Usage, "no correction model is loaded");
-    const auto model = d_->active()->model;
-    std::lock_guard<std::mutex> run(d_->runMutex);
-    return tofmpi::correctDepth(*model, frame.depth, tofmpi::frameContext(frame));
-}
-
 std::function<cv::Mat(const tofmpi::Frame&)> ModelRunner::activeCorrector() const
 {
     if (!d_->active())

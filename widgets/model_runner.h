@@ -57,9 +57,6 @@ public:
 
     /// Runs the active model on `frame` (the frame's number `frameIndex`); returns the id.
     std::uint64_t request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame);
-    /// Runs the model now on the calling thread (waits for a run in progress); throws
-    /// tofmpi::Error. For batch work such as the histograms.
-    cv::Mat correctNow(const tofmpi::Frame& frame);
     /// A function that runs the active model (held by the function) on a frame, from any
     /// thread, one forward pass at a time with the worker. For batch work on a thread of its own.
     std::function<cv::Mat(const tofmpi::Frame&)> activeCorrector() const;

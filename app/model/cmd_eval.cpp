@@ -3,6 +3,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "model_options.h"
 
 #include "common/error.h"
 #include "common/files.h"
@@ -74,14 +75,12 @@ int runEval(const std::vector<std::string>& argv)
            "correction. With --dataset DIR it uses the test split of a reference-layout dataset and\n"
            "measures raw and corrected against the ground truth. Both report the curvature gradient\n"
            "of raw, ground truth and corrected, with histograms.");
-    a.option("model", "MODEL", "a model written by 'tofmpi train', or a TorchScript file")
-        .option("synthetic", "N", "evaluate on N synthetic frames")
+    addModelOptions(a);
+    a.option("synthetic", "N", "evaluate on N synthetic frames")
         .option("size", "WxH", "size of the synthetic frames", "320x240")
         .option("seed", "S", "seed of the synthetic scenes (the training's default is 1)", "1000")
         .option("dataset", "DIR", "evaluate on DIR/combined_ddd/test against DIR/depth_gt/test")
         .option("bins", "N", "histogram bins over [0, 1]", "10")
-        .option("threads", "N", "CPU threads", "2")
-        .option("device", "auto|cpu|cuda", "where to run the model (auto: CUDA when this libtorch has it)", "auto")
         .option("out", "DIR", "write eval.csv, eval.json and cg_histogram.{csv,svg,png} there")
         .flag("json", "print the report as JSON")
         .flag("quiet", "no progress");
@@ -95,16 +94,14 @@ int runEval(const std::vector<std::string>& argv)
         p.synthetic = int(a.integer("synthetic", 1, 1000000));
     if (a.has("dataset"))
         p.dataset = a.str("dataset");
-    if (std::sscanf(a.str("size").c_str(), "%dx%d", &p.width, &p.height) != 2)
-        throwUsageError("--size must be WxH, e.g. 320x240");
+    parseSizeOption(a, p.width, p.height);
     p.seed = std::uint64_t(a.integer("seed", 0, (1ll << 62)));
     p.bins = int(a.integer("bins", 1, 1000));
     p.validate();
     const std::string outDir = a.has("out") ? a.str("out") : std::string();
     if (!outDir.empty())
         ensureDirectory(outDir);
-    torch::set_num_threads(int(a.integer("threads", 1, 256)));
-    CorrectionModel model = CorrectionModel::load(a.str("model"), modelDevice(a.str("device")));
+    CorrectionModel model = loadModelOption(a);
     const bool overlap = overlapsTraining(model, p);
     if (overlap)
         std::cerr << "warning: seed " << p.seed << " and this size are the model's training frames; pass another "

@@ -3,6 +3,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "model_options.h"
 
 #include "common/error.h"
 #include "common/files.h"
@@ -100,8 +101,7 @@ int runTrain(const std::vector<std::string>& argv)
     p.checkpointEvery = int(a.integer("checkpoint-every", 0, 100000));
     p.validate();
     int w = 0, h = 0;
-    if (std::sscanf(a.str("size").c_str(), "%dx%d", &w, &h) != 2)
-        throwUsageError("--size must be WxH, e.g. 320x240");
+    parseSizeOption(a, w, h);
     const std::string out = a.str("out");
     const bool quiet = a.has("quiet");
 
@@ -148,12 +148,10 @@ int runPredict(const std::vector<std::string>& argv)
     Args a("tofmpi predict",
            "Runs a correction model on frames of a recording and writes the corrected depth as 16-bit\n"
            "PNG (mm); --json adds per-frame timing and the curvature gradient raw vs corrected.");
-    a.positional("FILE", "recording file, PNG folder or PCD file")
-        .option("model", "MODEL", "a model written by 'tofmpi train', or a TorchScript file")
-        .option("frames", "A-B", "frames: N, A-B, A-, -B or all", "all")
+    a.positional("FILE", "recording file, PNG folder or PCD file");
+    addModelOptions(a);
+    a.option("frames", "A-B", "frames: N, A-B, A-, -B or all", "all")
         .option("out", "DIR", "folder for frame_NNNNNN_corrected.png")
-        .option("threads", "N", "CPU threads", "2")
-        .option("device", "auto|cpu|cuda", "where to run the model (auto: CUDA when this libtorch has it)", "auto")
         .flag("json", "print JSON (timing, curvature gradient raw vs corrected)");
     addOpenOptions(a);
     a.epilog(exitCodesHelp());
@@ -161,8 +159,7 @@ int runPredict(const std::vector<std::string>& argv)
         return 0;
     if (!a.has("model") || !a.has("out"))
         throwUsageError("tofmpi predict: --model MODEL and --out DIR are required");
-    torch::set_num_threads(int(a.integer("threads", 1, 256)));
-    CorrectionModel m = CorrectionModel::load(a.str("model"), modelDevice(a.str("device")));
+    CorrectionModel m = loadModelOption(a);
     const auto rec = openForCli(a.positionalValue("FILE"), a);
     const FrameRange range = parseFrameRange(a.str("frames"), rec->frameCount());
     const std::string dir = a.str("out");

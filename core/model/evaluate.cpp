@@ -66,13 +66,11 @@ FrameEvaluation evaluateSynthetic(CorrectionModel& model, const SynthParams& sce
     FrameEvaluation e;
     e.index = index;
     e.name = "synthetic " + std::to_string(index);
-    const SynthFrame sf = renderSynthFrame(scene, 0);
-    Frame frame;
-    frame.index = index;
-    frame.depth = sf.depth;
-    frame.camera = scene.camera();
+    const SyntheticFrame s = syntheticFrame(scene, index);
+    const SynthFrame& sf = s.rendered;
+    const Frame& frame = s.frame;
     const std::string context = "synthetic frame " + std::to_string(index);
-    const GroundTruthResult gt = computeGroundTruth(frame, syntheticGroundTruthParams(scene, sf.pitchDeg));
+    const GroundTruthResult gt = computeGroundTruth(frame, s.groundTruth);
     cv::Mat corrected;
     e.inferenceMs = timed([&] { corrected = correctDepth(model, frame.depth, context); });
     Rms raw, truth, cor;

@@ -56,20 +56,21 @@ NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& contex
     return n;
 }
 
+torch::Tensor forwardSingle(const std::function<torch::Tensor(const torch::Tensor&)>& forward, const torch::Tensor& x)
+{
+    const std::int64_t cells = ((x.size(2) + 31) / 32) * ((x.size(3) + 31) / 32);
+    if (x.size(0) != 1 || cells * 128 > 20480)
+        return forward(x);
+    return forward(torch::cat({x, x}, 0)).slice(0, 0, 1);
+}
+
 namespace {
 template <typename Forward>
 cv::Mat correctWith(Forward&& forward, const cv::Mat& depthMm, const std::string& context)
 {
     const NormalizedDepth n = normalizeDepth(depthMm, context);
     torch::InferenceMode guard;
-    // libtorch 1.13 on the CPU runs a batch-1 3x3 convolution whose input holds at most 20480
-    // values with its native im2col kernel instead of oneDNN (ConvParams::use_mkldnn); on the
-    // FPN's 1/32 and 1/16 levels of frames up to ~400x300 that made inference 3-6x slower
-    // (measured 577 ms vs 96 ms a 160x128 frame, resnet18). A batch of two copies takes the fast
-    // path; in eval mode the first copy's output is exactly the batch-1 output.
-    const std::int64_t cells = ((depthMm.rows + 31) / 32) * ((depthMm.cols + 31) / 32);
-    const bool duplicate = cells * 128 <= 20480;
-    torch::Tensor y = duplicate ? forward(torch::cat({n.input, n.input}, 0)).slice(0, 0, 1) : forward(n.input);
+    const torch::Tensor y = forwardSingle(forward, n.input);
     const torch::Tensor out = (y * n.mask * n.scaleMm).to(torch::kFloat32).contiguous();
     cv::Mat result(depthMm.rows, depthMm.cols, CV_32FC1);
     std::memcpy(result.ptr<float>(), out.data_ptr<float>(), result.total() * sizeof(float));

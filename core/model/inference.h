@@ -9,6 +9,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace tofmpi {
@@ -24,6 +25,14 @@ struct NormalizedDepth {
 NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& context);
 /// The same normalization applied to another image (a ground truth): depth / scaleMm.
 torch::Tensor normalizeLike(const cv::Mat& depthMm, float scaleMm);
+
+/// `forward` of a single input [1, 3, H, W] in eval mode. libtorch 1.13 on the CPU runs a
+/// batch-1 3x3 convolution whose input holds at most 20480 values with its native im2col
+/// kernel instead of oneDNN (ConvParams::use_mkldnn); on the FPN's 1/32 and 1/16 levels of
+/// frames up to ~400x300 that made inference 3-6x slower (577 vs 96 ms a 160x128 frame,
+/// resnet18). Such inputs run as a batch of two copies, whose first output is exactly the
+/// batch-1 output; larger ones run as they are.
+torch::Tensor forwardSingle(const std::function<torch::Tensor(const torch::Tensor&)>& forward, const torch::Tensor& x);
 
 /// Runs the model (inference mode, eval) on one depth image and returns the corrected depth,
 /// CV_32FC1 mm, 0 where the input was invalid.

@@ -73,13 +73,17 @@ std::vector<SynthParams> syntheticScenes(int count, int width, int height, std::
     return scenes;
 }
 
-GroundTruthParams syntheticGroundTruthParams(const SynthParams& scene, double pitchDeg)
+SyntheticFrame syntheticFrame(const SynthParams& scene, int index)
 {
-    GroundTruthParams gp;
-    gp.looseThresholdM = 0.10;
-    gp.axis = axisFromPitch(pitchDeg); // the rig's pitch, as a curator sets it
-    gp.minInliers = std::max(50, scene.width * scene.height / 200);
-    return gp;
+    SyntheticFrame s;
+    s.rendered = renderSynthFrame(scene, 0);
+    s.frame.index = index;
+    s.frame.depth = s.rendered.depth;
+    s.frame.camera = scene.camera();
+    s.groundTruth.looseThresholdM = 0.10;
+    s.groundTruth.axis = axisFromPitch(s.rendered.pitchDeg); // the rig's pitch, as a curator sets it
+    s.groundTruth.minInliers = std::max(50, scene.width * scene.height / 200);
+    return s;
 }
 
 Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t seed, int validationEvery,
@@ -91,15 +95,11 @@ Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t see
     Dataset d;
     int skipped = 0;
     for (int i = 0; i < count; ++i) {
-        const SynthParams& sp = scenes[std::size_t(i)];
-        const SynthFrame sf = renderSynthFrame(sp, 0);
-        Frame frame;
-        frame.index = i;
-        frame.depth = sf.depth;
-        frame.camera = sp.camera();
+        const SyntheticFrame sf = syntheticFrame(scenes[std::size_t(i)], i);
+        const Frame& frame = sf.frame;
         d.camera = frame.camera;
         try {
-            const GroundTruthResult gt = computeGroundTruth(frame, syntheticGroundTruthParams(sp, sf.pitchDeg));
+            const GroundTruthResult gt = computeGroundTruth(frame, sf.groundTruth);
             const NormalizedDepth n = normalizeDepth(frame.depth, frameContext(frame));
             Sample s{n.input, n.mask, normalizeLike(gt.depth, n.scaleMm), n.scaleMm, i};
             ((validationEvery > 0 && i % validationEvery == validationEvery - 1) ? d.validation : d.train)
@@ -225,10 +225,8 @@ double evaluate(Fpn& model, const std::vector<Sample>& samples, const RayTensors
     model->eval();
     double sum = 0;
     for (const Sample& s : samples) {
-        // Two copies: the batch-1 forward would take libtorch's slow kernels (see inference.cpp);
-        // in eval mode the first copy's output is the batch-1 output.
-        const torch::Tensor x = s.input.to(device);
-        const torch::Tensor y = model->forward(torch::cat({x, x}, 0)).slice(0, 0, 1);
+        const torch::Tensor y =
+            forwardSingle([&](const torch::Tensor& x) { return model->forward(x); }, s.input.to(device));
         sum += planarLoss(y * s.mask.to(device), s.target.to(device), rays, loss).item<double>();
     }
     return sum / double(samples.size());

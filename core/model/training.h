@@ -7,6 +7,7 @@
 /// the ground truth the tool makes (GT-supervised, as the paper describes).
 
 #include "groundtruth/params.h"
+#include "io/frame.h"
 #include "model/fpn.h"
 #include "model/loss.h"
 #include "synth/synth.h"
@@ -56,9 +57,15 @@ struct Dataset {
 /// 8-22 deg, MPI 20-70 mm and 0-3 boxes drawn from `seed`). Another seed gives other scenes:
 /// that is how `tofmpi eval --synthetic` holds frames out of a training set.
 std::vector<SynthParams> syntheticScenes(int count, int width, int height, std::uint64_t seed);
-/// The engine parameters used on them: the rig's pitch as the floor axis (as a curator sets it),
-/// a 100 mm loose threshold and a minimum inlier count scaled to the frame size.
-GroundTruthParams syntheticGroundTruthParams(const SynthParams& scene, double pitchDeg);
+/// One of those scenes rendered, as the frame (number `index`) the engine and the model take,
+/// with the engine parameters used on it: the rig's pitch as the floor axis (as a curator sets
+/// it), a 100 mm loose threshold and a minimum inlier count scaled to the frame size.
+struct SyntheticFrame {
+    SynthFrame rendered;           ///< with the truth (exact depth, labels)
+    Frame frame;
+    GroundTruthParams groundTruth;
+};
+SyntheticFrame syntheticFrame(const SynthParams& scene, int index);
 
 /// `count` synthetic frames (tofmpi synth scenes, varied pitch, MPI and layout per frame) with
 /// their ground truth from the engine, every `validationEvery`-th frame held out (the
