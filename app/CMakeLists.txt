@@ -11,7 +11,9 @@ add_executable(tofmpi
   cli/cmd_synth.cpp
   cli/cmd_gt.cpp
   cli/cmd_metrics.cpp
-  cli/cmd_review.cpp)
+  cli/cmd_review.cpp
+  cli/cmd_batch.cpp
+  cli/progress.cpp)
 target_link_libraries(tofmpi PRIVATE tofmpi_cli_common)
 
 if(TOFMPI_WITH_MODEL)

@@ -19,6 +19,7 @@ add_library(tofmpi_core STATIC
   io/png_folder.cpp
   io/pcd.cpp
   io/cloud_files.cpp
+  io/png_encode.cpp
   io/depth_stats.cpp
   io/describe.cpp
   io/export.cpp
@@ -36,6 +37,12 @@ add_library(tofmpi_core STATIC
   review/project_json.cpp
   synth/room.cpp
   synth/synth.cpp
+  batch/batch_run.cpp
+  batch/manifest.cpp
+  batch/gt_cache.cpp
+  batch/accept_rule.cpp
+  batch/export_dataset.cpp
+  batch/batch_gt.cpp
 )
 target_include_directories(tofmpi_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
@@ -45,7 +52,8 @@ target_link_libraries(tofmpi_core PUBLIC
   Eigen3::Eigen
   opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
   # PCL's common and sample_consensus only: the other PCL targets drag VTK (and Qt5) in.
-  ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_COMMON_LIBRARIES})
+  ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_COMMON_LIBRARIES}
+  PNG::PNG ZLIB::ZLIB)
 target_include_directories(tofmpi_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 set_target_properties(tofmpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -35,6 +35,19 @@ Args& Args::positional(const std::string& name, const std::string& help, bool re
     return *this;
 }
 
+Args& Args::positionalList(const std::string& name, const std::string& help, bool required)
+{
+    pos_.push_back({name, help, required, true});
+    return *this;
+}
+
+std::vector<std::string> Args::positionalValues(const std::string& name) const
+{
+    if (!pos_.empty() && pos_.back().repeats && pos_.back().name == name)
+        return listValues_;
+    return {};
+}
+
 Args& Args::epilog(const std::string& text)
 {
     epilog_ = text;
@@ -93,8 +106,16 @@ bool Args::parse(const std::vector<std::string>& argv)
         if (!onlyPositionals && a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1])))
             throwUsageError(command_ + ": unknown option " + a + " (options are --long; see " +
                             command_ + " --help)");
-        if (nextPos >= pos_.size())
+        if (nextPos >= pos_.size() && !(nextPos > 0 && pos_[nextPos - 1].repeats))
             throwUsageError(command_ + ": unexpected argument '" + a + "'");
+        if (nextPos >= pos_.size() || pos_[nextPos].repeats) {
+            if (nextPos < pos_.size()) {
+                posValues_[pos_[nextPos].name] = a;
+                ++nextPos;
+            }
+            listValues_.push_back(a);
+            continue;
+        }
         posValues_[pos_[nextPos++].name] = a;
     }
     for (std::size_t k = nextPos; k < pos_.size(); ++k)
@@ -108,7 +129,7 @@ std::string Args::helpText() const
     std::ostringstream os;
     os << "Usage: " << command_;
     for (const auto& p : pos_)
-        os << (p.required ? " " : " [") << p.name << (p.required ? "" : "]");
+        os << (p.required ? " " : " [") << p.name << (p.repeats ? "..." : "") << (p.required ? "" : "]");
     os << " [options]\n\n" << summary_ << "\n";
     if (!pos_.empty()) {
         os << "\nArguments:\n";

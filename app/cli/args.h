@@ -22,6 +22,9 @@ public:
     Args& flag(const std::string& name, const std::string& help);
     /// Declares a positional argument.
     Args& positional(const std::string& name, const std::string& help, bool required = true);
+    /// Declares the last positional as repeating: it takes every further argument (at least one
+    /// when required); shown as NAME... in --help.
+    Args& positionalList(const std::string& name, const std::string& help, bool required = true);
     /// Free text appended to --help.
     Args& epilog(const std::string& text);
 
@@ -34,6 +37,8 @@ public:
     bool has(const std::string& name) const;          ///< given on the command line
     std::string str(const std::string& name) const;   ///< value or default
     std::string positionalValue(const std::string& name) const;
+    /// The values of a repeating positional, in order.
+    std::vector<std::string> positionalValues(const std::string& name) const;
     double real(const std::string& name) const;       ///< finite number or Error(Usage)
     long long integer(const std::string& name, long long min, long long max) const;
     std::optional<double> optReal(const std::string& name) const;
@@ -48,6 +53,7 @@ private:
     struct Pos {
         std::string name, help;
         bool required = true;
+        bool repeats = false;
     };
     const Opt* find(const std::string& name) const;
 
@@ -56,6 +62,7 @@ private:
     std::vector<Pos> pos_;
     std::map<std::string, std::string> values_;
     std::map<std::string, std::string> posValues_;
+    std::vector<std::string> listValues_; ///< of the repeating positional
 };
 
 } // namespace tofmpi::cli

@@ -18,6 +18,9 @@ int runSynth(const std::vector<std::string>& args);
 int runGt(const std::vector<std::string>& args);
 int runMetrics(const std::vector<std::string>& args);
 int runReview(const std::vector<std::string>& args);
+int runExportDataset(const std::vector<std::string>& args);
+int runBatchGt(const std::vector<std::string>& args);
+int runMerge(const std::vector<std::string>& args);
 
 /// Declares the ground-truth options (--preset, --mode, thresholds, angles, --axis...).
 void addGroundTruthOptions(Args& args);

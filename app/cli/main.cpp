@@ -30,6 +30,9 @@ const char* const kUsage =
     "  gt       make the ground truth of a frame (two-stage RANSAC floor rectification)\n"
     "  metrics  curvature gradient of the largest plane, raw and ground truth, histograms\n"
     "  review   list or set the frames' review statuses (the studio's project file)\n"
+    "  batch-gt       ground truth of whole recordings, accepted by a rule, into review projects\n"
+    "  export-dataset the accepted frames of review projects as a training dataset\n"
+    "  merge          join the manifests of a sharded batch-gt or export-dataset run\n"
     "  train    train the FPN correction model with the paper's 3D loss\n"
     "  predict  correct frames with a model; corrected depth, timing, curvature gradient\n"
     "  eval     a model on held-out synthetic frames or a dataset: floor RMS, histograms\n"
@@ -111,6 +114,12 @@ int main(int argc, char** argv)
             return cli::runMetrics(sub);
         if (name == "review")
             return cli::runReview(sub);
+        if (name == "export-dataset")
+            return cli::runExportDataset(sub);
+        if (name == "batch-gt")
+            return cli::runBatchGt(sub);
+        if (name == "merge")
+            return cli::runMerge(sub);
         if (name == "train" || name == "predict" || name == "eval")
             return runModelProgram(argc, argv);
         std::cerr << "tofmpi: unknown command '" << name << "'\n\n" << kUsage;

@@ -2,6 +2,7 @@
 
 #include "common/error.h"
 #include "common/files.h"
+#include "io/png_encode.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -82,11 +83,8 @@ cv::Mat depthToU16(const cv::Mat& depthMm)
 
 void writeDepthPng(const std::string& file, const cv::Mat& depthMm)
 {
-    std::vector<uchar> buf;
     const cv::Mat u16 = depthMm.type() == CV_16UC1 ? depthMm : depthToU16(depthMm);
-    if (!cv::imencode(".png", u16, buf, {cv::IMWRITE_PNG_COMPRESSION, 1}))
-        throwOutputError(file, "PNG encoding failed");
-    writeFileAtomically(file, QByteArray(reinterpret_cast<const char*>(buf.data()), qsizetype(buf.size())));
+    writeFileAtomically(file, encodePng16(u16, file));
 }
 
 } // namespace tofmpi

@@ -6,6 +6,8 @@
 
 #include "geometry/cloud.h"
 
+#include "io/png_encode.h"
+
 #include <opencv2/core/mat.hpp>
 
 #include <string>

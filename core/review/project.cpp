@@ -428,6 +428,33 @@ void ReviewProject::setDecision(int index, FrameStatus status, const std::string
     });
 }
 
+void ReviewProject::setDecisions(const std::vector<Decision>& decisions, const std::string& actionPrefix)
+{
+    for (const Decision& d : decisions)
+        checkIndex(d.index);
+    if (decisions.empty())
+        return;
+    commit([&] {
+        const std::string time = isoTimestampNow(), reviewer = currentReviewer();
+        for (const Decision& d : decisions) {
+            FrameReview& f = frames_[std::size_t(d.index)];
+            HistoryEvent e;
+            e.time = time;
+            e.reviewer = reviewer;
+            e.action = d.action.empty() ? actionPrefix + verbOf(d.status) : d.action;
+            e.frames = {d.index};
+            e.from = f.status;
+            e.to = d.status;
+            e.note = d.note;
+            f.status = d.status;
+            f.note = d.note;
+            f.summary = d.summary;
+            touch(f, e);
+            append(std::move(e));
+        }
+    });
+}
+
 void ReviewProject::setParams(const std::vector<int>& indices,
                               const std::optional<GroundTruthParams>& params, const std::string& action)
 {

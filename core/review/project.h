@@ -127,6 +127,8 @@ public:
     /// Absolute path of the recording (resolved from the stored relative path).
     std::string recordingPath() const;
     const RecordingCheck& recordingCheck() const { return check_; }
+    /// The recording's hash as stored (hashRecordingFile) and its method.
+    const std::string& recordingHash() const { return recordingHash_; }
     /// Re-hashes the recording and updates recordingCheck(); `frameCount` < 0 skips the frame
     /// count comparison.
     const RecordingCheck& verifyRecording(int frameCount = -1);
@@ -156,6 +158,17 @@ public:
     /// decision. Throws Error(Usage) for an index outside the project.
     void setDecision(int index, FrameStatus status, const std::string& note = {},
                      const ResultSummary* summary = nullptr, const std::string& action = {});
+    /// Several decisions in one save (batch jobs: one write instead of one per frame). Each
+    /// frame gets its own history event; `actionPrefix` + the status's verb names it (e.g.
+    /// "batch-gt:accept"). Throws Error(Usage) for an index outside the project (nothing set).
+    struct Decision {
+        int index = 0;
+        FrameStatus status = FrameStatus::Pending;
+        std::string note;
+        ResultSummary summary;
+        std::string action; ///< empty: actionPrefix + the status's verb
+    };
+    void setDecisions(const std::vector<Decision>& decisions, const std::string& actionPrefix);
     /// Sets (or, with an empty optional, clears back to the defaults) the parameters of the
     /// given frames. Validates the parameters (Error(Usage)). Clearing with the default action
     /// is recorded as "params-cleared".

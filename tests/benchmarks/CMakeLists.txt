@@ -9,3 +9,7 @@ if(TOFMPI_WITH_MODEL)
   target_compile_definitions(bench_model PRIVATE TOFMPI_PYTHON="${TOFMPI_PYTHON}"
     TOFMPI_FPN_SCRIPT="${PROJECT_SOURCE_DIR}/app/tools/tofmpi-fpn.py")
 endif()
+add_executable(bench_batch bench_batch.cpp)
+target_link_libraries(bench_batch PRIVATE Qt6::Core benchmark::benchmark)
+target_compile_definitions(bench_batch PRIVATE TOFMPI_CLI="$<TARGET_FILE:tofmpi>")
+add_dependencies(bench_batch tofmpi)

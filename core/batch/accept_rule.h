@@ -1,0 +1,40 @@
+#pragma once
+/// @file accept_rule.h
+/// The automatic acceptance rule of `tofmpi batch-gt --accept-if EXPR`: clauses
+/// `NAME OP NUMBER` joined by `&&` (or `and`), OP one of < <= > >= == !=, over the numbers of a
+/// ground-truth result:
+///   inlier_fraction   tight inliers / valid points      loose_fraction  loose inliers / valid points
+///   floor_fraction    floor pixels / valid points       fill_rate       floor pixels with ground truth
+///   floor_rms_before_mm, floor_rms_after_mm             normals_angle_deg (loose vs tight normal)
+///   tight_inliers, loose_inliers, floor_pixels, changed_pixels, valid_points
+/// `always` accepts every frame whose ground truth was made, `never` none (all left for review).
+
+#include "review/project.h"
+
+#include <string>
+#include <vector>
+
+namespace tofmpi {
+
+struct AcceptRule {
+    struct Clause {
+        std::string name, op;
+        double value = 0;
+    };
+    std::vector<Clause> clauses;
+    bool never = false;
+    std::string text; ///< as given
+
+    /// True when the summary is valid and every clause holds; otherwise `why` (optional) gets
+    /// the first failing clause with the frame's value, e.g. "floor_rms_after_mm = 6.1, not <= 5".
+    bool accepts(const ResultSummary& summary, std::string* why = nullptr) const;
+};
+
+/// Throws Error(Usage) naming the clause and what is wrong (unknown name, operator, number).
+AcceptRule parseAcceptRule(const std::string& text);
+/// The rule used without --accept-if.
+const char* defaultAcceptRule();
+/// The names a clause may use.
+std::vector<std::string> acceptRuleNames();
+
+} // namespace tofmpi

@@ -1,0 +1,249 @@
+#include "batch/batch_gt.h"
+
+#include "batch/gt_cache.h"
+#include "batch/manifest.h"
+#include "common/error.h"
+#include "common/files.h"
+#include "groundtruth/groundtruth.h"
+#include "io/cloud_files.h"
+#include "review/project.h"
+#include "tofmpi/version.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+
+#include <chrono>
+#include <set>
+
+namespace tofmpi {
+
+void BatchGtParams::validate() const
+{
+    if (recordings.empty())
+        throwUsageError("batch-gt: give at least one recording");
+    if (outDir.empty())
+        throwUsageError("batch-gt: --out DIR is required");
+    if (jobs < 1 || jobs > 256)
+        throwUsageError("batch-gt: --jobs must be 1..256");
+    params.validate();
+}
+
+namespace {
+struct Source {
+    std::string path, hash, project;
+    std::unique_ptr<Recording> recording;
+    int firstId = 0;
+};
+
+/// DIR/<name>.tofmpi.json, with -2, -3... for recordings of the same name.
+std::vector<std::string> projectPaths(const std::vector<std::string>& recordings, const QDir& out)
+{
+    std::vector<std::string> paths;
+    std::set<QString> used;
+    for (const std::string& r : recordings) {
+        const QString name = QFileInfo(QString::fromStdString(r)).fileName();
+        QString candidate = name;
+        for (int k = 2; used.count(candidate); ++k)
+            candidate = name + "-" + QString::number(k);
+        used.insert(candidate);
+        paths.push_back(QDir::cleanPath(out.absoluteFilePath(candidate + ".tofmpi.json")).toStdString());
+    }
+    return paths;
+}
+} // namespace
+
+BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(const BatchProgress&)>& progress,
+                              const std::function<void(const BatchFailure&)>& failed)
+{
+    p.validate();
+    const auto t0 = std::chrono::steady_clock::now();
+    ensureDirectory(p.outDir);
+    const QDir out(QString::fromStdString(p.outDir));
+    const std::vector<std::string> projects = projectPaths(p.recordings, out);
+    std::vector<Source> sources;
+    QJsonArray recs;
+    int total = 0;
+    for (std::size_t i = 0; i < p.recordings.size(); ++i) {
+        Source s;
+        s.path = QFileInfo(QString::fromStdString(p.recordings[i])).absoluteFilePath().toStdString();
+        s.recording = openRecording(s.path, p.open);
+        s.hash = hashRecordingFile(s.path).hex;
+        s.project = projects[i];
+        s.firstId = total;
+        total += s.recording->frameCount();
+        recs.append(QJsonObject{{"recording", QString::fromStdString(s.path)},
+                                {"recording_hash", QString::fromStdString(s.hash)},
+                                {"frames", s.recording->frameCount()},
+                                {"project", QString::fromStdString(s.project)}});
+        sources.push_back(std::move(s));
+    }
+    QJsonObject identity;
+    identity["command"] = "batch-gt";
+    identity["recordings"] = recs;
+    identity["params"] = paramsToJson(p.params);
+    identity["accept_if"] = QString::fromStdString(p.rule.text);
+    identity["cache"] = p.cache;
+    identity["tool_version"] = TOFMPI_VERSION;
+
+    const std::string base = manifestBaseName(p.shard);
+    const std::string manifestPath = out.filePath(QString::fromStdString(base + ".json")).toStdString();
+    const std::string journalPath =
+        out.filePath(QString::fromStdString(".tofmpi-batch-gt." + p.shard.tag() + ".journal")).toStdString();
+    BatchSummary summary;
+    summary.command = "batch-gt";
+    if (QFileInfo::exists(QString::fromStdString(manifestPath)) &&
+        !QFileInfo::exists(QString::fromStdString(journalPath))) {
+        if (!p.resume)
+            throwUsageError(manifestPath + ": the output folder holds a finished batch-gt run; write to another "
+                                           "folder (the projects in it can be reviewed in the studio)");
+        const QJsonObject m = readManifest(manifestPath);
+        if (m.value("identity").toObject() != identity)
+            throwUsageError(manifestPath + ": the finished run was made with other inputs or options");
+        const QJsonObject c = m.value("counts").toObject();
+        summary.total = summary.resumed = c.value("total").toInt();
+        summary.ok = c.value("ok").toInt();
+        summary.failed = c.value("failed").toInt();
+        summary.manifest = manifestPath;
+        if (p.shard.whole()) // the projects may not have been written when the run was killed
+            summary.extra = writeBatchGtProjects(m, p.outDir);
+        return summary;
+    }
+    if (p.cache)
+        for (const Source& s : sources)
+            ensureDirectory(gtCacheFolder(s.project));
+    RunJournal journal(journalPath, identity, p.resume);
+
+    auto locate = [&](int id) -> const Source& {
+        std::size_t k = sources.size() - 1;
+        while (sources[k].firstId > id)
+            --k;
+        return sources[k];
+    };
+    int begin = 0, end = 0;
+    p.shard.slice(total, begin, end);
+    std::vector<int> ids;
+    for (int id = begin; id < end; ++id)
+        ids.push_back(id);
+
+    auto work = [&](int id) {
+        const Source& src = locate(id);
+        const int frameIndex = id - src.firstId;
+        const Frame frame = src.recording->readFrame(frameIndex);
+        const GroundTruthResult r = computeGroundTruth(frame, p.params);
+        const ResultSummary s = summarizeResult(r);
+        QJsonObject e;
+        e["recording"] = QString::fromStdString(src.path);
+        e["frame"] = frameIndex;
+        if (p.cache) {
+            const std::string file = gtCacheFile(src.project, src.hash, frameIndex, p.params);
+            writeFileAtomically(file, encodePng16(r.depth, file));
+            e["cache"] = out.relativeFilePath(QString::fromStdString(file));
+        }
+        std::string why;
+        const bool accepted = p.rule.accepts(s, &why);
+        e["decision"] = accepted ? "accepted" : "pending";
+        if (!accepted)
+            e["note"] = QString::fromStdString("batch-gt: left for review: " + why);
+        QJsonObject sj = summaryToJson(s);
+        sj.remove("ms");
+        e["summary"] = sj;
+        QJsonArray warnings;
+        for (const auto& w : r.warnings)
+            warnings.append(QString::fromStdString(w));
+        if (!warnings.isEmpty())
+            e["warnings"] = warnings;
+        e["tool_version"] = TOFMPI_VERSION;
+        return e;
+    };
+    auto failedWithSource = [&](const BatchFailure& f) {
+        if (failed) {
+            const Source& src = locate(f.id);
+            const std::string where = src.path + ": frame " + std::to_string(f.id - src.firstId);
+            failed({f.id, f.message.find(where) == std::string::npos ? where + ": " + f.message : f.message});
+        }
+    };
+    std::map<int, QJsonObject> entries = runBatchItems(ids, p.jobs, journal, work, progress, failedWithSource);
+    for (auto& [id, e] : entries) {
+        if (e.value("status").toString() != QLatin1String("ok")) {
+            const Source& src = locate(id);
+            e["recording"] = QString::fromStdString(src.path);
+            e["frame"] = id - src.firstId;
+            e["decision"] = "pending";
+            e["note"] = "batch-gt: no ground truth: " + e.value("error").toString();
+            summary.failures.push_back({id, e.value("error").toString().toStdString()});
+        } else if (journal.earlier().count(id) && journal.earlier().at(id).value("status") == QLatin1String("ok")) {
+            ++summary.resumed;
+        }
+    }
+    static const std::vector<std::string> columns = {
+        "id", "recording", "frame", "status", "decision", "summary.valid_points", "summary.tight_inliers",
+        "summary.loose_inliers", "summary.floor_pixels", "summary.changed_pixels", "summary.floor_rms_before_mm",
+        "summary.floor_rms_after_mm", "summary.fill_rate", "summary.normals_angle_deg", "note", "error",
+        "cache", "tool_version"};
+    const QJsonObject manifest = makeManifest("batch-gt", identity, p.shard, entries, columns);
+    summary.manifest = writeManifest(p.outDir, base, manifest);
+    journal.finish();
+    if (p.shard.whole())
+        summary.extra = writeBatchGtProjects(manifest, p.outDir);
+    summary.total = int(entries.size());
+    summary.failed = int(summary.failures.size());
+    summary.ok = summary.total - summary.failed;
+    summary.extra["accepted"] = manifest.value("counts").toObject().value("accepted").toInt();
+    summary.extra["pending"] = manifest.value("counts").toObject().value("pending").toInt();
+    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return summary;
+}
+
+QJsonObject writeBatchGtProjects(const QJsonObject& manifest, const std::string& outDir)
+{
+    const QJsonObject identity = manifest.value("identity").toObject();
+    const GroundTruthParams params = paramsFromJson(identity.value("params").toObject(), "the batch-gt manifest");
+    const std::map<int, QJsonObject> entries = manifestEntries(manifest);
+    int firstId = 0, decided = 0, kept = 0, projects = 0;
+    for (const auto& v : identity.value("recordings").toArray()) {
+        const QJsonObject r = v.toObject();
+        const int frames = r.value("frames").toInt();
+        const std::string recording = r.value("recording").toString().toStdString();
+        std::string projectPath = r.value("project").toString().toStdString();
+        if (QDir::cleanPath(QFileInfo(QString::fromStdString(projectPath)).absolutePath()) !=
+            QDir::cleanPath(QFileInfo(QString::fromStdString(outDir)).absoluteFilePath()))
+            throwInputError(projectPath, "is not in the output folder " + outDir);
+        ReviewProject project = ReviewProject::openOrCreate(recording, frames, params, projectPath);
+        project.lockForWriting();
+        std::vector<ReviewProject::Decision> decisions;
+        std::vector<int> ownParams;
+        for (int f = 0; f < frames && f < project.frameCount(); ++f) {
+            const auto it = entries.find(firstId + f);
+            if (it == entries.end())
+                continue;
+            if (project.frame(f).status != FrameStatus::Pending) {
+                ++kept;
+                continue;
+            }
+            const QJsonObject& e = it->second;
+            ReviewProject::Decision d;
+            d.index = f;
+            const bool ok = e.value("status").toString() == QLatin1String("ok");
+            d.summary = ok ? summaryFromJson(e.value("summary").toObject(), "the batch-gt manifest")
+                           : failedSummary(e.value("error").toString().toStdString());
+            d.status = e.value("decision").toString() == QLatin1String("accepted") ? FrameStatus::Accepted
+                                                                                    : FrameStatus::Pending;
+            d.note = e.value("note").toString().toStdString();
+            if (d.status == FrameStatus::Pending)
+                d.action = "batch-gt:needs-review";
+            decisions.push_back(d);
+            if (paramsToJson(project.paramsFor(f)) != paramsToJson(params))
+                ownParams.push_back(f);
+        }
+        if (!ownParams.empty())
+            project.setParams(ownParams, params, "batch-gt:params");
+        project.setDecisions(decisions, "batch-gt:");
+        decided += int(decisions.size());
+        ++projects;
+        firstId += frames;
+    }
+    return QJsonObject{{"projects", projects}, {"decided", decided}, {"kept", kept}};
+}
+
+} // namespace tofmpi
