@@ -43,6 +43,7 @@ add_library(tofmpi_core STATIC
   batch/accept_rule.cpp
   batch/export_dataset.cpp
   batch/batch_gt.cpp
+  model/model_metadata.cpp # torch-free: the model files' metadata
 )
 target_include_directories(tofmpi_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}

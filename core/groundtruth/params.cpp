@@ -174,12 +174,17 @@ GroundTruthParams paramsFromJson(const QJsonObject& o, const std::string& contex
         integer("iterations", p.maxIterations);
         num("probability", p.probability);
         if (o.contains("seed")) {
+            // A string (exact for any 64-bit seed) or a number that is a whole, non-negative
+            // integer a double holds exactly (found by fuzzing: casting 1e30 or -1 is undefined).
             bool ok = false;
             p.seed = o.value("seed").toString().toULongLong(&ok);
-            if (!ok)
-                p.seed = std::uint64_t(o.value("seed").toDouble(-1));
-            if (!ok && !(o.value("seed").toDouble(-1) >= 0))
-                throwInputError(context, "ground-truth parameter 'seed' is not a non-negative integer");
+            if (!ok) {
+                const double d = o.value("seed").toDouble(-1);
+                if (!(d >= 0 && d <= 9007199254740992.0 && d == std::floor(d)))
+                    throwInputError(context, "ground-truth parameter 'seed' is not a non-negative integer "
+                                             "(a number up to 2^53, or a string)");
+                p.seed = std::uint64_t(d);
+            }
         }
         integer("min_inliers", p.minInliers);
         if (o.contains("mode"))

@@ -2,6 +2,7 @@
 // in mm, or the reference dataset's 3-channel layout ("DDD": depth in every channel).
 
 #include "common/error.h"
+#include "common/files.h"
 #include "io/readers.h"
 
 #include <QDir>
@@ -12,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <cstring>
 
 namespace tofmpi::detail {
 
@@ -111,9 +113,22 @@ private:
     {
         if (!QFileInfo::exists(QString::fromStdString(file)))
             throwInputError(file, "no such file");
+        // Only PNG reaches the decoder (OpenCV would try every format it knows: JPEG 2000,
+        // TIFF...), and only with a plausible size (a small file must not claim a huge image).
+        QByteArray bytes = readWholeFile(file, std::int64_t(1) << 30);
+        const auto* d = reinterpret_cast<const std::uint8_t*>(bytes.constData());
+        if (!probePng(d, std::uint64_t(bytes.size())))
+            throwInputError(file, "not a PNG file (no PNG signature)");
+        if (bytes.size() < 33 || std::memcmp(d + 12, "IHDR", 4) != 0)
+            throwInputError(file, "truncated PNG (no image header)");
+        const std::uint64_t w = (std::uint64_t(d[16]) << 24) | (d[17] << 16) | (d[18] << 8) | d[19];
+        const std::uint64_t h = (std::uint64_t(d[20]) << 24) | (d[21] << 16) | (d[22] << 8) | d[23];
+        if (w == 0 || h == 0 || w > 16384 || h > 16384)
+            throwInputError(file, "PNG header claims an implausible size " + std::to_string(w) + "x" +
+                                      std::to_string(h) + " (at most 16384x16384)");
         cv::Mat img;
         try {
-            img = cv::imread(file, cv::IMREAD_UNCHANGED);
+            img = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8UC1, bytes.data()), cv::IMREAD_UNCHANGED);
         } catch (const cv::Exception& e) {
             throwInputError(file, std::string("cannot decode PNG: ") + e.what());
         }

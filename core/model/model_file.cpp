@@ -2,6 +2,7 @@
 
 #include "common/error.h"
 #include "common/files.h"
+#include "model/model_metadata.h"
 #include "tofmpi/version.h"
 
 #include <QJsonDocument>
@@ -49,18 +50,10 @@ namespace {
 LoadedModel loadCheckpointModel(const std::string& path, torch::serialize::InputArchive& archive,
                                 const std::string& metaText)
 {
-    const QJsonObject meta = QJsonDocument::fromJson(QByteArray::fromStdString(metaText)).object();
-    if (meta.value("format").toString() != QLatin1String("tofmpi-checkpoint"))
-        throwInputError(path, "its checkpoint metadata is not that of a tofmpi training checkpoint");
+    const ModelMetadata meta = parseCheckpointMetadata(metaText, path);
     LoadedModel m;
-    m.info.fpn.backbone = meta.value("backbone").toInt(-1);
-    try {
-        m.info.fpn.validate();
-    } catch (const Error& e) {
-        throwInputError(path, std::string("the checkpoint names an unsupported backbone: ") + e.what());
-    }
-    m.info.training["dataset"] = meta.value("dataset");
-    m.info.training["checkpoint_epoch"] = meta.value("epochs_done");
+    m.info.fpn.backbone = meta.backbone;
+    m.info.training = meta.training;
     m.model = Fpn(m.info.fpn);
     try {
         torch::serialize::InputArchive weights;
@@ -93,31 +86,12 @@ std::optional<LoadedModel> loadIfTofmpiModel(const std::string& path, std::strin
         *notOurs = "a torch archive without tofmpi metadata: not a tofmpi model file";
         return std::nullopt;
     }
-    QJsonParseError err{};
-    const QJsonObject meta = QJsonDocument::fromJson(QByteArray::fromStdString(metaValue.toStringRef()), &err).object();
-    if (err.error != QJsonParseError::NoError || meta.value("format").toString() != QLatin1String(kFormat))
-        throwInputError(path, "its metadata is not that of a tofmpi FPN model");
-    const int version = meta.value("version").toInt(-1);
-    if (version < 1)
-        throwInputError(path, "its metadata has no valid format version");
-    if (version > ModelInfo::kFormatVersion)
-        throwInputError(path, "written by a newer tofmpi (model format " + std::to_string(version) +
-                                  "); this tofmpi reads format " + std::to_string(ModelInfo::kFormatVersion));
-    if (meta.value("architecture").toString() != QLatin1String("fpn-resnet"))
-        throwInputError(path, "architecture '" + meta.value("architecture").toString().toStdString() +
-                                  "' is not the FPN this tofmpi builds (fpn-resnet)");
+    const ModelMetadata meta = parseModelMetadata(metaValue.toStringRef(), path, ModelInfo::kFormatVersion);
     LoadedModel m;
-    m.info.fpn.backbone = meta.value("backbone").toInt(-1);
-    m.info.normalization = meta.value("normalization").toString().toStdString();
-    m.info.training = meta.value("training").toObject();
-    m.info.toolVersion = meta.value("tool_version").toString().toStdString();
-    if (m.info.normalization != "input-max")
-        throwInputError(path, "normalization '" + m.info.normalization + "' is not supported (input-max)");
-    try {
-        m.info.fpn.validate();
-    } catch (const Error& e) {
-        throwInputError(path, std::string("its metadata names an unsupported backbone: ") + e.what());
-    }
+    m.info.fpn.backbone = meta.backbone;
+    m.info.normalization = meta.normalization;
+    m.info.training = meta.training;
+    m.info.toolVersion = meta.toolVersion;
     m.model = Fpn(m.info.fpn);
     try {
         m.model->load(archive);

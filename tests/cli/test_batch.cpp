@@ -16,6 +16,7 @@
 
 #include <QDir>
 #include <QDirIterator>
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -99,6 +100,60 @@ class TestBatch : public QObject {
     QString a_, b_;
 
     QString path(const QString& name) const { return dir_.filePath(name); }
+
+    /// Runs `args` --out OUT once to its end, then `rounds` times killed (SIGKILL) after a random
+    /// delay within its run time and resumed; checks every round against the whole run.
+    void killAndResume(QStringList args, const QString& prefix, int rounds, const QStringList& differing)
+    {
+        const QString whole = path(prefix + "-whole");
+        QElapsedTimer clock;
+        clock.start();
+        Run r = runCli(args + QStringList{"--out", whole});
+        const int wholeMs = int(clock.elapsed());
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonArray expected = comparableEntries(readJson(whole + "/manifest.json"));
+        const auto expectedFiles = filesUnder(whole, differing);
+        QRandomGenerator rng(11);
+        int interrupted = 0;
+        for (int round = 0; round < rounds; ++round) {
+            const QString out = path(QString("%1-%2").arg(prefix).arg(round));
+            QProcess p;
+            p.start(TOFMPI_CLI, args + QStringList{"--out", out});
+            QVERIFY(p.waitForStarted());
+            if (!p.waitForFinished(int(rng.bounded(std::max(2, wholeMs * 6 / 5))) + 1)) {
+                ::kill(pid_t(p.processId()), SIGKILL);
+                ++interrupted;
+            }
+            p.waitForFinished();
+            // Whatever is there is complete: PNGs decode, projects and manifests load.
+            for (const auto& [rel, bytes] : filesUnder(out)) {
+                if (rel.endsWith(".png"))
+                    QVERIFY2(!readPng(out + "/" + rel).empty(), qPrintable(rel));
+                if (rel.endsWith(".tofmpi.json"))
+                    QVERIFY2(test::errorOf([&] { ReviewProject::load((out + "/" + rel).toStdString()); }).empty(),
+                             qPrintable(rel));
+                if (rel.startsWith("manifest") && rel.endsWith(".json"))
+                    QVERIFY2(!readJson(out + "/" + rel).isEmpty(), qPrintable(rel));
+            }
+            r = runCli(args + QStringList{"--out", out, "--resume"});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            QCOMPARE(comparableEntries(readJson(out + "/manifest.json")), expected);
+            QVERIFY(filesUnder(out, differing) == expectedFiles);
+            QVERIFY(QDir(out).entryList({".tofmpi-*.journal"}, QDir::Files | QDir::Hidden).isEmpty());
+            for (const QString& project : QDir(out).entryList({"*.tofmpi.json"})) {
+                const ReviewProject a = ReviewProject::load((out + "/" + project).toStdString());
+                const ReviewProject b = ReviewProject::load((whole + "/" + project).toStdString());
+                QCOMPARE(a.frameCount(), b.frameCount());
+                for (int f = 0; f < a.frameCount(); ++f) {
+                    QCOMPARE(a.frame(f).status, b.frame(f).status);
+                    QCOMPARE(summaryToJson(a.frame(f).summary), summaryToJson(b.frame(f).summary));
+                }
+            }
+            QDir(out).removeRecursively();
+        }
+        qInfo("%s: %d of %d runs killed mid-way (whole run %d ms)", qPrintable(args.front()), interrupted, rounds, wholeMs);
+        QVERIFY2(interrupted >= rounds / 2, "too few runs were interrupted");
+    }
 
 private Q_SLOTS:
     void initTestCase()
@@ -373,38 +428,15 @@ private Q_SLOTS:
         QCOMPARE(p.frame(3).status, FrameStatus::Accepted);
     }
 
-    /// SIGKILL at random moments, then --resume: complete outputs and the uninterrupted result.
+    /// SIGKILL at random moments (25 times each for export-dataset and batch-gt), then --resume:
+    /// whatever a killed run left is complete and parseable, and the resumed run gives exactly
+    /// the uninterrupted run's outputs.
     void resumeAfterKill()
     {
         const QString projectA = path("bg/a.bin.tofmpi.json"), projectB = path("bg/b.bin.tofmpi.json");
-        const QString whole = path("ds-whole");
-        QCOMPARE(runCli({"export-dataset", projectA, projectB, "--out", whole, "--quiet"}).code, 0);
-        const QJsonArray expected = comparableEntries(readJson(whole + "/manifest.json"));
-        const auto expectedFiles = filesUnder(whole, {"manifest"});
-        QRandomGenerator rng(7);
-        int interrupted = 0;
-        for (int round = 0; round < 6; ++round) {
-            const QString out = path(QString("ds-kill%1").arg(round));
-            QProcess p;
-            p.start(TOFMPI_CLI, {"export-dataset", projectA, projectB, "--out", out, "--quiet"});
-            QVERIFY(p.waitForStarted());
-            QThread::msleep(rng.bounded(20, 400));
-            if (p.state() != QProcess::NotRunning) {
-                ::kill(pid_t(p.processId()), SIGKILL);
-                ++interrupted;
-            }
-            p.waitForFinished();
-            // Whatever is there is complete: every PNG decodes.
-            for (const auto& [rel, bytes] : filesUnder(out, {"manifest", "camera"}))
-                if (rel.endsWith(".png"))
-                    QVERIFY2(!readPng(out + "/" + rel).empty(), qPrintable(rel));
-            const Run r = runCli({"export-dataset", projectA, projectB, "--out", out, "--resume", "--quiet"});
-            QVERIFY2(r.code == 0, qPrintable(r.err));
-            QCOMPARE(comparableEntries(readJson(out + "/manifest.json")), expected);
-            QVERIFY(filesUnder(out, {"manifest"}) == expectedFiles);
-            QVERIFY(!QFileInfo::exists(out + "/.tofmpi-export-dataset.all.journal"));
-        }
-        QVERIFY2(interrupted >= 1, "no run was interrupted; the kills came too late");
+        killAndResume({"export-dataset", projectA, projectB, "--quiet"}, "ds-kill", 25, {"manifest"});
+        killAndResume({"batch-gt", a_, b_, "--accept-if", "always", "--quiet"}, "bg-kill", 25,
+                      {"manifest", "a.bin.tofmpi.json", "b.bin.tofmpi.json"});
 
         // Without --resume an interrupted run is not overwritten; other options are refused.
         const QString out = path("ds-journal");
@@ -438,7 +470,7 @@ private Q_SLOTS:
         QCOMPARE(runCli({"export-dataset", projectA, projectB, "--out", out, "--shard", "3/3", "--quiet"}).code, 0);
         r = runCli({"merge", out, "--json"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        const QString whole = path("ds-whole");
+        const QString whole = path("ds-kill-whole"); // written by resumeAfterKill
         QCOMPARE(comparableEntries(readJson(out + "/manifest.json")), comparableEntries(readJson(whole + "/manifest.json")));
         QVERIFY(filesUnder(out, {"manifest"}) == filesUnder(whole, {"manifest"}));
 

@@ -65,7 +65,7 @@ class TestReviewKill : public QObject {
     Q_OBJECT
 
     static constexpr int kFrames = 12;
-    static constexpr int kRounds = 15;
+    static constexpr int kRounds = 50;
 
     /// Checks the project after a round; returns the last seq in its history.
     long long verify(const std::string& file, const Run& run, long long previous, bool killed)

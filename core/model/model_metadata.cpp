@@ -1,0 +1,71 @@
+#include "model/model_metadata.h"
+
+#include "common/error.h"
+
+#include <QJsonDocument>
+
+namespace tofmpi {
+
+namespace {
+QJsonObject parseObject(const std::string& text, const std::string& path, const char* what)
+{
+    QJsonParseError err{};
+    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(text), &err);
+    if (err.error != QJsonParseError::NoError || !doc.isObject())
+        throwInputError(path, std::string("its ") + what + " metadata is not a JSON object (" +
+                                  err.errorString().toStdString() + ")");
+    return doc.object();
+}
+
+int checkedBackbone(const QJsonObject& meta, const std::string& path, const char* what)
+{
+    const int b = meta.value("backbone").toInt(-1);
+    if (b != 18 && b != 34 && b != 50 && b != 101)
+        throwInputError(path, std::string("the ") + what + " names an unsupported backbone (" +
+                                  (meta.contains("backbone") ? std::to_string(b) : std::string("none")) +
+                                  "; resnet18, 34, 50 or 101)");
+    return b;
+}
+} // namespace
+
+ModelMetadata parseModelMetadata(const std::string& text, const std::string& path, int maxVersion)
+{
+    const QJsonObject meta = parseObject(text, path, "model");
+    if (meta.value("format").toString() != QLatin1String("tofmpi-fpn"))
+        throwInputError(path, "its metadata is not that of a tofmpi FPN model");
+    ModelMetadata m;
+    m.version = meta.value("version").toInt(-1);
+    if (m.version < 1)
+        throwInputError(path, "its metadata has no valid format version");
+    if (m.version > maxVersion)
+        throwInputError(path, "written by a newer tofmpi (model format " + std::to_string(m.version) +
+                                  "); this tofmpi reads format " + std::to_string(maxVersion));
+    if (meta.value("architecture").toString() != QLatin1String("fpn-resnet"))
+        throwInputError(path, "architecture '" + meta.value("architecture").toString().toStdString() +
+                                  "' is not the FPN this tofmpi builds (fpn-resnet)");
+    m.backbone = checkedBackbone(meta, path, "metadata");
+    m.normalization = meta.value("normalization").toString().toStdString();
+    if (m.normalization != "input-max")
+        throwInputError(path, "normalization '" + m.normalization + "' is not supported (input-max)");
+    m.training = meta.value("training").toObject();
+    m.toolVersion = meta.value("tool_version").toString().toStdString();
+    return m;
+}
+
+ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string& path)
+{
+    const QJsonObject meta = parseObject(text, path, "checkpoint");
+    if (meta.value("format").toString() != QLatin1String("tofmpi-checkpoint"))
+        throwInputError(path, "its checkpoint metadata is not that of a tofmpi training checkpoint");
+    ModelMetadata m;
+    m.checkpoint = true;
+    m.backbone = checkedBackbone(meta, path, "checkpoint");
+    m.epochsDone = meta.value("epochs_done").toInt(-1);
+    if (m.epochsDone < 0)
+        throwInputError(path, "the checkpoint has no valid epoch count");
+    m.training["dataset"] = meta.value("dataset");
+    m.training["checkpoint_epoch"] = m.epochsDone;
+    return m;
+}
+
+} // namespace tofmpi

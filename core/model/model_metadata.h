@@ -1,0 +1,30 @@
+#pragma once
+/// @file model_metadata.h
+/// The metadata inside tofmpi model files and training checkpoints (JSON text stored in the
+/// torch archive), parsed and checked without libtorch: model_file.cpp uses it, and the fuzz
+/// target tests/fuzz/fuzz_model_metadata feeds it arbitrary bytes. Part of tofmpi_core.
+
+#include <QJsonObject>
+
+#include <string>
+
+namespace tofmpi {
+
+struct ModelMetadata {
+    bool checkpoint = false;   ///< a training checkpoint's ("tofmpi-checkpoint") metadata
+    int version = 1;           ///< model format version (model files)
+    int backbone = 18;         ///< 18, 34, 50 or 101
+    std::string normalization = "input-max";
+    QJsonObject training;      ///< model files: free form; checkpoints: dataset and epoch
+    std::string toolVersion;
+    int epochsDone = 0;        ///< checkpoints
+};
+
+/// A model file's metadata; `maxVersion` is the newest format this tofmpi reads. Throws
+/// Error(InvalidInput) naming `path` and the problem (not JSON, another format, a newer version,
+/// another architecture, an unsupported backbone or normalization).
+ModelMetadata parseModelMetadata(const std::string& text, const std::string& path, int maxVersion);
+/// A training checkpoint's metadata; throws Error(InvalidInput) naming `path`.
+ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string& path);
+
+} // namespace tofmpi
