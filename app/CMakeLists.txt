@@ -1,5 +1,5 @@
 # The option parsing shared by the command-line programs.
-add_library(tofmpi_cli_common STATIC cli/args.cpp cli/open_options.cpp cli/gt_options.cpp)
+add_library(tofmpi_cli_common STATIC cli/args.cpp cli/open_options.cpp cli/gt_options.cpp cli/progress.cpp)
 target_include_directories(tofmpi_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tofmpi_cli_common PUBLIC tofmpi_core)
 
@@ -12,8 +12,7 @@ add_executable(tofmpi
   cli/cmd_gt.cpp
   cli/cmd_metrics.cpp
   cli/cmd_review.cpp
-  cli/cmd_batch.cpp
-  cli/progress.cpp)
+  cli/cmd_batch.cpp)
 target_link_libraries(tofmpi PRIVATE tofmpi_cli_common)
 
 if(TOFMPI_WITH_MODEL)

@@ -2,7 +2,10 @@
 # Set-up for a Debian 12 machine, used by the two commands in README.md and by .ci/run.
 #   packaging/setup.sh run    install what is missing, build in build/, open the sample in the studio
 #                             (or, without a display, describe it with `tofmpi info`)
-#   packaging/setup.sh test   install what is missing, build in build/, run every test with CTest
+#   packaging/setup.sh test   install what is missing, build in build/, run every test with CTest;
+#                             then the same suite built with AddressSanitizer + UBSan (build-asan/)
+#                             and every libFuzzer target for 60 s (clang, build-fuzz/)
+#                             (TOFMPI_QUICK=1 stops after the first stage; TOFMPI_FUZZ_SECONDS=N)
 set -euo pipefail
 mode=${1:-run}
 case "$mode" in run|test) ;; *) echo "usage: $0 run|test" >&2; exit 2 ;; esac
@@ -32,8 +35,32 @@ cmake --build build -j"$jobs"
 # 3. The job.
 sample=build/sample/room.bin
 if [ "$mode" = test ]; then
-  cd build
-  exec ctest --output-on-failure -j"$jobs" --timeout 900
+  status=0
+  (cd build && ctest --output-on-failure -j"$jobs" --timeout 900) || status=1
+  if [ "${TOFMPI_QUICK:-0}" = 1 ]; then exit $status; fi
+
+  # 4. The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any
+  #    report aborts its test). -O1 and line tables only keep the build short.
+  echo "== the test suite with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)"
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTOFMPI_SANITIZE=ON \
+        -DTOFMPI_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
+        "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" >build-configure.log 2>&1 \
+    || { cat build-configure.log; exit 1; }
+  cmake --build build-asan -j"$jobs"
+  (cd build-asan && ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" \
+     LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0" \
+     UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs" --timeout 1800) || status=1
+
+  # 5. Fuzzing: every reader, the project file, model metadata, the parameter parsers and the
+  #    batch manifests, 60 s each (clang, libFuzzer, ASan + UBSan); any finding fails.
+  echo "== fuzzing (build-fuzz/)"
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTOFMPI_FUZZ=ON \
+        -DTOFMPI_BUILD_GUI=OFF -DTOFMPI_WITH_MODEL=OFF -DTOFMPI_BUILD_TESTS=OFF \
+        -DTOFMPI_BUILD_BENCHMARKS=OFF >build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
+  rm -f build-configure.log
+  cmake --build build-fuzz -j"$jobs"
+  tests/fuzz/run_fuzzers.sh build-fuzz "${TOFMPI_FUZZ_SECONDS:-60}" || status=1
+  exit $status
 fi
 if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
   exec build/app/tofmpi-studio "$sample"

@@ -34,11 +34,6 @@ const char* const kBatchEpilog =
     "and a journal in the output folder records the finished frames: --resume finishes a killed\n"
     "run. Shards (--shard K/N) write manifest.shard-K-of-N.*; tofmpi merge DIR joins them.\n";
 
-std::string batchExitCodes()
-{
-    return exitCodesHelp() + "\n            5 finished, but some frames failed (listed in the summary).";
-}
-
 void applyBatchOptions(const Args& a, int& jobs, Shard& shard, bool& resume)
 {
     jobs = int(a.integer("jobs", 1, 256));
@@ -102,7 +97,7 @@ int runExportDataset(const std::vector<std::string>& argv)
     a.epilog(std::string(kBatchEpilog) +
              "The ground truth that tofmpi batch-gt cached beside a project is reused when the frame's\n"
              "parameters have not changed; otherwise it is computed with the frame's parameters.\n" +
-             batchExitCodes());
+             exitCodesHelp());
     if (!a.parse(argv))
         return 0;
     ExportDatasetParams p;
@@ -165,7 +160,7 @@ int runBatchGt(const std::vector<std::string>& argv)
     a.epilog("--accept-if: clauses NAME OP NUMBER joined by &&, OP one of < <= > >= == !=; NAME one of\n" + names +
              ".\nA frame that meets it is accepted; one that does not is left pending with a note naming\n"
              "the clause. Frames a curator already decided in an existing project keep their decision.\n" +
-             kBatchEpilog + batchExitCodes());
+             kBatchEpilog + exitCodesHelp());
     if (!a.parse(argv))
         return 0;
     BatchGtParams p;
@@ -200,7 +195,7 @@ int runMerge(const std::vector<std::string>& argv)
            "for batch-gt also write the review projects.");
     a.positional("DIR", "the run's output folder")
         .flag("json", "print the merged counts as JSON");
-    a.epilog(batchExitCodes());
+    a.epilog(exitCodesHelp());
     if (!a.parse(argv))
         return 0;
     const std::string dir = a.positionalValue("DIR");

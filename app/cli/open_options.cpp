@@ -13,7 +13,8 @@ namespace tofmpi::cli {
 std::string exitCodesHelp()
 {
     return "Exit codes: 0 success, 1 internal error, 2 bad command line or parameter,\n"
-           "            3 input missing, unreadable or corrupt, 4 output cannot be written.";
+           "            3 input missing, unreadable or corrupt, 4 output cannot be written,\n"
+           "            5 finished, but some frames failed (commands over many frames).";
 }
 
 void addOpenOptions(Args& a)

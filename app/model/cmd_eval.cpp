@@ -3,6 +3,8 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
+#include "batch/batch_run.h"
 #include "model_options.h"
 
 #include "common/error.h"
@@ -15,6 +17,7 @@
 #include <QJsonDocument>
 
 #include <cmath>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -107,12 +110,12 @@ int runEval(const std::vector<std::string>& argv)
         std::cerr << "warning: seed " << p.seed << " and this size are the model's training frames; pass another "
                   << "--seed to hold frames out\n";
     const bool quiet = a.has("quiet");
-    const EvaluationReport r = evaluateModel(model, p, [quiet](int done, int total) {
-        if (!quiet)
-            std::fprintf(stderr, "\revaluating %d/%d", done, total);
+    ProgressMeter meter("eval", quiet);
+    const auto t0 = std::chrono::steady_clock::now();
+    const EvaluationReport r = evaluateModel(model, p, [&](int done, int total) {
+        meter.update(done, total, 0, 0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     });
-    if (!quiet)
-        std::fprintf(stderr, "\n");
+    meter.finish();
     for (const FrameEvaluation& e : r.frames)
         if (!e.error.empty())
             std::cerr << "error: frame " << e.index << ": " << e.error << "\n";
@@ -147,7 +150,7 @@ int runEval(const std::vector<std::string>& argv)
                     r.correctedCg.stddev);
         std::printf("inference %.1f ms a frame; %d frame(s) failed\n", r.meanInferenceMs, r.failed);
     }
-    return r.failed ? int(ErrorCode::InvalidInput) : 0;
+    return r.failed ? kExitSomeItemsFailed : 0;
 }
 
 } // namespace tofmpi::cli

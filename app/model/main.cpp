@@ -3,6 +3,8 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
+#include "batch/batch_run.h"
 #include "model_options.h"
 
 #include "common/error.h"
@@ -23,6 +25,7 @@
 #include <QJsonObject>
 
 #include <chrono>
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -106,16 +109,17 @@ int runTrain(const std::vector<std::string>& argv)
     const bool quiet = a.has("quiet");
 
     const auto t0 = std::chrono::steady_clock::now();
-    const auto show = [quiet](int done, int total) {
-        if (!quiet)
-            std::fprintf(stderr, "\rreading frames %d/%d", done, total);
+    ProgressMeter reading("reading frames", quiet);
+    const auto show = [&](int done, int total) {
+        reading.update(done, total, 0, 0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     };
     const Dataset data = a.has("dataset")
                              ? loadReferenceDataset(a.str("dataset"), show)
                              : makeSyntheticDataset(int(a.integer("synthetic", 2, 1000000)), w, h, p.seed,
                                                     int(a.integer("validation-every", 2, 1000)), show);
+    reading.finish();
     if (!quiet)
-        std::fprintf(stderr, "\n%d training and %d validation frames (%d skipped without a floor) in %.1f s\n",
+        std::fprintf(stderr, "%d training and %d validation frames (%d skipped without a floor) in %.1f s\n",
                      int(data.train.size()), int(data.validation.size()), data.summary["skipped"].toInt(),
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 
@@ -126,10 +130,11 @@ int runTrain(const std::vector<std::string>& argv)
     if (!csv)
         throwOutputError(logPath, "cannot write the training log");
     csv << "epoch,train_loss,validation_loss,lr,seconds\n";
+    const bool terminal = ::isatty(STDERR_FILENO) == 1; // else only the epoch lines (logs of batch jobs)
     const auto history = trainModel(
         data, p, out, a.str("resume"),
-        [quiet](const TrainProgress& pr) {
-            if (!quiet)
+        [quiet, terminal](const TrainProgress& pr) {
+            if (!quiet && terminal)
                 printBar(pr);
         },
         [&csv, quiet](const EpochStats& e) {
@@ -204,7 +209,7 @@ int runPredict(const std::vector<std::string>& argv)
         out["frames"] = frames;
         std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).constData();
     }
-    return failures ? int(ErrorCode::InvalidInput) : 0;
+    return failures ? kExitSomeItemsFailed : 0;
 }
 
 } // namespace
