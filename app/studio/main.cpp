@@ -9,6 +9,7 @@
 #include "common/memory.h"
 #include "io/recording.h"
 #include "synth/synth.h"
+#include "review/project.h"
 #include "tofmpi/version.h"
 
 #include <QApplication>
@@ -33,7 +34,7 @@
 namespace {
 
 const char* const kUsage =
-    "Usage: tofmpi-studio [options] [FILE]\n"
+    "Usage: tofmpi-studio [options] [FILE | PROJECT.tofmpi.json]\n"
     "\n"
     "The review studio: step through a ToF recording, tune the two-stage RANSAC ground truth\n"
     "per frame while it updates live in 2D and 3D, and accept, reject or flag each frame.\n"
@@ -43,7 +44,8 @@ const char* const kUsage =
     "\n"
     "Decisions and parameters are saved at once, atomically, in the review project\n"
     "FILE.tofmpi.json beside the recording (created on first use); reopening restores them\n"
-    "and the frame where the review left off.\n"
+    "and the frame where the review left off. A review project file given instead of FILE\n"
+    "(such as those tofmpi batch-gt writes) opens its recording with it.\n"
     "\n"
     "Options:\n"
     "  --project PROJECT  use this review project file instead of FILE.tofmpi.json\n"
@@ -244,6 +246,18 @@ int main(int argc, char** argv)
 
     try {
         tofmpi::gui::MainWindow window;
+        // A review project given as FILE (as tofmpi batch-gt writes them into its output
+        // folder): its recording, with that project.
+        if (file.endsWith(QLatin1String(".tofmpi.json")) && project.isEmpty()) {
+            try {
+                const tofmpi::ReviewProject p = tofmpi::ReviewProject::load(file.toStdString());
+                project = file;
+                file = QString::fromStdString(p.recordingPath());
+            } catch (const tofmpi::Error& e) {
+                std::fprintf(stderr, "tofmpi-studio: %s\n", e.what());
+                return 3;
+            }
+        }
         const QString path = file.isEmpty() ? samplePath() : file;
         QString error;
         int startFrame = -1;

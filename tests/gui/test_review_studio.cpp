@@ -528,6 +528,24 @@ void TestReviewStudio::studioCommandLine()
     QVERIFY(p.frame(2).summary.valid); // the ground truth was computed and kept with the frame
     QVERIFY(!QFileInfo::exists(rec + QStringLiteral(".tofmpi.json")));
     tofmpi::test::saveScreenshot(image, QStringLiteral("studio_screenshot_option.png"));
+
+    // A project written by tofmpi batch-gt into its output folder opens as FILE, with its
+    // recording, and the batch's decisions are there for the review.
+    const QString batch = tmp_.filePath(QStringLiteral("batch"));
+    QProcess cli;
+    cli.start(QStringLiteral(TOFMPI_CLI), {QStringLiteral("batch-gt"), rec, QStringLiteral("--out"), batch,
+                                          QStringLiteral("--accept-if"), QStringLiteral("always"), QStringLiteral("--quiet")});
+    QVERIFY(cli.waitForFinished(60000));
+    QCOMPARE(cli.exitCode(), 0);
+    const QString batchProject = batch + QStringLiteral("/cli.bin.tofmpi.json");
+    const QString batchShot = tmp_.filePath(QStringLiteral("batch.png"));
+    QCOMPARE(run({QStringLiteral("--screenshot"), batchShot, batchProject}, &err), 0);
+    QVERIFY2(err.contains(QStringLiteral("saved")), qPrintable(err));
+    const tofmpi::ReviewProject bp = tofmpi::ReviewProject::load(batchProject.toStdString());
+    QCOMPARE(bp.counts().accepted, 3);
+    QVERIFY(!QFileInfo::exists(rec + QStringLiteral(".tofmpi.json"))); // that project was used, no other
+    QCOMPARE(run({tmp_.filePath(QStringLiteral("missing.tofmpi.json"))}, &err), 3);
+    QVERIFY2(err.contains(QStringLiteral("missing.tofmpi.json")), qPrintable(err));
 }
 
 void TestReviewStudio::edgeCasesOfTheReview()
