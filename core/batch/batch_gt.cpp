@@ -232,6 +232,9 @@ QJsonObject writeBatchGtProjects(const QJsonObject& manifest, const std::string&
             d.note = e.value("note").toString().toStdString();
             if (d.status == FrameStatus::Pending)
                 d.action = "batch-gt:needs-review";
+            const FrameReview& now = project.frame(f);
+            if (now.status == d.status && now.note == d.note && summaryToJson(now.summary) == summaryToJson(d.summary))
+                continue; // already recorded (a finished run resumed, or merged again)
             decisions.push_back(d);
             if (paramsToJson(project.paramsFor(f)) != paramsToJson(params))
                 ownParams.push_back(f);

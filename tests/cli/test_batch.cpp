@@ -273,10 +273,15 @@ private Q_SLOTS:
         QCOMPARE(manifest.value("counts").toObject().value("accepted").toInt(), accepted);
         QVERIFY(accepted >= 8); // the synthetic floors pass the rule
 
-        // A second run into the same folder must not silently redo or overwrite it.
+        // A second run into the same folder must not silently redo or overwrite it; --resume of
+        // the finished run changes nothing (no repeated history events).
         r = runCli({"batch-gt", a_, b_, "--out", out, "--accept-if", rule});
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("finished batch-gt run"), qPrintable(r.err));
+        const std::size_t events = ReviewProject::load((out + "/a.bin.tofmpi.json").toStdString()).history().size();
+        r = runCli({"batch-gt", a_, b_, "--out", out, "--accept-if", rule, "--resume", "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(ReviewProject::load((out + "/a.bin.tofmpi.json").toStdString()).history().size(), events);
     }
 
     /// A curator's decisions in an existing project survive a batch-gt run into its folder.
