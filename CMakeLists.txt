@@ -24,6 +24,9 @@ endif()
 if(TOFMPI_SANITIZE)
   # Every finding stops the program: UBSan does not recover, ASan aborts.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Eigen switches to its own aligned allocator under ASan; PCL's (uninstrumented) libraries use
+  # malloc's 16-byte alignment, and Eigen objects cross between them: keep one allocator.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -206,6 +206,9 @@ MainWindow::~MainWindow()
 {
     worker_->cancelAll();
     saveProjectNow();
+    // The frame browser (a child widget, destroyed after the members) must not read the project
+    // once it is gone: its view asks the model for rows while it is torn down (found by ASan).
+    browser_->setProject(nullptr);
 }
 
 DepthView* MainWindow::depthView() const { return depthPanel_->rawView(); }

@@ -7,6 +7,7 @@
 
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -70,6 +71,11 @@ class TestReviewKill : public QObject {
     /// Checks the project after a round; returns the last seq in its history.
     long long verify(const std::string& file, const Run& run, long long previous, bool killed)
     {
+        // Killed before it created the project (a slow start, e.g. under a sanitizer): nothing
+        // may be there, and nothing may have been acknowledged.
+        if (killed && previous == 0 && run.opened < 0 && run.acks.empty() &&
+            !QFileInfo::exists(QString::fromStdString(file)))
+            return 0;
         std::optional<ReviewProject> p;
         const std::string error = test::errorOf([&] { p = ReviewProject::load(file); });
         if (!error.empty())
