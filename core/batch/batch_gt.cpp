@@ -126,6 +126,7 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
     for (int id = begin; id < end; ++id)
         ids.push_back(id);
 
+    const QString outAbsolute = out.absolutePath(); // QDir caches it lazily: not shared with the workers
     auto work = [&](int id) {
         const Source& src = locate(id);
         const int frameIndex = id - src.firstId;
@@ -138,7 +139,7 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
         if (p.cache) {
             const std::string file = gtCacheFile(src.project, src.hash, frameIndex, p.params);
             writeFileAtomically(file, encodePng16(r.depth, file));
-            e["cache"] = out.relativeFilePath(QString::fromStdString(file));
+            e["cache"] = QDir(outAbsolute).relativeFilePath(QString::fromStdString(file)); // a QDir per thread
         }
         std::string why;
         const bool accepted = p.rule.accepts(s, &why);

@@ -127,12 +127,18 @@ RunJournal::RunJournal(const std::string& path, const QJsonObject& identity, boo
     fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (fd_ < 0)
         throwOutputError(path, std::string("cannot write the journal: ") + std::strerror(errno));
-    if (::ftruncate(fd_, fresh ? 0 : keep) != 0)
-        throwOutputError(path, std::string("cannot truncate the journal: ") + std::strerror(errno));
-    if (fresh) {
-        QJsonObject head;
-        head["identity"] = identity;
-        writeAll(fd_, compact(head) + "\n", path_);
+    try {
+        if (::ftruncate(fd_, fresh ? 0 : keep) != 0)
+            throwOutputError(path, std::string("cannot truncate the journal: ") + std::strerror(errno));
+        if (fresh) {
+            QJsonObject head;
+            head["identity"] = identity;
+            writeAll(fd_, compact(head) + "\n", path_);
+        }
+    } catch (...) {
+        ::close(fd_); // the destructor does not run for a constructor that throws
+        fd_ = -1;
+        throw;
     }
 }
 

@@ -207,8 +207,8 @@ BatchSummary exportDataset(const ExportDatasetParams& p, const std::function<voi
             if (p.npy)
                 ensureDirectory(out.filePath(QString("npy/%1").arg(split)).toStdString());
         }
+    RunJournal journal(journalPath, identity, p.resume); // checks the folder's run before writing into it
     writeCameraJson(out.filePath("camera.json").toStdString(), camera);
-    RunJournal journal(journalPath, identity, p.resume);
 
     int begin = 0, end = 0;
     p.shard.slice(n, begin, end);

@@ -9,6 +9,7 @@
 #include <QJsonDocument>
 #include <QRegularExpression>
 
+#include <cmath>
 #include <set>
 
 namespace tofmpi {
@@ -33,7 +34,7 @@ QString csvCell(const QJsonValue& v)
     QString text;
     if (v.isDouble()) {
         const double d = v.toDouble();
-        text = (d == double(qint64(d)) && std::abs(d) < 1e15) ? QString::number(qint64(d)) : QString::number(d, 'g', 10);
+        text = (std::abs(d) < 1e15 && d == double(qint64(d))) ? QString::number(qint64(d)) : QString::number(d, 'g', 10);
     } else if (v.isBool()) {
         text = v.toBool() ? "true" : "false";
     } else if (v.isString()) {
@@ -155,6 +156,8 @@ QJsonObject mergeShardManifests(const std::string& dir)
         if (!m.hasMatch())
             continue;
         const int k = m.captured(1).toInt(), n = m.captured(2).toInt();
+        if (k < 1 || k > n || m.captured(1) != QString::number(k) || m.captured(2) != QString::number(n))
+            throwInputError(d.filePath(f).toStdString(), "is not a shard manifest name of this tool (manifest.shard-K-of-N.json, 1 <= K <= N)");
         if (count != 0 && n != count)
             throwInputError(dir, "holds shard manifests of runs split " + std::to_string(count) + " and " +
                                      std::to_string(n) + " ways; keep the shards of one run only");
