@@ -156,16 +156,27 @@ private Q_SLOTS:
                                             QString::number(round)});
             QVERIFY2(proc.waitForStarted(10000), qPrintable(proc.errorString()));
             bool finished = false;
+            QByteArray early; // stdout read while waiting for the writer to open the project
+            if (!clean && round % 2 == 1) {
+                // Every other round counts its delay from the moment the project is open, so that
+                // a slow start (a sanitizer build on a loaded machine) still gets kills mid-run.
+                while (!early.contains("open ") && proc.state() != QProcess::NotRunning && clock.elapsed() < 30000) {
+                    proc.waitForReadyRead(20);
+                    early += proc.readAllStandardOutput();
+                }
+                clock.restart();
+            }
             if (clean)
                 finished = proc.waitForFinished(30000);
             else
-                finished = proc.waitForFinished(std::max(1, delayMs - int(clock.elapsed())));
+                finished = proc.state() == QProcess::NotRunning ||
+                           proc.waitForFinished(std::max(1, delayMs - int(clock.elapsed())));
             if (!finished) {
                 QVERIFY(!clean);
                 proc.kill();
                 QVERIFY(proc.waitForFinished(10000));
             }
-            const Run run = parse(proc.readAllStandardOutput());
+            const Run run = parse(early + proc.readAllStandardOutput());
             const QByteArray err = proc.readAllStandardError();
             const bool killed = proc.exitStatus() == QProcess::CrashExit;
             if (!killed) {
