@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 
 #include <cmath>
+#include <cstring>
 
 namespace tofmpi {
 
@@ -65,8 +66,13 @@ QJsonObject cameraToJson(const CameraModel& c)
 CameraModel cameraFromJson(const QJsonObject& o, const std::string& ctx)
 {
     CameraModel c;
-    c.width = int(number(o, "width", ctx, false, 0));
-    c.height = int(number(o, "height", ctx, false, 0));
+    // Sizes are checked before the cast (found by fuzzing: a huge width cast to int is undefined).
+    for (const char* key : {"width", "height"}) {
+        const double v = number(o, key, ctx, false, 0);
+        if (!(v >= 0 && v <= 65535 && v == std::floor(v)))
+            throwInputError(ctx, std::string("camera JSON ") + key + " must be a whole number 0..65535");
+        (std::strcmp(key, "width") == 0 ? c.width : c.height) = int(v);
+    }
     c.K.fx = number(o, "fx", ctx, true);
     c.K.fy = number(o, "fy", ctx, true);
     c.K.cx = number(o, "cx", ctx, true);
