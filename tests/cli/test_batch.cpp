@@ -450,9 +450,10 @@ private Q_SLOTS:
         QVERIFY(p.waitForStarted());
         for (int i = 0; i < 400 && !QFileInfo::exists(out + "/.tofmpi-export-dataset.all.journal"); ++i)
             QThread::msleep(5);
-        ::kill(pid_t(p.processId()), SIGKILL);
+        if (p.state() != QProcess::NotRunning)
+            ::kill(pid_t(p.processId()), SIGKILL);
         p.waitForFinished();
-        if (QFileInfo::exists(out + "/.tofmpi-export-dataset.all.journal")) {
+        if (p.exitStatus() == QProcess::CrashExit && QFileInfo::exists(out + "/.tofmpi-export-dataset.all.journal")) {
             Run r = runCli({"export-dataset", projectA, projectB, "--out", out});
             QCOMPARE(r.code, 2);
             QVERIFY2(r.err.contains("--resume"), qPrintable(r.err));
