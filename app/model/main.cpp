@@ -59,12 +59,16 @@ int runTrain(const std::vector<std::string>& argv)
         .option("size", "WxH", "size of the synthetic frames", "320x240")
         .option("validation-every", "K", "every K-th frame is held out for validation (the reference: 3)", "3")
         .option("backbone", "resnet18|34|50|101", "ResNet depth of the bottom-up path", "resnet18")
+        .option("head", "reference|residual",
+                "output head: reference (the paper's Sigmoid depth) or residual (tofmpi's: a correction\n"
+                "added to the input depth, starting at zero)", "reference")
         .option("epochs", "E", "epochs", "25")
         .option("batch", "B", "batch size (on the CPU, 1 is ~4x slower a frame for frames up to ~400x300:\n"
                               "libtorch's native kernel for small batch-1 convolutions)", "2")
         .option("lr", "RATE", "learning rate of the first epochs", "1e-4")
         .option("lr-step", "K", "lr x 0.1 every K epochs (0: constant)", "6")
         .option("weight-decay", "W", "Adam L2 weight decay", "4e-5")
+        .option("clip-grad", "NORM", "clip the gradients' total L2 norm to NORM (0: off, as the reference)", "0")
         .option("loss", "paper|reference", "loss variant (reference: RMSE per axis, bracket x 10)", "paper")
         .option("loss-scale", "S", "the loss scale s", "1e5")
         .option("seed", "S", "seed of the initialization, the data and the shuffling", "1")
@@ -91,11 +95,13 @@ int runTrain(const std::vector<std::string>& argv)
     } catch (...) {
         throwUsageError("--backbone must be resnet18, resnet34, resnet50 or resnet101");
     }
+    p.head = parseOutputHead(a.str("head"));
     p.epochs = int(a.integer("epochs", 1, 100000));
     p.batch = int(a.integer("batch", 1, 256));
     p.lr = a.real("lr");
     p.lrStep = int(a.integer("lr-step", 0, 100000));
     p.weightDecay = a.real("weight-decay");
+    p.clipGradNorm = a.real("clip-grad");
     p.loss.variant = parseLossVariant(a.str("loss"));
     p.loss.scale = a.real("loss-scale");
     p.seed = std::uint64_t(a.integer("seed", 0, (1ll << 62)));
@@ -218,6 +224,7 @@ int runPredict(const std::vector<std::string>& argv)
 
 int main(int argc, char** argv)
 {
+    tofmpi::flushDenormals(); // before any thread starts: they inherit it
     tofmpi::keepFreedFrameBuffers();
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("tofmpi");

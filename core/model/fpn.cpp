@@ -7,6 +7,17 @@ namespace tofmpi {
 namespace nn = torch::nn;
 namespace F = torch::nn::functional;
 
+std::string outputHeadName(OutputHead h) { return h == OutputHead::Reference ? "reference" : "residual"; }
+
+OutputHead parseOutputHead(const std::string& text)
+{
+    if (text == "reference")
+        return OutputHead::Reference;
+    if (text == "residual")
+        return OutputHead::Residual;
+    throwUsageError("the output head must be 'reference' or 'residual' (got '" + text + "')");
+}
+
 void FpnConfig::validate() const
 {
     if (backbone != 18 && backbone != 34 && backbone != 50 && backbone != 101)
@@ -169,7 +180,21 @@ FpnImpl::FpnImpl(const FpnConfig& config) : config_(config)
     up2 = register_module("up2", upShuffle(4));
     up3 = register_module("up3", upShuffle(2));
     predict1 = register_module("predict1", nn::Sequential(conv(512, 128, 3, 1, 1), nn::ReLU()));
-    predict2 = register_module("predict2", nn::Sequential(conv(128, 1, 3, 1, 1), nn::Sigmoid()));
+    if (config_.head == OutputHead::Reference) {
+        predict2 = register_module("predict2", nn::Sequential(conv(128, 1, 3, 1, 1), nn::Sigmoid()));
+        return;
+    }
+    // Residual head: the last convolutions start at zero, so the first output is the input.
+    auto last = conv(128, 1, 3, 1, 1);
+    auto lastRefine = conv(16, 1, 3, 1, 1);
+    {
+        torch::NoGradGuard ng;
+        last->weight.zero_(), last->bias.zero_();
+        lastRefine->weight.zero_(), lastRefine->bias.zero_();
+    }
+    predict2 = register_module("predict2", nn::Sequential(last));
+    refine = register_module("refine", nn::Sequential(conv(4, 16, 3, 1, 1), nn::ReLU(), conv(16, 16, 3, 1, 1),
+                                                      nn::ReLU(), lastRefine));
 }
 
 torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& x)
@@ -194,10 +219,27 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& x)
     const auto d2 = agg4->forward(p2);
     const auto cat = torch::cat({resizeTo(d5, d2), resizeTo(d4, d2), resizeTo(d3, d2), d2}, 1);
     const auto out = predict2->forward(predict1->forward(cat));
-    return F::interpolate(out, F::InterpolateFuncOptions()
-                                   .size(std::vector<std::int64_t>{out.size(2) * 4, out.size(3) * 4})
-                                   .mode(torch::kBilinear)
-                                   .align_corners(false));
+    const auto up = F::interpolate(out, F::InterpolateFuncOptions()
+                                            .size(std::vector<std::int64_t>{out.size(2) * 4, out.size(3) * 4})
+                                            .mode(torch::kBilinear)
+                                            .align_corners(false));
+    if (config_.head == OutputHead::Reference)
+        return up;
+    const auto depth = x.slice(1, 0, 1);
+    const auto valid = (depth > 0).to(depth.dtype());
+    // The local detail the refinement sees: depth minus its 3x3 and 5x5 means over valid
+    // pixels, in units of kDetailScale (about the sensor noise), so that it can learn to smooth
+    // the noise on surfaces and to keep the edges.
+    auto detail = [&](int k) {
+        const auto w = torch::ones({1, 1, k, k}, depth.options()) / double(k * k);
+        const auto opts = F::Conv2dFuncOptions().padding(k / 2);
+        const auto mean = F::conv2d(depth * valid, w, opts) / F::conv2d(valid, w, opts).clamp_min(1e-6);
+        return (mean - depth) * valid / FpnConfig::kDetailScale;
+    };
+    const auto fine = refine->forward(torch::cat({detail(3), detail(5), up, valid}, 1));
+    // tanh bounds the correction to +-kResidualScale (~100 mm at 5 m), so that one bad step
+    // cannot throw the output far off (the loss grows with the cube of the error).
+    return depth + FpnConfig::kResidualScale * torch::tanh(up + fine);
 }
 
 torch::Tensor FpnImpl::forward(const torch::Tensor& x)

@@ -19,8 +19,25 @@
 
 namespace tofmpi {
 
+/// What the head outputs. `Reference` is the paper's (Sigmoid depth at a quarter of the
+/// resolution, bilinear x4). `Residual` is tofmpi's own (not in the paper): the same head without
+/// the Sigmoid predicts a correction, zero at the start, that is upsampled and refined at full
+/// resolution by three small 3x3 convolutions over [the depth's local detail (depth minus its
+/// 3x3 and 5x5 means), coarse correction, valid mask], and added to the input depth:
+/// out = d + kResidualScale * tanh(coarse + refine). A raw frame is then the starting point: the net
+/// learns the MPI bending and the smoothing of noise, not depth to 0.1 %.
+enum class OutputHead { Reference, Residual };
+std::string outputHeadName(OutputHead h);
+/// "reference" or "residual"; throws Error(Usage) for anything else.
+OutputHead parseOutputHead(const std::string& text);
+
 struct FpnConfig {
     int backbone = 18; ///< ResNet depth: 18, 34, 50 or 101
+    OutputHead head = OutputHead::Reference;
+    /// Residual head: the correction's scale in normalized depth (1 = the frame's maximum depth).
+    static constexpr double kResidualScale = 0.02;
+    /// Residual head: the unit of the local detail fed to the refinement (~ the sensor noise).
+    static constexpr double kDetailScale = 0.002;
 
     /// Throws Error(Usage) for an unsupported backbone.
     void validate() const;
@@ -29,7 +46,8 @@ struct FpnConfig {
 class FpnImpl : public torch::nn::Module {
 public:
     explicit FpnImpl(const FpnConfig& config = {});
-    /// x: [B, 3, H, W] (any H, W >= 1), values in [0, 1]; returns [B, 1, H, W] in (0, 1).
+    /// x: [B, 3, H, W] (any H, W >= 1), values in [0, 1]; returns [B, 1, H, W] (in (0, 1) for
+    /// the reference head; the input depth plus a correction for the residual head).
     torch::Tensor forward(const torch::Tensor& x);
     const FpnConfig& config() const { return config_; }
 
@@ -44,6 +62,7 @@ private:
     torch::nn::Sequential agg1{nullptr}, agg2{nullptr}, agg3{nullptr}, agg4{nullptr};
     torch::nn::Sequential up1{nullptr}, up2{nullptr}, up3{nullptr};
     torch::nn::Sequential predict1{nullptr}, predict2{nullptr};
+    torch::nn::Sequential refine{nullptr}; ///< residual head only
 };
 TORCH_MODULE(Fpn);
 

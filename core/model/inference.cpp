@@ -56,6 +56,8 @@ NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& contex
     return n;
 }
 
+void flushDenormals() { at::globalContext().setFlushDenormal(true); }
+
 torch::Tensor forwardSingle(const std::function<torch::Tensor(const torch::Tensor&)>& forward, const torch::Tensor& x)
 {
     const std::int64_t cells = ((x.size(2) + 31) / 32) * ((x.size(3) + 31) / 32);
@@ -69,6 +71,7 @@ template <typename Forward>
 cv::Mat correctWith(Forward&& forward, const cv::Mat& depthMm, const std::string& context)
 {
     const NormalizedDepth n = normalizeDepth(depthMm, context);
+    flushDenormals(); // see inference.h
     torch::InferenceMode guard;
     const torch::Tensor y = forwardSingle(forward, n.input);
     const torch::Tensor out = (y * n.mask * n.scaleMm).to(torch::kFloat32).contiguous();

@@ -27,6 +27,7 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
     meta["version"] = ModelInfo::kFormatVersion;
     meta["architecture"] = "fpn-resnet";
     meta["backbone"] = info.fpn.backbone;
+    meta["head"] = QString::fromStdString(outputHeadName(info.fpn.head));
     meta["normalization"] = QString::fromStdString(info.normalization);
     meta["training"] = info.training;
     meta["tool_version"] = QString::fromStdString(info.toolVersion);
@@ -53,6 +54,7 @@ LoadedModel loadCheckpointModel(const std::string& path, torch::serialize::Input
     const ModelMetadata meta = parseCheckpointMetadata(metaText, path);
     LoadedModel m;
     m.info.fpn.backbone = meta.backbone;
+    m.info.fpn.head = parseOutputHead(meta.head);
     m.info.training = meta.training;
     m.model = Fpn(m.info.fpn);
     try {
@@ -89,6 +91,7 @@ std::optional<LoadedModel> loadIfTofmpiModel(const std::string& path, std::strin
     const ModelMetadata meta = parseModelMetadata(metaValue.toStringRef(), path, ModelInfo::kFormatVersion);
     LoadedModel m;
     m.info.fpn.backbone = meta.backbone;
+    m.info.fpn.head = parseOutputHead(meta.head);
     m.info.normalization = meta.normalization;
     m.info.training = meta.training;
     m.info.toolVersion = meta.toolVersion;
@@ -214,7 +217,8 @@ std::string CorrectionModel::description() const
     const std::string kind = info_.training.contains("checkpoint_epoch")
                                  ? "tofmpi checkpoint, epoch " + std::to_string(info_.training["checkpoint_epoch"].toInt())
                                  : std::string("tofmpi model");
-    return "resnet" + std::to_string(info_.fpn.backbone) + " FPN (" + kind + ")";
+    const std::string head = info_.fpn.head == OutputHead::Residual ? ", residual head" : "";
+    return "resnet" + std::to_string(info_.fpn.backbone) + " FPN (" + kind + head + ")";
 }
 
 } // namespace tofmpi

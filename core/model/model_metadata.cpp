@@ -26,6 +26,18 @@ int checkedBackbone(const QJsonObject& meta, const std::string& path, const char
                                   "; resnet18, 34, 50 or 101)");
     return b;
 }
+
+std::string checkedHead(const QJsonObject& meta, const std::string& path, const char* what)
+{
+    const QJsonValue v = meta.value("head");
+    if (v.isUndefined())
+        return "reference"; // files written before the residual head existed
+    const std::string h = v.toString().toStdString();
+    if (h != "reference" && h != "residual")
+        throwInputError(path, std::string("the ") + what + " names an unknown output head ('" + h +
+                                  "'; reference or residual)");
+    return h;
+}
 } // namespace
 
 ModelMetadata parseModelMetadata(const std::string& text, const std::string& path, int maxVersion)
@@ -44,6 +56,7 @@ ModelMetadata parseModelMetadata(const std::string& text, const std::string& pat
         throwInputError(path, "architecture '" + meta.value("architecture").toString().toStdString() +
                                   "' is not the FPN this tofmpi builds (fpn-resnet)");
     m.backbone = checkedBackbone(meta, path, "metadata");
+    m.head = checkedHead(meta, path, "metadata");
     m.normalization = meta.value("normalization").toString().toStdString();
     if (m.normalization != "input-max")
         throwInputError(path, "normalization '" + m.normalization + "' is not supported (input-max)");
@@ -60,6 +73,7 @@ ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string
     ModelMetadata m;
     m.checkpoint = true;
     m.backbone = checkedBackbone(meta, path, "checkpoint");
+    m.head = checkedHead(meta, path, "checkpoint");
     m.epochsDone = meta.value("epochs_done").toInt(-1);
     if (m.epochsDone < 0)
         throwInputError(path, "the checkpoint has no valid epoch count");

@@ -14,6 +14,7 @@ struct ModelMetadata {
     bool checkpoint = false;   ///< a training checkpoint's ("tofmpi-checkpoint") metadata
     int version = 1;           ///< model format version (model files)
     int backbone = 18;         ///< 18, 34, 50 or 101
+    std::string head = "reference"; ///< output head: reference or residual (absent = reference)
     std::string normalization = "input-max";
     QJsonObject training;      ///< model files: free form; checkpoints: dataset and epoch
     std::string toolVersion;

@@ -27,7 +27,7 @@ namespace tofmpi {
 
 void TrainParams::validate() const
 {
-    FpnConfig{backbone}.validate();
+    FpnConfig{backbone, head}.validate();
     auto check = [](bool ok, const std::string& what) {
         if (!ok)
             throwUsageError(what);
@@ -37,6 +37,7 @@ void TrainParams::validate() const
     check(std::isfinite(lr) && lr > 0 && lr < 1, "lr must be in (0, 1)");
     check(lrStep >= 0, "lr-step must be >= 0");
     check(std::isfinite(weightDecay) && weightDecay >= 0 && weightDecay < 1, "weight-decay must be in [0, 1)");
+    check(std::isfinite(clipGradNorm) && clipGradNorm >= 0 && clipGradNorm <= 1e6, "clip-grad must be in [0, 1e6]");
     check(checkpointEvery >= 0, "checkpoint-every must be >= 0");
     check(threads >= 1 && threads <= 256, "threads must be 1..256");
     modelDevice(device); // throws for an unknown name or a missing CUDA
@@ -238,6 +239,7 @@ void writeCheckpoint(const std::string& path, Fpn& model, torch::optim::Adam& ad
     QJsonObject meta;
     meta["format"] = "tofmpi-checkpoint";
     meta["backbone"] = p.backbone;
+    meta["head"] = QString::fromStdString(outputHeadName(p.head));
     meta["epochs_done"] = epochsDone;
     meta["dataset"] = summary;
     QJsonArray h;
@@ -266,10 +268,14 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     p.validate();
     if (data.train.empty())
         throwInputError("dataset", "has no training samples");
+    // Weight decay drives unused weights towards zero, into denormal floats, which the CPU
+    // computes ~100x slower: epochs of the residual head went from 47 s to 216 s in 13 epochs.
+    // Flushed to zero they cost nothing (inference.h).
+    flushDenormals();
     torch::manual_seed(p.seed);
     torch::set_num_threads(p.threads);
     const torch::Device device = modelDevice(p.device);
-    Fpn model(FpnConfig{p.backbone});
+    Fpn model(FpnConfig{p.backbone, p.head});
     model->to(device);
     const RayTensors rays = raysOn(data.rays, device);
     torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(p.lr)
@@ -293,6 +299,10 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         if (meta.value("backbone").toInt() != p.backbone)
             throwUsageError(resume + ": the checkpoint is a resnet" + std::to_string(meta.value("backbone").toInt()) +
                             ", not the resnet" + std::to_string(p.backbone) + " asked for (--backbone)");
+        const std::string head = meta.value("head").toString(QStringLiteral("reference")).toStdString();
+        if (head != outputHeadName(p.head))
+            throwUsageError(resume + ": the checkpoint has the " + head + " output head, not the " +
+                            outputHeadName(p.head) + " head asked for (--head)");
         try {
             archive.read("model", modelArchive);
             archive.read("optimizer", optimArchive);
@@ -339,6 +349,8 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
                 throwInputError("training", "the loss became " + std::to_string(value) + " at epoch " +
                                                 std::to_string(epoch) + " (lower --lr or --loss-scale)");
             loss.backward();
+            if (p.clipGradNorm > 0)
+                torch::nn::utils::clip_grad_norm_(model->parameters(), p.clipGradNorm);
             adam.step();
             sum += value;
             if (progress) {
@@ -364,13 +376,16 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     }
     ModelInfo info;
     info.fpn.backbone = p.backbone;
+    info.fpn.head = p.head;
     QJsonObject training;
     training["dataset"] = data.summary;
     training["epochs"] = p.epochs;
     training["batch"] = p.batch;
+    training["head"] = QString::fromStdString(outputHeadName(p.head));
     training["lr"] = p.lr;
     training["lr_step"] = p.lrStep;
     training["weight_decay"] = p.weightDecay;
+    training["clip_grad_norm"] = p.clipGradNorm;
     training["seed"] = QString::number(p.seed);
     training["loss"] = QString::fromStdString(lossVariantName(p.loss.variant));
     training["loss_scale"] = p.loss.scale;

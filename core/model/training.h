@@ -23,11 +23,13 @@ namespace tofmpi {
 
 struct TrainParams {
     int backbone = 18;
+    OutputHead head = OutputHead::Reference; ///< reference (the paper's) or residual (tofmpi's)
     int epochs = 25;
     int batch = 2;             ///< batch 1 is ~4x slower a frame on the CPU (inference.cpp)
     double lr = 1e-4;
     int lrStep = 6;            ///< lr x 0.1 every lrStep epochs (0 = constant)
     double weightDecay = 4e-5; ///< Adam L2 (not AdamW)
+    double clipGradNorm = 0;   ///< clip the gradients' total L2 norm to this (0 = off, as the reference)
     std::uint64_t seed = 1;
     int checkpointEvery = 4;   ///< epochs (0 = only the final model)
     int threads = 2;

@@ -210,6 +210,76 @@ private Q_SLOTS:
         QVERIFY(a.at<float>(10, 10) > 0 && a.at<float>(10, 10) < 1500.f);
     }
 
+    void residualHead()
+    {
+        // At the start the residual head's output is the input depth, to the float.
+        Fpn model(FpnConfig{18, OutputHead::Residual});
+        model->eval();
+        cv::Mat depth(48, 64, CV_32FC1);
+        cv::randu(depth, 500, 4000);
+        depth.at<float>(3, 5) = 0;
+        const cv::Mat start = correctDepth(model, depth, "test");
+        QVERIFY2(cv::norm(start, depth, cv::NORM_INF) < 1e-3 * 4000, "the untrained residual head is not the identity");
+        QCOMPARE(start.at<float>(3, 5), 0.f);
+        QVERIFY(parameterCount(*model) > parameterCount(*Fpn(FpnConfig{18})));
+
+        // A few steps on one synthetic frame move it towards the ground truth.
+        SynthParams sp;
+        sp.width = 96, sp.height = 64, sp.frames = 1, sp.pitchDeg = 10, sp.mpiAmplitudeMm = 60;
+        const SynthFrame sf = renderSynthFrame(sp, 0);
+        Frame frame;
+        frame.depth = sf.depth;
+        frame.camera = sp.camera();
+        GroundTruthParams gp;
+        gp.looseThresholdM = 0.10;
+        gp.minInliers = 50;
+        const GroundTruthResult gt = computeGroundTruth(frame, gp);
+        const NormalizedDepth n = normalizeDepth(frame.depth, "synthetic frame");
+        const auto x = torch::cat({n.input, n.input}, 0), mask = torch::cat({n.mask, n.mask}, 0);
+        const auto y = torch::cat({normalizeLike(gt.depth, n.scaleMm), normalizeLike(gt.depth, n.scaleMm)}, 0);
+        const RayTensors rays = RayTensors::from(*rayTableFor(sp.camera()));
+        model->train();
+        torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(3e-4));
+        std::vector<double> losses;
+        for (int step = 0; step < 15; ++step) {
+            adam.zero_grad();
+            const auto loss = planarLoss(model->forward(x) * mask, y, rays, {});
+            loss.backward();
+            adam.step();
+            losses.push_back(loss.item<double>());
+        }
+        qInfo("residual head, loss over 15 Adam steps: %.5f -> %.5f", losses.front(), losses.back());
+        QVERIFY2(losses.back() < 0.8 * losses.front(), "the loss did not fall");
+        // The correction is bounded: at most kResidualScale of the frame's maximum depth.
+        model->eval();
+        const cv::Mat after = correctDepth(model, depth, "test");
+        double maxMm = 0;
+        cv::minMaxLoc(depth, nullptr, &maxMm);
+        QVERIFY(cv::norm(after, depth, cv::NORM_INF) <= FpnConfig::kResidualScale * maxMm + 1e-2);
+
+        // The head is in the model file's metadata and comes back with it.
+        ModelInfo info;
+        info.fpn = FpnConfig{18, OutputHead::Residual};
+        const std::string path = tmp_.filePath("residual.tofmpi-model").toStdString();
+        saveModel(path, model, info);
+        const LoadedModel loaded = loadModel(path);
+        QVERIFY(loaded.info.fpn.head == OutputHead::Residual);
+        Fpn back = loaded.model;
+        QCOMPARE(cv::norm(correctDepth(back, depth, "test"), after, cv::NORM_INF), 0.0);
+        QVERIFY(CorrectionModel::load(path).description().find("residual head") != std::string::npos);
+        // An unknown head is named.
+        torch::serialize::OutputArchive other;
+        model->save(other);
+        other.write("tofmpi_metadata", c10::IValue(std::string(
+            R"({"format":"tofmpi-fpn","version":1,"architecture":"fpn-resnet","backbone":18,"head":"magic","normalization":"input-max"})")));
+        const std::string magic = tmp_.filePath("magic-head.tofmpi-model").toStdString();
+        other.save_to(magic);
+        const std::string e = errorOf([&] { loadModel(magic); });
+        QVERIFY2(e.find("magic-head.tofmpi-model") != std::string::npos && e.find("unknown output head") != std::string::npos,
+                 e.c_str());
+        QVERIFY(!errorOf([] { parseOutputHead("magic"); }).empty());
+    }
+
     void smallFramesTakeTheFastPathWithTheSameOutput()
     {
         // correctDepth runs a 64x48 frame as a batch of two copies (see inference.cpp); the
