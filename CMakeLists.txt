@@ -65,6 +65,12 @@ if(NOT TOFMPI_FUZZ)
   add_subdirectory(app)
 endif()
 
+# Desktop files, man pages and the Debian package (not for the sanitizer and fuzzing builds,
+# whose programs are not for installing).
+if(NOT TOFMPI_SANITIZE)
+  add_subdirectory(packaging)
+endif()
+
 if(TOFMPI_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

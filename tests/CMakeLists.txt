@@ -98,8 +98,26 @@ if(TOFMPI_BUILD_GUI)
   vtk_module_autoinit(TARGETS test_review_studio MODULES ${VTK_LIBRARIES})
   target_compile_definitions(test_review_studio PRIVATE TOFMPI_STUDIO="$<TARGET_FILE:tofmpi-studio>")
   add_dependencies(test_review_studio tofmpi-studio)
+  tofmpi_test(test_i18n GUI SOURCES gui/test_i18n.cpp LIBS tofmpi_widgets LABELS gui)
+  vtk_module_autoinit(TARGETS test_i18n MODULES ${VTK_LIBRARIES})
+  # The files lupdate reads for the catalogues (widgets/CMakeLists.txt), one per line.
+  string(REPLACE ";" "\n" ts_sources "${TOFMPI_TS_SOURCES}")
+  file(WRITE ${PROJECT_BINARY_DIR}/i18n/ts_sources.txt "${ts_sources}\n")
+  target_compile_definitions(test_i18n PRIVATE TOFMPI_STUDIO="$<TARGET_FILE:tofmpi-studio>"
+    TOFMPI_LUPDATE="$<TARGET_FILE:Qt6::lupdate>" TOFMPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TOFMPI_TS_SOURCES_FILE="${PROJECT_BINARY_DIR}/i18n/ts_sources.txt")
+  add_dependencies(test_i18n tofmpi-studio)
 endif()
 
 if(TOFMPI_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+# The Debian package of this build (CPack), checked and installed into a scratch root. Not in
+# sanitizer builds: the package is made from the release build.
+if(TOFMPI_BUILD_GUI AND TOFMPI_WITH_MODEL AND NOT TOFMPI_SANITIZE)
+  tofmpi_test(test_package SOURCES packaging/test_package.cpp LABELS packaging TIMEOUT 900)
+  target_compile_definitions(test_package PRIVATE TOFMPI_CPACK="${CMAKE_CPACK_COMMAND}"
+                             TOFMPI_VERSION_STRING="${PROJECT_VERSION}")
+  add_dependencies(test_package tofmpi-studio tofmpi-model manpages debian_changelog)
 endif()

@@ -30,13 +30,22 @@ add_library(tofmpi_widgets STATIC
   main_window.h
   main_window.cpp
   main_window_menus.cpp
-  main_window_review.cpp)
+  main_window_review.cpp
+  about_dialog.h
+  about_dialog.cpp
+  translations.h
+  translations.cpp)
 set_target_properties(tofmpi_widgets PROPERTIES AUTOMOC ON)
 # Application icon and other resources from resources/, compiled in as :/tofmpi/...
 qt_add_resources(tofmpi_widgets tofmpi_resources
   PREFIX /tofmpi
   BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/tofmpi.svg)
+# The licence text for Help > About (:/tofmpi/LICENSE).
+qt_add_resources(tofmpi_widgets tofmpi_licence
+  PREFIX /tofmpi
+  BASE ${PROJECT_SOURCE_DIR}
+  FILES ${PROJECT_SOURCE_DIR}/LICENSE)
 target_include_directories(tofmpi_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT TOFMPI_WITH_MODEL)
   message(FATAL_ERROR "tofmpi-studio needs the correction model: configure with TOFMPI_WITH_MODEL=ON")
@@ -53,3 +62,18 @@ target_link_libraries(tofmpi_widgets PUBLIC
 # Executables linking this library call vtk_module_autoinit themselves; the library needs it
 # too so that its own object factories (mappers, render windows) are registered.
 vtk_module_autoinit(TARGETS tofmpi_widgets MODULES ${VTK_LIBRARIES})
+
+# Translations (translations/tofmpi_<lang>.ts, edited with Qt Linguist): compiled with lrelease
+# and embedded as :/i18n/tofmpi_<lang>.qm. `cmake --build build --target update_translations`
+# runs lupdate over the studio's sources to add new texts to the .ts files.
+find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
+file(GLOB tofmpi_widget_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+set(TOFMPI_TS_FILES ${PROJECT_SOURCE_DIR}/translations/tofmpi_de.ts ${PROJECT_SOURCE_DIR}/translations/tofmpi_ro.ts)
+set(TOFMPI_TS_SOURCES ${tofmpi_widget_sources} ${PROJECT_SOURCE_DIR}/app/studio/main.cpp)
+qt_add_translations(tofmpi_widgets
+  TS_FILES ${TOFMPI_TS_FILES}
+  SOURCES ${TOFMPI_TS_SOURCES}
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -no-obsolete -locations none)
+set(TOFMPI_TS_FILES ${TOFMPI_TS_FILES} PARENT_SCOPE)
+set(TOFMPI_TS_SOURCES ${TOFMPI_TS_SOURCES} PARENT_SCOPE)

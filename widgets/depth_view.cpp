@@ -422,13 +422,13 @@ QString DepthView::formatValue(int u, int v, float depthMm)
 {
     if (depthMm > 0)
         return QStringLiteral("%1, %2: %3 mm").arg(u).arg(v).arg(double(depthMm), 0, 'f', 0);
-    return QStringLiteral("%1, %2: no depth").arg(u).arg(v);
+    return tr("%1, %2: no depth").arg(u).arg(v);
 }
 
 QString DepthView::formatSigned(int u, int v, float valueMm, bool valid)
 {
     if (!valid)
-        return QStringLiteral("%1, %2: no value").arg(u).arg(v);
+        return tr("%1, %2: no value").arg(u).arg(v);
     return QStringLiteral("%1, %2: %3%4 mm")
         .arg(u)
         .arg(v)

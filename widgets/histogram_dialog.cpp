@@ -261,14 +261,14 @@ void HistogramDialog::rebuildChart()
         const tofmpi::Histogram h = histogramOf(s);
         for (const auto c : h.counts)
             maxCount = std::max(maxCount, c);
-        auto* set = new QBarSet(tr(kSeriesNames[s]));
+        auto* set = new QBarSet(QCoreApplication::translate("HistogramDialog", kSeriesNames[s]));
         const auto rgb = tofmpi::seriesColor(s); // the colours of `tofmpi eval`'s plots
         set->setColor(QColor(rgb[0], rgb[1], rgb[2]));
         for (const auto c : h.counts)
             *set << double(c);
         series->append(set);
         lines << tr("%1: mean %2, std %3 (%4 frames)")
-                     .arg(tr(kSeriesNames[s]))
+                     .arg(QCoreApplication::translate("HistogramDialog", kSeriesNames[s]))
                      .arg(h.mean, 0, 'f', 3)
                      .arg(h.stddev, 0, 'f', 3)
                      .arg(h.n);

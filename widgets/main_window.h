@@ -53,6 +53,7 @@ class ModelBar;
 class ModelRunner;
 struct ModelOutcome;
 class ParameterPanel;
+class HintsDialog;
 struct GtOutcome;
 struct GtDisplay;
 
@@ -161,6 +162,10 @@ public Q_SLOTS:
     void showRecordingInfo();
     void editCamera();
     void showShortcuts();
+    /// Help > Getting started: the hints for a new curator (not modal).
+    void showHints();
+    /// Shows the hints unless the user unticked "Show these hints at start".
+    void showHintsIfFirstStart();
     /// Model > Load model...: asks for a model file.
     void chooseModel();
     /// Model > Run on this frame (M).
@@ -226,6 +231,7 @@ private:
     GroundTruthWorker* worker_ = nullptr;
     ModelRunner* model_ = nullptr;
     ModelBar* modelBar_ = nullptr;
+    HintsDialog* hints_ = nullptr; ///< Help > Getting started, while it is open
     cv::Mat corrected_;
     struct ModelCacheEntry {
         QString key; ///< "model|frame"

@@ -4,6 +4,7 @@
 
 #include "main_window.h"
 
+#include "about_dialog.h"
 #include "cloud_view.h"
 #include "depth_view.h"
 #include "histogram_dialog.h"
@@ -155,12 +156,13 @@ void MainWindow::createActions()
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     add(help, tr("&Keyboard shortcuts"), QKeySequence(Qt::Key_F1), &MainWindow::showShortcuts);
+    add(help, tr("&Getting started"), QKeySequence(), &MainWindow::showHints);
+    help->addSeparator();
     QAction* about = help->addAction(tr("&About tofmpi studio"));
+    about->setMenuRole(QAction::AboutRole);
     connect(about, &QAction::triggered, this, [this] {
-        QMessageBox::about(this, tr("About tofmpi studio"),
-                           tr("<b>tofmpi studio</b> %1<br>Ground truth for ToF multipath "
-                              "planar correction.<br>Qt %2")
-                               .arg(QStringLiteral(TOFMPI_VERSION), QString::fromLatin1(qVersion())));
+        AboutDialog dialog(this);
+        dialog.exec();
     });
     updateRecentMenu();
 }
@@ -186,6 +188,23 @@ QString MainWindow::shortcutsText() const
                "<tr><td><b>3D left drag</b></td><td>rotate; Shift or middle drag pans; wheel zooms</td></tr>"
                "<tr><td><b>3D click</b></td><td>pick a point; it is marked in 2D</td></tr></table>");
     return html;
+}
+
+void MainWindow::showHints()
+{
+    if (!hints_) {
+        hints_ = new HintsDialog(this);
+        hints_->setAttribute(Qt::WA_DeleteOnClose);
+        connect(hints_, &QObject::destroyed, this, [this] { hints_ = nullptr; });
+    }
+    hints_->show(); // not modal: the window stays usable beside it
+    hints_->raise();
+}
+
+void MainWindow::showHintsIfFirstStart()
+{
+    if (HintsDialog::showAtStart())
+        showHints();
 }
 
 void MainWindow::showShortcuts()

@@ -397,7 +397,7 @@ bool MainWindow::applyDecision(int frame, tofmpi::FrameStatus status, const std:
         return false;
     }
     browser_->refresh(frame);
-    statusBar()->showMessage(tr("Frame %1: %2 (saved)").arg(frame).arg(QString::fromStdString(action)), 3000);
+    statusBar()->showMessage(tr("Frame %1: %2 (saved)").arg(frame).arg(actionText(action)), 3000);
     if (frame != current_)
         showFrame(frame); // undo / redo of another frame's decision: show it
     updateControls();

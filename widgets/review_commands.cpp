@@ -11,12 +11,32 @@ namespace tofmpi::gui {
 namespace {
 QString frameText(int frame) { return QCoreApplication::translate("ReviewCommands", "frame %1").arg(frame); }
 
+const char* const kActions[][2] = {{"accept", QT_TRANSLATE_NOOP("ReviewCommands", "accept")},
+                                   {"reject", QT_TRANSLATE_NOOP("ReviewCommands", "reject")},
+                                   {"flag", QT_TRANSLATE_NOOP("ReviewCommands", "flag")},
+                                   {"note", QT_TRANSLATE_NOOP("ReviewCommands", "note")},
+                                   {"reset", QT_TRANSLATE_NOOP("ReviewCommands", "reset")}};
+
 /// Parameters as comparable text (empty for the defaults).
 QByteArray key(const std::optional<tofmpi::GroundTruthParams>& p)
 {
     return p ? QJsonDocument(tofmpi::paramsToJson(*p)).toJson(QJsonDocument::Compact) : QByteArray();
 }
 } // namespace
+
+QString actionText(const std::string& action)
+{
+    for (const char* prefix : {"undo:", "redo:"})
+        if (action.rfind(prefix, 0) == 0) {
+            const QString inner = actionText(action.substr(5));
+            return prefix[0] == 'u' ? QCoreApplication::translate("ReviewCommands", "undo %1").arg(inner)
+                                    : QCoreApplication::translate("ReviewCommands", "redo %1").arg(inner);
+        }
+    for (const auto& a : kActions)
+        if (action == a[0])
+            return QCoreApplication::translate("ReviewCommands", a[1]);
+    return QString::fromStdString(action);
+}
 
 DecisionCommand::DecisionCommand(ReviewTarget* target, int frame, tofmpi::FrameStatus fromStatus,
                                  std::string fromNote, tofmpi::FrameStatus toStatus,
@@ -25,7 +45,7 @@ DecisionCommand::DecisionCommand(ReviewTarget* target, int frame, tofmpi::FrameS
       fromNote_(std::move(fromNote)), toNote_(std::move(toNote)), action_(std::move(action))
 {
     setText(QCoreApplication::translate("ReviewCommands", "%1 %2")
-                .arg(QString::fromStdString(action_), frameText(frame)));
+                .arg(gui::actionText(action_), frameText(frame)));
 }
 
 void DecisionCommand::redo()

@@ -10,6 +10,7 @@
 
 #include "review/project.h"
 
+#include <QString>
 #include <QUndoCommand>
 
 #include <optional>
@@ -17,6 +18,9 @@
 #include <vector>
 
 namespace tofmpi::gui {
+
+/// An audit-trail action ("accept", "undo:flag", ...) in the user-interface language.
+QString actionText(const std::string& action);
 
 /// What the commands act on (the main window). Each call saves the project; false when the
 /// change could not be saved (the target reported the error; the project is unchanged).

@@ -3,11 +3,13 @@
 #include "main_window.h"
 #include "model_runner.h"
 #include "parameter_panel.h"
+#include "translations.h"
 #include "vtk_view_widget.h"
 
 #include "common/error.h"
 #include "common/memory.h"
 #include "io/recording.h"
+#include "model/inference.h"
 #include "synth/synth.h"
 #include "review/project.h"
 #include "tofmpi/version.h"
@@ -17,6 +19,7 @@
 #include <QImage>
 #include <QDir>
 #include <QFileInfo>
+#include <QIcon>
 #include <QProgressDialog>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
@@ -52,6 +55,7 @@ const char* const kUsage =
     "  --frame N          start at frame N (default: where the review left off)\n"
     "  --model MODEL      load a correction model (tofmpi train, or TorchScript) and show\n"
     "                     the corrected depth of every frame\n"
+    "  --lang LANG        user-interface language: en, de or ro (default: the system's)\n"
     "  --screenshot PNG   open, wait for the ground truth in both views, save the window\n"
     "                     as an image and exit (for reports; needs a display or Xvfb)\n"
     "  -h, --help         print this help and exit\n"
@@ -107,9 +111,14 @@ bool noDisplayAtAll(int argc, char** argv)
 #endif
 }
 
-/// The sample recording: the build's copy, else one synthesized into the cache folder.
+/// The sample recording: the installed copy (PREFIX/share/tofmpi/sample, beside PREFIX/bin), the
+/// build's copy, else one synthesized into the cache folder.
 QString samplePath()
 {
+    const QString installed = QDir(QCoreApplication::applicationDirPath())
+                                  .filePath(QStringLiteral("../share/tofmpi/sample/room.bin"));
+    if (QFileInfo::exists(installed))
+        return QDir::cleanPath(installed);
     const QString built = QString::fromUtf8(TOFMPI_SAMPLE_PATH);
     if (!built.isEmpty() && QFileInfo::exists(built))
         return built;
@@ -174,6 +183,7 @@ int takeScreenshot(QApplication& app, tofmpi::gui::MainWindow& window, const QSt
 
 int main(int argc, char** argv)
 {
+    tofmpi::flushDenormals(); // before Qt, VTK or libtorch start a thread: they inherit it
     // --help and --version never create a window (nor connect to a display).
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--") == 0)
@@ -203,6 +213,9 @@ int main(int argc, char** argv)
     QApplication::setApplicationName(QStringLiteral("tofmpi-studio"));
     QApplication::setOrganizationName(QStringLiteral("tofmpi"));
     QApplication::setApplicationVersion(QStringLiteral(TOFMPI_VERSION));
+    // The icon of every window and dialog, and the desktop entry the window belongs to.
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/tofmpi/tofmpi.svg")));
+    QGuiApplication::setDesktopFileName(QStringLiteral("io.github.tofmpi.Studio"));
 
     const QString platform = QGuiApplication::platformName();
     if (platformWithoutOpenGL(platform)) {
@@ -213,7 +226,7 @@ int main(int argc, char** argv)
     // Qt removed its own options; what is left is ours.
     QStringList args = QApplication::arguments();
     args.removeFirst();
-    QString file, project, screenshot, frameText, modelPath;
+    QString file, project, screenshot, frameText, modelPath, language;
     bool endOfOptions = false;
     for (int i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
@@ -223,7 +236,8 @@ int main(int argc, char** argv)
         }
         bool matched = false;
         for (auto [name, value] : {std::pair{"--project", &project}, std::pair{"--screenshot", &screenshot},
-                                   std::pair{"--frame", &frameText}, std::pair{"--model", &modelPath}}) {
+                                   std::pair{"--frame", &frameText}, std::pair{"--model", &modelPath},
+                                   std::pair{"--lang", &language}}) {
             const QString opt = QLatin1String(name);
             if (endOfOptions || (a != opt && !a.startsWith(opt + QLatin1Char('='))))
                 continue;
@@ -243,6 +257,10 @@ int main(int argc, char** argv)
             return usageError(QStringLiteral("only one FILE can be given"));
         file = a;
     }
+
+    QString languageError;
+    if (tofmpi::gui::installTranslations(app, language, &languageError).isEmpty())
+        return usageError(languageError);
 
     try {
         tofmpi::gui::MainWindow window;
@@ -292,6 +310,7 @@ int main(int argc, char** argv)
         window.show();
         if (!screenshot.isEmpty())
             return takeScreenshot(app, window, screenshot);
+        window.showHintsIfFirstStart();
         return app.exec();
     } catch (const tofmpi::Error& e) {
         std::fprintf(stderr, "tofmpi-studio: %s\n", e.what());

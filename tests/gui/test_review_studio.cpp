@@ -620,6 +620,7 @@ void TestReviewStudio::correctionModelInTheStudio()
     QVERIFY(!w.loadModel(rec, &error)); // not a model: refused with the reason
     QVERIFY2(error.contains(QStringLiteral("model.bin")), qPrintable(error));
     QVERIFY2(w.loadModel(modelPath, &error), qPrintable(error));
+    w.hideNotice(); // the refusal's notice, closed as a user would
     QVERIFY(QTest::qWaitFor([&] { return corrected.count() >= 1; }, 60000));
     const cv::Mat& c = w.corrected();
     QCOMPARE(c.rows, 480);

@@ -1,0 +1,1291 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ro">
+<context>
+    <name>ColorMap</name>
+    <message>
+        <source>Turbo</source>
+        <translation>Turbo</translation>
+    </message>
+    <message>
+        <source>Viridis</source>
+        <translation>Viridis</translation>
+    </message>
+    <message>
+        <source>Grey</source>
+        <translation>Gri</translation>
+    </message>
+    <message>
+        <source>Diverging</source>
+        <translation>Divergentă</translation>
+    </message>
+</context>
+<context>
+    <name>HistogramDialog</name>
+    <message>
+        <source>raw</source>
+        <translation>brut</translation>
+    </message>
+    <message>
+        <source>ground truth</source>
+        <translation>adevăr de referință</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>corectat</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>pending</source>
+        <translation>în așteptare</translation>
+    </message>
+    <message>
+        <source>accepted</source>
+        <translation>acceptat</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>respins</translation>
+    </message>
+    <message>
+        <source>flagged</source>
+        <translation>marcat</translation>
+    </message>
+    <message>
+        <source>Synthesizing the sample recording...</source>
+        <translation>Se sintetizează înregistrarea de exemplu...</translation>
+    </message>
+    <message>
+        <source>tofmpi studio</source>
+        <translation>tofmpi studio</translation>
+    </message>
+</context>
+<context>
+    <name>ReviewCommands</name>
+    <message>
+        <source>frame %1</source>
+        <translation>cadrul %1</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>accept</source>
+        <translation>acceptare</translation>
+    </message>
+    <message>
+        <source>reject</source>
+        <translation>respingere</translation>
+    </message>
+    <message>
+        <source>flag</source>
+        <translation>marcare</translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation>notă</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>resetare</translation>
+    </message>
+    <message>
+        <source>undo %1</source>
+        <translation>anulare %1</translation>
+    </message>
+    <message>
+        <source>redo %1</source>
+        <translation>refacere %1</translation>
+    </message>
+</context>
+<context>
+    <name>Translations</name>
+    <message>
+        <source>unknown language &apos;%1&apos; (en, de, ro or system)</source>
+        <translation>limbă necunoscută „%1” (en, de, ro sau system)</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::AboutDialog</name>
+    <message>
+        <source>Qt %1 (built with %2)</source>
+        <translation>Qt %1 (compilat cu %2)</translation>
+    </message>
+    <message>
+        <source>About tofmpi studio</source>
+        <translation>Despre tofmpi studio</translation>
+    </message>
+    <message>
+        <source>Ground truth for ToF multipath planar correction</source>
+        <translation>Adevăr de referință pentru corecția planară multipath a camerelor ToF</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;tofmpi turns raw Time-of-Flight recordings into vetted ground truth for multipath (MPI) planar correction, and shows what a correction network does to them.&lt;/p&gt;&lt;p&gt;It implements the method of &lt;i&gt;MPI Planar Correction of Pulse Based ToF Cameras&lt;/i&gt; (Pop and Tamas, 2022): the floor is fitted with two-stage RANSAC, its loose inliers are projected onto the tight plane and re-projected into a ground-truth depth image; a Feature Pyramid Network trained with the paper&apos;s 3D point-cloud loss corrects depth.&lt;/p&gt;&lt;p&gt;Curators review each frame here; batch jobs use the &lt;tt&gt;tofmpi&lt;/tt&gt; command (see &lt;tt&gt;man tofmpi&lt;/tt&gt;).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;tofmpi transformă înregistrările Time-of-Flight brute în adevăr de referință verificat pentru corecția planară a interferenței multipath (MPI) și arată ce face o rețea de corecție cu acestea.&lt;/p&gt;&lt;p&gt;Implementează metoda din &lt;i&gt;MPI Planar Correction of Pulse Based ToF Cameras&lt;/i&gt; (Pop și Tamas, 2022): podeaua este ajustată cu RANSAC în două etape, inlierii ei largi sunt proiectați pe planul strict și reproiectați într-o imagine de adâncime de referință; o rețea Feature Pyramid Network, antrenată cu funcția de pierdere pe nori de puncte 3D din articol, corectează adâncimea.&lt;/p&gt;&lt;p&gt;Curatorii verifică aici fiecare cadru; procesările în lot folosesc comanda &lt;tt&gt;tofmpi&lt;/tt&gt; (vezi &lt;tt&gt;man tofmpi&lt;/tt&gt;).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>About</source>
+        <translation>Despre</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;tofmpi studio %1 runs on:&lt;/p&gt;</source>
+        <translation>&lt;p&gt;tofmpi studio %1 rulează pe:&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Libraries</source>
+        <translation>Biblioteci</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;tofmpi is free software under the MIT licence:&lt;/p&gt;</source>
+        <translation>&lt;p&gt;tofmpi este software liber, sub licența MIT:&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Licence</source>
+        <translation>Licență</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::CameraDialog</name>
+    <message>
+        <source>Camera intrinsics</source>
+        <translation>Parametri intrinseci ai camerei</translation>
+    </message>
+    <message>
+        <source>(edit values)</source>
+        <translation>(editare valori)</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>Presetare</translation>
+    </message>
+    <message>
+        <source>Focal length fx</source>
+        <translation>Distanță focală fx</translation>
+    </message>
+    <message>
+        <source>Focal length fy</source>
+        <translation>Distanță focală fy</translation>
+    </message>
+    <message>
+        <source>Principal point cx</source>
+        <translation>Punct principal cx</translation>
+    </message>
+    <message>
+        <source>Principal point cy</source>
+        <translation>Punct principal cy</translation>
+    </message>
+    <message>
+        <source>Z (along the optical axis)</source>
+        <translation>Z (de-a lungul axei optice)</translation>
+    </message>
+    <message>
+        <source>Radial (along the pixel ray)</source>
+        <translation>Radial (de-a lungul razei pixelului)</translation>
+    </message>
+    <message>
+        <source>Depth measures</source>
+        <translation>Adâncimea măsoară</translation>
+    </message>
+    <message>
+        <source>Lens distortion</source>
+        <translation>Distorsiunea obiectivului</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Niciuna</translation>
+    </message>
+    <message>
+        <source>Brown-Conrady (k1 k2 p1 p2 k3)</source>
+        <translation>Brown-Conrady (k1 k2 p1 p2 k3)</translation>
+    </message>
+    <message>
+        <source>Rational (k1-k6, p1 p2)</source>
+        <translation>Rațional (k1-k6, p1 p2)</translation>
+    </message>
+    <message>
+        <source>Undistort when back-projecting (off: coefficients are metadata, the depth is already undistorted)</source>
+        <translation>Elimină distorsiunea la retroproiecție (dezactivat: coeficienții sunt doar metadate, adâncimea este deja fără distorsiuni)</translation>
+    </message>
+    <message>
+        <source>Save as the recording&apos;s sidecar (%1)</source>
+        <translation>Salvează ca fișier însoțitor al înregistrării (%1)</translation>
+    </message>
+    <message>
+        <source>Current source: %1 (%2)</source>
+        <translation>Sursa curentă: %1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::CloudPanel</name>
+    <message>
+        <source>Raw cloud</source>
+        <translation>Nor brut</translation>
+    </message>
+    <message>
+        <source>Ground-truth cloud</source>
+        <translation>Nor de referință</translation>
+    </message>
+    <message>
+        <source>Both: GT floor over raw</source>
+        <translation>Ambele: podea GT peste brut</translation>
+    </message>
+    <message>
+        <source>Which cloud the 3D view shows (G cycles)</source>
+        <translation>Ce nor de puncte afișează vederea 3D (G comută ciclic)</translation>
+    </message>
+    <message>
+        <source>Colour by depth</source>
+        <translation>Colorare după adâncime</translation>
+    </message>
+    <message>
+        <source>Colour by inlier class</source>
+        <translation>Colorare după clasa inlierilor</translation>
+    </message>
+    <message>
+        <source>Inlier classes: green tight, cyan rectified floor, orange loose only</source>
+        <translation>Clase de inlieri: verde strict, cyan podea rectificată, portocaliu doar larg</translation>
+    </message>
+    <message>
+        <source>Planes</source>
+        <translation>Plane</translation>
+    </message>
+    <message>
+        <source>The loose (orange) and tight (green) planes as patches</source>
+        <translation>Planul larg (portocaliu) și cel strict (verde) ca suprafețe</translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation>Resetează vederea</translation>
+    </message>
+    <message>
+        <source>Look from the sensor again (Ctrl+R)</source>
+        <translation>Privește din nou din poziția senzorului (Ctrl+R)</translation>
+    </message>
+    <message>
+        <source>3D</source>
+        <translation>3D</translation>
+    </message>
+    <message>
+        <source>Corrected beside</source>
+        <translation>Corectat alături</translation>
+    </message>
+    <message>
+        <source>The correction model&apos;s cloud in a second view with the same camera (B)</source>
+        <translation>Norul de puncte al modelului de corecție într-o a doua vedere, cu aceeași cameră (B)</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::DepthPanel</name>
+    <message>
+        <source>Colour map of the depth images</source>
+        <translation>Harta de culori a imaginilor de adâncime</translation>
+    </message>
+    <message>
+        <source>Ground truth</source>
+        <translation>Adevăr de referință</translation>
+    </message>
+    <message>
+        <source>Difference GT − raw</source>
+        <translation>Diferență GT − brut</translation>
+    </message>
+    <message>
+        <source>Corrected (model)</source>
+        <translation>Corectat (model)</translation>
+    </message>
+    <message>
+        <source>Corrected − raw</source>
+        <translation>Corectat − brut</translation>
+    </message>
+    <message>
+        <source>Corrected − GT</source>
+        <translation>Corectat − GT</translation>
+    </message>
+    <message>
+        <source>What the second view shows</source>
+        <translation>Ce afișează a doua vedere</translation>
+    </message>
+    <message>
+        <source>Side by side</source>
+        <translation>Alăturat</translation>
+    </message>
+    <message>
+        <source>Off: one view, T toggles raw and ground truth</source>
+        <translation>Dezactivat: o singură vedere, T comută între brut și adevăr de referință</translation>
+    </message>
+    <message>
+        <source>+ Corrected</source>
+        <translation>+ Corectat</translation>
+    </message>
+    <message>
+        <source>A third view with the model&apos;s corrected depth: raw | second view | corrected (J)</source>
+        <translation>O a treia vedere cu adâncimea corectată de model: brut | a doua vedere | corectat (J)</translation>
+    </message>
+    <message>
+        <source>2D</source>
+        <translation>2D</translation>
+    </message>
+    <message>
+        <source>Loose</source>
+        <translation>Larg</translation>
+    </message>
+    <message>
+        <source>Tight</source>
+        <translation>Strict</translation>
+    </message>
+    <message>
+        <source>Changed</source>
+        <translation>Modificat</translation>
+    </message>
+    <message>
+        <source>Loose inliers of stage 1 (1)</source>
+        <translation>Inlierii largi din etapa 1 (1)</translation>
+    </message>
+    <message>
+        <source>Tight inliers of stage 2 (2)</source>
+        <translation>Inlierii stricți din etapa 2 (2)</translation>
+    </message>
+    <message>
+        <source>Pixels the ground truth changed (3)</source>
+        <translation>Pixelii modificați de adevărul de referință (3)</translation>
+    </message>
+    <message>
+        <source>Raw</source>
+        <translation>Brut</translation>
+    </message>
+    <message>
+        <source>Corrected: no model result (Model &gt; Load model)</source>
+        <translation>Corectat: niciun rezultat al modelului (Model &gt; Încarcă modelul)</translation>
+    </message>
+    <message>
+        <source>Difference GT − raw (changed pixels)</source>
+        <translation>Diferență GT − brut (pixeli modificați)</translation>
+    </message>
+    <message>
+        <source>%1: no model result (Model &gt; Load model)</source>
+        <translation>%1: niciun rezultat al modelului (Model &gt; Încarcă modelul)</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::DepthView</name>
+    <message>
+        <source>%1, %2: no depth</source>
+        <translation>%1, %2: fără adâncime</translation>
+    </message>
+    <message>
+        <source>%1, %2: no value</source>
+        <translation>%1, %2: fără valoare</translation>
+    </message>
+    <message>
+        <source>No image</source>
+        <translation>Nicio imagine</translation>
+    </message>
+    <message>
+        <source>%1: no image</source>
+        <translation>%1: nicio imagine</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::FrameBrowser</name>
+    <message>
+        <source>All frames</source>
+        <translation>Toate cadrele</translation>
+    </message>
+    <message>
+        <source>Next pending</source>
+        <translation>Următorul în așteptare</translation>
+    </message>
+    <message>
+        <source>Jump to the next pending frame (Shift+Right)</source>
+        <translation>Salt la următorul cadru în așteptare (Shift+Dreapta)</translation>
+    </message>
+    <message>
+        <source>No review project</source>
+        <translation>Niciun proiect de verificare</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; frames: &lt;span style=&apos;color:%6&apos;&gt;%2 pending&lt;/span&gt;, &lt;span style=&apos;color:%7&apos;&gt;%3 accepted&lt;/span&gt;, &lt;span style=&apos;color:%8&apos;&gt;%4 rejected&lt;/span&gt;, &lt;span style=&apos;color:%9&apos;&gt;%5 flagged&lt;/span&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; cadre: &lt;span style=&apos;color:%6&apos;&gt;%2 în așteptare&lt;/span&gt;, &lt;span style=&apos;color:%7&apos;&gt;%3 acceptate&lt;/span&gt;, &lt;span style=&apos;color:%8&apos;&gt;%4 respinse&lt;/span&gt;, &lt;span style=&apos;color:%9&apos;&gt;%5 marcate&lt;/span&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::FrameTableModel</name>
+    <message>
+        <source>%1 by %2 at %3</source>
+        <translation>%1 de %2 la %3</translation>
+    </message>
+    <message>
+        <source>own</source>
+        <translation>proprii</translation>
+    </message>
+    <message>
+        <source>This frame has its own parameters</source>
+        <translation>Acest cadru are parametri proprii</translation>
+    </message>
+    <message>
+        <source>Project defaults</source>
+        <translation>Valorile implicite ale proiectului</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>eșuat</translation>
+    </message>
+    <message>
+        <source>Frame</source>
+        <translation>Cadru</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Stare</translation>
+    </message>
+    <message>
+        <source>Params</source>
+        <translation>Parametri</translation>
+    </message>
+    <message>
+        <source>Floor RMS mm</source>
+        <translation>RMS podea mm</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Notă</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::HintsDialog</name>
+    <message>
+        <source>Getting started — tofmpi studio</source>
+        <translation>Primii pași — tofmpi studio</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Reviewing a recording&lt;/h3&gt;&lt;ol&gt;&lt;li&gt;&lt;b&gt;Open&lt;/b&gt; a recording with Ctrl+O, or drop it on the window. Its review project (&lt;tt&gt;.tofmpi.json&lt;/tt&gt;) is created beside it and every decision is saved at once.&lt;/li&gt;&lt;li&gt;The &lt;b&gt;2D panel&lt;/b&gt; shows the raw depth beside the ground truth; the &lt;b&gt;3D panel&lt;/b&gt; the point cloud with the fitted floor planes. Hover a pixel to see it in 3D; click a point in 3D to see it in 2D.&lt;/li&gt;&lt;li&gt;Tune the &lt;b&gt;loose and tight thresholds and angles&lt;/b&gt; in the ground-truth panel on the right; the fit updates live. Set the camera pitch first when the floor is not found.&lt;/li&gt;&lt;li&gt;Press &lt;b&gt;A&lt;/b&gt; to accept, &lt;b&gt;R&lt;/b&gt; to reject or &lt;b&gt;F&lt;/b&gt; to flag the frame; the studio steps to the next one. Ctrl+Z undoes.&lt;/li&gt;&lt;li&gt;&lt;b&gt;Shift+Right&lt;/b&gt; jumps to the next pending frame; the frame list on the left shows each frame&apos;s status.&lt;/li&gt;&lt;/ol&gt;&lt;p&gt;F1 lists every shortcut. Model &amp;gt; Load model runs a correction model on the frames.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Verificarea unei înregistrări&lt;/h3&gt;&lt;ol&gt;&lt;li&gt;&lt;b&gt;Deschideți&lt;/b&gt; o înregistrare cu Ctrl+O sau trageți-o pe fereastră. Proiectul ei de verificare (&lt;tt&gt;.tofmpi.json&lt;/tt&gt;) este creat alături, iar fiecare decizie este salvată imediat.&lt;/li&gt;&lt;li&gt;&lt;b&gt;Panoul 2D&lt;/b&gt; afișează adâncimea brută alături de adevărul de referință; &lt;b&gt;panoul 3D&lt;/b&gt;, norul de puncte cu planele de podea ajustate. Treceți cu mouse-ul peste un pixel pentru a-l vedea în 3D; faceți clic pe un punct în 3D pentru a-l vedea în 2D.&lt;/li&gt;&lt;li&gt;Reglați &lt;b&gt;pragurile și unghiurile largi și stricte&lt;/b&gt; în panoul Adevăr de referință din dreapta; ajustarea se actualizează imediat. Dacă podeaua nu este găsită, setați mai întâi înclinarea camerei.&lt;/li&gt;&lt;li&gt;Apăsați &lt;b&gt;A&lt;/b&gt; pentru a accepta, &lt;b&gt;R&lt;/b&gt; pentru a respinge sau &lt;b&gt;F&lt;/b&gt; pentru a marca cadrul; aplicația trece apoi la următorul. Ctrl+Z anulează decizia.&lt;/li&gt;&lt;li&gt;&lt;b&gt;Shift+Dreapta&lt;/b&gt; sare la următorul cadru în așteptare; lista de cadre din stânga arată starea fiecărui cadru.&lt;/li&gt;&lt;/ol&gt;&lt;p&gt;F1 afișează toate comenzile rapide. Model &amp;gt; Încarcă modelul rulează un model de corecție pe cadre.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Show these hints at start</source>
+        <translation>Afișează aceste indicații la pornire</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::HistogramDialog</name>
+    <message>
+        <source>Curvature-gradient histograms</source>
+        <translation>Histograme ale gradientului de curbură</translation>
+    </message>
+    <message>
+        <source>Accepted frames</source>
+        <translation>Cadre acceptate</translation>
+    </message>
+    <message>
+        <source>All frames</source>
+        <translation>Toate cadrele</translation>
+    </message>
+    <message>
+        <source>Range</source>
+        <translation>Interval</translation>
+    </message>
+    <message>
+        <source>Compute</source>
+        <translation>Calculează</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Anulează</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Cadre</translation>
+    </message>
+    <message>
+        <source>Save PNG...</source>
+        <translation>Salvează PNG...</translation>
+    </message>
+    <message>
+        <source>Save SVG...</source>
+        <translation>Salvează SVG...</translation>
+    </message>
+    <message>
+        <source>Save CSV...</source>
+        <translation>Salvează CSV...</translation>
+    </message>
+    <message>
+        <source>PNG (*.png)</source>
+        <translation>PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>SVG (*.svg)</source>
+        <translation>SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Save the histograms</source>
+        <translation>Salvează histogramele</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Închide</translation>
+    </message>
+    <message>
+        <source>%1: mean %2, std %3 (%4 frames)</source>
+        <translation>%1: medie %2, abatere std. %3 (%4 cadre)</translation>
+    </message>
+    <message>
+        <source>curvature gradient (bin centres)</source>
+        <translation>gradient de curbură (centrele intervalelor)</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>cadre</translation>
+    </message>
+    <message>
+        <source>Press Compute</source>
+        <translation>Apăsați „Calculează”</translation>
+    </message>
+    <message>
+        <source>Curvature gradient, %1 frames</source>
+        <translation>Gradient de curbură, %1 cadre</translation>
+    </message>
+    <message>
+        <source>%1 frames left out (no plane or no ground truth)</source>
+        <translation>%1 cadre omise (fără plan sau fără adevăr de referință)</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::MainWindow</name>
+    <message>
+        <source>tofmpi studio</source>
+        <translation>tofmpi studio</translation>
+    </message>
+    <message>
+        <source>Hide this notice</source>
+        <translation>Ascunde acest mesaj</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>Cadre</translation>
+    </message>
+    <message>
+        <source>Ground truth</source>
+        <translation>Adevăr de referință</translation>
+    </message>
+    <message>
+        <source>3D pick %1</source>
+        <translation>Selecție 3D %1</translation>
+    </message>
+    <message>
+        <source>3D %1 ms</source>
+        <translation>3D %1 ms</translation>
+    </message>
+    <message>
+        <source>Set the parameters of frame %1</source>
+        <translation>Setează parametrii cadrului %1</translation>
+    </message>
+    <message>
+        <source>Model run cancelled</source>
+        <translation>Rularea modelului a fost anulată</translation>
+    </message>
+    <message>
+        <source>3D pick (corrected) %1</source>
+        <translation>Selecție 3D (corectat) %1</translation>
+    </message>
+    <message>
+        <source>Previous frame (Left)</source>
+        <translation>Cadrul anterior (Stânga)</translation>
+    </message>
+    <message>
+        <source>Next frame (Right)</source>
+        <translation>Cadrul următor (Dreapta)</translation>
+    </message>
+    <message>
+        <source>Frame index (0-based)</source>
+        <translation>Indexul cadrului (de la 0)</translation>
+    </message>
+    <message>
+        <source>Frame</source>
+        <translation>Cadru</translation>
+    </message>
+    <message>
+        <source>%1: the recording has no frames</source>
+        <translation>%1: înregistrarea nu conține cadre</translation>
+    </message>
+    <message>
+        <source>%1: unexpected error: %2</source>
+        <translation>%1: eroare neașteptată: %2</translation>
+    </message>
+    <message>
+        <source>Cannot open recording</source>
+        <translation>Înregistrarea nu poate fi deschisă</translation>
+    </message>
+    <message>
+        <source>%1 — tofmpi studio</source>
+        <translation>%1 — tofmpi studio</translation>
+    </message>
+    <message>
+        <source>Review project: %1</source>
+        <translation>Proiect de verificare: %1</translation>
+    </message>
+    <message>
+        <source>%1
+The review project was not opened and is left untouched; decisions are disabled. Move or repair the file, or open the recording with --project FILE.</source>
+        <translation>%1
+Proiectul de verificare nu a fost deschis și a rămas neatins; deciziile sunt dezactivate. Mutați sau reparați fișierul ori deschideți înregistrarea cu --project FIȘIER.</translation>
+    </message>
+    <message>
+        <source>Cannot save the camera</source>
+        <translation>Parametrii camerei nu pot fi salvați</translation>
+    </message>
+    <message>
+        <source>No pending frame left</source>
+        <translation>Nu mai există cadre în așteptare</translation>
+    </message>
+    <message>
+        <source>of %1</source>
+        <translation>din %1</translation>
+    </message>
+    <message>
+        <source>no review</source>
+        <translation>fără verificare</translation>
+    </message>
+    <message>
+        <source>No recording (File &gt; Open recording...)</source>
+        <translation>Nicio înregistrare (Fișier &gt; Deschide înregistrarea...)</translation>
+    </message>
+    <message>
+        <source>%1 [%2, %3×%4]</source>
+        <translation>%1 [%2, %3×%4]</translation>
+    </message>
+    <message>
+        <source>
+review: %1</source>
+        <translation>
+proiect de verificare: %1</translation>
+    </message>
+    <message>
+        <source>frame %1 of %2</source>
+        <translation>cadrul %1 din %2</translation>
+    </message>
+    <message>
+        <source>intrinsics: %1, fx %2 fy %3 cx %4 cy %5, %6 depth</source>
+        <translation>parametri intrinseci: %1, fx %2 fy %3 cx %4 cy %5, adâncime: %6</translation>
+    </message>
+    <message>
+        <source> (+%1 more)</source>
+        <translation> (+%1 în plus)</translation>
+    </message>
+    <message>
+        <source>Open recording</source>
+        <translation>Deschide înregistrarea</translation>
+    </message>
+    <message>
+        <source>Recordings (*.bin *.raw *.pcd *.png);;All files (*)</source>
+        <translation>Înregistrări (*.bin *.raw *.pcd *.png);;Toate fișierele (*)</translation>
+    </message>
+    <message>
+        <source>Recording info — %1</source>
+        <translation>Informații despre înregistrare — %1</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Fișier</translation>
+    </message>
+    <message>
+        <source>&amp;Open recording...</source>
+        <translation>&amp;Deschide înregistrarea...</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Deschide &amp;recente</translation>
+    </message>
+    <message>
+        <source>Recording &amp;info</source>
+        <translation>I&amp;nformații despre înregistrare</translation>
+    </message>
+    <message>
+        <source>&amp;Camera intrinsics...</source>
+        <translation>Parametri intrinseci ai &amp;camerei...</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Ieșire</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Editare</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Anulează</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Refă</translation>
+    </message>
+    <message>
+        <source>&amp;Review</source>
+        <translation>&amp;Verificare</translation>
+    </message>
+    <message>
+        <source>&amp;Accept frame</source>
+        <translation>&amp;Acceptă cadrul</translation>
+    </message>
+    <message>
+        <source>&amp;Reject frame</source>
+        <translation>&amp;Respinge cadrul</translation>
+    </message>
+    <message>
+        <source>&amp;Flag frame...</source>
+        <translation>&amp;Marchează cadrul...</translation>
+    </message>
+    <message>
+        <source>Edit &amp;note...</source>
+        <translation>Editează &amp;nota...</translation>
+    </message>
+    <message>
+        <source>&amp;Copy parameters from previous frame</source>
+        <translation>&amp;Copiază parametrii de la cadrul anterior</translation>
+    </message>
+    <message>
+        <source>Apply parameters to &amp;following pending frames</source>
+        <translation>Aplică parametrii cadrelor &amp;următoare în așteptare</translation>
+    </message>
+    <message>
+        <source>Use the &amp;default parameters</source>
+        <translation>Folosește parametrii &amp;impliciți</translation>
+    </message>
+    <message>
+        <source>&amp;Make these parameters the project&apos;s defaults</source>
+        <translation>&amp;Setează acești parametri ca impliciți ai proiectului</translation>
+    </message>
+    <message>
+        <source>Ad&amp;vance after decision</source>
+        <translation>A&amp;vansează după decizie</translation>
+    </message>
+    <message>
+        <source>F&amp;rame</source>
+        <translation>&amp;Cadru</translation>
+    </message>
+    <message>
+        <source>&amp;Previous</source>
+        <translation>&amp;Anterior</translation>
+    </message>
+    <message>
+        <source>&amp;Next</source>
+        <translation>&amp;Următor</translation>
+    </message>
+    <message>
+        <source>Next p&amp;ending</source>
+        <translation>Următorul în aș&amp;teptare</translation>
+    </message>
+    <message>
+        <source>&amp;First</source>
+        <translation>&amp;Primul</translation>
+    </message>
+    <message>
+        <source>&amp;Last</source>
+        <translation>U&amp;ltimul</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Vizualizare</translation>
+    </message>
+    <message>
+        <source>&amp;Toggle raw / ground truth (single view)</source>
+        <translation>&amp;Comută brut / adevăr de referință (vedere unică)</translation>
+    </message>
+    <message>
+        <source>Side by &amp;side</source>
+        <translation>&amp;Alăturat</translation>
+    </message>
+    <message>
+        <source>&amp;Difference image</source>
+        <translation>Imagine de &amp;diferență</translation>
+    </message>
+    <message>
+        <source>Overlay &amp;loose inliers</source>
+        <translation>Suprapune inlierii &amp;largi</translation>
+    </message>
+    <message>
+        <source>Overlay t&amp;ight inliers</source>
+        <translation>Suprapune inlierii &amp;stricți</translation>
+    </message>
+    <message>
+        <source>Overlay &amp;changed pixels</source>
+        <translation>Suprapune pi&amp;xelii modificați</translation>
+    </message>
+    <message>
+        <source>3D: cycle raw / &amp;ground truth / both</source>
+        <translation>3D: alternează brut / adevăr de &amp;referință / ambele</translation>
+    </message>
+    <message>
+        <source>3D: colour by inlier c&amp;lass</source>
+        <translation>3D: colorare după clasa &amp;inlierilor</translation>
+    </message>
+    <message>
+        <source>&amp;Reset 3D view</source>
+        <translation>Resetează v&amp;ederea 3D</translation>
+    </message>
+    <message>
+        <source>Reset 2D &amp;zoom</source>
+        <translation>Resetează &amp;zoomul 2D</translation>
+    </message>
+    <message>
+        <source>&amp;Model</source>
+        <translation>&amp;Model</translation>
+    </message>
+    <message>
+        <source>&amp;Load model...</source>
+        <translation>Î&amp;ncarcă modelul...</translation>
+    </message>
+    <message>
+        <source>&amp;Run on this frame</source>
+        <translation>&amp;Rulează pe acest cadru</translation>
+    </message>
+    <message>
+        <source>Run on every frame &amp;shown</source>
+        <translation>Rulează pe fiecare cadru &amp;afișat</translation>
+    </message>
+    <message>
+        <source>Curvature-gradient &amp;histograms...</source>
+        <translation>&amp;Histograme ale gradientului de curbură...</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel the run</source>
+        <translation>Anu&amp;lează rularea</translation>
+    </message>
+    <message>
+        <source>2D: corrected depth as a &amp;third view</source>
+        <translation>2D: adâncimea corectată ca a &amp;treia vedere</translation>
+    </message>
+    <message>
+        <source>3D: corrected cloud &amp;beside (linked cameras)</source>
+        <translation>3D: nor &amp;corectat alături (camere legate)</translation>
+    </message>
+    <message>
+        <source>Show the &amp;corrected depth</source>
+        <translation>A&amp;fișează adâncimea corectată</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Ajutor</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>Comenzi rapide de la &amp;tastatură</translation>
+    </message>
+    <message>
+        <source>&amp;Getting started</source>
+        <translation>&amp;Primii pași</translation>
+    </message>
+    <message>
+        <source>&amp;About tofmpi studio</source>
+        <translation>&amp;Despre tofmpi studio</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Keyboard&lt;/h3&gt;&lt;table cellspacing=&apos;4&apos;&gt;</source>
+        <translation>&lt;h3&gt;Tastatură&lt;/h3&gt;&lt;table cellspacing=&apos;4&apos;&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;/table&gt;&lt;h3&gt;Mouse&lt;/h3&gt;&lt;table cellspacing=&apos;4&apos;&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;2D wheel&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom around the cursor (both views)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;2D drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pan when zoomed; double click resets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;2D hover&lt;/b&gt;&lt;/td&gt;&lt;td&gt;value readout; the pixel is marked in 3D&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;3D left drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;rotate; Shift or middle drag pans; wheel zooms&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;3D click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a point; it is marked in 2D&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation>&lt;/table&gt;&lt;h3&gt;Mouse&lt;/h3&gt;&lt;table cellspacing=&apos;4&apos;&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;2D: rotiță&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom în jurul cursorului (ambele vederi)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;2D: tragere&lt;/b&gt;&lt;/td&gt;&lt;td&gt;deplasare când imaginea este mărită; dublu clic resetează&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;2D: survolare&lt;/b&gt;&lt;/td&gt;&lt;td&gt;afișarea valorii; pixelul este marcat în 3D&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;3D: tragere cu butonul stâng&lt;/b&gt;&lt;/td&gt;&lt;td&gt;rotire; Shift sau tragerea cu butonul din mijloc deplasează; rotița face zoom&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;3D: clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;selectează un punct; acesta este marcat în 2D&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts — tofmpi studio</source>
+        <translation>Comenzi rapide de la tastatură — tofmpi studio</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(niciuna)</translation>
+    </message>
+    <message>
+        <source>Clear the list</source>
+        <translation>Golește lista</translation>
+    </message>
+    <message>
+        <source>Frame %1: no 3D view: %2</source>
+        <translation>Cadrul %1: nicio vedere 3D: %2</translation>
+    </message>
+    <message>
+        <source>Frame %1: no ground-truth cloud: %2</source>
+        <translation>Cadrul %1: niciun nor de referință: %2</translation>
+    </message>
+    <message>
+        <source>Frame %1: %2</source>
+        <translation>Cadrul %1: %2</translation>
+    </message>
+    <message>
+        <source>Model not loaded: %1</source>
+        <translation>Modelul nu a fost încărcat: %1</translation>
+    </message>
+    <message>
+        <source>Model %1 loaded (%2)</source>
+        <translation>Modelul %1 a fost încărcat (%2)</translation>
+    </message>
+    <message>
+        <source>Load correction model</source>
+        <translation>Încarcă modelul de corecție</translation>
+    </message>
+    <message>
+        <source>Models (*.model *.tofmpi *.pt *.pth *.ckpt);;All files (*)</source>
+        <translation>Modele (*.model *.tofmpi *.pt *.pth *.ckpt);;Toate fișierele (*)</translation>
+    </message>
+    <message>
+        <source>Running the model on frame %1...</source>
+        <translation>Se rulează modelul pe cadrul %1...</translation>
+    </message>
+    <message>
+        <source>Model: %1</source>
+        <translation>Model: %1</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <source>Frame %1 corrected by %2 in %3</source>
+        <translation>Cadrul %1 a fost corectat de %2 în %3</translation>
+    </message>
+    <message>
+        <source>Flag frame %1</source>
+        <translation>Marchează cadrul %1</translation>
+    </message>
+    <message>
+        <source>Note (optional):</source>
+        <translation>Notă (opțional):</translation>
+    </message>
+    <message>
+        <source>Note of frame %1</source>
+        <translation>Nota cadrului %1</translation>
+    </message>
+    <message>
+        <source>Note:</source>
+        <translation>Notă:</translation>
+    </message>
+    <message>
+        <source>Frame %1 is not in the review project (%2 frames)</source>
+        <translation>Cadrul %1 nu face parte din proiectul de verificare (%2 cadre)</translation>
+    </message>
+    <message>
+        <source>The decision was not saved: %1</source>
+        <translation>Decizia nu a fost salvată: %1</translation>
+    </message>
+    <message>
+        <source>Frame %1: %2 (saved)</source>
+        <translation>Cadrul %1: %2 (salvat)</translation>
+    </message>
+    <message>
+        <source>Parameters not applied: %1</source>
+        <translation>Parametrii nu au fost aplicați: %1</translation>
+    </message>
+    <message>
+        <source>The parameters were not saved: %1</source>
+        <translation>Parametrii nu au fost salvați: %1</translation>
+    </message>
+    <message>
+        <source>Copy the parameters of frame %1 to frame %2</source>
+        <translation>Copiază parametrii cadrului %1 în cadrul %2</translation>
+    </message>
+    <message>
+        <source>Apply the parameters of frame %1 to %2 following frames</source>
+        <translation>Aplică parametrii cadrului %1 la %2 cadre următoare</translation>
+    </message>
+    <message>
+        <source>Parameters applied to %1 following pending frames; %2 decided frames kept</source>
+        <translation>Parametrii au fost aplicați la %1 cadre următoare în așteptare; %2 cadre deja decise au rămas neschimbate</translation>
+    </message>
+    <message>
+        <source>Use the default parameters for frame %1</source>
+        <translation>Folosește parametrii impliciți pentru cadrul %1</translation>
+    </message>
+    <message>
+        <source>Change the project&apos;s defaults</source>
+        <translation>Modifică valorile implicite ale proiectului</translation>
+    </message>
+    <message>
+        <source>The defaults were not saved: %1</source>
+        <translation>Valorile implicite nu au fost salvate: %1</translation>
+    </message>
+    <message>
+        <source>Project defaults changed (saved)</source>
+        <translation>Valorile implicite ale proiectului au fost modificate (salvate)</translation>
+    </message>
+    <message>
+        <source>The review position was not saved: %1</source>
+        <translation>Poziția de verificare nu a fost salvată: %1</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::ModelBar</name>
+    <message>
+        <source>Model</source>
+        <translation>Model</translation>
+    </message>
+    <message>
+        <source> Model </source>
+        <translation> Model </translation>
+    </message>
+    <message>
+        <source>The active correction model (the 2D corrected views, the corrected cloud and the histograms use it); results are kept per frame and model</source>
+        <translation>Modelul de corecție activ (îl folosesc vederile 2D corectate, norul de puncte corectat și histogramele); rezultatele sunt păstrate pentru fiecare cadru și model</translation>
+    </message>
+    <message>
+        <source>Load...</source>
+        <translation>Încarcă...</translation>
+    </message>
+    <message>
+        <source>Load another model: a tofmpi model, a training checkpoint or TorchScript (Ctrl+M)</source>
+        <translation>Încarcă alt model: un model tofmpi, un checkpoint de antrenare sau TorchScript (Ctrl+M)</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Elimină</translation>
+    </message>
+    <message>
+        <source>Unload the active model</source>
+        <translation>Închide modelul activ</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Rulează</translation>
+    </message>
+    <message>
+        <source>Run the active model on this frame (M)</source>
+        <translation>Rulează modelul activ pe acest cadru (M)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Anulează</translation>
+    </message>
+    <message>
+        <source>Cancel the run in progress (its result is dropped)</source>
+        <translation>Anulează rularea în curs (rezultatul ei este abandonat)</translation>
+    </message>
+    <message>
+        <source>(no model: Load...)</source>
+        <translation>(niciun model: Încarcă...)</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::ParameterPanel</name>
+    <message>
+        <source>Ground-truth parameters</source>
+        <translation>Parametrii adevărului de referință</translation>
+    </message>
+    <message>
+        <source>custom</source>
+        <translation>personalizat</translation>
+    </message>
+    <message>
+        <source>paper: the paper&apos;s numbers (cm) with the robust engine; reference: what the public reference code runs. The camera pitch is kept.</source>
+        <translation>paper: valorile din articol (cm), cu motorul robust; reference: ceea ce rulează codul public de referință. Înclinarea camerei se păstrează.</translation>
+    </message>
+    <message>
+        <source>robust: MPI-aware refinement; plain: the method as the paper writes it; reference: PCL, as the reference code</source>
+        <translation>robust: rafinare care ține cont de MPI; plain: metoda așa cum este descrisă în articol; reference: PCL, ca în codul de referință</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>Stage 1: points within this distance of the loose plane</source>
+        <translation>Etapa 1: punctele aflate la cel mult această distanță de planul larg</translation>
+    </message>
+    <message>
+        <source>Stage 2: points within this distance of the tight plane</source>
+        <translation>Etapa 2: punctele aflate la cel mult această distanță de planul strict</translation>
+    </message>
+    <message>
+        <source>Stage 1: the plane normal within this angle of the floor axis</source>
+        <translation>Etapa 1: normala planului se află în limita acestui unghi față de axa podelei</translation>
+    </message>
+    <message>
+        <source>Stage 2: the plane normal within this angle of the floor axis</source>
+        <translation>Etapa 2: normala planului se află în limita acestui unghi față de axa podelei</translation>
+    </message>
+    <message>
+        <source>Camera pitch, down positive: sets the expected floor normal</source>
+        <translation>Înclinarea camerei, pozitivă în jos: stabilește normala așteptată a podelei</translation>
+    </message>
+    <message>
+        <source>RANSAC hypotheses per stage at most (it stops earlier once the success probability is reached)</source>
+        <translation>Numărul maxim de ipoteze RANSAC pe etapă (se oprește mai devreme când este atinsă probabilitatea de succes)</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>Presetare</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Mod</translation>
+    </message>
+    <message>
+        <source>Loose threshold</source>
+        <translation>Prag larg</translation>
+    </message>
+    <message>
+        <source>Loose angle</source>
+        <translation>Unghi larg</translation>
+    </message>
+    <message>
+        <source>Tight threshold</source>
+        <translation>Prag strict</translation>
+    </message>
+    <message>
+        <source>Tight angle</source>
+        <translation>Unghi strict</translation>
+    </message>
+    <message>
+        <source>Camera pitch</source>
+        <translation>Înclinarea camerei</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>Iterații</translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation>Nou</translation>
+    </message>
+    <message>
+        <source>Draw a new random seed (the result depends on it; it is saved with the frame)</source>
+        <translation>Generează o nouă sămânță aleatoare (rezultatul depinde de ea; se salvează împreună cu cadrul)</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Sămânță</translation>
+    </message>
+    <message>
+        <source>Copy from previous</source>
+        <translation>Copiază de la anterior</translation>
+    </message>
+    <message>
+        <source>Use the parameters of the previous frame (P)</source>
+        <translation>Folosește parametrii cadrului anterior (P)</translation>
+    </message>
+    <message>
+        <source>Apply to following</source>
+        <translation>Aplică următoarelor</translation>
+    </message>
+    <message>
+        <source>Give the following frames these parameters</source>
+        <translation>Atribuie acești parametri cadrelor următoare</translation>
+    </message>
+    <message>
+        <source>Use defaults</source>
+        <translation>Valori implicite</translation>
+    </message>
+    <message>
+        <source>Forget this frame&apos;s own parameters</source>
+        <translation>Renunță la parametrii proprii ai acestui cadru</translation>
+    </message>
+    <message>
+        <source>Make defaults</source>
+        <translation>Setează ca implicite</translation>
+    </message>
+    <message>
+        <source>Make these the project&apos;s defaults, used by every frame without its own parameters</source>
+        <translation>Setează acești parametri ca valori implicite ale proiectului, folosite de fiecare cadru fără parametri proprii</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Rezultat</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation>inactiv</translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation>se calculează…</translation>
+    </message>
+    <message>
+        <source>This frame has its own parameters.</source>
+        <translation>Acest cadru are parametri proprii.</translation>
+    </message>
+    <message>
+        <source>This frame uses the project&apos;s defaults.</source>
+        <translation>Acest cadru folosește valorile implicite ale proiectului.</translation>
+    </message>
+    <message>
+        <source>No ground truth: %1</source>
+        <translation>Niciun adevăr de referință: %1</translation>
+    </message>
+    <message>
+        <source>Loose inliers</source>
+        <translation>Inlieri largi</translation>
+    </message>
+    <message>
+        <source>Tight inliers</source>
+        <translation>Inlieri stricți</translation>
+    </message>
+    <message>
+        <source>Floor pixels</source>
+        <translation>Pixeli de podea</translation>
+    </message>
+    <message>
+        <source>Changed pixels</source>
+        <translation>Pixeli modificați</translation>
+    </message>
+    <message>
+        <source>Floor RMS raw</source>
+        <translation>RMS podea brut</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Floor RMS ground truth</source>
+        <translation>RMS podea adevăr de referință</translation>
+    </message>
+    <message>
+        <source>Fill rate</source>
+        <translation>Rată de umplere</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>Loose vs tight normal</source>
+        <translation>Normala largă vs. strictă</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Engine</source>
+        <translation>Motor</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <source>Request to view</source>
+        <translation>De la cerere la afișare</translation>
+    </message>
+    <message>
+        <source>No result yet.</source>
+        <translation>Încă niciun rezultat.</translation>
+    </message>
+    <message>
+        <source>up to date</source>
+        <translation>actualizat</translation>
+    </message>
+</context>
+</TS>
