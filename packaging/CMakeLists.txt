@@ -71,7 +71,11 @@ add_custom_command(
 add_custom_target(debian_changelog ALL DEPENDS ${doc_changelog})
 install(FILES debian/copyright ${doc_changelog} DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
-# CPack: one .deb, its Depends computed by dpkg-shlibdeps from the installed programs.
+# CPack: one .deb, its Depends computed by dpkg-shlibdeps from the installed programs (so it is
+# built against Debian's own libraries). Folders are 0755 whatever the builder's umask.
+set(dir_mode OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS ${dir_mode})
+set(CPACK_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS ${dir_mode})
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME tofmpi)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})

@@ -86,7 +86,8 @@ HintsDialog::HintsDialog(QWidget* parent) : QDialog(parent)
     layout->addWidget(browser(
         tr("<h3>Reviewing a recording</h3><ol>"
            "<li><b>Open</b> a recording with Ctrl+O, or drop it on the window. Its review project "
-           "(<tt>.tofmpi.json</tt>) is created beside it and every decision is saved at once.</li>"
+           "(<tt>.tofmpi.json</tt>) is created beside it, or in <tt>~/.local/share/tofmpi/reviews/</tt> "
+           "when its folder is read-only, and every decision is saved at once.</li>"
            "<li>The <b>2D panel</b> shows the raw depth beside the ground truth; the <b>3D panel</b> the "
            "point cloud with the fitted floor planes. Hover a pixel to see it in 3D; click a point in 3D "
            "to see it in 2D.</li>"

@@ -22,6 +22,7 @@
 
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <QPointer>
 #include <QString>
 
 #include <chrono>
@@ -231,7 +232,7 @@ private:
     GroundTruthWorker* worker_ = nullptr;
     ModelRunner* model_ = nullptr;
     ModelBar* modelBar_ = nullptr;
-    HintsDialog* hints_ = nullptr; ///< Help > Getting started, while it is open
+    QPointer<HintsDialog> hints_; ///< Help > Getting started, while it is open
     cv::Mat corrected_;
     struct ModelCacheEntry {
         QString key; ///< "model|frame"

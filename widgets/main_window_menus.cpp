@@ -193,9 +193,8 @@ QString MainWindow::shortcutsText() const
 void MainWindow::showHints()
 {
     if (!hints_) {
-        hints_ = new HintsDialog(this);
+        hints_ = new HintsDialog(this); // QPointer: null again once it closed (deleted)
         hints_->setAttribute(Qt::WA_DeleteOnClose);
-        connect(hints_, &QObject::destroyed, this, [this] { hints_ = nullptr; });
     }
     hints_->show(); // not modal: the window stays usable beside it
     hints_->raise();

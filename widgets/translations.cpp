@@ -36,9 +36,9 @@ QString installTranslations(QCoreApplication& app, const QString& language, QStr
         QCoreApplication::removeTranslator(old);
         delete old;
     }
-    QLocale::setDefault(QLocale(lang));
     if (lang == QLatin1String("en"))
-        return lang;
+        return lang; // the system's number and date formats stay
+    QLocale::setDefault(QLocale(lang));
     auto install = [&app](const QString& file, const QString& dir) {
         auto* t = new QTranslator(&app);
         t->setObjectName(QStringLiteral("tofmpi-translator"));

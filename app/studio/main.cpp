@@ -153,7 +153,7 @@ QString samplePath()
     return path;
 }
 
-/// --screenshot: waits for the ground truth in both views (at most 20 s), saves the window with
+/// --screenshot: waits for the ground truth in both views (at most 30 s), saves the window with
 /// its 3D view and returns the exit status (4 when the image cannot be written).
 int takeScreenshot(QApplication& app, tofmpi::gui::MainWindow& window, const QString& path)
 {
@@ -161,8 +161,8 @@ int takeScreenshot(QApplication& app, tofmpi::gui::MainWindow& window, const QSt
     QObject::connect(&window, &tofmpi::gui::MainWindow::groundTruthShown, &app, [&shown] { shown = true; });
     QElapsedTimer timer;
     timer.start();
-    while (((!(shown && window.result())) || (window.modelRunner()->hasModel() && window.corrected().empty())) &&
-           timer.elapsed() < 30000 && !window.noticeText().contains("No ground truth"))
+    // groundTruthShown comes once the current frame's ground truth, or its failure, is drawn.
+    while ((!shown || (window.modelRunner()->hasModel() && window.corrected().empty())) && timer.elapsed() < 30000)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     for (int i = 0; i < 5; ++i) // let the last paints land
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);

@@ -23,9 +23,15 @@ import json
 import os
 import sys
 
-import torch
-import torch.nn as nn
-import torch.nn.functional as F
+try:
+    import torch
+    import torch.nn as nn
+    import torch.nn.functional as F
+except ImportError:  # --help (and the man page made from it) work without PyTorch
+    torch = None
+
+    class nn:  # noqa: N801 - the classes below are defined, not usable, without PyTorch
+        Module = object
 
 
 class BasicBlock(nn.Module):
@@ -234,6 +240,8 @@ def main():
     b.add_argument("--height", type=int, default=480)
     b.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args()
+    if torch is None:
+        sys.exit("tofmpi-fpn: needs PyTorch (Debian: apt-get install python3-torch)")
     if args.command == "bench":
         return bench(args)
     torch.set_num_threads(2)

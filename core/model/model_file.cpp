@@ -24,7 +24,9 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
     info.toolVersion = TOFMPI_VERSION;
     QJsonObject meta;
     meta["format"] = kFormat;
-    meta["version"] = ModelInfo::kFormatVersion;
+    // Version 1 files are the reference head's; a residual head needs a tofmpi that knows it,
+    // and a version-1 reader refuses version 2 ("written by a newer tofmpi").
+    meta["version"] = info.fpn.head == OutputHead::Reference ? 1 : ModelInfo::kFormatVersion;
     meta["architecture"] = "fpn-resnet";
     meta["backbone"] = info.fpn.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(info.fpn.head));

@@ -17,7 +17,7 @@
 namespace tofmpi {
 
 struct ModelInfo {
-    static constexpr int kFormatVersion = 1;
+    static constexpr int kFormatVersion = 2; ///< 2: the residual head (reference-head files are still written as 1)
     FpnConfig fpn;
     std::string normalization = "input-max"; ///< depth / the input's maximum, all 3 channels
     QJsonObject training;                    ///< data, epochs, losses... (free form)

@@ -54,11 +54,12 @@ class TestPackage : public QObject {
     QTemporaryDir dir_;
     QString deb_, root_, extracted_;
 
+    /// A missing tool fails the check: packaging/setup.sh installs them all (debian-packages.txt).
     void requireTool(const char* name)
     {
         if (tool(name).isEmpty())
-            QSKIP(qPrintable(QStringLiteral("%1 is not installed (packaging/debian-packages.txt lists it); "
-                                            "skipping the check that needs it")
+            QFAIL(qPrintable(QStringLiteral("%1 is not installed (apt-get install the packages of "
+                                            "packaging/debian-packages.txt, or run packaging/setup.sh test)")
                                  .arg(QLatin1String(name))));
     }
 
@@ -71,7 +72,7 @@ private Q_SLOTS:
         const Run r = run(QStringLiteral(TOFMPI_CPACK),
                           {"-G", "DEB", "--config", QStringLiteral(TOFMPI_BUILD_DIR "/CPackConfig.cmake"), "-B",
                            dir_.filePath("cpack")},
-                          600000, QStringLiteral(TOFMPI_BUILD_DIR));
+                          300000, QStringLiteral(TOFMPI_BUILD_DIR));
         QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
         const QStringList debs = QDir(dir_.filePath("cpack")).entryList({"*.deb"}, QDir::Files);
         QCOMPARE(debs.size(), 1);
@@ -94,10 +95,11 @@ private Q_SLOTS:
         QCOMPARE(field("Version"), QStringLiteral(TOFMPI_VERSION_STRING "-1"));
         QCOMPARE(field("Section"), QStringLiteral("science"));
         QVERIFY2(field("Maintainer").contains(QRegularExpression("<[^@>]+@[^>]+>")), qPrintable(field("Maintainer")));
-        // dpkg-shlibdeps found the runtime libraries of every program.
+        // dpkg-shlibdeps found the runtime libraries of every program (Debian's package names,
+        // without their soname versions).
         const QString depends = field("Depends");
         for (const char* package : {"libc6", "libqt6core6", "libqt6widgets6", "libqt6charts6", "libqt6opengl6",
-                                    "libopencv-core406", "libpcl-common1.13", "libvtk9.1", "libtorch1.13", "libpng16-16",
+                                    "libopencv-core", "libpcl-common", "libvtk9", "libtorch", "libpng16-16",
                                     "python3"})
             QVERIFY2(depends.contains(QLatin1String(package)),
                      qPrintable(QStringLiteral("Depends lacks %1: %2").arg(QLatin1String(package), depends)));
@@ -148,7 +150,7 @@ private Q_SLOTS:
     void lintian()
     {
         requireTool("lintian");
-        const Run r = run(tool("lintian"), {"--tag-display-limit", "0", "--fail-on", "error", deb_}, 600000);
+        const Run r = run(tool("lintian"), {"--tag-display-limit", "0", "--fail-on", "error", deb_}, 300000);
         const QStringList lines = (r.out + r.err).split('\n', Qt::SkipEmptyParts);
         QStringList errors;
         for (const QString& l : lines)

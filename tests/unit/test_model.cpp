@@ -212,7 +212,9 @@ private Q_SLOTS:
 
     void residualHead()
     {
-        // At the start the residual head's output is the input depth, to the float.
+        // At the start the residual head's output is the input depth (to float rounding of the
+        // normalization: under 1e-3 of the frame's maximum).
+        torch::manual_seed(5);
         Fpn model(FpnConfig{18, OutputHead::Residual});
         model->eval();
         cv::Mat depth(48, 64, CV_32FC1);
@@ -264,6 +266,8 @@ private Q_SLOTS:
         saveModel(path, model, info);
         const LoadedModel loaded = loadModel(path);
         QVERIFY(loaded.info.fpn.head == OutputHead::Residual);
+        // Written as format 2, which a tofmpi that does not know the head refuses.
+        QVERIFY(test::readBytes(path).contains(R"("version":2)"));
         Fpn back = loaded.model;
         QCOMPARE(cv::norm(correctDepth(back, depth, "test"), after, cv::NORM_INF), 0.0);
         QVERIFY(CorrectionModel::load(path).description().find("residual head") != std::string::npos);
