@@ -5,6 +5,7 @@
 #include "groundtruth/groundtruth.h"
 #include "model/inference.h"
 #include "model/model_file.h"
+#include "model/model_metadata.h"
 #include "geometry/sidecar.h"
 #include "synth/synth.h"
 
@@ -295,13 +296,14 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         }
         if (!archive.try_read("tofmpi_checkpoint", metaValue) || !metaValue.isString())
             throwInputError(resume, "not a tofmpi training checkpoint (no checkpoint metadata)");
+        // Backbone, head and epoch checked as model loading checks them (model_metadata).
+        const ModelMetadata checked = parseCheckpointMetadata(metaValue.toStringRef(), resume);
         const QJsonObject meta = QJsonDocument::fromJson(QByteArray::fromStdString(metaValue.toStringRef())).object();
-        if (meta.value("backbone").toInt() != p.backbone)
-            throwUsageError(resume + ": the checkpoint is a resnet" + std::to_string(meta.value("backbone").toInt()) +
+        if (checked.backbone != p.backbone)
+            throwUsageError(resume + ": the checkpoint is a resnet" + std::to_string(checked.backbone) +
                             ", not the resnet" + std::to_string(p.backbone) + " asked for (--backbone)");
-        const std::string head = meta.value("head").toString(QStringLiteral("reference")).toStdString();
-        if (head != outputHeadName(p.head))
-            throwUsageError(resume + ": the checkpoint has the " + head + " output head, not the " +
+        if (checked.head != outputHeadName(p.head))
+            throwUsageError(resume + ": the checkpoint has the " + checked.head + " output head, not the " +
                             outputHeadName(p.head) + " head asked for (--head)");
         try {
             archive.read("model", modelArchive);
@@ -312,7 +314,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         } catch (const c10::Error& e) {
             throwInputError(resume, std::string("the checkpoint cannot be restored: ") + e.what_without_backtrace());
         }
-        start = meta.value("epochs_done").toInt();
+        start = checked.epochsDone;
         for (const auto& v : meta.value("history").toArray()) {
             const QJsonArray a = v.toArray();
             history.push_back({a[0].toInt(), a[1].toDouble(), a[2].toDouble(), a[3].toDouble(), a[4].toDouble()});

@@ -31,6 +31,51 @@
 using namespace tofmpi;
 using tofmpi::test::errorOf;
 
+namespace {
+
+/// A small synthetic frame (96x64, pitch 10 deg, 60 mm MPI) normalized for the model, with the
+/// engine's ground truth as the target.
+struct EngineSample {
+    torch::Tensor input, mask, target;
+};
+EngineSample engineSample(const SynthParams& sp, int index)
+{
+    const SynthFrame sf = renderSynthFrame(sp, index);
+    Frame frame;
+    frame.index = index;
+    frame.depth = sf.depth;
+    frame.camera = sp.camera();
+    GroundTruthParams gp;
+    gp.looseThresholdM = 0.10;
+    gp.minInliers = 50;
+    const GroundTruthResult gt = computeGroundTruth(frame, gp);
+    const NormalizedDepth n = normalizeDepth(frame.depth, "synthetic frame");
+    return {n.input, n.mask, normalizeLike(gt.depth, n.scaleMm)};
+}
+SynthParams smallSynthetic()
+{
+    SynthParams sp;
+    sp.width = 96, sp.height = 64, sp.frames = 2, sp.pitchDeg = 10, sp.mpiAmplitudeMm = 60;
+    return sp;
+}
+/// `steps` Adam steps of the planar loss on one batch; the loss of each step.
+std::vector<double> adamSteps(Fpn& model, torch::optim::Adam& adam, const torch::Tensor& x, const torch::Tensor& mask,
+                              const torch::Tensor& y, const RayTensors& rays, int steps)
+{
+    model->train();
+    std::vector<double> losses;
+    for (int step = 0; step < steps; ++step) {
+        adam.zero_grad();
+        const auto loss = planarLoss(model->forward(x) * mask, y, rays, {});
+        loss.backward();
+        adam.step();
+        losses.push_back(loss.item<double>());
+    }
+    return losses;
+}
+
+} // namespace
+
 class TestModel : public QObject {
     Q_OBJECT
     QTemporaryDir tmp_;
@@ -101,41 +146,14 @@ private Q_SLOTS:
     void aFewTrainingStepsLowerTheLoss()
     {
         // Small synthetic frames and their ground truth from the engine.
-        SynthParams sp;
-        sp.width = 96;
-        sp.height = 64;
-        sp.frames = 2;
-        sp.pitchDeg = 10;
-        sp.mpiAmplitudeMm = 60;
-        std::vector<torch::Tensor> inputs, targets, masks;
-        for (int i = 0; i < 2; ++i) {
-            const SynthFrame sf = renderSynthFrame(sp, i);
-            Frame frame;
-            frame.index = i;
-            frame.depth = sf.depth;
-            frame.camera = sp.camera();
-            GroundTruthParams gp;
-            gp.looseThresholdM = 0.10;
-            gp.minInliers = 50;
-            const GroundTruthResult gt = computeGroundTruth(frame, gp);
-            const NormalizedDepth n = normalizeDepth(frame.depth, "synthetic frame");
-            inputs.push_back(n.input);
-            masks.push_back(n.mask);
-            targets.push_back(normalizeLike(gt.depth, n.scaleMm));
-        }
-        const auto x = torch::cat(inputs, 0), mask = torch::cat(masks, 0), y = torch::cat(targets, 0);
+        const SynthParams sp = smallSynthetic();
+        const EngineSample a = engineSample(sp, 0), b = engineSample(sp, 1);
+        const auto x = torch::cat({a.input, b.input}, 0), mask = torch::cat({a.mask, b.mask}, 0),
+                   y = torch::cat({a.target, b.target}, 0);
         const RayTensors rays = RayTensors::from(*rayTableFor(sp.camera()));
         Fpn model(FpnConfig{18});
-        model->train();
         torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(1e-4).weight_decay(4e-5));
-        std::vector<double> losses;
-        for (int step = 0; step < 12; ++step) {
-            adam.zero_grad();
-            const auto loss = planarLoss(model->forward(x) * mask, y, rays, {});
-            loss.backward();
-            adam.step();
-            losses.push_back(loss.item<double>());
-        }
+        const std::vector<double> losses = adamSteps(model, adam, x, mask, y, rays, 12);
         qInfo("loss over 12 Adam steps (batch 2, 96x64): %.1f -> %.1f", losses.front(), losses.back());
         QVERIFY(std::isfinite(losses.back()));
         QVERIFY2(losses.back() < 0.5 * losses.front(), "the loss did not fall");
@@ -226,30 +244,13 @@ private Q_SLOTS:
         QVERIFY(parameterCount(*model) > parameterCount(*Fpn(FpnConfig{18})));
 
         // A few steps on one synthetic frame move it towards the ground truth.
-        SynthParams sp;
-        sp.width = 96, sp.height = 64, sp.frames = 1, sp.pitchDeg = 10, sp.mpiAmplitudeMm = 60;
-        const SynthFrame sf = renderSynthFrame(sp, 0);
-        Frame frame;
-        frame.depth = sf.depth;
-        frame.camera = sp.camera();
-        GroundTruthParams gp;
-        gp.looseThresholdM = 0.10;
-        gp.minInliers = 50;
-        const GroundTruthResult gt = computeGroundTruth(frame, gp);
-        const NormalizedDepth n = normalizeDepth(frame.depth, "synthetic frame");
-        const auto x = torch::cat({n.input, n.input}, 0), mask = torch::cat({n.mask, n.mask}, 0);
-        const auto y = torch::cat({normalizeLike(gt.depth, n.scaleMm), normalizeLike(gt.depth, n.scaleMm)}, 0);
+        const SynthParams sp = smallSynthetic();
+        const EngineSample one = engineSample(sp, 0);
+        const auto x = torch::cat({one.input, one.input}, 0), mask = torch::cat({one.mask, one.mask}, 0);
+        const auto y = torch::cat({one.target, one.target}, 0);
         const RayTensors rays = RayTensors::from(*rayTableFor(sp.camera()));
-        model->train();
         torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(3e-4));
-        std::vector<double> losses;
-        for (int step = 0; step < 15; ++step) {
-            adam.zero_grad();
-            const auto loss = planarLoss(model->forward(x) * mask, y, rays, {});
-            loss.backward();
-            adam.step();
-            losses.push_back(loss.item<double>());
-        }
+        const std::vector<double> losses = adamSteps(model, adam, x, mask, y, rays, 15);
         qInfo("residual head, loss over 15 Adam steps: %.5f -> %.5f", losses.front(), losses.back());
         QVERIFY2(losses.back() < 0.8 * losses.front(), "the loss did not fall");
         // The correction is bounded: at most kResidualScale of the frame's maximum depth.
