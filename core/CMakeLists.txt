@@ -28,6 +28,7 @@ add_library(tofmpi_core STATIC
   groundtruth/params.cpp
   groundtruth/robust.cpp
   groundtruth/pcl_plane.cpp
+  groundtruth/floor_axis.cpp
   groundtruth/rectify.cpp
   groundtruth/groundtruth.cpp
   metrics/curvature.cpp

@@ -6,7 +6,7 @@ set(CMAKE_AUTOMOC ON)
 set(TOFMPI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with the shared data")
 find_program(XVFB_RUN xvfb-run)
 
-add_library(tofmpi_test_support STATIC support/test_support.cpp)
+add_library(tofmpi_test_support STATIC support/test_support.cpp support/scene.cpp)
 target_include_directories(tofmpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tofmpi_test_support PUBLIC Qt6::Test tofmpi_core)
 target_compile_definitions(tofmpi_test_support PUBLIC
@@ -54,6 +54,7 @@ tofmpi_test(test_plane_real SOURCES unit/test_plane_real.cpp LIBS ${PCL_SAMPLE_C
             LABELS unit data)
 target_include_directories(test_plane_real SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 tofmpi_test(test_groundtruth SOURCES unit/test_groundtruth.cpp LABELS unit)
+tofmpi_test(test_floor_axis SOURCES unit/test_floor_axis.cpp LABELS unit)
 tofmpi_test(test_metrics SOURCES unit/test_metrics.cpp LABELS unit data)
 tofmpi_test(test_cli SOURCES cli/test_cli.cpp LABELS cli)
 target_compile_definitions(test_cli PRIVATE TOFMPI_CMAKE="${CMAKE_COMMAND}")

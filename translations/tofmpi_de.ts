@@ -1076,6 +1076,54 @@ Prüfprojekt: %1</translation>
 <context>
     <name>tofmpi::gui::ParameterPanel</name>
     <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>%1: pitch %2°, roll %3°</source>
+        <translation>%1: Neigung %2°, Rollwinkel %3°</translation>
+    </message>
+    <message>
+        <source>Auto (from the frame)</source>
+        <translation>Automatisch (aus dem Bild)</translation>
+    </message>
+    <message>
+        <source>Camera above the floor</source>
+        <translation>Kamera über dem Boden</translation>
+    </message>
+    <message>
+        <source>Camera pitch and roll</source>
+        <translation>Neigung und Rollwinkel der Kamera</translation>
+    </message>
+    <message>
+        <source>Camera pitch, down positive: editing it sets the floor axis yourself</source>
+        <translation>Kameraneigung, nach unten positiv: wer sie ändert, legt die Bodenachse selbst fest</translation>
+    </message>
+    <message>
+        <source>Camera roll, right side up positive: editing it sets the floor axis yourself</source>
+        <translation>Rollwinkel der Kamera, rechte Seite oben positiv: wer ihn ändert, legt die Bodenachse selbst fest</translation>
+    </message>
+    <message>
+        <source>Camera −Y (reference code)</source>
+        <translation>Kamera −Y (Referenzcode)</translation>
+    </message>
+    <message>
+        <source>Floor axis</source>
+        <translation>Bodenachse</translation>
+    </message>
+    <message>
+        <source>The recording&apos;s</source>
+        <translation>Die der Aufnahme</translation>
+    </message>
+    <message>
+        <source>Where the floor&apos;s normal comes from: estimated in each frame, the camera&apos;s pitch and roll as you set them, or the camera&apos;s −Y</source>
+        <translation>Woher die Bodennormale kommt: in jedem Bild geschätzt, aus Neigung und Rollwinkel der Kamera, wie Sie sie einstellen, oder die −Y-Achse der Kamera</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>Rollwinkel</translation>
+    </message>
+    <message>
         <source>Ground-truth parameters</source>
         <translation>Ground-Truth-Parameter</translation>
     </message>
@@ -1114,10 +1162,6 @@ Prüfprojekt: %1</translation>
     <message>
         <source>Stage 2: the plane normal within this angle of the floor axis</source>
         <translation>Stufe 2: Ebenennormale innerhalb dieses Winkels zur Bodenachse</translation>
-    </message>
-    <message>
-        <source>Camera pitch, down positive: sets the expected floor normal</source>
-        <translation>Kameraneigung, nach unten positiv: legt die erwartete Bodennormale fest</translation>
     </message>
     <message>
         <source>RANSAC hypotheses per stage at most (it stops earlier once the success probability is reached)</source>

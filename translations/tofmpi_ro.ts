@@ -1076,6 +1076,54 @@ proiect de verificare: %1</translation>
 <context>
     <name>tofmpi::gui::ParameterPanel</name>
     <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>%1: pitch %2°, roll %3°</source>
+        <translation>%1: înclinare %2°, ruliu %3°</translation>
+    </message>
+    <message>
+        <source>Auto (from the frame)</source>
+        <translation>Automat (din cadru)</translation>
+    </message>
+    <message>
+        <source>Camera above the floor</source>
+        <translation>Camera deasupra podelei</translation>
+    </message>
+    <message>
+        <source>Camera pitch and roll</source>
+        <translation>Înclinarea și ruliul camerei</translation>
+    </message>
+    <message>
+        <source>Camera pitch, down positive: editing it sets the floor axis yourself</source>
+        <translation>Înclinarea camerei, pozitivă în jos: modificând-o stabiliți singur axa podelei</translation>
+    </message>
+    <message>
+        <source>Camera roll, right side up positive: editing it sets the floor axis yourself</source>
+        <translation>Ruliul camerei, pozitiv cu partea dreaptă în sus: modificându-l stabiliți singur axa podelei</translation>
+    </message>
+    <message>
+        <source>Camera −Y (reference code)</source>
+        <translation>Camera −Y (codul de referință)</translation>
+    </message>
+    <message>
+        <source>Floor axis</source>
+        <translation>Axa podelei</translation>
+    </message>
+    <message>
+        <source>The recording&apos;s</source>
+        <translation>A înregistrării</translation>
+    </message>
+    <message>
+        <source>Where the floor&apos;s normal comes from: estimated in each frame, the camera&apos;s pitch and roll as you set them, or the camera&apos;s −Y</source>
+        <translation>De unde vine normala podelei: estimată în fiecare cadru, din înclinarea și ruliul camerei așa cum le setați, sau axa −Y a camerei</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>ruliu</translation>
+    </message>
+    <message>
         <source>Ground-truth parameters</source>
         <translation>Parametrii adevărului de referință</translation>
     </message>
@@ -1114,10 +1162,6 @@ proiect de verificare: %1</translation>
     <message>
         <source>Stage 2: the plane normal within this angle of the floor axis</source>
         <translation>Etapa 2: normala planului se află în limita acestui unghi față de axa podelei</translation>
-    </message>
-    <message>
-        <source>Camera pitch, down positive: sets the expected floor normal</source>
-        <translation>Înclinarea camerei, pozitivă în jos: stabilește normala așteptată a podelei</translation>
     </message>
     <message>
         <source>RANSAC hypotheses per stage at most (it stops earlier once the success probability is reached)</source>

@@ -1,5 +1,7 @@
 #include "parameter_panel.h"
 
+#include "groundtruth/floor_axis.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -154,7 +156,7 @@ protected:
     }
 
 private:
-    static constexpr int kRows = 10;
+    static constexpr int kRows = 12;
     std::vector<std::pair<QString, QString>> rows_;
     QString error_;
 };
@@ -187,13 +189,27 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     tightThreshold_->setToolTip(tr("Stage 2: points within this distance of the tight plane"));
     looseAngle_->setToolTip(tr("Stage 1: the plane normal within this angle of the floor axis"));
     tightAngle_->setToolTip(tr("Stage 2: the plane normal within this angle of the floor axis"));
+    axisSource_ = new QComboBox(fitBox);
+    axisSource_->addItem(tr("Auto (from the frame)"), int(tofmpi::AxisSource::Auto));
+    axisSource_->addItem(tr("Camera pitch and roll"), int(tofmpi::AxisSource::User));
+    axisSource_->addItem(tr("Camera \u2212Y (reference code)"), int(tofmpi::AxisSource::Camera));
+    axisSource_->addItem(tr("The recording's"), int(tofmpi::AxisSource::Recording));
+    axisSource_->setToolTip(tr("Where the floor's normal comes from: estimated in each frame, the "
+                               "camera's pitch and roll as you set them, or the camera's \u2212Y"));
     pitch_ = new QDoubleSpinBox(fitBox);
     pitch_->setRange(-85, 85);
     pitch_->setDecimals(1);
     pitch_->setSingleStep(1);
     pitch_->setSuffix(deg);
     pitch_->setKeyboardTracking(false);
-    pitch_->setToolTip(tr("Camera pitch, down positive: sets the expected floor normal"));
+    pitch_->setToolTip(tr("Camera pitch, down positive: editing it sets the floor axis yourself"));
+    roll_ = new QDoubleSpinBox(fitBox);
+    roll_->setRange(-85, 85);
+    roll_->setDecimals(1);
+    roll_->setSingleStep(1);
+    roll_->setSuffix(deg);
+    roll_->setKeyboardTracking(false);
+    roll_->setToolTip(tr("Camera roll, right side up positive: editing it sets the floor axis yourself"));
     iterations_ = new SliderSpin(1, 100000, 100, 0, QString(), true, fitBox);
     iterations_->setToolTip(tr("RANSAC hypotheses per stage at most (it stops earlier once the "
                                "success probability is reached)"));
@@ -206,7 +222,13 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("Loose angle"), looseAngle_);
     form->addRow(tr("Tight threshold"), tightThreshold_);
     form->addRow(tr("Tight angle"), tightAngle_);
-    form->addRow(tr("Camera pitch"), pitch_);
+    form->addRow(tr("Floor axis"), axisSource_);
+    auto* pitchRoll = new QHBoxLayout;
+    pitchRoll->setContentsMargins(0, 0, 0, 0);
+    pitchRoll->addWidget(pitch_, 1);
+    pitchRoll->addWidget(new QLabel(tr("roll"), fitBox));
+    pitchRoll->addWidget(roll_, 1);
+    form->addRow(tr("Camera pitch"), pitchRoll);
     form->addRow(tr("Iterations"), iterations_);
     auto* seedRow = new QHBoxLayout;
     seedRow->setContentsMargins(0, 0, 0, 0);
@@ -264,7 +286,16 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
 
     for (SliderSpin* s : {looseThreshold_, looseAngle_, tightThreshold_, tightAngle_})
         connect(s, &SliderSpin::valueChanged, this, [this](double, bool finished) { changed(finished); });
-    connect(pitch_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { changed(true); });
+    // Editing the pitch or roll overrides the floor axis (starting from what is shown).
+    for (QDoubleSpinBox* s : {pitch_, roll_})
+        connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
+            if (!updating_) {
+                const QSignalBlocker block(axisSource_);
+                axisSource_->setCurrentIndex(axisSource_->findData(int(tofmpi::AxisSource::User)));
+            }
+            changed(true);
+        });
+    connect(axisSource_, qOverload<int>(&QComboBox::activated), this, [this] { changed(true); });
     connect(iterations_, &SliderSpin::valueChanged, this, [this](double, bool finished) { changed(finished); });
     connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { changed(true); });
     connect(mode_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { changed(true); });
@@ -284,10 +315,16 @@ QDoubleSpinBox* ParameterPanel::iterationsSpin() const { return iterations_->spi
 
 double ParameterPanel::pitchOfAxis(const Eigen::Vector3d& axis)
 {
-    Eigen::Vector3d a = axis.normalized();
-    if (a.y() > 0)
-        a = -a;
-    return std::atan2(-a.z(), -a.y()) * 180.0 / M_PI;
+    double pitch = 0, roll = 0;
+    tofmpi::pitchRollOfAxis(axis, pitch, roll);
+    return pitch;
+}
+
+void ParameterPanel::showAxis(double pitchDeg, double rollDeg)
+{
+    const QSignalBlocker b1(pitch_), b2(roll_);
+    pitch_->setValue(pitchDeg);
+    roll_->setValue(rollDeg);
 }
 
 namespace {
@@ -312,12 +349,16 @@ void ParameterPanel::setParams(const tofmpi::GroundTruthParams& p, bool own)
 {
     updating_ = true;
     shown_ = p;
-    const QSignalBlocker b1(pitch_), b3(seed_), b4(mode_);
+    const QSignalBlocker b1(pitch_), b2(roll_), b3(seed_), b4(mode_), b5(axisSource_);
     looseThreshold_->setValue(p.looseThresholdM * 1000.0);
     looseAngle_->setValue(p.looseAngleDeg);
     tightThreshold_->setValue(p.tightThresholdM * 1000.0);
     tightAngle_->setValue(p.tightAngleDeg);
-    pitch_->setValue(pitchOfAxis(p.axis));
+    axisSource_->setCurrentIndex(axisSource_->findData(int(p.axisSource)));
+    double pitch = 0, roll = 0;
+    tofmpi::pitchRollOfAxis(p.axis, pitch, roll);
+    pitch_->setValue(pitch); // for auto: replaced by the frame's estimate when its result comes
+    roll_->setValue(roll);
     iterations_->setValue(double(std::clamp(p.maxIterations, 1, 100000)));
     seed_->setValue(int(std::min<std::uint64_t>(p.seed, std::uint64_t(std::numeric_limits<int>::max()))));
     mode_->setCurrentIndex(mode_->findData(int(p.mode)));
@@ -335,9 +376,14 @@ tofmpi::GroundTruthParams ParameterPanel::params() const
     p.looseAngleDeg = looseAngle_->value();
     p.tightThresholdM = tightThreshold_->value() / 1000.0;
     p.tightAngleDeg = tightAngle_->value();
-    // Keep the exact axis unless the pitch was edited (the spin box rounds to 0.1 deg).
-    if (std::abs(pitchOfAxis(shown_.axis) - pitch_->value()) > 0.049)
-        p.axis = tofmpi::axisFromPitch(pitch_->value());
+    p.axisSource = tofmpi::AxisSource(axisSource_->currentData().toInt());
+    // Keep the exact axis unless the pitch or roll was edited (the spin boxes round to 0.1 deg).
+    double shownPitch = 0, shownRoll = 0;
+    tofmpi::pitchRollOfAxis(shown_.axis, shownPitch, shownRoll);
+    if (p.axisSource == tofmpi::AxisSource::User &&
+        (shown_.axisSource != tofmpi::AxisSource::User || std::abs(shownPitch - pitch_->value()) > 0.049 ||
+         std::abs(shownRoll - roll_->value()) > 0.049))
+        p.axis = tofmpi::axisFromPitchRoll(pitch_->value(), roll_->value());
     p.maxIterations = int(std::lround(iterations_->value()));
     if (std::uint64_t(seed_->value()) != std::min<std::uint64_t>(shown_.seed, std::uint64_t(std::numeric_limits<int>::max())))
         p.seed = std::uint64_t(seed_->value());
@@ -373,7 +419,8 @@ void ParameterPanel::applyPreset(int index)
         return;
     tofmpi::GroundTruthParams p = tofmpi::groundTruthPreset(names[std::size_t(index)]);
     const tofmpi::GroundTruthParams current = params();
-    p.axis = current.axis; // the rig's pitch is not part of a preset
+    p.axis = current.axis; // the rig's axis is not part of a preset
+    p.axisSource = current.axisSource;
     p.seed = current.seed;
     setParams(p, true);
     Q_EMIT previewRequested(p);
@@ -382,6 +429,9 @@ void ParameterPanel::applyPreset(int index)
 
 void ParameterPanel::setResult(const tofmpi::ResultSummary& s, double latencyMs)
 {
+    // An estimated axis shows as the pitch and roll it stands for (the start of an override).
+    if (s.valid && !s.axisSource.empty() && params().axisSource != tofmpi::AxisSource::User)
+        showAxis(s.axisPitchDeg, s.axisRollDeg);
     if (!s.valid) {
         result_->setRows({}, tr("No ground truth: %1").arg(QString::fromStdString(s.error)));
         return;
@@ -395,6 +445,11 @@ void ParameterPanel::setResult(const tofmpi::ResultSummary& s, double latencyMs)
         {tr("Floor RMS ground truth"), tr("%1 mm").arg(s.floorRmsAfterMm, 0, 'f', 2)},
         {tr("Fill rate"), tr("%1 %").arg(s.fillRate * 100.0, 0, 'f', 1)},
         {tr("Loose vs tight normal"), tr("%1\u00b0").arg(s.normalsAngleDeg, 0, 'f', 2)},
+        {tr("Floor axis"), tr("%1: pitch %2\u00b0, roll %3\u00b0")
+                               .arg(QString::fromStdString(s.axisSource))
+                               .arg(s.axisPitchDeg, 0, 'f', 1)
+                               .arg(s.axisRollDeg, 0, 'f', 1)},
+        {tr("Camera above the floor"), tr("%1 m").arg(s.floorHeightM, 0, 'f', 3)},
         {tr("Engine"), tr("%1 ms").arg(s.ms, 0, 'f', 1)},
     };
     if (latencyMs > 0)

@@ -55,12 +55,14 @@ public:
     QDoubleSpinBox* looseAngleSpin() const;
     QDoubleSpinBox* tightAngleSpin() const;
     QDoubleSpinBox* pitchSpin() const { return pitch_; }
+    QDoubleSpinBox* rollSpin() const { return roll_; }
+    QComboBox* axisSourceCombo() const { return axisSource_; }
     QDoubleSpinBox* iterationsSpin() const;
     QSpinBox* seedSpin() const { return seed_; }
     QComboBox* presetCombo() const { return preset_; }
     QComboBox* modeCombo() const { return mode_; }
 
-    /// The camera pitch (deg) of a floor axis, the inverse of tofmpi::axisFromPitch.
+    /// The camera pitch (deg) of a floor axis (see tofmpi::pitchRollOfAxis).
     static double pitchOfAxis(const Eigen::Vector3d& axis);
 
 Q_SIGNALS:
@@ -73,6 +75,7 @@ Q_SIGNALS:
 
 private:
     void changed(bool finished);
+    void showAxis(double pitchDeg, double rollDeg);
     void applyPreset(int index);
 
     QComboBox* preset_ = nullptr;
@@ -81,7 +84,9 @@ private:
     SliderSpin* looseAngle_ = nullptr;
     SliderSpin* tightThreshold_ = nullptr;
     SliderSpin* tightAngle_ = nullptr;
+    QComboBox* axisSource_ = nullptr;
     QDoubleSpinBox* pitch_ = nullptr;
+    QDoubleSpinBox* roll_ = nullptr;
     SliderSpin* iterations_ = nullptr;
     QSpinBox* seed_ = nullptr;
     QLabel* ownLabel_ = nullptr;

@@ -65,6 +65,8 @@ int runGt(const std::vector<std::string>& argv)
         std::cout << QJsonDocument(summary).toJson(QJsonDocument::Indented).toStdString();
         return 0;
     }
+    std::printf("frame %d: floor axis %s: pitch %.1f deg, roll %.1f deg; camera %.3f m above the floor\n", n,
+                r.axis.source.c_str(), r.axis.pitchDeg, r.axis.rollDeg, r.axis.floorHeightM);
     std::printf("frame %d: floor normal (%.4f %.4f %.4f) d %.4f m, %zu tight / %zu loose inliers\n", n,
                 r.tight.plane.normal.x(), r.tight.plane.normal.y(), r.tight.plane.normal.z(), r.tight.plane.d,
                 r.tight.inliers, r.loose.inliers);

@@ -1,6 +1,9 @@
 #include "cli/commands.h"
 
 #include "common/error.h"
+#include "groundtruth/floor_axis.h"
+
+#include <cmath>
 
 
 namespace tofmpi::cli {
@@ -13,8 +16,11 @@ void addGroundTruthOptions(Args& a)
         .option("loose-angle", "DEG", "stage 1: normal within this of the axis")
         .option("tight-threshold", "M", "stage 2 inlier distance in metres")
         .option("tight-angle", "DEG", "stage 2: normal within this of the axis")
-        .option("axis", "X,Y,Z", "expected floor normal in camera coordinates", "0,1,0")
-        .option("axis-pitch", "DEG", "floor normal of a camera pitched down by DEG (instead of --axis)")
+        .option("axis", "auto|camera|X,Y,Z",
+                "floor axis: estimated from each frame, the camera's -Y, or this normal in camera "
+                "coordinates (default: auto; the reference preset: camera)")
+        .option("axis-pitch", "DEG", "floor axis of a camera pitched down by DEG (instead of --axis)")
+        .option("axis-roll", "DEG", "... and rolled by DEG, right side up positive (with or without --axis-pitch)")
         .option("iterations", "K", "RANSAC hypotheses per stage at most")
         .option("probability", "P", "RANSAC success probability (adaptive stop)")
         .option("seed", "S", "random seed", "1")
@@ -40,16 +46,29 @@ GroundTruthParams groundTruthParamsFrom(const Args& a)
         p.tightThresholdM = a.real("tight-threshold");
     if (a.has("tight-angle"))
         p.tightAngleDeg = a.real("tight-angle");
-    if (a.has("axis") && a.has("axis-pitch"))
-        throwUsageError("give either --axis or --axis-pitch, not both");
+    const bool pitchRoll = a.has("axis-pitch") || a.has("axis-roll");
+    if (a.has("axis") && pitchRoll)
+        throwUsageError("give either --axis or --axis-pitch/--axis-roll, not both");
     if (a.has("axis")) {
-        const std::vector<double> v = a.numbers("axis");
-        if (v.size() != 3)
-            throwUsageError("--axis needs 3 numbers X,Y,Z");
-        p.axis = Eigen::Vector3d(v[0], v[1], v[2]);
+        const std::string t = a.str("axis");
+        if (t == "auto" || t == "camera") {
+            p.axisSource = parseAxisSource(t);
+        } else {
+            const std::vector<double> v = a.numbers("axis");
+            if (v.size() != 3)
+                throwUsageError("--axis needs auto, camera or 3 numbers X,Y,Z");
+            p.axis = Eigen::Vector3d(v[0], v[1], v[2]);
+            p.axisSource = AxisSource::User;
+        }
     }
-    if (a.has("axis-pitch"))
-        p.axis = axisFromPitch(a.real("axis-pitch"));
+    if (pitchRoll) {
+        const double pitch = a.has("axis-pitch") ? a.real("axis-pitch") : 0.0;
+        const double roll = a.has("axis-roll") ? a.real("axis-roll") : 0.0;
+        if (!(std::abs(pitch) < 90) || !(std::abs(roll) < 90))
+            throwUsageError("--axis-pitch and --axis-roll must be within (-90, 90) deg");
+        p.axis = axisFromPitchRoll(pitch, roll);
+        p.axisSource = AxisSource::User;
+    }
     if (a.has("iterations"))
         p.maxIterations = int(a.integer("iterations", 1, 1000000));
     if (a.has("probability"))

@@ -131,11 +131,22 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
         const Source& src = locate(id);
         const int frameIndex = id - src.firstId;
         const Frame frame = src.recording->readFrame(frameIndex);
-        const GroundTruthResult r = computeGroundTruth(frame, p.params);
-        const ResultSummary s = summarizeResult(r);
         QJsonObject e;
         e["recording"] = QString::fromStdString(src.path);
         e["frame"] = frameIndex;
+        GroundTruthResult r;
+        try {
+            r = computeGroundTruth(frame, p.params);
+        } catch (const NoFloorError& noFloor) {
+            // Not a failure of the run: the frame has no floor to stand behind, and a curator
+            // should see why.
+            e["decision"] = "pending";
+            e["no_floor"] = QString::fromStdString(noFloor.what());
+            e["note"] = QString::fromStdString(std::string("batch-gt: no floor: ") + noFloor.what());
+            e["tool_version"] = TOFMPI_VERSION;
+            return e;
+        }
+        const ResultSummary s = summarizeResult(r);
         if (p.cache) {
             const std::string file = gtCacheFile(src.project, src.hash, frameIndex, p.params);
             writeFileAtomically(file, encodePng16(r.depth, file));
@@ -180,7 +191,8 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
     static const std::vector<std::string> columns = {
         "id", "recording", "frame", "status", "decision", "summary.valid_points", "summary.tight_inliers",
         "summary.loose_inliers", "summary.floor_pixels", "summary.changed_pixels", "summary.floor_rms_before_mm",
-        "summary.floor_rms_after_mm", "summary.fill_rate", "summary.normals_angle_deg", "note", "error",
+        "summary.floor_rms_after_mm", "summary.fill_rate", "summary.normals_angle_deg", "summary.axis_source",
+        "summary.axis_pitch_deg", "summary.axis_roll_deg", "summary.floor_height_m", "note", "error",
         "cache", "tool_version"};
     const QJsonObject manifest = makeManifest("batch-gt", identity, p.shard, entries, columns);
     summary.manifest = writeManifest(p.outDir, base, manifest);
@@ -192,6 +204,10 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
     summary.ok = summary.total - summary.failed;
     summary.extra["accepted"] = manifest.value("counts").toObject().value("accepted").toInt();
     summary.extra["pending"] = manifest.value("counts").toObject().value("pending").toInt();
+    int noFloor = 0;
+    for (const auto& [id, e] : entries)
+        noFloor += e.contains("no_floor") ? 1 : 0;
+    summary.extra["no_floor"] = noFloor;
     summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return summary;
 }
@@ -226,8 +242,9 @@ QJsonObject writeBatchGtProjects(const QJsonObject& manifest, const std::string&
             ReviewProject::Decision d;
             d.index = f;
             const bool ok = e.value("status").toString() == QLatin1String("ok");
-            d.summary = ok ? summaryFromJson(e.value("summary").toObject(), "the batch-gt manifest")
-                           : failedSummary(e.value("error").toString().toStdString());
+            d.summary = !ok ? failedSummary(e.value("error").toString().toStdString())
+                        : e.contains("no_floor") ? failedSummary(e.value("no_floor").toString().toStdString())
+                                                 : summaryFromJson(e.value("summary").toObject(), "the batch-gt manifest");
             d.status = e.value("decision").toString() == QLatin1String("accepted") ? FrameStatus::Accepted
                                                                                     : FrameStatus::Pending;
             d.note = e.value("note").toString().toStdString();

@@ -313,8 +313,9 @@ BatchSummary exportDataset(const ExportDatasetParams& p, const std::function<voi
         "id", "name", "split", "status", "recording", "frame", "seed", "params.loose_threshold_m",
         "params.loose_angle_deg", "params.tight_threshold_m", "params.tight_angle_deg", "params.mode",
         "summary.tight_inliers", "summary.loose_inliers", "summary.floor_pixels", "summary.changed_pixels",
-        "summary.floor_rms_before_mm", "summary.floor_rms_after_mm", "summary.fill_rate", "ground_truth",
-        "tool_version", "error", "project"};
+        "summary.floor_rms_before_mm", "summary.floor_rms_after_mm", "summary.fill_rate", "summary.axis_source",
+        "summary.axis_pitch_deg", "summary.axis_roll_deg", "params.axis_source", "ground_truth", "tool_version",
+        "error", "project"};
     const QJsonObject manifest = makeManifest("export-dataset", identity, p.shard, entries, columns);
     summary.manifest = writeManifest(p.outDir, base, manifest);
     journal.finish();

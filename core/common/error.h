@@ -26,6 +26,14 @@ private:
     ErrorCode code_;
 };
 
+/// A frame without a plausible floor (no upward plane with enough support, stages that
+/// disagree, a plane above the camera or mostly wall): input error, exit code 3; batch runs
+/// leave such a frame for review with the message instead of counting it as failed.
+class NoFloorError : public Error {
+public:
+    explicit NoFloorError(const std::string& message) : Error(ErrorCode::InvalidInput, message) {}
+};
+
 /// Shorthands that build the message "<file>: <problem>".
 [[noreturn]] void throwInputError(const std::string& file, const std::string& problem);
 [[noreturn]] void throwUsageError(const std::string& problem);

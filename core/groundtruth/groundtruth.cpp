@@ -1,6 +1,7 @@
 #include "groundtruth/groundtruth.h"
 
 #include "common/error.h"
+#include "groundtruth/floor_axis.h"
 #include "groundtruth/pcl_plane.h"
 #include "groundtruth/ransac.h"
 #include "groundtruth/rectify.h"
@@ -11,6 +12,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -26,12 +28,20 @@ struct StageOutcome {
     int iterations = 0;
 };
 
+/// `band`, when given, holds the points near the estimated floor: hypotheses come from them.
 StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double threshold, double angle,
-                      std::uint64_t seed, int refineRounds, const CancelCheck& cancelled)
+                      std::uint64_t seed, int refineRounds, const CancelCheck& cancelled,
+                      const std::vector<std::uint32_t>* band = nullptr)
 {
     StageOutcome s;
     if (p.mode == GtMode::Reference) {
-        auto r = pclPerpendicularPlane(pts, threshold, p.axis, angle, p.maxIterations, p.probability, seed);
+        // PCL fits what it is given: the band's points, mapped back.
+        const PointSet sub = band ? pts.subset(*band) : PointSet{};
+        auto r = pclPerpendicularPlane(band ? sub : pts, threshold, p.axis, angle, p.maxIterations, p.probability,
+                                       seed);
+        if (band)
+            for (auto& i : r.inliers)
+                i = (*band)[i];
         s.found = r.found;
         s.plane = r.plane;
         s.inliers = std::move(r.inliers);
@@ -46,6 +56,7 @@ StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double th
         rs.seed = seed;
         rs.refineRounds = refineRounds;
         rs.cancelled = cancelled;
+        rs.sampleFrom = band;
         auto r = ransacPlane(pts, rs);
         s.found = r.found;
         s.plane = r.plane;
@@ -56,15 +67,103 @@ StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double th
     return s;
 }
 
+[[noreturn]] void noFloor(const std::string& ctx, const std::string& why)
+{
+    throw NoFloorError(ctx + ": " + why);
+}
+
 [[noreturn]] void noPlane(const std::string& ctx, const char* stage, double threshold, double angle,
                           const GroundTruthParams& p, std::size_t best)
 {
     std::ostringstream os;
-    os << "no " << stage << " plane: no plane within " << angle << " deg of the axis ("
-       << p.axis.x() << ", " << p.axis.y() << ", " << p.axis.z() << ") has " << p.minInliers
-       << " points within " << threshold << " m (best " << best
-       << "); check the axis (--axis-pitch), the angles and the thresholds";
-    throwInputError(ctx, os.str());
+    os << "no floor: no " << stage << " plane within " << angle << " deg of the axis (" << p.axis.x() << ", "
+       << p.axis.y() << ", " << p.axis.z() << ") has " << p.minInliers << " points within " << threshold
+       << " m (best " << best << "); check the axis (--axis), the angles and the thresholds";
+    noFloor(ctx, os.str());
+}
+
+/// The axis of the stages, and (auto, recording) the points near the floor to fit among.
+struct AxisChoice {
+    Eigen::Vector3d axis;
+    AxisReport report;
+    bool banded = false;
+    std::vector<std::uint32_t> band;
+    Plane floor;                    ///< the estimator's floor plane (when banded)
+    std::vector<std::uint8_t> cellOk; ///< floor-like local normals near the floor (when banded)
+};
+
+AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size_t need, const std::string& ctx,
+                      std::vector<std::string>& warnings)
+{
+    AxisChoice c;
+    AxisReport& a = c.report;
+    FloorEstimate own;
+    if (p.axisSource == AxisSource::Auto || p.axisSource == AxisSource::Recording) {
+        own = estimateFloor(pts, {Eigen::Vector3d::Zero(), need});
+        a.frameEstimated = own.found;
+        a.framePitchDeg = own.pitchDeg;
+        a.frameRollDeg = own.rollDeg;
+    }
+    FloorEstimate used;
+    switch (p.axisSource) {
+    case AxisSource::Auto:
+        if (!own.found)
+            noFloor(ctx, own.failure);
+        used = own;
+        a.source = "auto-frame";
+        break;
+    case AxisSource::Recording:
+        used = estimateFloor(pts, {p.axis, need});
+        if (!used.found)
+            noFloor(ctx, used.failure);
+        a.source = "auto-recording";
+        break;
+    case AxisSource::Camera:
+        a.source = "camera";
+        c.axis = Eigen::Vector3d(0, -1, 0);
+        break;
+    case AxisSource::User:
+        a.source = "user";
+        c.axis = upwardAxis(p.axis);
+        // The user's axis is kept; the floor along it is located when it can be (else the
+        // largest plane within the angles is taken, as without the estimator).
+        used = estimateFloor(pts, {c.axis, need});
+        break;
+    }
+    if (used.found) {
+        c.axis = used.axis;
+        c.banded = true;
+        c.floor = used.floor;
+        // Hypotheses only from floor-like points near the floor: a desk or box top 15 cm or more
+        // above it is never one, nor a plane tilted into the walls' feet (at grazing views the
+        // loose band holds more wall than floor).
+        std::vector<std::uint32_t> near = planeInliers(pts, used.floor, std::max(0.15, 1.5 * p.looseThresholdM));
+        const auto layout = blockLayoutFor(pts.width, pts.height, std::max(2, p.normalWindow / 2));
+        c.cellOk = blockNormalsAgree(pts, near, *layout, c.axis, p.normalAngleDeg);
+        c.band.reserve(near.size());
+        const std::uint32_t* cellOf = layout->cellOfPixel.data();
+        for (std::uint32_t i : near)
+            if (c.cellOk[cellOf[pts.pixel[i]]])
+                c.band.push_back(i);
+        for (const HorizontalPlane& h : used.planes)
+            if (h.heightM < used.floor.d - 0.1)
+                a.otherPlaneHeightsM.push_back(used.floor.d - h.heightM);
+    }
+    a.vector = c.axis;
+    pitchRollOfAxis(a.vector, a.pitchDeg, a.rollDeg);
+    if (a.frameEstimated) {
+        a.frameDisagreementDeg = std::acos(std::clamp(own.axis.dot(a.vector), -1.0, 1.0)) * 180.0 / M_PI;
+        if (p.axisSource == AxisSource::Recording && a.frameDisagreementDeg > kFrameAxisToleranceDeg) {
+            std::ostringstream os;
+            os.setf(std::ios::fixed);
+            os.precision(1);
+            os << "this frame's own floor axis (pitch " << own.pitchDeg << ", roll " << own.rollDeg
+               << " deg) differs by " << a.frameDisagreementDeg << " deg from the recording's (pitch "
+               << a.pitchDeg << ", roll " << a.rollDeg << " deg)";
+            warnings.push_back(os.str());
+        }
+    }
+    return c;
 }
 
 cv::Mat maskOf(const PointSet& pts, const std::vector<std::uint32_t>& idx)
@@ -85,7 +184,7 @@ std::string engineLibraryVersions()
     return os.str();
 }
 
-GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& p,
+GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& given,
                                      const CancelCheck& cancelled)
 {
     auto checkpoint = [&cancelled] {
@@ -93,13 +192,14 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
             throw Cancelled();
     };
     const auto t0 = std::chrono::steady_clock::now();
-    p.validate();
+    given.validate();
     const std::string ctx = frameContext(frame);
     if (frame.depth.empty())
         throwInputError(ctx, "has no depth image");
     GroundTruthResult r;
-    r.params = p;
-    r.seed = p.seed;
+    r.params = given;
+    r.seed = given.seed;
+    GroundTruthParams p = given; // with the axis the stages use
     r.libraries = engineLibraryVersions();
 
     const auto rays = rayTableFor(frame.camera);
@@ -110,6 +210,10 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         throwInputError(ctx, "has only " + std::to_string(pts.size()) + " valid points; at least " +
                                  std::to_string(need) + " are needed for a floor");
     r.noiseRelative = estimateRelativeNoise(frame.depth);
+    AxisChoice axis = chooseAxis(pts, given, need, ctx, r.warnings);
+    p.axis = axis.axis;
+    r.axis = axis.report;
+    const std::vector<std::uint32_t>* band = axis.banded ? &axis.band : nullptr;
     checkpoint();
 
     // Stage 1: the loose plane.
@@ -118,7 +222,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     const bool robust = p.mode == GtMode::Robust;
     const int lsRounds = robust ? 0 : 1;
     const int tightLs = 1;
-    StageOutcome loose = fitStage(pts, p, p.looseThresholdM, p.looseAngleDeg, p.seed, lsRounds, cancelled);
+    StageOutcome loose = fitStage(pts, p, p.looseThresholdM, p.looseAngleDeg, p.seed, lsRounds, cancelled, band);
     if (!loose.found || loose.inliers.size() < need)
         noPlane(ctx, "loose", p.looseThresholdM, p.looseAngleDeg, p, loose.inliers.size());
     r.loose = {loose.plane, loose.inliers.size(), loose.iterations, loose.plane.angleToAxisDeg(p.axis)};
@@ -144,7 +248,10 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         return kept;
     };
     if (robust) {
-        blockOk = blockNormalsAgree(pts, loose.inliers, normalLayout, loose.plane.normal, p.normalAngleDeg);
+        // With the floor located, the local normals near it were judged already (against the
+        // floor axis, on the same blocks): the loose inliers lie among those points.
+        blockOk = band ? std::move(axis.cellOk)
+                       : blockNormalsAgree(pts, loose.inliers, normalLayout, loose.plane.normal, p.normalAngleDeg);
         std::vector<std::uint32_t> kept = normalFilter(candidates);
         r.droppedByNormals = candidates.size() - kept.size();
         candidates = std::move(kept);
@@ -171,7 +278,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         for (auto& i : tight.inliers)
             i = candidates[i];
     } else {
-        tight = fitStage(pts, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, lsRounds, cancelled);
+        tight = fitStage(pts, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, lsRounds, cancelled, band);
     }
     if (!tight.found || tight.inliers.size() < need)
         noPlane(ctx, "tight", p.tightThresholdM, p.tightAngleDeg, p, tight.inliers.size());
@@ -198,7 +305,21 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         std::ostringstream os;
         os << "the loose and tight normals differ by " << r.normalsAngleDeg << " deg (limit "
            << p.maxNormalDisagreementDeg << "): the stages may have found different planes";
+        // The reference mode reproduces the reference code, which went on: a loud warning there.
+        if (p.mode != GtMode::Reference)
+            noFloor(ctx, "no floor: " + os.str());
         r.warnings.push_back(os.str());
+    }
+    // A floor is below the camera: the plane's camera-facing normal points up.
+    if (floor.normal.dot(upwardAxis(p.axis)) < 0)
+        noFloor(ctx, "no floor: the plane found is above the camera (a ceiling or the underside of "
+                     "something), not a floor below it");
+    r.axis.floorHeightM = floor.d;
+    if (robust && loose.inliers.size() > 0 && r.droppedByNormals > loose.inliers.size() / 2) {
+        std::ostringstream os;
+        os << "no floor: the plane found is mostly wall: " << (100 * r.droppedByNormals / loose.inliers.size())
+           << "% of its loose inliers face another way";
+        noFloor(ctx, os.str());
     }
 
     checkpoint();
@@ -206,7 +327,14 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     std::vector<std::uint32_t> floorPoints;
     if (robust) {
         // The loose band around the final plane, normal-filtered, connected to the tight inliers.
-        floorPoints = normalFilter(planeInliers(pts, floor, p.looseThresholdM));
+        // One-sided: multipath only lengthens ranges, so floor lies on or beyond its plane, never
+        // more than the noise in front of it; what stands above that (the feet of walls, boxes
+        // and desk legs) is not floor. The perpendicular noise of floor points is
+        // noiseRelative * camera height.
+        const double nearSide = std::min(p.looseThresholdM, std::max(0.004, 4.0 * r.noiseRelative * floor.d));
+        Plane shifted = floor; // |distance to shifted| <= half  <=>  -loose <= distance <= nearSide
+        shifted.d += 0.5 * (p.looseThresholdM - nearSide);
+        floorPoints = normalFilter(planeInliers(pts, shifted, 0.5 * (p.looseThresholdM + nearSide)));
         r.floorMask = maskOf(pts, floorPoints);
         r.droppedByConnectivity = keepComponentsWithSeeds(r.floorMask, pts, tight.inliers, 0.01);
     } else {
@@ -229,6 +357,22 @@ QJsonObject groundTruthSummary(const GroundTruthResult& r)
         return o;
     };
     QJsonObject o;
+    QJsonObject axis;
+    axis["vector"] = QJsonArray{r.axis.vector.x(), r.axis.vector.y(), r.axis.vector.z()};
+    axis["pitch_deg"] = r.axis.pitchDeg;
+    axis["roll_deg"] = r.axis.rollDeg;
+    axis["source"] = QString::fromStdString(r.axis.source);
+    axis["floor_height_m"] = r.axis.floorHeightM;
+    if (r.axis.frameEstimated) {
+        axis["frame_pitch_deg"] = r.axis.framePitchDeg;
+        axis["frame_roll_deg"] = r.axis.frameRollDeg;
+        axis["frame_disagreement_deg"] = r.axis.frameDisagreementDeg;
+    }
+    QJsonArray others;
+    for (double h : r.axis.otherPlaneHeightsM)
+        others.append(h);
+    axis["planes_above_floor_m"] = others;
+    o["axis"] = axis;
     o["loose"] = plane(r.loose);
     o["tight"] = plane(r.tight);
     o["normals_angle_deg"] = r.normalsAngleDeg;

@@ -32,6 +32,21 @@ struct FittedPlane {
     double angleToAxisDeg = 0;
 };
 
+/// A frame whose own floor axis differs more than this from its recording's says so.
+constexpr double kFrameAxisToleranceDeg = 3.0;
+
+/// The floor axis a result used, and what the frame itself says about its floor.
+struct AxisReport {
+    Eigen::Vector3d vector{0, -1, 0}; ///< unit, up (towards the camera)
+    double pitchDeg = 0, rollDeg = 0;
+    std::string source;               ///< user | auto-frame | auto-recording | camera
+    double floorHeightM = 0;          ///< camera above the floor plane (from the final plane)
+    bool frameEstimated = false;      ///< the frame's own floor orientation was measured
+    double framePitchDeg = 0, frameRollDeg = 0; ///< ... and is this (when frameEstimated)
+    double frameDisagreementDeg = 0;  ///< between it and `vector`
+    std::vector<double> otherPlaneHeightsM; ///< horizontal planes above the floor (desks, boxes)
+};
+
 struct GroundTruthResult {
     cv::Mat depth;        ///< CV_16UC1 mm: the ground truth (raw depth where not rectified)
     cv::Mat changed;      ///< CV_8UC1, 255 where the depth differs from the raw depth
@@ -40,6 +55,7 @@ struct GroundTruthResult {
     cv::Mat tightMask;    ///< CV_8UC1, 255 at the tight inliers of stage 2
     cv::Mat floorMask;    ///< CV_8UC1, 255 at the pixels moved onto the tight plane
     FittedPlane loose, tight;
+    AxisReport axis;
     double normalsAngleDeg = 0; ///< between the loose and the tight normal
     bool normalsAgree = true;   ///< normalsAngleDeg <= params.maxNormalDisagreementDeg
     std::size_t validPoints = 0;
@@ -59,8 +75,9 @@ struct GroundTruthResult {
 };
 
 /// Makes the ground truth of one frame. Deterministic: same frame + same params = bit-identical
-/// result. Throws Error(Usage) for bad parameters and Error(InvalidInput) naming the frame for
-/// degenerate input (too few valid points, no plane within the angles). `cancelled`, when set,
+/// result. Throws Error(Usage) for bad parameters, Error(InvalidInput) naming the frame for
+/// degenerate input (too few valid points) and NoFloorError naming the frame and the reason
+/// when it has no plausible floor (see error.h). `cancelled`, when set,
 /// is polled between the stages and within the RANSAC loops; when it returns true the run
 /// throws Cancelled.
 GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams& params,

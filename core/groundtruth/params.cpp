@@ -70,6 +70,7 @@ GroundTruthParams groundTruthPreset(const std::string& name)
         p.tightOnLooseInliers = false;
         p.projection = ProjectionMode::OrthogonalTruncating;
         p.maxNormalDisagreementDeg = 10;
+        p.axisSource = AxisSource::Camera;
         return p;
     }
     throwUsageError("unknown ground-truth preset '" + name + "' (known: paper, reference)");
@@ -81,6 +82,31 @@ Eigen::Vector3d axisFromPitch(double pitchDeg)
 {
     const double t = pitchDeg * M_PI / 180.0;
     return {0.0, -std::cos(t), -std::sin(t)};
+}
+
+std::string axisSourceName(AxisSource s)
+{
+    switch (s) {
+    case AxisSource::Auto: return "auto";
+    case AxisSource::Camera: return "camera";
+    case AxisSource::User: return "user";
+    case AxisSource::Recording: return "recording";
+    }
+    return "auto";
+}
+
+AxisSource parseAxisSource(const std::string& text)
+{
+    const std::string t = lower(text);
+    if (t == "auto")
+        return AxisSource::Auto;
+    if (t == "camera")
+        return AxisSource::Camera;
+    if (t == "user")
+        return AxisSource::User;
+    if (t == "recording")
+        return AxisSource::Recording;
+    throwUsageError("unknown floor axis source '" + text + "' (expected auto, camera, user or recording)");
 }
 
 std::string gtModeName(GtMode m)
@@ -128,6 +154,7 @@ QJsonObject paramsToJson(const GroundTruthParams& p)
     o["tight_threshold_m"] = p.tightThresholdM;
     o["tight_angle_deg"] = p.tightAngleDeg;
     o["axis"] = QJsonArray{p.axis.x(), p.axis.y(), p.axis.z()};
+    o["axis_source"] = QString::fromStdString(axisSourceName(p.axisSource));
     o["iterations"] = p.maxIterations;
     o["probability"] = p.probability;
     o["seed"] = QString::number(p.seed);
@@ -171,6 +198,11 @@ GroundTruthParams paramsFromJson(const QJsonObject& o, const std::string& contex
             p.axis = {axis[0].toDouble(), axis[1].toDouble(), axis[2].toDouble()};
         else if (o.contains("axis"))
             throwInputError(context, "ground-truth parameter 'axis' must be 3 numbers");
+        // Files from before the axis source (tofmpi 0.1) hold the axis they used: keep it.
+        if (o.contains("axis_source"))
+            p.axisSource = parseAxisSource(o.value("axis_source").toString().toStdString());
+        else if (o.contains("axis"))
+            p.axisSource = AxisSource::User;
         integer("iterations", p.maxIterations);
         num("probability", p.probability);
         if (o.contains("seed")) {

@@ -12,7 +12,13 @@
 ///    loose 0.13 m / 20 deg, tight 0.03 m / 23 deg, at most 1,000 iterations, both stages on
 ///    the full cloud with PCL's perpendicular-plane RANSAC, least-squares optimisation, and
 ///    orthogonal projection with truncating re-projection (mode `reference`), for reproducing
-///    datasets made with it.
+///    datasets made with it. It keeps the camera's -Y as the floor axis, as that code did.
+///
+/// The floor axis (`axisSource`): `auto` (the paper preset's default) estimates the floor's
+/// orientation from the frame (floor_axis.h) and rectifies the floor, never a desk above it;
+/// `camera` is the camera's -Y; `user` is `axis` as given (--axis, --axis-pitch/--axis-roll);
+/// `recording` is `axis` as the consensus of a recording's frames (the floor plane is still
+/// located in each frame).
 
 #include <Eigen/Core>
 
@@ -37,12 +43,16 @@ enum class ProjectionMode {
     OrthogonalTruncating, ///< the reference code: orthogonal projection, (int) re-projection
 };
 
+/// Where the floor axis comes from (see the file comment).
+enum class AxisSource { Auto, Camera, User, Recording };
+
 struct GroundTruthParams {
     double looseThresholdM = 0.017; ///< stage 1 inlier distance, metres
     double looseAngleDeg = 20.0;    ///< stage 1: plane normal within this of +-axis
     double tightThresholdM = 0.013; ///< stage 2 inlier distance, metres
     double tightAngleDeg = 15.0;    ///< stage 2: plane normal within this of +-axis
     Eigen::Vector3d axis{0, 1, 0};  ///< expected floor normal in camera coordinates (sign free)
+    AxisSource axisSource = AxisSource::Auto; ///< `axis` is used for User and Recording only
     int maxIterations = 1000;       ///< RANSAC hypotheses per stage at most
     double probability = 0.99;      ///< RANSAC success probability (adaptive stop)
     std::uint64_t seed = 1;
@@ -68,6 +78,10 @@ std::vector<std::string> groundTruthPresetNames();
 
 /// The floor normal of a camera pitched down by `pitchDeg` (0 = camera -Y).
 Eigen::Vector3d axisFromPitch(double pitchDeg);
+
+/// auto, camera, user, recording; parse throws Error(Usage) naming the known ones.
+std::string axisSourceName(AxisSource s);
+AxisSource parseAxisSource(const std::string& text);
 
 std::string gtModeName(GtMode m);
 GtMode parseGtMode(const std::string& text);

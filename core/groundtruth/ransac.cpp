@@ -54,7 +54,10 @@ RansacOutcome ransacPlane(const PointSet& pts, const RansacSettings& s)
 {
     RansacOutcome out;
     const std::size_t n = pts.size();
-    if (n < 3)
+    const std::uint32_t* among = s.sampleFrom ? s.sampleFrom->data() : nullptr;
+    const std::size_t pool = among ? s.sampleFrom->size() : n;
+    auto draw = [&](Rng64& g) { return among ? std::size_t(among[g.below(pool)]) : std::size_t(g.below(n)); };
+    if (n < 3 || pool < 3)
         return out;
     Rng64 rng(s.seed);
     const Eigen::Vector3d axis = s.axis.normalized();
@@ -63,10 +66,10 @@ RansacOutcome ransacPlane(const PointSet& pts, const RansacSettings& s)
     const float t = float(s.threshold);
 
     // Scoring subsample (with replacement; deterministic).
-    const std::size_t m = std::min(n, std::max<std::size_t>(64, s.scoreSamples));
+    const std::size_t m = std::min(pool, std::max<std::size_t>(64, s.scoreSamples));
     std::vector<float> sx(m), sy(m), sz(m);
     for (std::size_t k = 0; k < m; ++k) {
-        const std::size_t i = m == n ? k : std::size_t(rng.below(n));
+        const std::size_t i = m == pool ? (among ? std::size_t(among[k]) : k) : draw(rng);
         sx[k] = pts.x[i];
         sy[k] = pts.y[i];
         sz[k] = pts.z[i];
@@ -81,7 +84,7 @@ RansacOutcome ransacPlane(const PointSet& pts, const RansacSettings& s)
         if (s.cancelled && (drawn & 255) == 0 && s.cancelled())
             throw Cancelled();
         ++drawn;
-        const std::size_t a = rng.below(n), b = rng.below(n), c = rng.below(n);
+        const std::size_t a = draw(rng), b = draw(rng), c = draw(rng);
         if (a == b || b == c || a == c)
             continue;
         Plane h;
@@ -105,11 +108,25 @@ RansacOutcome ransacPlane(const PointSet& pts, const RansacSettings& s)
     if (top.empty() || top.front().score == 0)
         return out;
 
-    // Verify the best hypotheses on every point.
+    // Verify the best hypotheses on every point (or on an even sample of at most 64k of the
+    // points they were drawn from).
+    std::vector<float> vx, vy, vz;
+    if (among) {
+        const std::size_t step = std::max<std::size_t>(1, pool / 65536);
+        for (std::size_t k = 0; k < pool; k += step) {
+            vx.push_back(pts.x[among[k]]);
+            vy.push_back(pts.y[among[k]]);
+            vz.push_back(pts.z[among[k]]);
+        }
+    }
+    const float* VX = among ? vx.data() : pts.x.data();
+    const float* VY = among ? vy.data() : pts.y.data();
+    const float* VZ = among ? vz.data() : pts.z.data();
+    const std::size_t vn = among ? vx.size() : n;
     std::size_t bestCount = 0;
     Plane best;
     for (const Hypothesis& h : top) {
-        const std::size_t c = countWithin(pts.x.data(), pts.y.data(), pts.z.data(), n, h.plane, t);
+        const std::size_t c = countWithin(VX, VY, VZ, vn, h.plane, t);
         if (c > bestCount) {
             bestCount = c;
             best = h.plane;

@@ -84,6 +84,7 @@ SyntheticFrame syntheticFrame(const SynthParams& scene, int index)
     s.frame.camera = scene.camera();
     s.groundTruth.looseThresholdM = 0.10;
     s.groundTruth.axis = axisFromPitch(s.rendered.pitchDeg); // the rig's pitch, as a curator sets it
+    s.groundTruth.axisSource = AxisSource::User;
     s.groundTruth.minInliers = std::max(50, scene.width * scene.height / 200);
     return s;
 }

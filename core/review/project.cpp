@@ -174,6 +174,10 @@ ResultSummary summarizeResult(const GroundTruthResult& r)
     s.floorRmsAfterMm = r.floorRmsAfterMm;
     s.fillRate = r.fillRate;
     s.normalsAngleDeg = r.normalsAngleDeg;
+    s.axisSource = r.axis.source;
+    s.axisPitchDeg = r.axis.pitchDeg;
+    s.axisRollDeg = r.axis.rollDeg;
+    s.floorHeightM = r.axis.floorHeightM;
     s.ms = r.ms;
     return s;
 }

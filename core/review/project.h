@@ -57,6 +57,9 @@ struct ResultSummary {
     double floorRmsBeforeMm = 0, floorRmsAfterMm = 0;
     double fillRate = 0;
     double normalsAngleDeg = 0;
+    std::string axisSource;      ///< user | auto-frame | auto-recording | camera ("" before 0.2)
+    double axisPitchDeg = 0, axisRollDeg = 0; ///< the floor axis the result used
+    double floorHeightM = 0;     ///< camera above the floor plane
     double ms = 0;
 };
 ResultSummary summarizeResult(const GroundTruthResult& result);

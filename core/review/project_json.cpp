@@ -165,6 +165,12 @@ QJsonObject summaryToJson(const ResultSummary& s)
     o["floor_rms_after_mm"] = number(s.floorRmsAfterMm);
     o["fill_rate"] = number(s.fillRate);
     o["normals_angle_deg"] = number(s.normalsAngleDeg);
+    if (!s.axisSource.empty()) {
+        o["axis_source"] = qs(s.axisSource);
+        o["axis_pitch_deg"] = number(s.axisPitchDeg);
+        o["axis_roll_deg"] = number(s.axisRollDeg);
+        o["floor_height_m"] = number(s.floorHeightM);
+    }
     o["ms"] = number(s.ms);
     return o;
 }
@@ -186,6 +192,10 @@ ResultSummary summaryFromJson(const QJsonObject& o, const std::string& context)
     s.floorRmsAfterMm = f.real("floor_rms_after_mm", false);
     s.fillRate = f.real("fill_rate", false);
     s.normalsAngleDeg = f.real("normals_angle_deg", false);
+    s.axisSource = f.string("axis_source", false);
+    s.axisPitchDeg = f.real("axis_pitch_deg", false);
+    s.axisRollDeg = f.real("axis_roll_deg", false);
+    s.floorHeightM = f.real("floor_height_m", false);
     s.ms = f.real("ms", false);
     return s;
 }

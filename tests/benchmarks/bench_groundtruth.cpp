@@ -1,16 +1,25 @@
 // Speed (and accuracy) of the ground-truth engine on four synthetic 640x480 frames, against the
 // reference code's pipeline with PCL run in the same process:
 //   bench_groundtruth [--benchmark_repetitions=5]
+// and, without the pitch (the floor axis estimated from each frame), on ray-cast rooms of
+// tests/support/scene.h at 640x480 (~300k points) and 1024x1024 (~1M points, the ADSD3100 /
+// ADTF3175 megapixel mode): BM_GroundTruthAuto/W against BM_Baseline_ReferencePclScene/W (the
+// reference pipeline, which cannot estimate the axis, told the true one) on the same frames, and
+// the estimator alone (BM_FloorAxisEstimate/W).
 // One thread: OpenCV's pool is limited to the calling thread. Accuracy (RMS of the ground-
 // truth floor against the true floor, floor holes) is reported as benchmark counters.
 
 #include "common/memory.h"
+#include "groundtruth/floor_axis.h"
 #include "groundtruth/groundtruth.h"
+#include "support/scene.h"
 #include "synth/synth.h"
 
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core.hpp>
+
+#include <map>
 
 
 using namespace tofmpi;
@@ -54,6 +63,7 @@ GroundTruthParams params(bool reference)
     p.looseThresholdM = 0.10;
     p.tightThresholdM = 0.013;
     p.axis = axisFromPitch(20);
+    p.axisSource = AxisSource::User; // the rig's pitch, told
     if (reference) { // the reference code's pipeline, same thresholds
         p.mode = GtMode::Reference;
         p.tightOnLooseInliers = false;
@@ -95,6 +105,82 @@ void run(benchmark::State& state, bool reference)
     state.counters["floor_holes_pct"] = floor ? 100.0 * double(holes) / double(floor) : 0;
     state.counters["points"] = double(r.validPoints);
 }
+
+/// Two rooms per size, pitch 25 / 40 deg, roll 8 / -12 deg, a desk in the first, MPI 50 mm.
+const std::vector<test::SceneFrame>& rooms(int width)
+{
+    static std::map<int, std::vector<test::SceneFrame>> cache;
+    auto& v = cache[width];
+    if (v.empty())
+        for (int k = 0; k < 2; ++k) {
+            test::SceneParams sp;
+            sp.width = width;
+            sp.height = width == 640 ? 480 : width;
+            sp.pitchDeg = k ? 40 : 25;
+            sp.rollDeg = k ? -12 : 8;
+            sp.desks = k ? 0 : 1;
+            sp.seed = std::uint64_t(300 + k);
+            v.push_back(test::renderScene(sp));
+        }
+    return v;
+}
+
+Frame roomFrame(const test::SceneFrame& s)
+{
+    Frame f;
+    f.index = 0;
+    f.depth = s.depth;
+    f.camera = s.camera;
+    return f;
+}
+
+void runRooms(benchmark::State& state, bool reference)
+{
+    const auto& frames = rooms(int(state.range(0)));
+    std::vector<Frame> in;
+    for (const auto& s : frames)
+        in.push_back(roomFrame(s));
+    GroundTruthParams p = params(reference);
+    std::vector<GroundTruthParams> per(in.size(), p);
+    for (std::size_t k = 0; k < in.size(); ++k) {
+        per[k].axisSource = reference ? AxisSource::User : AxisSource::Auto;
+        per[k].axis = frames[k].floorNormal;
+    }
+    std::size_t k = 0;
+    double pitchErr = 0;
+    for (auto _ : state) {
+        const GroundTruthResult r = computeGroundTruth(in[k], per[k]);
+        benchmark::DoNotOptimize(r.depth.data);
+        double tp = 0, tr = 0;
+        pitchRollOfAxis(frames[k].floorNormal, tp, tr);
+        pitchErr = std::max(pitchErr, std::max(std::abs(r.axis.pitchDeg - tp), std::abs(r.axis.rollDeg - tr)));
+        k = (k + 1) % in.size();
+    }
+    state.counters["points"] = double(cv::countNonZero(in[0].depth));
+    if (!reference)
+        state.counters["axis_err_deg"] = pitchErr;
+}
+
+void BM_FloorAxisEstimate(benchmark::State& state)
+{
+    const auto& frames = rooms(int(state.range(0)));
+    std::vector<PointSet> pts;
+    for (const auto& s : frames)
+        pts.push_back(PointSet::fromFrame(roomFrame(s)));
+    std::size_t k = 0;
+    for (auto _ : state) {
+        const FloorEstimate e = estimateFloor(pts[k]);
+        benchmark::DoNotOptimize(e.axis);
+        k = (k + 1) % pts.size();
+    }
+}
+
+void BM_GroundTruthAuto(benchmark::State& state) { runRooms(state, false); }
+void BM_Baseline_ReferencePclScene(benchmark::State& state) { runRooms(state, true); }
+
+BENCHMARK(BM_FloorAxisEstimate)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GroundTruthAuto)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Baseline_ReferencePclScene)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 void BM_GroundTruthRobust(benchmark::State& state) { run(state, false); }
 void BM_Baseline_ReferencePcl(benchmark::State& state) { run(state, true); }

@@ -1,9 +1,12 @@
 // The tofmpi CLI as a user runs it: help, version, info (text and JSON), synth, export in every
 // format, and the documented exit codes with clear messages for bad input.
 
+#include "geometry/sidecar.h"
+#include "io/adi_bin_writer.h"
 #include "io/cloud_files.h"
 #include "io/pcd.h"
 #include "io/recording.h"
+#include "support/scene.h"
 #include "support/test_support.h"
 
 #include <QDir>
@@ -202,6 +205,86 @@ private Q_SLOTS:
         r = runCli({"gt", sample_, "--frame", "7"});
         QCOMPARE(r.code, 3);
         QVERIFY(r.err.contains("frame 7"));
+    }
+
+    /// Without the pitch: the axis comes from the frame and is reported; a frame without a
+    /// floor exits 3 naming the frame and the reason; batch-gt leaves it pending with it.
+    void groundTruthWithoutThePitch()
+    {
+        // Frame 0: a room seen by a camera pitched 35 deg and rolled 10 deg; frame 1: a wall only.
+        const QString rec = dir_.filePath("tilted.bin");
+        test::SceneParams room;
+        room.width = 320;
+        room.height = 240;
+        room.pitchDeg = 35;
+        room.rollDeg = 10;
+        room.seed = 41;
+        test::SceneParams wall = room;
+        wall.kind = test::SceneParams::WallOnly;
+        wall.pitchDeg = 0;
+        {
+            AdiBinWriter w(rec.toStdString());
+            for (const test::SceneParams& sp : {room, wall}) {
+                const test::SceneFrame s = test::renderScene(sp);
+                cv::Mat d16;
+                s.depth.convertTo(d16, CV_16U);
+                w.writeFrame(AdiBinMetadata{}, d16);
+            }
+            w.finish();
+            CameraModel cam = test::renderScene(room).camera;
+            cam.source = IntrinsicsSource::Sidecar;
+            writeCameraJson(cameraSidecarPath(rec.toStdString()), cam);
+        }
+        Run r = runCli({"gt", rec, "--frame", "0", "--loose-threshold", "0.10", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject axis = QJsonDocument::fromJson(r.out.toUtf8()).object()["axis"].toObject();
+        QCOMPARE(axis["source"].toString(), QString("auto-frame"));
+        QVERIFY2(std::abs(axis["pitch_deg"].toDouble() - 35) < 1 && std::abs(axis["roll_deg"].toDouble() - 10) < 1,
+                 qPrintable(r.out));
+        QCOMPARE(axis["vector"].toArray().size(), 3);
+        QVERIFY(std::abs(axis["floor_height_m"].toDouble() - room.cameraHeightM) < 0.02);
+        // The user's axis wins; the camera's -Y on request; the reference preset keeps it.
+        r = runCli({"gt", rec, "--axis-pitch", "33", "--axis-roll", "9", "--loose-threshold", "0.1", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object()["axis"].toObject();
+        QCOMPARE(o["source"].toString(), QString("user"));
+        QVERIFY(std::abs(o["pitch_deg"].toDouble() - 33) < 1e-9 && std::abs(o["roll_deg"].toDouble() - 9) < 1e-9);
+        r = runCli({"gt", rec, "--preset", "reference", "--json"});
+        QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["axis"].toObject()["source"].toString(),
+                 QString("camera"));
+        r = runCli({"gt", rec, "--preset", "reference", "--axis", "auto", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["axis"].toObject()["source"].toString(),
+                 QString("auto-frame"));
+        for (const QStringList& bad : {QStringList{"--axis", "sideways"}, QStringList{"--axis-roll", "95"},
+                                       QStringList{"--axis", "auto", "--axis-pitch", "10"}}) {
+            r = runCli(QStringList{"gt", rec} + bad);
+            QVERIFY2(r.code == 2, qPrintable(bad.join(' ') + ": " + r.err));
+        }
+        // The wall: no floor, exit 3, the frame and the reason named, nothing written.
+        const QString out = dir_.filePath("wall_gt");
+        r = runCli({"gt", rec, "--frame", "1", "--out", out});
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("tilted.bin: frame 1") && r.err.contains("no upward-facing surface"), qPrintable(r.err));
+        QVERIFY(!QFileInfo::exists(QDir(out).filePath("gt_depth.png")));
+        // batch-gt: the floor frame gets its ground truth, the wall frame stays pending with the
+        // reason; that is not a failed frame (exit 0), and the manifest records the axis.
+        const QString batch = dir_.filePath("batch_axis");
+        r = runCli({"batch-gt", rec, "--out", batch, "--accept-if", "always", "--json", "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["no_floor"].toInt(), 1);
+        const QJsonObject m = QJsonDocument::fromJson(test::readBytes(QDir(batch).filePath("manifest.json").toStdString())).object();
+        const QJsonArray items = m["entries"].toArray();
+        QCOMPARE(items.size(), 2);
+        QCOMPARE(items[0].toObject()["decision"].toString(), QString("accepted"));
+        QCOMPARE(items[0].toObject()["summary"].toObject()["axis_source"].toString(), QString("auto-frame"));
+        QVERIFY(std::abs(items[0].toObject()["summary"].toObject()["axis_pitch_deg"].toDouble() - 35) < 1);
+        QCOMPARE(items[1].toObject()["decision"].toString(), QString("pending"));
+        QVERIFY2(items[1].toObject()["note"].toString().contains("no floor"), qPrintable(items[1].toObject()["note"].toString()));
+        const QString csv = QString::fromUtf8(test::readBytes(QDir(batch).filePath("manifest.csv").toStdString()));
+        QVERIFY(csv.section(QLatin1Char('\n'), 0, 0).contains("summary_axis_pitch_deg"));
+        r = runCli({"review", rec, "--project", dir_.filePath("batch_axis/tilted.bin.tofmpi.json"), "--json"});
+        QVERIFY2(r.out.contains("no upward-facing surface"), qPrintable(r.out + r.err));
     }
 
     void metricsCommand()

@@ -28,6 +28,7 @@ GroundTruthParams testParams()
     p.tightThresholdM = 0.013;
     p.tightAngleDeg = 15;
     p.axis = axisFromPitch(20);
+    p.axisSource = AxisSource::User;
     return p;
 }
 
@@ -201,8 +202,19 @@ private Q_SLOTS:
         sp.frames = 1;
         const SynthFrame sf = renderSynthFrame(sp, 0);
         GroundTruthParams p = testParams();
-        p.maxNormalDisagreementDeg = 0; // any difference is reported
-        const GroundTruthResult r = computeGroundTruth(frameOf(sf.depth, sp.camera()), p);
+        p.maxNormalDisagreementDeg = 0; // any difference is too much
+        // The robust and plain modes cannot stand behind stages that disagree: no floor.
+        ErrorCode code{};
+        const std::string e = errorOf([&] { computeGroundTruth(frameOf(sf.depth, sp.camera()), p); }, &code);
+        QVERIFY2(QString::fromStdString(e).contains("no floor") && QString::fromStdString(e).contains("normals differ"),
+                 e.c_str());
+        QCOMPARE(code, ErrorCode::InvalidInput);
+        // The reference mode reproduces the reference code, which went on: a warning.
+        GroundTruthParams ref = groundTruthPreset("reference");
+        ref.axisSource = AxisSource::User;
+        ref.axis = axisFromPitch(20);
+        ref.maxNormalDisagreementDeg = 0;
+        const GroundTruthResult r = computeGroundTruth(frameOf(sf.depth, sp.camera()), ref);
         QVERIFY(!r.normalsAgree);
         QCOMPARE(int(r.warnings.size()), 1);
         QVERIFY(QString::fromStdString(r.warnings[0]).contains("normals differ"));

@@ -1,0 +1,73 @@
+#pragma once
+/// @file floor_axis.h
+/// Finding the floor of a frame without being told the camera's pitch or roll.
+///
+/// Floors, desks, tables and box tops are parallel: they share the floor's normal, and walls
+/// and the sides of furniture are perpendicular to it. The estimator fits a small plane to
+/// every window of 2 x 2 pixel blocks (from the blocks' point moments), keeps the windows whose
+/// normal is that of a floor seen by a camera pitched -15..60 deg (down positive) and rolled up to +-25 deg
+/// (with a margin), and takes the densest direction of their normals (a pitch/roll histogram,
+/// then a shrinking-window mean). Along that direction the horizontal windows fall into groups
+/// by height below the camera: desks and box tops nearer, the floor farthest. The floor is the
+/// farthest group with enough support; its plane is a least-squares fit to its windows, refitted
+/// on the windows that lie on it (so MPI-bent floor near walls does not tilt it).
+///
+/// Conventions: the axis points up (towards the camera side of the floor) in camera
+/// coordinates (x right, y down, z forward); pitch is down-positive, roll positive when the
+/// camera's right side is raised; axisFromPitchRoll() and pitchRollOfAxis() convert.
+
+#include "groundtruth/plane.h"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace tofmpi {
+
+/// The rig orientations the estimator supports (the and curators' rigs).
+constexpr double kFloorMaxPitchDeg = 60.0;
+constexpr double kFloorMinPitchDeg = -15.0; ///< a camera looking slightly up still sees the floor
+constexpr double kFloorMaxRollDeg = 25.0;
+
+/// A horizontal plane seen in the frame (floor, desk, table, box top).
+struct HorizontalPlane {
+    double heightM = 0;        ///< camera above the plane, along the axis
+    std::size_t support = 0;   ///< points (of the sampled windows' blocks, scaled to all points)
+};
+
+struct FloorEstimate {
+    bool found = false;
+    std::string failure;             ///< why not, for the user (when !found)
+    Eigen::Vector3d axis{0, -1, 0};  ///< unit floor normal, up (towards the camera)
+    double pitchDeg = 0, rollDeg = 0;
+    Plane floor;                     ///< the floor's plane, normal = axis (towards the camera)
+    Eigen::Vector3d centroid{0, 0, 0}; ///< centre of the floor's support, metres
+    std::size_t support = 0;         ///< points on the floor (estimate)
+    std::vector<HorizontalPlane> planes; ///< all horizontal planes, nearest to the camera first
+};
+
+struct FloorSearch {
+    /// When set (non-zero), the floor's orientation is known (a recording's consensus axis):
+    /// only the plane along it is chosen, and the estimate keeps this axis.
+    Eigen::Vector3d knownAxis{0, 0, 0};
+    std::size_t minSupport = 500; ///< fewer floor points is "no floor"
+};
+
+/// Estimates the floor of an organized point set (see the file comment). Never throws for
+/// degenerate input: `found` is false and `failure` says why.
+FloorEstimate estimateFloor(const PointSet& pts, const FloorSearch& search = {});
+
+/// Up axis of a camera pitched down by pitchDeg and rolled by rollDeg:
+/// (cos p sin r, -cos p cos r, -sin p).
+Eigen::Vector3d axisFromPitchRoll(double pitchDeg, double rollDeg);
+
+/// Pitch and roll (deg) of an up axis (its sign is chosen so that it points up: y < 0, or
+/// z < 0 when y is 0); the inverse of axisFromPitchRoll.
+void pitchRollOfAxis(const Eigen::Vector3d& axis, double& pitchDeg, double& rollDeg);
+
+/// The axis with the sign that points up in camera coordinates (see pitchRollOfAxis).
+Eigen::Vector3d upwardAxis(const Eigen::Vector3d& axis);
+
+} // namespace tofmpi
