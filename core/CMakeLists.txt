@@ -29,6 +29,7 @@ add_library(tofmpi_core STATIC
   groundtruth/robust.cpp
   groundtruth/pcl_plane.cpp
   groundtruth/floor_axis.cpp
+  groundtruth/recording_axis.cpp
   groundtruth/rectify.cpp
   groundtruth/groundtruth.cpp
   metrics/curvature.cpp

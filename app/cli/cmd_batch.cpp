@@ -170,13 +170,14 @@ int runBatchGt(const std::vector<std::string>& argv)
     p.outDir = a.str("out");
     if (a.has("params")) {
         for (const char* o : {"preset", "mode", "loose-threshold", "loose-angle", "tight-threshold", "tight-angle",
-                              "axis", "axis-pitch", "iterations", "probability", "min-inliers", "projection",
+                              "axis", "axis-pitch", "axis-roll", "iterations", "probability", "min-inliers", "projection",
                               "tight-on", "seed"})
             if (a.has(o))
                 throwUsageError(std::string("tofmpi batch-gt: give either --params FILE or --") + o + ", not both");
         p.params = paramsFromFile(a.str("params"));
     } else {
         p.params = groundTruthParamsFrom(a);
+        p.recordingAxis = p.params.axisSource == AxisSource::Recording; // --axis recording
     }
     p.rule = parseAcceptRule(a.str("accept-if"));
     p.cache = !a.has("no-cache");

@@ -42,8 +42,9 @@ int runGt(const std::vector<std::string>& argv)
              exitCodesHelp());
     if (!a.parse(argv))
         return 0;
-    const GroundTruthParams params = groundTruthParamsFrom(a);
+    GroundTruthParams params = groundTruthParamsFrom(a);
     const auto rec = openForCli(a.positionalValue("FILE"), a);
+    resolveRecordingAxis(params, *rec);
     const int n = int(a.integer("frame", 0, 1 << 30));
     const Frame frame = rec->readFrame(n);
     const GroundTruthResult r = computeGroundTruth(frame, params);

@@ -35,13 +35,15 @@ int runMetrics(const std::vector<std::string>& argv)
         return 0;
     if (a.has("json") && a.has("csv"))
         throwUsageError("tofmpi metrics: give --json or --csv, not both");
-    const GroundTruthParams gtParams = groundTruthParamsFrom(a);
+    GroundTruthParams gtParams = groundTruthParamsFrom(a);
     CurvatureParams mp;
     mp.thresholdRelative = a.real("metric-threshold");
     mp.seed = std::uint64_t(a.integer("metric-seed", 0, (1ll << 62)));
     mp.validate();
     const int bins = int(a.integer("bins", 1, 1000));
     const auto rec = openForCli(a.positionalValue("FILE"), a);
+    if (!a.has("no-gt"))
+        resolveRecordingAxis(gtParams, *rec);
     const FrameRange range = parseFrameRange(a.str("frames"), rec->frameCount());
     const bool withGt = !a.has("no-gt");
 

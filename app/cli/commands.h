@@ -25,6 +25,10 @@ int runMerge(const std::vector<std::string>& args);
 /// Declares the ground-truth options (--preset, --mode, thresholds, angles, --axis...).
 void addGroundTruthOptions(Args& args);
 GroundTruthParams groundTruthParamsFrom(const Args& args);
+/// `--axis recording`: the recording's consensus floor axis into p.axis (from its review project
+/// when that holds one, else estimated from its frames, with a line on stderr); nothing for
+/// other axis sources.
+void resolveRecordingAxis(GroundTruthParams& p, const Recording& recording);
 
 /// Declares the options that choose how a recording is opened (--format, --width, --height,
 /// --type, --intrinsics, --distortion, --camera-json, --camera-preset, --depth-kind, --pcd-unit).

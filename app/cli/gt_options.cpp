@@ -2,6 +2,15 @@
 
 #include "common/error.h"
 #include "groundtruth/floor_axis.h"
+#include "groundtruth/groundtruth.h"
+#include "groundtruth/recording_axis.h"
+#include "io/recording.h"
+#include "review/project.h"
+
+#include <QFileInfo>
+
+#include <algorithm>
+#include <cstdio>
 
 #include <cmath>
 
@@ -16,9 +25,10 @@ void addGroundTruthOptions(Args& a)
         .option("loose-angle", "DEG", "stage 1: normal within this of the axis")
         .option("tight-threshold", "M", "stage 2 inlier distance in metres")
         .option("tight-angle", "DEG", "stage 2: normal within this of the axis")
-        .option("axis", "auto|camera|X,Y,Z",
-                "floor axis: estimated from each frame, the camera's -Y, or this normal in camera "
-                "coordinates (default: auto; the reference preset: camera)")
+        .option("axis", "auto|recording|camera|X,Y,Z",
+                "floor axis: estimated from each frame, the consensus of the recording's frames (from its "
+                "review project when it has one), the camera's -Y, or this normal in camera coordinates "
+                "(default: auto; the reference preset: camera)")
         .option("axis-pitch", "DEG", "floor axis of a camera pitched down by DEG (instead of --axis)")
         .option("axis-roll", "DEG", "... and rolled by DEG, right side up positive (with or without --axis-pitch)")
         .option("iterations", "K", "RANSAC hypotheses per stage at most")
@@ -51,12 +61,12 @@ GroundTruthParams groundTruthParamsFrom(const Args& a)
         throwUsageError("give either --axis or --axis-pitch/--axis-roll, not both");
     if (a.has("axis")) {
         const std::string t = a.str("axis");
-        if (t == "auto" || t == "camera") {
+        if (t == "auto" || t == "camera" || t == "recording") {
             p.axisSource = parseAxisSource(t);
         } else {
             const std::vector<double> v = a.numbers("axis");
             if (v.size() != 3)
-                throwUsageError("--axis needs auto, camera or 3 numbers X,Y,Z");
+                throwUsageError("--axis needs auto, recording, camera or 3 numbers X,Y,Z");
             p.axis = Eigen::Vector3d(v[0], v[1], v[2]);
             p.axisSource = AxisSource::User;
         }
@@ -86,6 +96,34 @@ GroundTruthParams groundTruthParamsFrom(const Args& a)
     }
     p.validate();
     return p;
+}
+
+void resolveRecordingAxis(GroundTruthParams& p, const Recording& rec)
+{
+    if (p.axisSource != AxisSource::Recording)
+        return;
+    const std::string file = rec.info().path;
+    const std::string projectPath = reviewProjectPathFor(file);
+    if (QFileInfo::exists(QString::fromStdString(projectPath))) {
+        const ReviewProject project = ReviewProject::load(projectPath);
+        if (project.defaults().axisSource == AxisSource::Recording && project.recordingCheck().matches) {
+            p.axis = project.defaults().axis;
+            double pitch = 0, roll = 0;
+            pitchRollOfAxis(p.axis, pitch, roll);
+            std::fprintf(stderr, "floor axis of the recording (from its review project %s): pitch %.1f deg, roll %.1f deg\n",
+                         projectPath.c_str(), pitch, roll);
+            return;
+        }
+    }
+    RecordingAxisParams rp;
+    rp.minSupport = std::size_t(std::max(3, p.minInliers));
+    const RecordingAxis ra = estimateRecordingAxis(rec, rp);
+    p.axis = ra.axis;
+    std::fprintf(stderr,
+                 "floor axis of the recording: pitch %.1f deg, roll %.1f deg (%zu of %d sampled frames with a floor, "
+                 "spread %.2f deg, %zu disagree by more than %.0f deg)\n",
+                 ra.pitchDeg, ra.rollDeg, ra.framesWithFloor.size(), ra.framesSampled, ra.spreadDeg,
+                 ra.disagreeing.size(), kFrameAxisToleranceDeg);
 }
 
 } // namespace tofmpi::cli

@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "common/files.h"
 #include "groundtruth/groundtruth.h"
+#include "groundtruth/recording_axis.h"
 #include "io/cloud_files.h"
 #include "review/project.h"
 #include "tofmpi/version.h"
@@ -32,6 +33,7 @@ void BatchGtParams::validate() const
 namespace {
 struct Source {
     std::string path, hash, project;
+    GroundTruthParams params; ///< the run's, with the recording's axis when estimated
     std::unique_ptr<Recording> recording;
     int firstId = 0;
 };
@@ -71,17 +73,31 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
         s.hash = hashRecordingFile(s.path).hex;
         s.project = projects[i];
         s.firstId = total;
+        s.params = p.params;
         total += s.recording->frameCount();
-        recs.append(QJsonObject{{"recording", QString::fromStdString(s.path)},
-                                {"recording_hash", QString::fromStdString(s.hash)},
-                                {"frames", s.recording->frameCount()},
-                                {"project", QString::fromStdString(s.project)}});
+        QJsonObject rec{{"recording", QString::fromStdString(s.path)},
+                        {"recording_hash", QString::fromStdString(s.hash)},
+                        {"frames", s.recording->frameCount()},
+                        {"project", QString::fromStdString(s.project)}};
+        if (p.recordingAxis) {
+            RecordingAxisParams rp;
+            rp.minSupport = std::size_t(std::max(3, p.params.minInliers));
+            const RecordingAxis ra = estimateRecordingAxis(*s.recording, rp);
+            s.params.axisSource = AxisSource::Recording;
+            s.params.axis = ra.axis;
+            rec["params"] = paramsToJson(s.params); // the projects are written with these
+            rec["axis_frames_sampled"] = ra.framesSampled;
+            rec["axis_frames_with_floor"] = int(ra.framesWithFloor.size());
+            rec["axis_spread_deg"] = ra.spreadDeg;
+        }
+        recs.append(rec);
         sources.push_back(std::move(s));
     }
     QJsonObject identity;
     identity["command"] = "batch-gt";
     identity["recordings"] = recs;
     identity["params"] = paramsToJson(p.params);
+    identity["recording_axis"] = p.recordingAxis;
     identity["accept_if"] = QString::fromStdString(p.rule.text);
     identity["cache"] = p.cache;
     identity["tool_version"] = TOFMPI_VERSION;
@@ -136,7 +152,7 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
         e["frame"] = frameIndex;
         GroundTruthResult r;
         try {
-            r = computeGroundTruth(frame, p.params);
+            r = computeGroundTruth(frame, src.params);
         } catch (const NoFloorError& noFloor) {
             // Not a failure of the run: the frame has no floor to stand behind, and a curator
             // should see why.
@@ -148,7 +164,7 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
         }
         const ResultSummary s = summarizeResult(r);
         if (p.cache) {
-            const std::string file = gtCacheFile(src.project, src.hash, frameIndex, p.params);
+            const std::string file = gtCacheFile(src.project, src.hash, frameIndex, src.params);
             writeFileAtomically(file, encodePng16(r.depth, file));
             e["cache"] = QDir(outAbsolute).relativeFilePath(QString::fromStdString(file)); // a QDir per thread
         }
@@ -215,13 +231,17 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
 QJsonObject writeBatchGtProjects(const QJsonObject& manifest, const std::string& outDir)
 {
     const QJsonObject identity = manifest.value("identity").toObject();
-    const GroundTruthParams params = paramsFromJson(identity.value("params").toObject(), "the batch-gt manifest");
+    const GroundTruthParams runParams = paramsFromJson(identity.value("params").toObject(), "the batch-gt manifest");
     const std::map<int, QJsonObject> entries = manifestEntries(manifest);
     int firstId = 0, decided = 0, kept = 0, projects = 0;
     for (const auto& v : identity.value("recordings").toArray()) {
         const QJsonObject r = v.toObject();
         const int frames = r.value("frames").toInt();
         const std::string recording = r.value("recording").toString().toStdString();
+        // With --axis recording each recording has its own parameters (its axis).
+        const GroundTruthParams params = r.contains("params")
+                                             ? paramsFromJson(r.value("params").toObject(), "the batch-gt manifest")
+                                             : runParams;
         std::string projectPath = r.value("project").toString().toStdString();
         if (QDir::cleanPath(QFileInfo(QString::fromStdString(projectPath)).absolutePath()) !=
             QDir::cleanPath(QFileInfo(QString::fromStdString(outDir)).absoluteFilePath()))

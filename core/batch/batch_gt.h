@@ -28,6 +28,9 @@ struct BatchGtParams {
     std::vector<std::string> recordings;
     std::string outDir;
     GroundTruthParams params;
+    /// Estimate each recording's consensus floor axis first (estimateRecordingAxis) and use it
+    /// for all its frames (AxisSource::Recording); the projects keep it in their parameters.
+    bool recordingAxis = false;
     AcceptRule rule = parseAcceptRule(defaultAcceptRule());
     bool cache = true;   ///< write the ground-truth cache
     Shard shard;

@@ -114,6 +114,18 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
         break;
     case AxisSource::Recording:
         used = estimateFloor(pts, {p.axis, need});
+        if (!used.found && own.found) {
+            double pitch = 0, roll = 0;
+            pitchRollOfAxis(p.axis, pitch, roll);
+            std::ostringstream os;
+            os.setf(std::ios::fixed);
+            os.precision(1);
+            os << "no floor along the recording's axis (pitch " << pitch << ", roll " << roll
+               << " deg): this frame's own floor axis (pitch " << own.pitchDeg << ", roll " << own.rollDeg
+               << " deg) differs by " << std::acos(std::clamp(own.axis.dot(upwardAxis(p.axis)), -1.0, 1.0)) * 180 / M_PI
+               << " deg; give the frame its own axis (auto)";
+            noFloor(ctx, os.str());
+        }
         if (!used.found)
             noFloor(ctx, used.failure);
         a.source = "auto-recording";

@@ -261,6 +261,13 @@ private Q_SLOTS:
             r = runCli(QStringList{"gt", rec} + bad);
             QVERIFY2(r.code == 2, qPrintable(bad.join(' ') + ": " + r.err));
         }
+        // The recording's consensus axis (the wall frame has none and is left out of it).
+        r = runCli({"gt", rec, "--frame", "0", "--axis", "recording", "--loose-threshold", "0.1", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        o = QJsonDocument::fromJson(r.out.toUtf8()).object()["axis"].toObject();
+        QCOMPARE(o["source"].toString(), QString("auto-recording"));
+        QVERIFY2(std::abs(o["pitch_deg"].toDouble() - 35) < 1, qPrintable(r.out));
+        QVERIFY2(r.err.contains("floor axis of the recording") && r.err.contains("1 of 2 sampled frames"), qPrintable(r.err));
         // The wall: no floor, exit 3, the frame and the reason named, nothing written.
         const QString out = dir_.filePath("wall_gt");
         r = runCli({"gt", rec, "--frame", "1", "--out", out});
@@ -285,6 +292,15 @@ private Q_SLOTS:
         QVERIFY(csv.section(QLatin1Char('\n'), 0, 0).contains("summary_axis_pitch_deg"));
         r = runCli({"review", rec, "--project", dir_.filePath("batch_axis/tilted.bin.tofmpi.json"), "--json"});
         QVERIFY2(r.out.contains("no upward-facing surface"), qPrintable(r.out + r.err));
+        // batch-gt --axis recording: every frame along the recording's axis, kept in the project.
+        const QString batch2 = dir_.filePath("batch_recording_axis");
+        r = runCli({"batch-gt", rec, "--out", batch2, "--axis", "recording", "--accept-if", "always", "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        const QJsonObject m2 = QJsonDocument::fromJson(test::readBytes(QDir(batch2).filePath("manifest.json").toStdString())).object();
+        QCOMPARE(m2["entries"].toArray()[0].toObject()["summary"].toObject()["axis_source"].toString(),
+                 QString("auto-recording"));
+        const QJsonObject proj = QJsonDocument::fromJson(test::readBytes(QDir(batch2).filePath("tilted.bin.tofmpi.json").toStdString())).object();
+        QVERIFY2(QJsonDocument(proj).toJson().contains("\"axis_source\": \"recording\""), "the project lacks the recording's axis");
     }
 
     void metricsCommand()

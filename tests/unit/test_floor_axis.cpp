@@ -8,15 +8,21 @@
 
 #include "common/error.h"
 #include "geometry/presets.h"
+#include "geometry/sidecar.h"
+#include "groundtruth/recording_axis.h"
+#include "io/adi_bin_writer.h"
+#include "io/recording.h"
 #include "groundtruth/floor_axis.h"
 #include "groundtruth/groundtruth.h"
 #include "support/scene.h"
 #include "support/test_support.h"
 
 #include <QJsonObject>
+#include <QTemporaryDir>
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace tofmpi;
@@ -325,6 +331,83 @@ private Q_SLOTS:
         const GroundTruthResult far = computeGroundTruth(frameOf(s, 0), p);
         QVERIFY(far.axis.frameDisagreementDeg > kFrameAxisToleranceDeg);
         QVERIFY(!far.warnings.empty() && QString::fromStdString(far.warnings[0]).contains("differs by"));
+    }
+
+    void recordingConsensus()
+    {
+        // Seven frames of one rig (pitch 28, roll -7; the robot turns and moves: yaw, height),
+        // one frame of a bumped rig (pitch 33) and one wall-only frame.
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("rig.bin").toStdString();
+        SceneParams sp;
+        sp.width = 320;
+        sp.height = 240;
+        sp.pitchDeg = 28;
+        sp.rollDeg = -7;
+        CameraModel cam;
+        {
+            AdiBinWriter w(path);
+            for (int k = 0; k < 9; ++k) {
+                SceneParams f = sp;
+                f.seed = seedBase() + 1000 + std::uint64_t(k);
+                f.yawDeg = -6 + 1.5 * k;
+                f.cameraHeightM = 1.1 + 0.01 * k;
+                if (k == 4)
+                    f.pitchDeg = 33;
+                if (k == 7)
+                    f.kind = SceneParams::WallOnly, f.pitchDeg = 0;
+                const SceneFrame s = renderScene(f);
+                cv::Mat d16;
+                s.depth.convertTo(d16, CV_16U);
+                w.writeFrame(AdiBinMetadata{}, d16);
+                cam = s.camera;
+            }
+            w.finish();
+            writeCameraJson(cameraSidecarPath(path), cam);
+        }
+        const auto rec = openRecording(path);
+        RecordingAxisParams rp;
+        rp.maxFrames = 9;
+        const RecordingAxis ra = estimateRecordingAxis(*rec, rp);
+        qInfo("recording axis: pitch %.2f roll %.2f from %zu of %d frames, spread %.2f deg, %zu disagree",
+              ra.pitchDeg, ra.rollDeg, ra.framesWithFloor.size(), ra.framesSampled, ra.spreadDeg,
+              ra.disagreeing.size());
+        QCOMPARE(ra.framesSampled, 9);
+        QCOMPARE(int(ra.framesWithFloor.size()), 8); // not the wall
+        QVERIFY(std::find(ra.framesWithFloor.begin(), ra.framesWithFloor.end(), 7) == ra.framesWithFloor.end());
+        QVERIFY(std::abs(ra.pitchDeg - 28) < 0.5 && std::abs(ra.rollDeg + 7) < 0.5);
+        QCOMPARE(ra.disagreeing, std::vector<int>{4});
+        // Its axis, used for a frame: the frame agrees; the other rig's frame says it differs.
+        GroundTruthParams p = issueParams();
+        p.axisSource = AxisSource::Recording;
+        p.axis = ra.axis;
+        QVERIFY(computeGroundTruth(rec->readFrame(2), p).warnings.empty());
+        const GroundTruthResult odd = computeGroundTruth(rec->readFrame(4), p);
+        QVERIFY(!odd.warnings.empty() && QString::fromStdString(odd.warnings[0]).contains("differs by"));
+        // Far off (12 deg): its floor is not found along the recording's axis; the error says why.
+        p.axis = axisFromPitchRoll(40, -7);
+        const std::string e = errorOf([&] { computeGroundTruth(rec->readFrame(2), p); });
+        QVERIFY2(QString::fromStdString(e).contains("differs by"), e.c_str());
+        // A recording without any floor is a NoFloorError naming it.
+        const std::string walls = dir.filePath("walls.bin").toStdString();
+        {
+            AdiBinWriter w(walls);
+            SceneParams f = sp;
+            f.kind = SceneParams::WallOnly;
+            f.pitchDeg = 0;
+            cv::Mat d16;
+            renderScene(f).depth.convertTo(d16, CV_16U);
+            w.writeFrame(AdiBinMetadata{}, d16);
+            w.finish();
+            writeCameraJson(cameraSidecarPath(walls), cam);
+        }
+        bool threw = false;
+        try {
+            estimateRecordingAxis(*openRecording(walls));
+        } catch (const NoFloorError& e) {
+            threw = QString(e.what()).contains("walls.bin") && QString(e.what()).contains("no floor");
+        }
+        QVERIFY(threw);
     }
 
     void paramsJsonKeepsTheAxisSource()
