@@ -99,6 +99,8 @@ if(TOFMPI_BUILD_GUI)
   vtk_module_autoinit(TARGETS test_review_studio MODULES ${VTK_LIBRARIES})
   target_compile_definitions(test_review_studio PRIVATE TOFMPI_STUDIO="$<TARGET_FILE:tofmpi-studio>")
   add_dependencies(test_review_studio tofmpi-studio)
+  tofmpi_test(test_floor_axis_studio GUI SOURCES gui/test_floor_axis_studio.cpp LIBS tofmpi_widgets LABELS gui)
+  vtk_module_autoinit(TARGETS test_floor_axis_studio MODULES ${VTK_LIBRARIES})
   tofmpi_test(test_i18n GUI SOURCES gui/test_i18n.cpp LIBS tofmpi_widgets LABELS gui)
   vtk_module_autoinit(TARGETS test_i18n MODULES ${VTK_LIBRARIES})
   # The files lupdate reads for the catalogues (widgets/CMakeLists.txt), one per line.

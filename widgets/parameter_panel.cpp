@@ -14,6 +14,7 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStandardItemModel>
 #include <QRandomGenerator>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -194,6 +195,10 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     axisSource_->addItem(tr("Camera pitch and roll"), int(tofmpi::AxisSource::User));
     axisSource_->addItem(tr("Camera \u2212Y (reference code)"), int(tofmpi::AxisSource::Camera));
     axisSource_->addItem(tr("The recording's"), int(tofmpi::AxisSource::Recording));
+    // Shown for parameters that hold a recording's axis (tofmpi batch-gt --axis recording); the
+    // studio does not estimate one itself yet, so it cannot be chosen here.
+    if (auto* model = qobject_cast<QStandardItemModel*>(axisSource_->model()))
+        model->item(axisSource_->count() - 1)->setEnabled(false);
     axisSource_->setToolTip(tr("Where the floor's normal comes from: estimated in each frame, the "
                                "camera's pitch and roll as you set them, or the camera's \u2212Y"));
     pitch_ = new QDoubleSpinBox(fitBox);

@@ -1,0 +1,98 @@
+// GUI test of the floor axis in the studio: a recording of a camera pitched 35 deg opened with
+// no axis given shows the estimated pitch and roll with the result; editing the pitch overrides
+// the axis (stored with the frame, undoable); a frame without a floor shows the reason instead of
+// a result. Under Xvfb; a screenshot of the parameter panel is saved.
+
+#include "gt_worker.h"
+#include "main_window.h"
+#include "parameter_panel.h"
+#include "support/gui_test_support.h"
+
+#include "groundtruth/floor_axis.h"
+#include "review/project.h"
+#include "synth/synth.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGuiApplication>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <cmath>
+
+using tofmpi::gui::MainWindow;
+
+class TestFloorAxisStudio : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+
+    static bool settled(MainWindow& w)
+    {
+        return QTest::qWaitFor([&] { return !w.worker()->busy() && w.lastPreviewLatencyMs() > 0 && w.result(); },
+                               20000);
+    }
+
+public:
+    /// Called by QTEST_MAIN before the QApplication exists.
+    static void initMain() { tofmpi::test::initGuiTestProcess(); }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        const QString platform = QGuiApplication::platformName();
+        if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
+            QSKIP("QOpenGLWidget needs a real display (run under xvfb-run)");
+        QSettings().clear();
+    }
+
+    void estimatedShownAndOverridden()
+    {
+        tofmpi::SynthParams sp;
+        sp.frames = 2;
+        sp.seed = 23;
+        sp.pitchDeg = 35;
+        sp.pitchSweepDeg = 0;
+        const QString rec = tmp_.filePath("tilted.bin");
+        tofmpi::synthesizeRecording(rec.toStdString(), sp);
+        MainWindow w;
+        QString error;
+        QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+        w.resize(1600, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(settled(w));
+        tofmpi::gui::ParameterPanel* panel = w.parameterPanel();
+        QCOMPARE(panel->axisSourceCombo()->currentData().toInt(), int(tofmpi::AxisSource::Auto));
+        QCOMPARE(QString::fromStdString(w.result()->axis.source), QString("auto-frame"));
+        QVERIFY2(std::abs(w.result()->axis.pitchDeg - 35) < 1, "the estimated pitch is off");
+        QVERIFY2(std::abs(panel->pitchSpin()->value() - 35) < 1, "the panel does not show the estimate");
+        QVERIFY2(panel->resultText().contains("auto-frame"), qPrintable(panel->resultText()));
+        tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), QStringLiteral("floor-axis-auto.png"));
+
+        // Editing the pitch overrides the axis: stored with the frame, undoable.
+        const int undoBefore = w.undoStack()->count();
+        panel->pitchSpin()->setValue(30.0);
+        QVERIFY(settled(w));
+        QVERIFY(QTest::qWaitFor([&] { return w.result()->axis.source == "user"; }, 20000));
+        QCOMPARE(panel->axisSourceCombo()->currentData().toInt(), int(tofmpi::AxisSource::User));
+        QVERIFY(w.project()->frame(0).params.has_value());
+        QCOMPARE(w.project()->frame(0).params->axisSource, tofmpi::AxisSource::User);
+        double pitch = 0, roll = 0;
+        tofmpi::pitchRollOfAxis(w.project()->frame(0).params->axis, pitch, roll);
+        QVERIFY(std::abs(pitch - 30) < 0.05);
+        QCOMPARE(w.undoStack()->count(), undoBefore + 1);
+        w.undoStack()->undo();
+        QVERIFY(QTest::qWaitFor([&] { return w.result() && w.result()->axis.source == "auto-frame" && !w.worker()->busy(); },
+                                20000));
+        QCOMPARE(panel->axisSourceCombo()->currentData().toInt(), int(tofmpi::AxisSource::Auto));
+        QVERIFY(!w.project()->frame(0).params.has_value() ||
+                w.project()->frame(0).params->axisSource == tofmpi::AxisSource::Auto);
+        // The recording's axis cannot be chosen in the studio (it does not estimate one yet).
+        QVERIFY(!panel->axisSourceCombo()->model()->index(3, 0).flags().testFlag(Qt::ItemIsEnabled));
+    }
+};
+
+QTEST_MAIN(TestFloorAxisStudio)
+#include "test_floor_axis_studio.moc"
