@@ -3,6 +3,8 @@
 
 #include "synth/synth.h"
 
+#include "synth/raycast.h"
+
 #include <Eigen/Geometry>
 
 #include <opencv2/core.hpp>
@@ -72,39 +74,6 @@ std::vector<Box> makeBoxes(const SynthParams& p)
     return boxes;
 }
 
-/// Distance in the floor plane from (x, y) to the footprint of a box (0 inside).
-double footprintDistance(const Box& b, double x, double y)
-{
-    const double dx = std::max({b.lo.x() - x, 0.0, x - b.hi.x()});
-    const double dy = std::max({b.lo.y() - y, 0.0, y - b.hi.y()});
-    return std::hypot(dx, dy);
-}
-
-/// Slab test; returns the entry distance and the face normal, or -1.
-double hitBox(const Box& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d, int& axis)
-{
-    double tmin = -1e30, tmax = 1e30;
-    axis = -1;
-    for (int a = 0; a < 3; ++a) {
-        if (std::abs(d[a]) < 1e-12) {
-            if (o[a] < b.lo[a] || o[a] > b.hi[a])
-                return -1;
-            continue;
-        }
-        double t1 = (b.lo[a] - o[a]) / d[a], t2 = (b.hi[a] - o[a]) / d[a];
-        if (t1 > t2)
-            std::swap(t1, t2);
-        if (t1 > tmin) {
-            tmin = t1;
-            axis = a;
-        }
-        tmax = std::min(tmax, t2);
-        if (tmin > tmax)
-            return -1;
-    }
-    return tmin > 1e-6 ? tmin : -1;
-}
-
 } // namespace
 
 SynthFrame renderSynthFrame(const SynthParams& p, int index)
@@ -165,7 +134,7 @@ SynthFrame renderSynthFrame(const SynthParams& p, int index)
                 }
             for (std::size_t b = 0; b < boxes.size(); ++b) {
                 int axis = -1;
-                const double tb = hitBox(boxes[b], C, dw, axis);
+                const double tb = rayBoxEntry(boxes[b].lo, boxes[b].hi, C, dw, axis);
                 if (tb > 0 && tb < best && axis >= 0) {
                     best = tb;
                     label = LabelBoxFirst + int(b);
@@ -178,7 +147,7 @@ SynthFrame renderSynthFrame(const SynthParams& p, int index)
             if (label == LabelFloor) {
                 double s = std::min({p.wallDistanceM - P.y(), halfW - std::abs(P.x()), P.y() - kRearWallY});
                 for (const Box& b : boxes)
-                    s = std::min(s, footprintDistance(b, P.x(), P.y()));
+                    s = std::min(s, footprintDistance(b.lo, b.hi, P.x(), P.y()));
                 mpi = A * std::exp(-std::max(0.0, s) / L);
             } else if (label != LabelCeiling && label != LabelNone && normal.z() == 0.0) {
                 mpi = A * p.mpiWallFactor * std::exp(-std::max(0.0, P.z()) / L);

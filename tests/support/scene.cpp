@@ -1,5 +1,7 @@
 #include "support/scene.h"
 
+#include "synth/raycast.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -14,38 +16,6 @@ struct Box {
     Eigen::Vector3d lo, hi;
     SceneLabel label;
 };
-
-/// Ray-box slab test: entry distance (> 0) and the axis of the face hit, or -1.
-double hitBox(const Box& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d, int& axis)
-{
-    double tmin = -1e30, tmax = 1e30;
-    axis = -1;
-    for (int a = 0; a < 3; ++a) {
-        if (std::abs(d[a]) < 1e-12) {
-            if (o[a] < b.lo[a] || o[a] > b.hi[a])
-                return -1;
-            continue;
-        }
-        double t1 = (b.lo[a] - o[a]) / d[a], t2 = (b.hi[a] - o[a]) / d[a];
-        if (t1 > t2)
-            std::swap(t1, t2);
-        if (t1 > tmin) {
-            tmin = t1;
-            axis = a;
-        }
-        tmax = std::min(tmax, t2);
-        if (tmin > tmax)
-            return -1;
-    }
-    return tmin > 1e-6 ? tmin : -1;
-}
-
-double footprintDistance(const Box& b, double x, double y)
-{
-    const double dx = std::max({b.lo.x() - x, 0.0, x - b.hi.x()});
-    const double dy = std::max({b.lo.y() - y, 0.0, y - b.hi.y()});
-    return std::hypot(dx, dy);
-}
 
 } // namespace
 
@@ -144,7 +114,7 @@ SceneFrame renderScene(const SceneParams& p)
             }
             for (const Box& b : boxes) {
                 int axis = -1;
-                const double t = hitBox(b, C, d, axis);
+                const double t = rayBoxEntry(b.lo, b.hi, C, d, axis);
                 if (t > 0 && t < best) {
                     best = t;
                     label = b.label;
@@ -165,7 +135,7 @@ SceneFrame renderScene(const SceneParams& p)
                     double s = std::min(sl, sr);
                     for (const Box& b : boxes) // boxes make corners; a desk's thin legs do not
                         if (b.label == SceneBox)
-                            s = std::min(s, footprintDistance(b, P.x(), P.y()));
+                            s = std::min(s, footprintDistance(b.lo, b.hi, P.x(), P.y()));
                     mpi = A * std::exp(-s / L);
                 } else if (P.z() < 2.6 && label != SceneDesk) {
                     mpi = 0.5 * A * std::exp(-P.z() / L);

@@ -1,0 +1,47 @@
+#pragma once
+/// @file raycast.h
+/// Ray casting primitives shared by the synthetic rooms of `tofmpi synth` and the test scenes.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tofmpi {
+
+/// Ray-box slab test of the axis-aligned box [lo, hi]: the entry distance (> 0) along `d` from
+/// `o` and the axis of the face hit, or -1 when the ray misses (or starts inside).
+inline double rayBoxEntry(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& o,
+                          const Eigen::Vector3d& d, int& axis)
+{
+    double tmin = -1e30, tmax = 1e30;
+    axis = -1;
+    for (int a = 0; a < 3; ++a) {
+        if (std::abs(d[a]) < 1e-12) {
+            if (o[a] < lo[a] || o[a] > hi[a])
+                return -1;
+            continue;
+        }
+        double t1 = (lo[a] - o[a]) / d[a], t2 = (hi[a] - o[a]) / d[a];
+        if (t1 > t2)
+            std::swap(t1, t2);
+        if (t1 > tmin) {
+            tmin = t1;
+            axis = a;
+        }
+        tmax = std::min(tmax, t2);
+        if (tmin > tmax)
+            return -1;
+    }
+    return tmin > 1e-6 ? tmin : -1;
+}
+
+/// Distance in the floor plane from (x, y) to the footprint of the box [lo, hi] (0 inside).
+inline double footprintDistance(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double x, double y)
+{
+    const double dx = std::max({lo.x() - x, 0.0, x - hi.x()});
+    const double dy = std::max({lo.y() - y, 0.0, y - hi.y()});
+    return std::hypot(dx, dy);
+}
+
+} // namespace tofmpi
