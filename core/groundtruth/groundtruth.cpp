@@ -341,12 +341,32 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         // The loose band around the final plane, normal-filtered, connected to the tight inliers.
         // One-sided: multipath only lengthens ranges, so floor lies on or beyond its plane, never
         // more than the noise in front of it; what stands above that (the feet of walls, boxes
-        // and desk legs) is not floor. The perpendicular noise of floor points is
-        // noiseRelative * camera height.
-        const double nearSide = std::min(p.looseThresholdM, std::max(0.004, 4.0 * r.noiseRelative * floor.d));
-        Plane shifted = floor; // |distance to shifted| <= half  <=>  -loose <= distance <= nearSide
-        shifted.d += 0.5 * (p.looseThresholdM - nearSide);
-        floorPoints = normalFilter(planeInliers(pts, shifted, 0.5 * (p.looseThresholdM + nearSide)));
+        // and desk legs) is not floor. The noise in front is measured on these points: the lower
+        // quartile of their positive residuals is 0.3186 sigma (the feet of walls and objects
+        // are the upper tail and do not move it), and it is at least the frame's noise estimate
+        // times the camera height (the perpendicular noise). Measured, because depth whose
+        // noise is correlated over pixels (registered to another camera, filtered) hides it
+        // from the frame's estimate.
+        const std::vector<std::uint32_t> band = normalFilter(planeInliers(pts, floor, p.looseThresholdM));
+        const float nx = float(floor.normal.x()), ny = float(floor.normal.y()), nz = float(floor.normal.z());
+        const float fd = float(floor.d);
+        std::vector<float> front;
+        front.reserve(band.size() / 2 + 1);
+        for (std::uint32_t i : band) {
+            const float res = nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + fd;
+            if (res > 0)
+                front.push_back(res);
+        }
+        double sigmaFront = r.noiseRelative * floor.d;
+        if (front.size() >= 100) {
+            std::nth_element(front.begin(), front.begin() + long(front.size() / 4), front.end());
+            sigmaFront = std::max(sigmaFront, double(front[front.size() / 4]) / 0.3186);
+        }
+        const float nearSide = float(std::min(p.looseThresholdM, std::max(0.004, 4.0 * sigmaFront)));
+        floorPoints.reserve(band.size());
+        for (std::uint32_t i : band)
+            if (nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + fd <= nearSide)
+                floorPoints.push_back(i);
         r.floorMask = maskOf(pts, floorPoints);
         r.droppedByConnectivity = keepComponentsWithSeeds(r.floorMask, pts, tight.inliers, 0.01);
     } else {

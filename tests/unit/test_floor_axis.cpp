@@ -21,6 +21,7 @@
 #include <QTemporaryDir>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -252,9 +253,10 @@ private Q_SLOTS:
                 if (!r.changed.at<std::uint8_t>(y, x))
                     continue;
                 ++changed;
-                inStrip += y >= 425 && x >= 130 && x < 310;
-                person += x < 128;             // the person's legs reach the bottom rows here
-                desk += x >= 330 && y >= 320;  // the desk top and its side
+                inStrip += y >= 425 && x >= 110 && x < 310;
+                // The person stands at about 1 m, left of the floor strip (which is 1.8-2.3 m away).
+                person += x < 200 && f.depth.at<float>(y, x) < 1400;
+                desk += x >= 330 && y >= 320; // the desk top and its side
             }
         qInfo("real mode-3 frame: axis pitch %.1f roll %.1f, camera %.3f m above the floor; %zu pixels "
               "changed, %zu in the floor strip, %zu on the person, %zu on the desk; floor RMS %.2f -> %.2f mm",
@@ -265,6 +267,44 @@ private Q_SLOTS:
         QCOMPARE(person, std::size_t(0));
         QCOMPARE(desk, std::size_t(0));
         QVERIFY2(r.axis.floorHeightM > 0.7 && r.axis.floorHeightM < 1.4, "the plane is not the floor");
+    }
+
+    void realPicoFramesRectifyTheLabFloor()
+    {
+        // The paper's lab (Pico Zense, 640 x 360 Z depth registered to RGB, nominal intrinsics):
+        // a camera about 1 m above the floor, nearly level; the floor fills the lower third.
+        // Its noise is correlated over pixels (registration), so the one-sided floor band is
+        // measured on the floor itself; loose 0.10 m / tight 0.03 m for this noisy sensor.
+        TOFMPI_REQUIRE_SHARED("data/real/pico/depth_pico_3.png");
+        TOFMPI_REQUIRE_SHARED("data/real/pico/depth_pico_5.png");
+        for (const char* name : {"data/real/pico/depth_pico_3.png", "data/real/pico/depth_pico_5.png"}) {
+            const cv::Mat png = cv::imread(sharedPath(name), cv::IMREAD_UNCHANGED);
+            QCOMPARE(png.type(), CV_16UC1);
+            Frame f;
+            f.index = 0;
+            png.convertTo(f.depth, CV_32F);
+            f.camera.width = png.cols;
+            f.camera.height = png.rows;
+            f.camera.K = {460.58518931365654, 460.2679961517268, 334.0805877590529, 169.80766383231037};
+            f.camera.depthKind = DepthKind::Z;
+            GroundTruthParams p = issueParams();
+            p.tightThresholdM = 0.03;
+            const GroundTruthResult r = computeGroundTruth(f, p);
+            std::size_t changed = 0, lower = 0;
+            for (int y = 0; y < png.rows; ++y)
+                for (int x = 0; x < png.cols; ++x)
+                    if (r.changed.at<std::uint8_t>(y, x)) {
+                        ++changed;
+                        lower += y >= 200;
+                    }
+            qInfo("%s: axis pitch %.1f roll %.1f, camera %.3f m above the floor, %zu pixels changed (%zu in the "
+                  "lower rows), floor RMS %.1f -> %.2f mm", name, r.axis.pitchDeg, r.axis.rollDeg, r.axis.floorHeightM,
+                  changed, lower, r.floorRmsBeforeMm, r.floorRmsAfterMm);
+            QVERIFY2(r.axis.floorHeightM > 0.9 && r.axis.floorHeightM < 1.15, name);
+            QVERIFY2(std::abs(r.axis.pitchDeg) < 5, name);
+            QVERIFY2(changed >= 30000, name);
+            QVERIFY2(lower >= 0.98 * double(changed), name);
+        }
     }
 
     void userAxisAndCameraAxisAreKept()
