@@ -184,8 +184,8 @@ private Q_SLOTS:
         const bool knownGap = pitch == 0 && roll == 12 && seedBase() == 7001;
         if (knownGap)
             QEXPECT_FAIL("", "known: at grazing views (pitch 0) the MPI-aware refinement of the tight plane can "
-                             "settle on the multipath tail along a near wall (10.7 mm here; the same with the "
-                             "true axis given, so not the axis estimate)", Continue);
+                             "settle on the multipath tail along a near wall (13.9 mm here, raw 13.8): the "
+                             "plane tilts, not the axis (its estimate is within 0.1 deg)", Continue);
         QVERIFY2(sc.gtRms <= 2.5 && sc.gtRms <= 0.5 * sc.rawRms,
                  "ground-truth floor more than 2.5 mm RMS from the true floor or not half the raw error");
         QVERIFY2(sc.covered >= 0.80, "less than 80% of the floor rectified");
