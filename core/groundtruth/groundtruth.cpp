@@ -350,13 +350,16 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         const std::vector<std::uint32_t> band = normalFilter(planeInliers(pts, floor, p.looseThresholdM));
         const float nx = float(floor.normal.x()), ny = float(floor.normal.y()), nz = float(floor.normal.z());
         const float fd = float(floor.d);
-        std::vector<float> front;
-        front.reserve(band.size() / 2 + 1);
-        for (std::uint32_t i : band) {
-            const float res = nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + fd;
-            if (res > 0)
-                front.push_back(res);
+        std::vector<float> residual(band.size());
+        for (std::size_t k = 0; k < band.size(); ++k) {
+            const std::uint32_t i = band[k];
+            residual[k] = nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + fd;
         }
+        std::vector<float> front; // an even sample of at most ~64k: enough for a quartile
+        const std::size_t step = std::max<std::size_t>(1, band.size() / 131072);
+        for (std::size_t k = 0; k < band.size(); k += step)
+            if (residual[k] > 0)
+                front.push_back(residual[k]);
         double sigmaFront = r.noiseRelative * floor.d;
         if (front.size() >= 100) {
             std::nth_element(front.begin(), front.begin() + long(front.size() / 4), front.end());
@@ -364,9 +367,9 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         }
         const float nearSide = float(std::min(p.looseThresholdM, std::max(0.004, 4.0 * sigmaFront)));
         floorPoints.reserve(band.size());
-        for (std::uint32_t i : band)
-            if (nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + fd <= nearSide)
-                floorPoints.push_back(i);
+        for (std::size_t k = 0; k < band.size(); ++k)
+            if (residual[k] <= nearSide)
+                floorPoints.push_back(band[k]);
         r.floorMask = maskOf(pts, floorPoints);
         r.droppedByConnectivity = keepComponentsWithSeeds(r.floorMask, pts, tight.inliers, 0.01);
     } else {
