@@ -88,7 +88,6 @@ struct AxisChoice {
     AxisReport report;
     bool banded = false;
     std::vector<std::uint32_t> band;
-    Plane floor;                    ///< the estimator's floor plane (when banded)
     std::vector<std::uint8_t> cellOk; ///< floor-like local normals near the floor (when banded)
 };
 
@@ -145,7 +144,6 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
     if (used.found) {
         c.axis = used.axis;
         c.banded = true;
-        c.floor = used.floor;
         // Hypotheses only from floor-like points near the floor: a desk or box top 15 cm or more
         // above it is never one, nor a plane tilted into the walls' feet (at grazing views the
         // loose band holds more wall than floor).
