@@ -28,9 +28,9 @@ struct RansacSettings {
     int verifyTop = 3;                 ///< best hypotheses verified on all candidates
     int refineRounds = 1;              ///< least squares + recount rounds (0 = none)
     CancelCheck cancelled;             ///< polled every 256 hypotheses: true throws Cancelled
-    /// When set: hypotheses are drawn and scored among these points only (the points near the
-    /// estimated floor, so that a desk's plane is never a hypothesis), while the winner's inliers
-    /// are still counted on every point.
+    /// When set: hypotheses are drawn, scored and verified (on an even sample of at most 64k)
+    /// among these points only (the floor-like points near the estimated floor, so that a desk's
+    /// plane is never a hypothesis), while the winner's inliers are still counted on every point.
     const std::vector<std::uint32_t>* sampleFrom = nullptr;
 };
 
