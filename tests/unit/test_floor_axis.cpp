@@ -98,6 +98,18 @@ Score score(const GroundTruthResult& r, const SceneFrame& s)
     return sc;
 }
 
+/// A 320 x 240 room of the camera pitched and rolled so (seed: the test's base + `seedOffset`).
+SceneParams smallRoom(double pitchDeg, double rollDeg, std::uint64_t seedOffset)
+{
+    SceneParams sp;
+    sp.pitchDeg = pitchDeg;
+    sp.rollDeg = rollDeg;
+    sp.width = 320;
+    sp.height = 240;
+    sp.seed = seedBase() + seedOffset;
+    return sp;
+}
+
 double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
     return std::acos(std::clamp(std::abs(a.normalized().dot(b.normalized())), 0.0, 1.0)) * 180.0 / M_PI;
@@ -309,13 +321,7 @@ private Q_SLOTS:
 
     void userAxisAndCameraAxisAreKept()
     {
-        SceneParams sp;
-        sp.pitchDeg = 20;
-        sp.rollDeg = 5;
-        sp.width = 320;
-        sp.height = 240;
-        sp.seed = seedBase() + 900;
-        const SceneFrame s = renderScene(sp);
+        const SceneFrame s = renderScene(smallRoom(20, 5, 900));
         GroundTruthParams p = issueParams();
         p.axisSource = AxisSource::User;
         p.axis = axisFromPitchRoll(20, 5);
@@ -335,12 +341,8 @@ private Q_SLOTS:
     {
         // A user axis that admits the ceiling: the camera looks up at it; the plane found is
         // above the camera and the frame fails instead of rectifying the ceiling.
-        SceneParams sp;
-        sp.pitchDeg = -40;
-        sp.width = 320;
-        sp.height = 240;
+        SceneParams sp = smallRoom(-40, 0, 901);
         sp.boxes = 0;
-        sp.seed = seedBase() + 901;
         const SceneFrame s = renderScene(sp);
         GroundTruthParams p = issueParams();
         p.axisSource = AxisSource::User;
@@ -353,13 +355,7 @@ private Q_SLOTS:
 
     void recordingAxisReportsDisagreement()
     {
-        SceneParams sp;
-        sp.pitchDeg = 25;
-        sp.rollDeg = -8;
-        sp.width = 320;
-        sp.height = 240;
-        sp.seed = seedBase() + 902;
-        const SceneFrame s = renderScene(sp);
+        const SceneFrame s = renderScene(smallRoom(25, -8, 902));
         GroundTruthParams p = issueParams();
         p.axisSource = AxisSource::Recording;
         p.axis = axisFromPitchRoll(25.5, -8.3); // a consensus close to this frame's own
@@ -379,11 +375,7 @@ private Q_SLOTS:
         // one frame of a bumped rig (pitch 33) and one wall-only frame.
         QTemporaryDir dir;
         const std::string path = dir.filePath("rig.bin").toStdString();
-        SceneParams sp;
-        sp.width = 320;
-        sp.height = 240;
-        sp.pitchDeg = 28;
-        sp.rollDeg = -7;
+        const SceneParams sp = smallRoom(28, -7, 0); // seeds set per frame below
         CameraModel cam;
         {
             AdiBinWriter w(path);
