@@ -201,20 +201,18 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
         model->item(axisSource_->count() - 1)->setEnabled(false);
     axisSource_->setToolTip(tr("Where the floor's normal comes from: estimated in each frame, the "
                                "camera's pitch and roll as you set them, or the camera's \u2212Y"));
-    pitch_ = new QDoubleSpinBox(fitBox);
-    pitch_->setRange(-85, 85);
-    pitch_->setDecimals(1);
-    pitch_->setSingleStep(1);
-    pitch_->setSuffix(deg);
-    pitch_->setKeyboardTracking(false);
-    pitch_->setToolTip(tr("Camera pitch, down positive: editing it sets the floor axis yourself"));
-    roll_ = new QDoubleSpinBox(fitBox);
-    roll_->setRange(-85, 85);
-    roll_->setDecimals(1);
-    roll_->setSingleStep(1);
-    roll_->setSuffix(deg);
-    roll_->setKeyboardTracking(false);
-    roll_->setToolTip(tr("Camera roll, right side up positive: editing it sets the floor axis yourself"));
+    auto angleSpin = [&](const QString& tip) {
+        auto* s = new QDoubleSpinBox(fitBox);
+        s->setRange(-85, 85);
+        s->setDecimals(1);
+        s->setSingleStep(1);
+        s->setSuffix(deg);
+        s->setKeyboardTracking(false);
+        s->setToolTip(tip);
+        return s;
+    };
+    pitch_ = angleSpin(tr("Camera pitch, down positive: editing it sets the floor axis yourself"));
+    roll_ = angleSpin(tr("Camera roll, right side up positive: editing it sets the floor axis yourself"));
     iterations_ = new SliderSpin(1, 100000, 100, 0, QString(), true, fitBox);
     iterations_->setToolTip(tr("RANSAC hypotheses per stage at most (it stops earlier once the "
                                "success probability is reached)"));

@@ -9,6 +9,22 @@
 
 namespace tofmpi {
 
+/// Camera -> room rotation (room: x right, y forward, z up; camera: OpenCV's x right, y down,
+/// z forward) of a camera yawed by yawDeg, pitched down by pitchDeg, then rolled about its
+/// optical axis by rollDeg (right side up positive). Its floor normal is axisFromPitchRoll().
+inline Eigen::Matrix3d cameraToRoom(double pitchDeg, double yawDeg, double rollDeg = 0)
+{
+    const double th = pitchDeg * M_PI / 180, ps = yawDeg * M_PI / 180, ph = rollDeg * M_PI / 180;
+    const Eigen::Vector3d fwd(std::sin(ps) * std::cos(th), std::cos(ps) * std::cos(th), -std::sin(th));
+    const Eigen::Vector3d right0(std::cos(ps), -std::sin(ps), 0.0);
+    const Eigen::Vector3d down0 = fwd.cross(right0);
+    Eigen::Matrix3d R;
+    R.col(0) = std::cos(ph) * right0 - std::sin(ph) * down0;
+    R.col(1) = std::sin(ph) * right0 + std::cos(ph) * down0;
+    R.col(2) = fwd;
+    return R;
+}
+
 /// Ray-box slab test of the axis-aligned box [lo, hi]: the entry distance (> 0) along `d` from
 /// `o` and the axis of the face hit, or -1 when the ray misses (or starts inside).
 inline double rayBoxEntry(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& o,

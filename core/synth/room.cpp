@@ -86,14 +86,7 @@ SynthFrame renderSynthFrame(const SynthParams& p, int index)
     out.pitchDeg = p.pitchDeg + p.pitchSweepDeg * (t - 0.5);
     out.yawDeg = p.yawSweepDeg * (t - 0.5);
     out.positionM = Eigen::Vector3d(0.0, p.walkM * t, p.cameraHeightM);
-    const double th = out.pitchDeg * M_PI / 180, ps = out.yawDeg * M_PI / 180;
-    const Eigen::Vector3d fwd(std::sin(ps) * std::cos(th), std::cos(ps) * std::cos(th), -std::sin(th));
-    const Eigen::Vector3d right(std::cos(ps), -std::sin(ps), 0.0);
-    const Eigen::Vector3d down = fwd.cross(right);
-    Eigen::Matrix3d R; // camera -> room
-    R.col(0) = right;
-    R.col(1) = down;
-    R.col(2) = fwd;
+    const Eigen::Matrix3d R = cameraToRoom(out.pitchDeg, out.yawDeg);
     out.floor.normal = R.transpose() * Eigen::Vector3d(0, 0, 1);
     out.floor.d = out.positionM.z();
 

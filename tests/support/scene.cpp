@@ -65,16 +65,7 @@ SceneFrame renderScene(const SceneParams& p)
     }
 
     // Camera -> room rotation: pitch down, then roll about the optical axis (right side up).
-    const double th = pitch * kDeg, ps = p.yawDeg * kDeg, ph = p.rollDeg * kDeg;
-    const Eigen::Vector3d fwd(std::sin(ps) * std::cos(th), std::cos(ps) * std::cos(th), -std::sin(th));
-    const Eigen::Vector3d right0(std::cos(ps), -std::sin(ps), 0.0);
-    const Eigen::Vector3d down0 = fwd.cross(right0);
-    const Eigen::Vector3d right = std::cos(ph) * right0 - std::sin(ph) * down0;
-    const Eigen::Vector3d down = std::sin(ph) * right0 + std::cos(ph) * down0;
-    Eigen::Matrix3d R;
-    R.col(0) = right;
-    R.col(1) = down;
-    R.col(2) = fwd;
+    const Eigen::Matrix3d R = cameraToRoom(pitch, p.yawDeg, p.rollDeg);
     const Eigen::Vector3d C(0, 0, height);
     f.floorNormal = R.transpose() * Eigen::Vector3d(0, 0, 1);
     f.floorD = height;
