@@ -1,6 +1,7 @@
 #include "batch/batch_run.h"
 
 #include "common/error.h"
+#include "common/files.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -124,17 +125,19 @@ RunJournal::RunJournal(const std::string& path, const QJsonObject& identity, boo
         }
         earlier_.erase(-1);
     }
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fresh) {
+        // The head goes in atomically: a run killed now leaves no journal or one with its
+        // identity, never an empty one that a resume with other options would take as new.
+        QJsonObject head;
+        head["identity"] = identity;
+        writeFileAtomically(path, QByteArray::fromStdString(compact(head) + "\n"));
+    }
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     if (fd_ < 0)
         throwOutputError(path, std::string("cannot write the journal: ") + std::strerror(errno));
     try {
-        if (::ftruncate(fd_, fresh ? 0 : keep) != 0)
+        if (!fresh && ::ftruncate(fd_, keep) != 0)
             throwOutputError(path, std::string("cannot truncate the journal: ") + std::strerror(errno));
-        if (fresh) {
-            QJsonObject head;
-            head["identity"] = identity;
-            writeAll(fd_, compact(head) + "\n", path_);
-        }
     } catch (...) {
         ::close(fd_); // the destructor does not run for a constructor that throws
         fd_ = -1;
