@@ -7,6 +7,8 @@ add_library(tofmpi_widgets STATIC
   color_maps.cpp
   depth_view.h
   depth_view.cpp
+  axis_arrow.h
+  axis_arrow.cpp
   cloud_view.h
   cloud_view.cpp
   camera_dialog.h

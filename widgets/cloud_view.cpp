@@ -1,5 +1,7 @@
 #include "cloud_view.h"
 
+#include "axis_arrow.h"
+
 #include <QElapsedTimer>
 #include <QMouseEvent>
 
@@ -193,6 +195,8 @@ CloudView::CloudView(QWidget* parent) : VtkViewWidget(parent)
         planeValid_.push_back(false);
     }
 
+    axisArrow_ = std::make_unique<AxisArrowProp>(renderer());
+
     markerData_ = vtkSmartPointer<vtkPolyData>::New();
     auto markerPoints = vtkSmartPointer<vtkPoints>::New();
     markerPoints->SetNumberOfPoints(1);
@@ -247,6 +251,11 @@ std::size_t CloudView::groundTruthPointCount() const
 }
 
 bool CloudView::hasGroundTruth() const { return !gtCloud_.points.empty(); }
+
+AxisArrow CloudView::visibleFloorAxis() const
+{
+    return axisArrow_->visible() ? axisArrow_->arrow() : AxisArrow{};
+}
 
 int CloudView::visiblePlaneCount() const
 {
@@ -361,6 +370,7 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
         planeActors_[i]->VisibilityOff();
         planeValid_[i] = false;
     }
+    axisArrow_->set({});
     updateVisibility();
     updateMarker();
 
@@ -373,7 +383,7 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
 }
 
 void CloudView::setGroundTruth(const tofmpi::PointCloud& cloud, const cv::Mat& labels,
-                               const std::vector<PlanePatch>& planes)
+                               const std::vector<PlanePatch>& planes, const AxisArrow& axis)
 {
     QElapsedTimer timer;
     timer.start();
@@ -396,6 +406,7 @@ void CloudView::setGroundTruth(const tofmpi::PointCloud& cloud, const cv::Mat& l
         planeActors_[i]->GetProperty()->SetColor(p.color.redF(), p.color.greenF(), p.color.blueF());
         planeActors_[i]->GetProperty()->SetEdgeColor(p.color.redF(), p.color.greenF(), p.color.blueF());
     }
+    axisArrow_->set(axis);
     updateVisibility();
     updateMarker();
     lastUpdateMs_ = timer.nsecsElapsed() * 1e-6;
@@ -419,6 +430,7 @@ void CloudView::clearGroundTruth()
         planeActors_[i]->VisibilityOff();
         planeValid_[i] = false;
     }
+    axisArrow_->set({});
     if (colorBy_ == ColorBy::Class)
         colorLayer(*raw_, false);
     updateVisibility();
@@ -476,6 +488,7 @@ void CloudView::setPlanesVisible(bool visible)
         return;
     for (std::size_t i = 0; i < planeActors_.size(); ++i)
         planeActors_[i]->SetVisibility(planeValid_[i] && visible && show_ != Show::Raw);
+    axisArrow_->setVisible(visible && show_ != Show::Raw);
     update();
 }
 
@@ -486,6 +499,7 @@ void CloudView::updateVisibility()
     gt_->actor->SetVisibility(gt && show_ != Show::Raw);
     for (std::size_t i = 0; i < planeActors_.size(); ++i)
         planeActors_[i]->SetVisibility(gt && planeValid_[i] && planesVisible_ && show_ != Show::Raw);
+    axisArrow_->setVisible(gt && planesVisible_ && show_ != Show::Raw);
 }
 
 void CloudView::setMarker(const QPoint& pixel)

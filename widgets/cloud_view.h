@@ -3,7 +3,8 @@
 /// The 3D view of a frame: the raw organized cloud (metres, NaN invalid) and, once computed,
 /// its ground-truth cloud, shown alone or together (the ground-truth floor over the raw cloud),
 /// coloured by depth (the depth view's colour map) or by inlier class, with the fitted loose
-/// and tight planes drawn as translucent patches over the floor. The pixel hovered in 2D can
+/// and tight planes drawn as translucent patches over the floor and the floor's up axis as an
+/// arrow standing on it. The pixel hovered in 2D can
 /// be marked; a click on a point emits its pixel (linked selection). The camera looks from the
 /// sensor along +Z with -Y up, is set for the first cloud (and on resetCamera()) only, and so
 /// is kept while stepping frames. Point, colour and cell arrays are updated in place. When the view shows two or more
@@ -58,6 +59,20 @@ struct PlanePatch {
 PlanePatch planePatch(const tofmpi::Plane& plane, const tofmpi::PointCloud& cloud,
                       const cv::Mat& mask, const QColor& color);
 
+/// The floor's up axis drawn as an arrow from `base` to `tip` (metres, camera frame).
+struct AxisArrow {
+    Eigen::Vector3f base{0, 0, 0}, tip{0, 0, 0};
+    bool valid = false;
+};
+/// The arrow of `upAxis` standing on the floor point of `cloud` (where `floorMask` is set)
+/// nearest the centre of the `floor` patch, so that no object in front hides its foot, a third
+/// of the patch's shorter side long (0.1-1 m); invalid when the patch is invalid, the axis is
+/// zero or no floor point is valid.
+AxisArrow floorAxisArrow(const PlanePatch& floor, const Eigen::Vector3d& upAxis, const tofmpi::PointCloud& cloud,
+                         const cv::Mat& floorMask);
+
+class AxisArrowProp;
+
 class CloudView : public VtkViewWidget {
     Q_OBJECT
 public:
@@ -76,8 +91,9 @@ public:
     /// The ground-truth cloud of the same frame with its per-pixel PointClass labels
     /// (CV_8UC1, the cloud's size) and the plane patches to draw. Renders again only when
     /// the ground truth is visible (groundTruthVisible()).
+    /// `axis`, when valid, is the floor's up axis the engine used, drawn with the planes.
     void setGroundTruth(const tofmpi::PointCloud& cloud, const cv::Mat& labels,
-                        const std::vector<PlanePatch>& planes);
+                        const std::vector<PlanePatch>& planes, const AxisArrow& axis = {});
     void clearGroundTruth();
     /// Removes everything.
     void clear();
@@ -114,6 +130,8 @@ public:
     std::size_t groundTruthPointCount() const;
     /// Plane patches currently in the scene and visible.
     int visiblePlaneCount() const;
+    /// The floor axis arrow of the ground truth when it is drawn (else an invalid one).
+    AxisArrow visibleFloorAxis() const;
     /// Colour range of the last cloud, mm.
     DepthRange colorRange() const { return colorRange_; }
     /// Milliseconds the last setCloud() / setGroundTruth() took (array updates, not rendering).
@@ -171,6 +189,7 @@ private:
     std::vector<vtkSmartPointer<vtkPlaneSource>> planeSources_;
     std::vector<vtkSmartPointer<vtkActor>> planeActors_;
     std::vector<bool> planeValid_;
+    std::unique_ptr<AxisArrowProp> axisArrow_;
     vtkSmartPointer<vtkPolyData> markerData_;
     vtkSmartPointer<vtkActor> markerActor_;
     vtkSmartPointer<vtkRenderer> axesRenderer_;

@@ -30,6 +30,7 @@ struct GtDisplay {
     tofmpi::PointCloud cloud;
     cv::Mat labels;
     std::vector<PlanePatch> planes;
+    AxisArrow axis; ///< the floor's up axis, on the floor patch
 };
 /// The display of `result` for a frame seen with `camera`.
 GtDisplay makeGtDisplay(const tofmpi::GroundTruthResult& result, const tofmpi::CameraModel& camera);

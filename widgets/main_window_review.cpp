@@ -160,7 +160,7 @@ void MainWindow::showResult(std::shared_ptr<const tofmpi::GroundTruthResult> res
     depthPanel_->setResult(r);
     try {
         if (display)
-            cloudView()->setGroundTruth(display->cloud, display->labels, display->planes);
+            cloudView()->setGroundTruth(display->cloud, display->labels, display->planes, display->axis);
         else
             cloudView()->clearGroundTruth();
     } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 // the axis (stored with the frame, undoable); a frame without a floor shows the reason instead of
 // a result. Under Xvfb; a screenshot of the parameter panel is saved.
 
+#include "cloud_view.h"
 #include "gt_worker.h"
 #include "main_window.h"
 #include "parameter_panel.h"
@@ -69,6 +70,19 @@ private Q_SLOTS:
         QVERIFY2(std::abs(w.result()->axis.pitchDeg - 35) < 1, "the estimated pitch is off");
         QVERIFY2(std::abs(panel->pitchSpin()->value() - 35) < 1, "the panel does not show the estimate");
         QVERIFY2(panel->resultText().contains("auto-frame"), qPrintable(panel->resultText()));
+        // The 3D view draws the axis used: an arrow standing on the floor, along the floor's normal.
+        w.cloudView()->setShowMode(tofmpi::gui::CloudView::Show::Both);
+        const tofmpi::gui::AxisArrow arrow = w.cloudView()->visibleFloorAxis();
+        QVERIFY2(arrow.valid, "no floor axis in the 3D view");
+        const Eigen::Vector3d along = (arrow.tip - arrow.base).cast<double>().normalized();
+        QVERIFY2(along.dot(w.result()->axis.vector.normalized()) > std::cos(0.5 * M_PI / 180), "the arrow is not the axis");
+        const tofmpi::Plane& floor = w.result()->tight.plane;
+        QVERIFY2(std::abs(floor.distance(arrow.base.cast<double>())) < 0.02, "the arrow does not stand on the floor");
+        QVERIFY2(floor.distance(arrow.tip.cast<double>()) > 0.09, "the arrow does not point up from the floor");
+        w.cloudView()->setPlanesVisible(false);
+        QVERIFY(!w.cloudView()->visibleFloorAxis().valid);
+        w.cloudView()->setPlanesVisible(true);
+        QVERIFY(w.cloudView()->visibleFloorAxis().valid);
         tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), QStringLiteral("floor-axis-auto.png"));
 
         // Editing the pitch overrides the axis: stored with the frame, undoable.
