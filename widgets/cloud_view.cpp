@@ -271,24 +271,26 @@ void CloudView::fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool fl
     // its input into the vertex buffer, drawn or not.
     const bool useLabels = floorOnly && !labels_.empty() &&
                            labels_.total() == cloud.points.size();
-    const int width = std::max(1, cloud.width);
-    const int lod = std::max(1, lod_);
-    auto drawn = [&](std::size_t i) {
-        if (lod > 1 && ((int(i % std::size_t(width)) % lod) || (int(i / std::size_t(width)) % lod)))
-            return false;
-        if (!tofmpi::PointCloud::isValid(cloud.points[i]))
-            return false;
-        return !floorOnly || (useLabels && labels_.data[i] >= kClassFloor);
+    const std::size_t total = cloud.points.size();
+    const std::size_t width = std::size_t(std::max(1, cloud.width));
+    const std::size_t rows = (total + width - 1) / width;
+    const std::size_t lod = std::size_t(std::max(1, lod_));
+    // Rows and columns stepped by the level of detail (no division per point).
+    auto forEachDrawn = [&](auto&& visit) {
+        for (std::size_t v = 0; v < rows; v += lod) {
+            const std::size_t rowStart = v * width, rowEnd = std::min(total, rowStart + width);
+            for (std::size_t i = rowStart; i < rowEnd; i += lod)
+                if (tofmpi::PointCloud::isValid(cloud.points[i]) &&
+                    (!floorOnly || (useLabels && labels_.data[i] >= kClassFloor)))
+                    visit(i);
+        }
     };
     std::size_t n = 0;
-    for (std::size_t i = 0; i < cloud.points.size(); ++i)
-        n += drawn(i) ? 1 : 0;
+    forEachDrawn([&](std::size_t) { ++n; });
     layer.resize(n);
     float* xyz = n ? layer.xyz->GetPointer(0) : nullptr;
     std::size_t k = 0;
-    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-        if (!drawn(i))
-            continue;
+    forEachDrawn([&](std::size_t i) {
         const auto& p = cloud.points[i];
         xyz[3 * k] = p.x();
         xyz[3 * k + 1] = p.y();
@@ -296,7 +298,7 @@ void CloudView::fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool fl
         layer.depthMm[k] = tofmpi::pointDepthMm(p, depthKind_);
         layer.pixelOf[k] = std::int32_t(i);
         ++k;
-    }
+    });
     layer.buildCells();
 }
 

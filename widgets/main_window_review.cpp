@@ -37,6 +37,9 @@ QByteArray paramsKey(const tofmpi::GroundTruthParams& p)
     return QJsonDocument(tofmpi::paramsToJson(p)).toJson(QJsonDocument::Compact);
 }
 
+/// How long a step's ground truth waits at most for the views to draw the raw frame.
+constexpr int kStepWaitMs = 250;
+
 double msSince(std::chrono::steady_clock::time_point t)
 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -83,6 +86,14 @@ void MainWindow::showFrame(int index)
         paramPanel_->setParams(params, reviewed && project_->frame(index).params.has_value());
         requestPreview(params);
         stepDrawn_ = true;
+        // Should no view draw (all hidden), what waits for the drawing runs anyway.
+        QTimer::singleShot(kStepWaitMs, this, [this] {
+            if (afterStep_) {
+                auto apply = std::move(afterStep_);
+                afterStep_ = nullptr;
+                apply();
+            }
+        });
     } catch (const std::exception& e) {
         const QString message = QString::fromStdString(e.what());
         frame_.reset();
@@ -126,6 +137,16 @@ void MainWindow::requestPreview(const tofmpi::GroundTruthParams& params)
                 QTimer::singleShot(0, this, apply);
             return;
         }
+    if (stepStart_ && !stepDrawn_) {
+        // A step draws the raw frame first, then computes: the engine and the renderer do not
+        // share the cores while the curator waits for the new frame.
+        const int frame = current_;
+        afterStep_ = [this, frame, key] {
+            if (frame == current_ && frame_ && key == paramsKey(previewParams_))
+                worker_->request(current_, frame_, previewParams_);
+        };
+        return;
+    }
     worker_->request(current_, frame_, params);
 }
 

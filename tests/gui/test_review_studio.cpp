@@ -105,6 +105,7 @@ public:
 private Q_SLOTS:
     void initTestCase();
     void tuneDecideUndoReopen();
+    void latencies_data();
     void latencies();
     void changedRecordingIsReported();
     void corruptProjectIsLeftUntouched();
@@ -115,7 +116,7 @@ private Q_SLOTS:
     void correctionModelInTheStudio();
 
 private:
-    QString makeRecording(const QString& name, int frames, int seed);
+    QString makeRecording(const QString& name, int frames, int seed, int width = 640, int height = 480);
     QTemporaryDir tmp_;
 };
 
@@ -128,10 +129,12 @@ void TestReviewStudio::initTestCase()
     QSettings().clear(); // the studio's remembered view choices and recent files (test mode)
 }
 
-QString TestReviewStudio::makeRecording(const QString& name, int frames, int seed)
+QString TestReviewStudio::makeRecording(const QString& name, int frames, int seed, int width, int height)
 {
     tofmpi::SynthParams params;
     params.frames = frames;
+    params.width = width;
+    params.height = height;
     params.seed = std::uint64_t(seed);
     params.mpiAmplitudeMm = 50;
     const QString path = tmp_.filePath(name);
@@ -298,9 +301,29 @@ void TestReviewStudio::tuneDecideUndoReopen()
     QVERIFY(again.noticeText().isEmpty());
 }
 
+void TestReviewStudio::latencies_data()
+{
+    QTest::addColumn<int>("width");
+    QTest::addColumn<int>("height");
+    QTest::addColumn<int>("edits");
+    QTest::addColumn<int>("steps");
+    QTest::newRow("640x480") << 640 << 480 << 10 << 6;
+    // The megapixel mode of the ADSD3100 / ADTF3175 (fewer repetitions: each costs more).
+    QTest::newRow("1024x1024") << 1024 << 1024 << 6 << 4;
+}
+
 void TestReviewStudio::latencies()
 {
-    const QString rec = makeRecording(QStringLiteral("latency.bin"), 6, 5);
+    QFETCH(int, width);
+    QFETCH(int, height);
+    QFETCH(int, edits);
+    QFETCH(int, steps);
+#ifdef TOFMPI_SANITIZED
+    if (width * height > 640 * 480)
+        QSKIP("the megapixel latencies are measured in the optimized build only");
+#endif
+    const QString rec =
+        makeRecording(QStringLiteral("latency-%1x%2.bin").arg(width).arg(height), 3, 5, width, height);
     MainWindow w;
     QSignalSpy shown(&w, &MainWindow::groundTruthShown);
     QSignalSpy stepped(&w, &MainWindow::stepShown);
@@ -320,7 +343,8 @@ void TestReviewStudio::latencies()
     // then frame steps (the raw depth and cloud of the new frame in both views); measured with
     // the 3D view's adaptive detail (the studio's default) and, as the baseline in the same run,
     // with every point drawn.
-    const double values[] = {12, 14, 11, 15, 10, 13, 9, 16, 12, 14};
+    const std::vector<double> all = {12, 14, 11, 15, 10, 13, 9, 16, 12, 14};
+    const std::vector<double> values(all.begin(), all.begin() + std::min<std::ptrdiff_t>(edits, all.size()));
     struct Timings {
         std::vector<double> edit, step;
     };
@@ -333,7 +357,7 @@ void TestReviewStudio::latencies()
                 return t;
             t.edit.push_back(w.lastPreviewLatencyMs());
         }
-        for (int i = 0; i < 6; ++i) {
+        for (int i = 0; i < steps; ++i) {
             const int before = stepped.count();
             QTest::keyClick(&w, i % 2 ? Qt::Key_Left : Qt::Key_Right);
             if (!QTest::qWaitFor([&] { return stepped.count() > before; }, 10000) || !waitSettled(w))
@@ -346,10 +370,10 @@ void TestReviewStudio::latencies()
     const int fullLod = w.cloudView()->levelOfDetail();
     const Timings adaptive = measure(true);
     const int adaptiveLod = w.cloudView()->levelOfDetail();
-    QCOMPARE(int(full.edit.size()), 10);
-    QCOMPARE(int(adaptive.edit.size()), 10);
-    QCOMPARE(int(full.step.size()), 6);
-    QCOMPARE(int(adaptive.step.size()), 6);
+    QCOMPARE(int(full.edit.size()), int(values.size()));
+    QCOMPARE(int(adaptive.edit.size()), int(values.size()));
+    QCOMPARE(int(full.step.size()), steps);
+    QCOMPARE(int(adaptive.step.size()), steps);
     QCOMPARE(fullLod, 1);
 
     // A drag: many values in a row, coalesced by the worker; the last one wins.
@@ -366,9 +390,9 @@ void TestReviewStudio::latencies()
     const double dragEnd = w.lastPreviewLatencyMs();
 
     auto maxOf = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); };
-    qInfo("edit to view (640x480, ground truth in 2D and 3D): adaptive detail (3D level %d) median %.1f ms, "
+    qInfo("edit to view (%s, ground truth in 2D and 3D): adaptive detail (3D level %d) median %.1f ms, "
           "max %.1f ms; baseline every point drawn median %.1f ms, max %.1f ms; ratio %.2f",
-          adaptiveLod, median(adaptive.edit), maxOf(adaptive.edit), median(full.edit), maxOf(full.edit),
+          QTest::currentDataTag(), adaptiveLod, median(adaptive.edit), maxOf(adaptive.edit), median(full.edit), maxOf(full.edit),
           median(adaptive.edit) / median(full.edit));
     qInfo("frame step to view: adaptive median %.1f ms, max %.1f ms; baseline every point median %.1f ms, "
           "max %.1f ms; ratio %.2f",
