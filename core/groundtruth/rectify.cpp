@@ -70,32 +70,50 @@ void rectify(const Frame& frame, const RayTable& rays, const PointSet& pts,
         if (rawF.type() != CV_32FC1)
             frame.depth.convertTo(rawF, CV_32F);
         const float* rf = rawF.ptr<float>(0);
-        for (std::uint32_t k : floorPoints) {
-            const std::uint32_t i = pts.pixel[k];
-            if (!m[i])
-                continue;
-            ++floorPx;
-            const double e0 = nx * pts.x[k] + ny * pts.y[k] + nz * pts.z[k] + d;
-            before += e0 * e0;
-            const double den = nx * X[i] + ny * Y[i] + nz;
-            if (!(den < -1e-12))
-                continue; // the ray does not meet the plane in front of the camera
-            const double mm = -d * 1e3 / (den * S[i]);
-            if (!(mm > 0.5 && mm < 65535.5))
-                continue;
-            const std::uint16_t v = std::uint16_t(mm + 0.5);
-            const std::uint16_t old = g[i];
-            g[i] = v;
-            ++filled;
-            // The rounded point lies on the same ray: its distance to the plane is linear in z.
-            const double e1 = (double(v) - mm) * 1e-3 * S[i] * den;
-            after += e1 * e1;
-            if (v != old) {
-                ch[i] = 255;
-                ++changed;
-                corr[i] = float(v) - rf[i];
+        // In blocks: the arithmetic of a block on contiguous arrays (vectorized), then the
+        // writes; four partial sums each, so that no addition waits for the one before.
+        constexpr std::size_t kBlock = 256;
+        double e0s[kBlock], dens[kBlock], mms[kBlock];
+        std::uint32_t pix[kBlock];
+        double sb[4] = {0, 0, 0, 0}, sa[4] = {0, 0, 0, 0};
+        const std::uint32_t* P = pts.pixel.data();
+        const float *PX = pts.x.data(), *PY = pts.y.data(), *PZ = pts.z.data();
+        for (std::size_t k0 = 0; k0 < floorPoints.size(); k0 += kBlock) {
+            std::size_t nb = 0;
+            for (std::size_t j = k0; j < std::min(floorPoints.size(), k0 + kBlock); ++j) {
+                const std::uint32_t k = floorPoints[j];
+                const std::uint32_t i = P[k];
+                pix[nb] = i;
+                e0s[nb] = nx * PX[k] + ny * PY[k] + nz * PZ[k] + d;
+                dens[nb] = nx * X[i] + ny * Y[i] + nz;
+                mms[nb] = double(S[i]);
+                nb += m[i] ? 1 : 0; // a pixel the connectivity filter dropped is overwritten
+            }
+            for (std::size_t j = 0; j < nb; ++j)
+                mms[j] = -d * 1e3 / (dens[j] * mms[j]);
+            floorPx += nb;
+            for (std::size_t j = 0; j < nb; ++j) {
+                sb[j & 3] += e0s[j] * e0s[j];
+                const double den = dens[j], mm = mms[j];
+                if (!(den < -1e-12) || !(mm > 0.5 && mm < 65535.5))
+                    continue; // the ray does not meet the plane in front of the camera
+                const std::uint32_t i = pix[j];
+                const std::uint16_t v = std::uint16_t(mm + 0.5);
+                const bool differs = v != g[i];
+                g[i] = v;
+                ++filled;
+                // The rounded point lies on the same ray: its distance to the plane is linear in z.
+                const double e1 = (double(v) - mm) * 1e-3 * S[i] * den;
+                sa[j & 3] += e1 * e1;
+                // Branch-free (about half the floor changes, in no pattern): unchanged pixels
+                // get the zeros they already hold.
+                ch[i] = differs ? 255 : 0;
+                changed += differs ? 1 : 0;
+                corr[i] = differs ? float(v) - rf[i] : 0.f;
             }
         }
+        before = (sb[0] + sb[1]) + (sb[2] + sb[3]);
+        after = (sa[0] + sa[1]) + (sa[2] + sa[3]);
     } else {
         r.depth = cv::Mat::zeros(raw.size(), CV_16UC1);
         projectOrthogonalTruncating(frame, pts, floor, r.floorMask, r.depth);
