@@ -562,6 +562,26 @@
 <context>
     <name>tofmpi::gui::MainWindow</name>
     <message>
+        <source>; kept in the review project</source>
+        <translation>; im Review-Projekt gespeichert</translation>
+    </message>
+    <message>
+        <source>Estimating the recording&apos;s floor axis from up to 24 of its frames…</source>
+        <translation>Die Bodenachse der Aufnahme wird aus bis zu 24 ihrer Bilder geschätzt…</translation>
+    </message>
+    <message>
+        <source>The recording&apos;s floor axis was not estimated: %1</source>
+        <translation>Die Bodenachse der Aufnahme wurde nicht geschätzt: %1</translation>
+    </message>
+    <message>
+        <source>The recording&apos;s floor axis was not saved: %1</source>
+        <translation>Die Bodenachse der Aufnahme wurde nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>The recording&apos;s floor axis: pitch %1°, roll %2° from %3 of %4 sampled frames, %5 disagreeing by more than %6°%7</source>
+        <translation>Bodenachse der Aufnahme: Neigung %1°, Rollwinkel %2° aus %3 von %4 Stichprobenbildern, %5 weichen um mehr als %6° ab%7</translation>
+    </message>
+    <message>
         <source>tofmpi studio</source>
         <translation>tofmpi studio</translation>
     </message>
@@ -1116,8 +1136,8 @@ Prüfprojekt: %1</translation>
         <translation>Die der Aufnahme</translation>
     </message>
     <message>
-        <source>Where the floor&apos;s normal comes from: estimated in each frame, the camera&apos;s pitch and roll as you set them, or the camera&apos;s −Y</source>
-        <translation>Woher die Bodennormale kommt: in jedem Bild geschätzt, aus Neigung und Rollwinkel der Kamera, wie Sie sie einstellen, oder die −Y-Achse der Kamera</translation>
+        <source>Where the floor&apos;s normal comes from: estimated in each frame, the camera&apos;s pitch and roll as you set them, the camera&apos;s −Y, or the recording&apos;s (one consensus of its frames, estimated once and kept in the review project)</source>
+        <translation>Woher die Bodennormale kommt: in jedem Bild geschätzt, aus Neigung und Rollwinkel der Kamera, wie Sie sie einstellen, die −Y-Achse der Kamera oder die der Aufnahme (ein Konsens ihrer Bilder, einmal geschätzt und im Review-Projekt gespeichert)</translation>
     </message>
     <message>
         <source>roll</source>

@@ -562,6 +562,26 @@
 <context>
     <name>tofmpi::gui::MainWindow</name>
     <message>
+        <source>; kept in the review project</source>
+        <translation>; păstrată în proiectul de revizuire</translation>
+    </message>
+    <message>
+        <source>Estimating the recording&apos;s floor axis from up to 24 of its frames…</source>
+        <translation>Se estimează axa podelei înregistrării din cel mult 24 de cadre ale ei…</translation>
+    </message>
+    <message>
+        <source>The recording&apos;s floor axis was not estimated: %1</source>
+        <translation>Axa podelei înregistrării nu a fost estimată: %1</translation>
+    </message>
+    <message>
+        <source>The recording&apos;s floor axis was not saved: %1</source>
+        <translation>Axa podelei înregistrării nu a fost salvată: %1</translation>
+    </message>
+    <message>
+        <source>The recording&apos;s floor axis: pitch %1°, roll %2° from %3 of %4 sampled frames, %5 disagreeing by more than %6°%7</source>
+        <translation>Axa podelei înregistrării: înclinare %1°, ruliu %2° din %3 din %4 cadre eșantionate, %5 diferă cu mai mult de %6°%7</translation>
+    </message>
+    <message>
         <source>tofmpi studio</source>
         <translation>tofmpi studio</translation>
     </message>
@@ -1116,8 +1136,8 @@ proiect de verificare: %1</translation>
         <translation>A înregistrării</translation>
     </message>
     <message>
-        <source>Where the floor&apos;s normal comes from: estimated in each frame, the camera&apos;s pitch and roll as you set them, or the camera&apos;s −Y</source>
-        <translation>De unde vine normala podelei: estimată în fiecare cadru, din înclinarea și ruliul camerei așa cum le setați, sau axa −Y a camerei</translation>
+        <source>Where the floor&apos;s normal comes from: estimated in each frame, the camera&apos;s pitch and roll as you set them, the camera&apos;s −Y, or the recording&apos;s (one consensus of its frames, estimated once and kept in the review project)</source>
+        <translation>De unde vine normala podelei: estimată în fiecare cadru, din înclinarea și ruliul camerei așa cum le setați, axa −Y a camerei sau cea a înregistrării (un consens al cadrelor ei, estimat o dată și păstrat în proiectul de revizuire)</translation>
     </message>
     <message>
         <source>roll</source>

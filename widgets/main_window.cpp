@@ -169,6 +169,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(paramPanel_, &ParameterPanel::applyToFollowingRequested, this, &MainWindow::applyToFollowing);
     connect(paramPanel_, &ParameterPanel::resetToDefaultsRequested, this, &MainWindow::resetToDefaults);
     connect(paramPanel_, &ParameterPanel::makeDefaultsRequested, this, &MainWindow::makeDefaults);
+    connect(paramPanel_, &ParameterPanel::recordingAxisRequested, this, &MainWindow::useRecordingAxis);
     connect(worker_, &GroundTruthWorker::finished, this, &MainWindow::onWorkerFinished);
     connect(worker_, &GroundTruthWorker::busyChanged, paramPanel_, &ParameterPanel::setBusy);
     connect(model_, &ModelRunner::finished, this, &MainWindow::onModelFinished);
@@ -342,6 +343,7 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
 void MainWindow::openProject(const QString& projectPath)
 {
     project_.reset();
+    paramPanel_->setRecordingAxis(std::nullopt);
     projectError_.clear();
     projectNote_.clear();
     try {
@@ -355,6 +357,8 @@ void MainWindow::openProject(const QString& projectPath)
             path.toStdString()));
         project->lockForWriting(); // one writer at a time (a second studio, tofmpi review --set)
         project_ = std::move(project);
+        if (project_->recordingAxis() && project_->recordingCheck().matches)
+            paramPanel_->setRecordingAxis(project_->recordingAxis()->axis);
     } catch (const std::exception& e) {
         // The file is left as it is; the recording is shown without review.
         projectError_ =
@@ -400,6 +404,7 @@ void MainWindow::closeRecording()
     saveProjectNow();
     undo_->clear();
     project_.reset();
+    paramPanel_->setRecordingAxis(std::nullopt);
     browser_->setProject(nullptr);
     recording_.reset();
     frame_.reset();

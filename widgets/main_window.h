@@ -159,6 +159,10 @@ public Q_SLOTS:
     void resetToDefaults();
     /// Makes the previewed parameters the project's defaults (undoable).
     void makeDefaults();
+    /// The recording's floor axis for "The recording's" axis source: the one cached in the
+    /// review project, or estimated now from up to 24 of its frames (and cached); the current
+    /// frame then uses it (an undoable edit). A recording without any floor says so instead.
+    void useRecordingAxis();
     void chooseRecording();
     void showRecordingInfo();
     void editCamera();

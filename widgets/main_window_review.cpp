@@ -13,9 +13,11 @@
 #include "view_panels.h"
 
 #include "common/error.h"
+#include "groundtruth/recording_axis.h"
 
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QInputDialog>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -541,6 +543,50 @@ void MainWindow::makeDefaults()
     const tofmpi::GroundTruthParams before = project_->defaults();
     if (applyDefaults(p))
         undo_->push(new DefaultsCommand(this, before, p, tr("Change the project's defaults")));
+}
+
+void MainWindow::useRecordingAxis()
+{
+    if (!recording_)
+        return;
+    if (!paramPanel_->recordingAxis()) {
+        tofmpi::RecordingAxis axis;
+        try {
+            QGuiApplication::setOverrideCursor(Qt::WaitCursor);
+            statusBar()->showMessage(tr("Estimating the recording's floor axis from up to 24 of its frames\u2026"));
+            statusBar()->repaint();
+            tofmpi::RecordingAxisParams rp;
+            rp.minSupport = std::size_t(std::max(3, paramPanel_->params().minInliers));
+            axis = tofmpi::estimateRecordingAxis(*recording_, rp);
+            QGuiApplication::restoreOverrideCursor();
+        } catch (const std::exception& e) {
+            QGuiApplication::restoreOverrideCursor();
+            statusBar()->clearMessage();
+            showNotice(tr("The recording's floor axis was not estimated: %1").arg(QString::fromStdString(e.what())));
+            return;
+        }
+        paramPanel_->setRecordingAxis(axis.axis);
+        QString cached;
+        if (project_) {
+            try {
+                project_->setRecordingAxis(axis);
+                cached = tr("; kept in the review project");
+            } catch (const std::exception& e) {
+                setStatusWarning(tr("The recording's floor axis was not saved: %1").arg(QString::fromStdString(e.what())));
+            }
+        }
+        statusBar()->showMessage(tr("The recording's floor axis: pitch %1\u00b0, roll %2\u00b0 from %3 of %4 sampled "
+                                    "frames, %5 disagreeing by more than %6\u00b0%7")
+                                     .arg(axis.pitchDeg, 0, 'f', 1)
+                                     .arg(axis.rollDeg, 0, 'f', 1)
+                                     .arg(axis.framesWithFloor.size())
+                                     .arg(axis.framesSampled)
+                                     .arg(axis.disagreeing.size())
+                                     .arg(tofmpi::kFrameAxisToleranceDeg, 0, 'f', 0)
+                                     .arg(cached),
+                                 10000);
+    }
+    paramPanel_->useRecordingAxis();
 }
 
 bool MainWindow::applyDefaults(const tofmpi::GroundTruthParams& params)

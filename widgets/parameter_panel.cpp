@@ -14,7 +14,6 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
-#include <QStandardItemModel>
 #include <QRandomGenerator>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -195,12 +194,10 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     axisSource_->addItem(tr("Camera pitch and roll"), int(tofmpi::AxisSource::User));
     axisSource_->addItem(tr("Camera \u2212Y (reference code)"), int(tofmpi::AxisSource::Camera));
     axisSource_->addItem(tr("The recording's"), int(tofmpi::AxisSource::Recording));
-    // Shown for parameters that hold a recording's axis (tofmpi batch-gt --axis recording); the
-    // studio does not estimate one itself yet, so it cannot be chosen here.
-    if (auto* model = qobject_cast<QStandardItemModel*>(axisSource_->model()))
-        model->item(axisSource_->count() - 1)->setEnabled(false);
     axisSource_->setToolTip(tr("Where the floor's normal comes from: estimated in each frame, the "
-                               "camera's pitch and roll as you set them, or the camera's \u2212Y"));
+                               "camera's pitch and roll as you set them, the camera's \u2212Y, or "
+                               "the recording's (one consensus of its frames, estimated once and "
+                               "kept in the review project)"));
     auto angleSpin = [&](const QString& tip) {
         auto* s = new QDoubleSpinBox(fitBox);
         s->setRange(-85, 85);
@@ -298,7 +295,17 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
             }
             changed(true);
         });
-    connect(axisSource_, qOverload<int>(&QComboBox::activated), this, [this] { changed(true); });
+    connect(axisSource_, qOverload<int>(&QComboBox::activated), this, [this] {
+        if (tofmpi::AxisSource(axisSource_->currentData().toInt()) == tofmpi::AxisSource::Recording &&
+            !recordingAxis_ && shown_.axisSource != tofmpi::AxisSource::Recording) {
+            // Not known yet: shown as it was until the window has estimated it.
+            const QSignalBlocker block(axisSource_);
+            axisSource_->setCurrentIndex(axisSource_->findData(int(shown_.axisSource)));
+            Q_EMIT recordingAxisRequested();
+            return;
+        }
+        changed(true);
+    });
     connect(iterations_, &SliderSpin::valueChanged, this, [this](double, bool finished) { changed(finished); });
     connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { changed(true); });
     connect(mode_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { changed(true); });
@@ -321,6 +328,22 @@ double ParameterPanel::pitchOfAxis(const Eigen::Vector3d& axis)
     double pitch = 0, roll = 0;
     tofmpi::pitchRollOfAxis(axis, pitch, roll);
     return pitch;
+}
+
+void ParameterPanel::setRecordingAxis(const std::optional<Eigen::Vector3d>& axis)
+{
+    recordingAxis_ = axis;
+}
+
+void ParameterPanel::useRecordingAxis()
+{
+    if (!recordingAxis_)
+        return;
+    {
+        const QSignalBlocker block(axisSource_);
+        axisSource_->setCurrentIndex(axisSource_->findData(int(tofmpi::AxisSource::Recording)));
+    }
+    changed(true);
 }
 
 void ParameterPanel::showAxis(double pitchDeg, double rollDeg)
@@ -387,6 +410,10 @@ tofmpi::GroundTruthParams ParameterPanel::params() const
         (shown_.axisSource != tofmpi::AxisSource::User || std::abs(shownPitch - pitch_->value()) > 0.049 ||
          std::abs(shownRoll - roll_->value()) > 0.049))
         p.axis = tofmpi::axisFromPitchRoll(pitch_->value(), roll_->value());
+    // The recording's axis as known now (a frame decided along an older estimate keeps its own).
+    if (p.axisSource == tofmpi::AxisSource::Recording && recordingAxis_ &&
+        shown_.axisSource != tofmpi::AxisSource::Recording)
+        p.axis = *recordingAxis_;
     p.maxIterations = int(std::lround(iterations_->value()));
     if (std::uint64_t(seed_->value()) != std::min<std::uint64_t>(shown_.seed, std::uint64_t(std::numeric_limits<int>::max())))
         p.seed = std::uint64_t(seed_->value());

@@ -38,6 +38,13 @@ public:
     void setParams(const tofmpi::GroundTruthParams& params, bool own);
     /// The parameters the controls show.
     tofmpi::GroundTruthParams params() const;
+    /// The recording's floor axis when known (estimated or cached in the project): what "The
+    /// recording's" axis source stands for. Unknown, choosing it asks for it
+    /// (recordingAxisRequested) and keeps the source shown until then.
+    void setRecordingAxis(const std::optional<Eigen::Vector3d>& axis);
+    const std::optional<Eigen::Vector3d>& recordingAxis() const { return recordingAxis_; }
+    /// Selects "The recording's" axis (known by now) as an edit of the frame.
+    void useRecordingAxis();
 
     /// Shows the numbers of a result (or its error when !summary.valid).
     void setResult(const tofmpi::ResultSummary& summary, double latencyMs);
@@ -72,6 +79,8 @@ Q_SIGNALS:
     void applyToFollowingRequested();
     void resetToDefaultsRequested();
     void makeDefaultsRequested();
+    /// "The recording's" axis was chosen while it is not known: estimate it.
+    void recordingAxisRequested();
 
 private:
     void changed(bool finished);
@@ -94,6 +103,7 @@ private:
     QProgressBar* busyBar_ = nullptr;
     QLabel* busyLabel_ = nullptr;
     tofmpi::GroundTruthParams shown_; ///< fields without a control are kept from here
+    std::optional<Eigen::Vector3d> recordingAxis_;
     bool updating_ = false;
     bool busy_ = false;
 };

@@ -106,7 +106,15 @@ void resolveRecordingAxis(GroundTruthParams& p, const Recording& rec)
     const std::string projectPath = reviewProjectPathFor(file);
     if (QFileInfo::exists(QString::fromStdString(projectPath))) {
         const ReviewProject project = ReviewProject::load(projectPath);
-        if (project.defaults().axisSource == AxisSource::Recording && project.recordingCheck().matches) {
+        const bool same = project.recordingCheck().matches;
+        if (same && project.recordingAxis()) {
+            p.axis = project.recordingAxis()->axis;
+            std::fprintf(stderr,
+                         "floor axis of the recording (cached in its review project %s): pitch %.1f deg, roll %.1f deg\n",
+                         projectPath.c_str(), project.recordingAxis()->pitchDeg, project.recordingAxis()->rollDeg);
+            return;
+        }
+        if (same && project.defaults().axisSource == AxisSource::Recording) {
             p.axis = project.defaults().axis;
             double pitch = 0, roll = 0;
             pitchRollOfAxis(p.axis, pitch, roll);

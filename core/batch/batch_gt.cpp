@@ -4,6 +4,7 @@
 #include "batch/manifest.h"
 #include "common/error.h"
 #include "common/files.h"
+#include "groundtruth/floor_axis.h"
 #include "groundtruth/groundtruth.h"
 #include "groundtruth/recording_axis.h"
 #include "io/cloud_files.h"
@@ -87,7 +88,13 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
             s.params.axis = ra.axis;
             rec["params"] = paramsToJson(s.params); // the projects are written with these
             rec["axis_frames_sampled"] = ra.framesSampled;
-            rec["axis_frames_with_floor"] = int(ra.framesWithFloor.size());
+            QJsonArray withFloor, disagreeing;
+            for (int f : ra.framesWithFloor)
+                withFloor.append(f);
+            for (int f : ra.disagreeing)
+                disagreeing.append(f);
+            rec["axis_frames_with_floor"] = withFloor;
+            rec["axis_disagreeing"] = disagreeing;
             rec["axis_spread_deg"] = ra.spreadDeg;
         }
         recs.append(rec);
@@ -248,6 +255,21 @@ QJsonObject writeBatchGtProjects(const QJsonObject& manifest, const std::string&
             throwInputError(projectPath, "is not in the output folder " + outDir);
         ReviewProject project = ReviewProject::openOrCreate(recording, frames, params, projectPath);
         project.lockForWriting();
+        if (r.contains("axis_frames_sampled")) {
+            // The recording's estimated axis, cached in its project for the studio and `gt`.
+            RecordingAxis ra;
+            ra.axis = params.axis.normalized();
+            pitchRollOfAxis(ra.axis, ra.pitchDeg, ra.rollDeg);
+            ra.framesSampled = r.value("axis_frames_sampled").toInt();
+            for (const auto& f : r.value("axis_frames_with_floor").toArray())
+                ra.framesWithFloor.push_back(f.toInt());
+            for (const auto& f : r.value("axis_disagreeing").toArray())
+                ra.disagreeing.push_back(f.toInt());
+            ra.spreadDeg = r.value("axis_spread_deg").toDouble();
+            const auto& cached = project.recordingAxis();
+            if (!cached || !cached->axis.isApprox(ra.axis, 1e-12) || cached->framesWithFloor != ra.framesWithFloor)
+                project.setRecordingAxis(ra);
+        }
         std::vector<ReviewProject::Decision> decisions;
         std::vector<int> ownParams;
         for (int f = 0; f < frames && f < project.frameCount(); ++f) {

@@ -18,7 +18,9 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <pwd.h>
 #include <unistd.h>
 
@@ -504,6 +506,25 @@ void ReviewProject::setDefaults(const GroundTruthParams& params)
                 e.frames.push_back(f.index);
             }
         defaults_ = params;
+        append(std::move(e));
+    });
+}
+
+void ReviewProject::setRecordingAxis(const RecordingAxis& axis)
+{
+    const Eigen::Vector3d& v = axis.axis;
+    if (!v.allFinite() || std::abs(v.norm() - 1.0) > 1e-6)
+        throwUsageError("the recording's floor axis must be a finite unit vector");
+    commit([&] {
+        HistoryEvent e;
+        e.action = "recording-axis";
+        std::ostringstream os;
+        os.setf(std::ios::fixed);
+        os.precision(2);
+        os << "pitch " << axis.pitchDeg << " deg, roll " << axis.rollDeg << " deg from "
+           << axis.framesWithFloor.size() << " of " << axis.framesSampled << " sampled frames";
+        e.note = os.str();
+        recordingAxis_ = axis;
         append(std::move(e));
     });
 }

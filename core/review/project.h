@@ -24,6 +24,7 @@
 ///                    "note", "params" }, ... ] }
 
 #include "groundtruth/params.h"
+#include "groundtruth/recording_axis.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -152,6 +153,11 @@ public:
 
     int currentFrame() const { return currentFrame_; }
 
+    /// The recording's floor axis once estimated (estimateRecordingAxis), cached so that the
+    /// studio, `gt --axis recording` and batch-gt do not estimate it again; none until then.
+    /// Not to be used when the recording changed (recordingCheck()).
+    const std::optional<RecordingAxis>& recordingAxis() const { return recordingAxis_; }
+
     // ---- Mutations. Each validates, appends to the history and saves before returning; on a
     // failed save (Error(Output)) the project in memory is left as it was before the call.
 
@@ -181,6 +187,9 @@ public:
     /// New default parameters. Decided (not pending) frames that used the defaults keep the
     /// old ones as their own (listed in the history event's frames).
     void setDefaults(const GroundTruthParams& params);
+    /// Caches the recording's axis (recorded as "recording-axis", its pitch and roll in the
+    /// note). Throws Error(Usage) for an axis that is not a finite unit vector.
+    void setRecordingAxis(const RecordingAxis& axis);
 
     // ---- Cheap updates kept in memory until the next save() or mutation.
     void setSummary(int index, const ResultSummary& summary);
@@ -211,6 +220,7 @@ private:
     int recordingFrames_ = 0;
     std::string created_, modified_;
     GroundTruthParams defaults_;
+    std::optional<RecordingAxis> recordingAxis_;
     int currentFrame_ = 0;
     std::vector<FrameReview> frames_;
     std::vector<HistoryEvent> history_;

@@ -148,6 +148,38 @@ QJsonArray framesToJson(const std::vector<int>& frames)
     return a;
 }
 
+std::vector<int> framesFromJson(const Fields& f, const char* key, int frameCount)
+{
+    std::vector<int> out;
+    const QJsonArray a = f.array(key, false);
+    for (const QJsonValue& v : a) {
+        const double d = v.toDouble(-1);
+        if (!v.isDouble() || d != std::floor(d) || d < 0 || d >= frameCount)
+            f.fail(key, "holds " + shown(v) + ", not a frame index of the project's " + std::to_string(frameCount) +
+                            " frames");
+        out.push_back(int(d));
+    }
+    return out;
+}
+
+RecordingAxis recordingAxisFromJson(const Fields& f, int frameCount)
+{
+    RecordingAxis a;
+    const QJsonArray v = f.array("vector", true);
+    if (v.size() != 3 || !v[0].isDouble() || !v[1].isDouble() || !v[2].isDouble())
+        f.fail("vector", "is not three numbers");
+    a.axis = Eigen::Vector3d(v[0].toDouble(), v[1].toDouble(), v[2].toDouble());
+    if (!a.axis.allFinite() || std::abs(a.axis.norm() - 1.0) > 1e-6)
+        f.fail("vector", "is not a unit vector");
+    a.pitchDeg = f.real("pitchDeg", true);
+    a.rollDeg = f.real("rollDeg", true);
+    a.framesSampled = int(f.integer("framesSampled", false, 0));
+    a.framesWithFloor = framesFromJson(f, "framesWithFloor", frameCount);
+    a.spreadDeg = f.real("spreadDeg", false);
+    a.disagreeing = framesFromJson(f, "disagreeing", frameCount);
+    return a;
+}
+
 } // namespace
 
 QJsonObject summaryToJson(const ResultSummary& s)
@@ -217,6 +249,18 @@ QJsonObject ReviewProject::toJson() const
     rec["frames"] = recordingFrames_;
     o["recording"] = rec;
     o["defaults"] = paramsToJson(defaults_);
+    if (recordingAxis_) {
+        const RecordingAxis& a = *recordingAxis_;
+        QJsonObject j;
+        j["vector"] = QJsonArray{a.axis.x(), a.axis.y(), a.axis.z()};
+        j["pitchDeg"] = a.pitchDeg;
+        j["rollDeg"] = a.rollDeg;
+        j["framesSampled"] = a.framesSampled;
+        j["framesWithFloor"] = framesToJson(a.framesWithFloor);
+        j["spreadDeg"] = a.spreadDeg;
+        j["disagreeing"] = framesToJson(a.disagreeing);
+        o["recordingAxis"] = j;
+    }
     o["currentFrame"] = currentFrame_;
 
     QJsonArray frames;
@@ -302,6 +346,8 @@ ReviewProject ReviewProject::load(const std::string& projectPath)
     const int n = frames.size();
     if (n < 1)
         throwInputError(file, "field 'frames' is empty; a project has at least one frame");
+    if (top.has("recordingAxis"))
+        p.recordingAxis_ = recordingAxisFromJson(Fields(top.object("recordingAxis", true), file, "recordingAxis"), n);
     p.frames_.resize(std::size_t(n));
     std::vector<int> seenAt(std::size_t(n), -1);
     for (int i = 0; i < n; ++i) {

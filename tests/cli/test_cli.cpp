@@ -301,6 +301,10 @@ private Q_SLOTS:
                  QString("auto-recording"));
         const QJsonObject proj = QJsonDocument::fromJson(test::readBytes(QDir(batch2).filePath("tilted.bin.tofmpi.json").toStdString())).object();
         QVERIFY2(QJsonDocument(proj).toJson().contains("\"axis_source\": \"recording\""), "the project lacks the recording's axis");
+        const QJsonObject cached = proj["recordingAxis"].toObject();
+        QVERIFY2(std::abs(cached["pitchDeg"].toDouble() - 35) < 1, "the recording's axis is not cached in the project");
+        QCOMPARE(cached["framesWithFloor"].toArray(), QJsonArray{0});
+        QCOMPARE(cached["framesSampled"].toInt(), 2);
     }
 
     void metricsCommand()

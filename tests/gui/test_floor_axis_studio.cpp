@@ -21,6 +21,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using tofmpi::gui::MainWindow;
@@ -103,8 +104,50 @@ private Q_SLOTS:
         QCOMPARE(panel->axisSourceCombo()->currentData().toInt(), int(tofmpi::AxisSource::Auto));
         QVERIFY(!w.project()->frame(0).params.has_value() ||
                 w.project()->frame(0).params->axisSource == tofmpi::AxisSource::Auto);
-        // The recording's axis cannot be chosen in the studio (it does not estimate one yet).
-        QVERIFY(!panel->axisSourceCombo()->model()->index(3, 0).flags().testFlag(Qt::ItemIsEnabled));
+
+        // The recording's axis: estimated once when chosen, cached in the project, used by the
+        // frame (undoable); a second window takes it from the project without estimating.
+        QComboBox* source = panel->axisSourceCombo();
+        const int recordingItem = source->findData(int(tofmpi::AxisSource::Recording));
+        QVERIFY(source->model()->index(recordingItem, 0).flags().testFlag(Qt::ItemIsEnabled));
+        QVERIFY(!w.project()->recordingAxis());
+        const int undoBeforeRecording = w.undoStack()->index();
+        source->setCurrentIndex(recordingItem);
+        Q_EMIT source->activated(recordingItem);
+        QVERIFY(QTest::qWaitFor([&] { return w.result() && w.result()->axis.source == "auto-recording" && !w.worker()->busy(); },
+                                20000));
+        QVERIFY(w.project()->recordingAxis());
+        const Eigen::Vector3d cached = w.project()->recordingAxis()->axis;
+        QVERIFY2(std::abs(w.project()->recordingAxis()->pitchDeg - 35) < 1, "the recording's pitch is off");
+        QCOMPARE(w.project()->recordingAxis()->framesSampled, 2);
+        QVERIFY(w.result()->axis.vector.isApprox(cached, 1e-9));
+        QCOMPARE(w.project()->frame(0).params->axisSource, tofmpi::AxisSource::Recording);
+        QCOMPARE(w.undoStack()->index(), undoBeforeRecording + 1);
+        QCOMPARE(source->currentData().toInt(), int(tofmpi::AxisSource::Recording));
+        auto estimates = [](const tofmpi::ReviewProject& p) {
+            return std::count_if(p.history().begin(), p.history().end(),
+                                 [](const tofmpi::HistoryEvent& e) { return e.action == "recording-axis"; });
+        };
+        QCOMPARE(estimates(*w.project()), 1);
+        w.undoStack()->undo();
+        QVERIFY(QTest::qWaitFor([&] { return w.result() && w.result()->axis.source == "auto-frame" && !w.worker()->busy(); },
+                                20000));
+        QVERIFY(w.project()->recordingAxis()); // the estimate stays cached
+        w.closeRecording(); // saves the project and lets go of its lock
+
+        MainWindow again;
+        QVERIFY2(again.openRecording(rec, &error), qPrintable(error));
+        again.resize(1600, 900);
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QVERIFY(settled(again));
+        QComboBox* source2 = again.parameterPanel()->axisSourceCombo();
+        source2->setCurrentIndex(recordingItem);
+        Q_EMIT source2->activated(recordingItem);
+        QVERIFY(QTest::qWaitFor([&] { return again.result() && again.result()->axis.source == "auto-recording" && !again.worker()->busy(); },
+                                20000));
+        QVERIFY(again.result()->axis.vector.isApprox(cached, 1e-9));
+        QCOMPARE(estimates(*again.project()), 1);
     }
 };
 

@@ -3,6 +3,7 @@
 // are left untouched; a changed recording is reported; a failed save leaves memory as it was.
 
 #include "common/error.h"
+#include "groundtruth/floor_axis.h"
 #include "review/project.h"
 #include "support/test_support.h"
 #include "tofmpi/version.h"
@@ -267,6 +268,37 @@ private Q_SLOTS:
         QCOMPARE(m.frame(1).status, FrameStatus::Flagged);
     }
 
+    /// The recording's floor axis is cached in the project (and recorded in its history).
+    void recordingAxisIsCached()
+    {
+        ReviewProject p = ReviewProject::openOrCreate(rec_, 3);
+        QVERIFY(!p.recordingAxis());
+        RecordingAxis a;
+        a.axis = axisFromPitchRoll(31.5, -7.25);
+        pitchRollOfAxis(a.axis, a.pitchDeg, a.rollDeg);
+        a.framesSampled = 3;
+        a.framesWithFloor = {0, 2};
+        a.spreadDeg = 0.4;
+        a.disagreeing = {2};
+        p.setRecordingAxis(a);
+        const ReviewProject q = ReviewProject::load(p.path());
+        QVERIFY(q.recordingAxis());
+        QVERIFY(q.recordingAxis()->axis.isApprox(a.axis, 1e-12));
+        QCOMPARE(q.recordingAxis()->pitchDeg, a.pitchDeg);
+        QCOMPARE(q.recordingAxis()->framesWithFloor, a.framesWithFloor);
+        QCOMPARE(q.recordingAxis()->disagreeing, a.disagreeing);
+        QCOMPARE(q.recordingAxis()->framesSampled, 3);
+        QCOMPARE(q.history().back().action, std::string("recording-axis"));
+        QVERIFY2(q.history().back().note.find("pitch 31.50 deg, roll -7.25 deg from 2 of 3") != std::string::npos,
+                 q.history().back().note.c_str());
+        RecordingAxis bad = a;
+        bad.axis = Eigen::Vector3d(0, 2, 0);
+        ErrorCode code{};
+        errorOf([&] { p.setRecordingAxis(bad); }, &code);
+        QCOMPARE(code, ErrorCode::Usage);
+        QVERIFY(ReviewProject::load(p.path()).recordingAxis()->axis.isApprox(a.axis, 1e-12));
+    }
+
     void historyIsAppendOnly()
     {
         ReviewProject p = ReviewProject::openOrCreate(rec_, 3);
@@ -389,6 +421,8 @@ private Q_SLOTS:
         QTest::newRow("history seq") << "seq" << "history[1]: field 'seq' is 1, not after";
         QTest::newRow("params") << "params" << "frame 0: field 'params'";
         QTest::newRow("current") << "current" << "field 'currentFrame' is 3";
+        QTest::newRow("axis vector") << "axis" << "recordingAxis: field 'vector' is not a unit vector";
+        QTest::newRow("axis frames") << "axisframes" << "recordingAxis: field 'framesWithFloor' holds 5";
     }
 
     void corruptFilesAreReportedAndKept()
@@ -455,6 +489,12 @@ private Q_SLOTS:
                 setFrame(0, "params", params);
             } else if (kind == "current")
                 o["currentFrame"] = 3;
+            else if (kind == "axis" || kind == "axisframes")
+                o["recordingAxis"] = QJsonObject{
+                    {"vector", kind == "axis" ? QJsonArray{0, -2, 0} : QJsonArray{0, -1, 0}},
+                    {"pitchDeg", 0},
+                    {"rollDeg", 0},
+                    {"framesWithFloor", QJsonArray{0, 5}}};
             bytes = QJsonDocument(o).toJson();
         }
         writeBytes(file, bytes);
