@@ -43,7 +43,7 @@ std::shared_ptr<const SampledLayout> sampledLayoutFor(int width, int height)
     // About 64 blocks across (windows of 2 x 2 blocks: 32 windows across, overlapping by one
     // block), and at most ~80k sampled points whatever the resolution.
     l->block = std::max(4, int(std::lround(width / 64.0)));
-    l->stride = width >= 480 ? 2 : 1;
+    l->stride = std::max(1, int(std::lround(std::sqrt(double(width) * double(height) / 80000.0))));
     l->cols = (width + l->block - 1) / l->block;
     l->rows = (height + l->block - 1) / l->block;
     l->cellOfPixel.assign(std::size_t(width) * std::size_t(height), kSkip);
@@ -286,22 +286,31 @@ FloorEstimate estimateFloor(const PointSet& pts, const FloorSearch& search)
     }
 
     // Moments of the sampled points per block (points come in pixel order: runs share a block).
+    // Only the sampled rows are visited: the first point of each is found by bisection.
     std::vector<Moments> cells(std::size_t(l.cols) * std::size_t(l.rows));
     {
         const std::uint32_t* cellOf = l.cellOfPixel.data();
+        const std::uint32_t* P = pts.pixel.data();
+        const std::size_t n = pts.size();
         Moments run;
         std::uint32_t runCell = kSkip;
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            const std::uint32_t c = cellOf[pts.pixel[i]];
-            if (c == kSkip)
-                continue;
-            if (c != runCell) {
-                if (runCell != kSkip)
-                    cells[runCell].add(run);
-                run = Moments{};
-                runCell = c;
+        std::size_t i = 0;
+        for (int v = 0; v < l.height && i < n; v += l.stride) {
+            const std::uint32_t rowStart = std::uint32_t(v) * std::uint32_t(l.width);
+            const std::uint32_t rowEnd = rowStart + std::uint32_t(l.width);
+            i = std::size_t(std::lower_bound(P + i, P + n, rowStart) - P);
+            for (; i < n && P[i] < rowEnd; ++i) {
+                const std::uint32_t c = cellOf[P[i]];
+                if (c == kSkip)
+                    continue;
+                if (c != runCell) {
+                    if (runCell != kSkip)
+                        cells[runCell].add(run);
+                    run = Moments{};
+                    runCell = c;
+                }
+                run.add(pts.x[i], pts.y[i], pts.z[i]);
             }
-            run.add(pts.x[i], pts.y[i], pts.z[i]);
         }
         if (runCell != kSkip)
             cells[runCell].add(run);

@@ -176,7 +176,8 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
     return c;
 }
 
-cv::Mat maskOf(const PointSet& pts, const std::vector<std::uint32_t>& idx)
+template <typename Indices>
+cv::Mat maskOf(const PointSet& pts, const Indices& idx)
 {
     cv::Mat m = cv::Mat::zeros(pts.height, pts.width, CV_8UC1);
     for (std::uint32_t i : idx)
@@ -334,7 +335,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
 
     checkpoint();
     // The pixels to rectify.
-    std::vector<std::uint32_t> floorPoints;
+    RawVector<std::uint32_t> floorPoints;
     if (robust) {
         // The loose band around the final plane, normal-filtered, connected to the tight inliers.
         // One-sided: multipath only lengthens ranges, so floor lies on or beyond its plane, never
@@ -345,13 +346,28 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         // times the camera height (the perpendicular noise). Measured, because depth whose
         // noise is correlated over pixels (registered to another camera, filtered) hides it
         // from the frame's estimate.
-        const std::vector<std::uint32_t> band = normalFilter(planeInliers(pts, floor, p.looseThresholdM));
-        const float nx = float(floor.normal.x()), ny = float(floor.normal.y()), nz = float(floor.normal.z());
-        const float fd = float(floor.d);
-        std::vector<float> residual(band.size());
-        for (std::size_t k = 0; k < band.size(); ++k) {
-            const std::uint32_t i = band[k];
-            residual[k] = nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + fd;
+        RawVector<std::uint32_t> band(pts.size() + 1);
+        RawVector<float> residual(pts.size() + 1);
+        {
+            // One branch-free pass: the loose band around the plane, normal-filtered, with the
+            // residuals (every point is written; only the kept ones advance the end).
+            const float nx = float(floor.normal.x()), ny = float(floor.normal.y()), nz = float(floor.normal.z());
+            const float fd = float(floor.d), t = float(p.looseThresholdM);
+            const std::uint32_t* cellOf = normalLayout.cellOfPixel.data();
+            const std::uint8_t* ok = blockOk.data();
+            const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
+            const std::uint32_t* P = pts.pixel.data();
+            std::uint32_t* bi = band.data();
+            float* br = residual.data();
+            std::size_t k = 0;
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                const float res = nx * X[i] + ny * Y[i] + nz * Z[i] + fd;
+                bi[k] = std::uint32_t(i);
+                br[k] = res;
+                k += std::size_t((std::abs(res) <= t) & (ok[cellOf[P[i]]] != 0));
+            }
+            band.resize(k);
+            residual.resize(k);
         }
         std::vector<float> front; // an even sample of at most ~64k: enough for a quartile
         const std::size_t step = std::max<std::size_t>(1, band.size() / 131072);
@@ -364,14 +380,17 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
             sigmaFront = std::max(sigmaFront, double(front[front.size() / 4]) / 0.3186);
         }
         const float nearSide = float(std::min(p.looseThresholdM, std::max(0.004, 4.0 * sigmaFront)));
-        floorPoints.reserve(band.size());
-        for (std::size_t k = 0; k < band.size(); ++k)
-            if (residual[k] <= nearSide)
-                floorPoints.push_back(band[k]);
+        floorPoints.resize(band.size() + 1);
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < band.size(); ++k) { // branch-free, as the band
+            floorPoints[kept] = band[k];
+            kept += std::size_t(residual[k] <= nearSide);
+        }
+        floorPoints.resize(kept);
         r.floorMask = maskOf(pts, floorPoints);
         r.droppedByConnectivity = keepComponentsWithSeeds(r.floorMask, pts, tight.inliers, 0.01);
     } else {
-        floorPoints = loose.inliers;
+        floorPoints.assign(loose.inliers.begin(), loose.inliers.end());
         r.floorMask = r.looseMask.clone();
     }
 

@@ -44,7 +44,7 @@ void projectOrthogonalTruncating(const Frame& frame, const PointSet& pts, const 
 } // namespace
 
 void rectify(const Frame& frame, const RayTable& rays, const PointSet& pts,
-             const std::vector<std::uint32_t>& floorPoints, const Plane& floor, ProjectionMode mode,
+             const RawVector<std::uint32_t>& floorPoints, const Plane& floor, ProjectionMode mode,
              GroundTruthResult& r)
 {
     cv::Mat raw = depthToU16(frame.depth);

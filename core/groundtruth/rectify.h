@@ -15,7 +15,7 @@ namespace tofmpi {
 /// `floorPoints` (indices into pts) are the candidates; those whose pixel is set in
 /// r.floorMask are moved.
 void rectify(const Frame& frame, const RayTable& rays, const PointSet& pts,
-             const std::vector<std::uint32_t>& floorPoints, const Plane& floor, ProjectionMode mode,
+             const RawVector<std::uint32_t>& floorPoints, const Plane& floor, ProjectionMode mode,
              GroundTruthResult& r);
 
 } // namespace tofmpi

@@ -10,22 +10,39 @@
 
 namespace tofmpi {
 
-double estimateRelativeNoise(const cv::Mat& depthMm)
+namespace {
+/// The second differences of every other pixel of every `rowStep`-th row.
+template <typename T>
+void secondDifferences(const cv::Mat& depth, int rowStep, std::vector<float>& v)
 {
-    std::vector<float> v;
-    v.reserve(depthMm.total() / 4);
-    const bool f32 = depthMm.type() == CV_32FC1;
-    for (int y = 0; y < depthMm.rows; y += 4)
-        for (int x = 1; x + 1 < depthMm.cols; x += 2) {
-            const float a = f32 ? depthMm.at<float>(y, x - 1) : float(depthMm.at<std::uint16_t>(y, x - 1));
-            const float b = f32 ? depthMm.at<float>(y, x) : float(depthMm.at<std::uint16_t>(y, x));
-            const float c = f32 ? depthMm.at<float>(y, x + 1) : float(depthMm.at<std::uint16_t>(y, x + 1));
+    for (int y = 0; y < depth.rows; y += rowStep) {
+        const T* row = depth.ptr<T>(y);
+        for (int x = 1; x + 1 < depth.cols; x += 2) {
+            const float a = float(row[x - 1]), b = float(row[x]), c = float(row[x + 1]);
             if (!(a > 0) || !(b > 0) || !(c > 0))
                 continue;
             const float q = std::abs(a - 2 * b + c) / b;
             if (q < 0.1f) // not across a depth edge
                 v.push_back(q);
         }
+    }
+}
+} // namespace
+
+double estimateRelativeNoise(const cv::Mat& depthMm)
+{
+    // Every 4th row, fewer on large images: about 40k differences at most give the median to
+    // better than 1%.
+    const std::size_t perRow = std::size_t(std::max(0, depthMm.cols - 1) / 2);
+    const int rowStep = std::max<int>(4, int(perRow * std::size_t(depthMm.rows) / 40000));
+    std::vector<float> v;
+    v.reserve(perRow * std::size_t(depthMm.rows / rowStep + 1));
+    if (depthMm.type() == CV_32FC1)
+        secondDifferences<float>(depthMm, rowStep, v);
+    else if (depthMm.type() == CV_16UC1)
+        secondDifferences<std::uint16_t>(depthMm, rowStep, v);
+    else
+        return 0;
     if (v.size() < 100)
         return 0;
     std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
@@ -123,12 +140,25 @@ std::vector<std::uint8_t> blockNormalsAgree(const PointSet& pts, const std::vect
     const int cols = layout.cols, rows = layout.rows;
     std::vector<std::array<float, 4>> cells(std::size_t(cols) * std::size_t(rows), {0, 0, 0, 0});
     const std::uint32_t* cellOfPixel = layout.cellOfPixel.data();
-    for (std::uint32_t i : indices) {
-        auto& c = cells[cellOfPixel[pts.pixel[i]]];
-        c[0] += 1;
-        c[1] += pts.x[i];
-        c[2] += pts.y[i];
-        c[3] += pts.z[i];
+    {
+        // Runs of neighbours share a cell: summed in registers, stored when the cell changes.
+        std::uint32_t runCell = 0;
+        float n = 0, sx = 0, sy = 0, sz = 0;
+        for (std::uint32_t i : indices) {
+            const std::uint32_t c = cellOfPixel[pts.pixel[i]];
+            if (c != runCell) {
+                auto& m = cells[runCell];
+                m[0] += n, m[1] += sx, m[2] += sy, m[3] += sz;
+                n = sx = sy = sz = 0;
+                runCell = c;
+            }
+            n += 1;
+            sx += pts.x[i];
+            sy += pts.y[i];
+            sz += pts.z[i];
+        }
+        auto& m = cells[runCell];
+        m[0] += n, m[1] += sx, m[2] += sy, m[3] += sz;
     }
     const double minCos = std::cos(maxAngleDeg * M_PI / 180.0);
     const float minPoints = 0.25f * float(layout.block * layout.block);
