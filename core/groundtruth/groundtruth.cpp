@@ -91,6 +91,24 @@ struct AxisChoice {
     std::vector<std::uint8_t> cellOk; ///< floor-like local normals near the floor (when banded)
 };
 
+/// The points of `in` whose cell of `layout` is ok (branch-free).
+std::vector<std::uint32_t> keepInOkCells(const std::vector<std::uint32_t>& in, const PointSet& pts,
+                                         const BlockLayout& layout, const std::vector<std::uint8_t>& ok)
+{
+    std::vector<std::uint32_t> kept(in.size() + 1);
+    const std::uint32_t* cellOf = layout.cellOfPixel.data();
+    const std::uint32_t* P = pts.pixel.data();
+    const std::uint8_t* good = ok.data();
+    std::uint32_t* o = kept.data();
+    std::size_t k = 0;
+    for (std::uint32_t i : in) {
+        o[k] = i;
+        k += std::size_t(good[cellOf[P[i]]] != 0);
+    }
+    kept.resize(k);
+    return kept;
+}
+
 AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size_t need, const std::string& ctx,
                       std::vector<std::string>& warnings)
 {
@@ -150,11 +168,7 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
         std::vector<std::uint32_t> near = planeInliers(pts, used.floor, std::max(0.15, 1.5 * p.looseThresholdM));
         const auto layout = blockLayoutFor(pts.width, pts.height, std::max(2, p.normalWindow / 2));
         c.cellOk = blockNormalsAgree(pts, near, *layout, c.axis, p.normalAngleDeg);
-        c.band.reserve(near.size());
-        const std::uint32_t* cellOf = layout->cellOfPixel.data();
-        for (std::uint32_t i : near)
-            if (c.cellOk[cellOf[pts.pixel[i]]])
-                c.band.push_back(i);
+        c.band = keepInOkCells(near, pts, *layout, c.cellOk);
         for (const HorizontalPlane& h : used.planes)
             if (h.heightM < used.floor.d - 0.1)
                 a.otherPlaneHeightsM.push_back(used.floor.d - h.heightM);
@@ -250,13 +264,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     // Local normals per block of loose inliers, used for stage 2 and for the final selection.
     std::vector<std::uint8_t> blockOk;
     auto normalFilter = [&](const std::vector<std::uint32_t>& in) {
-        std::vector<std::uint32_t> kept;
-        kept.reserve(in.size());
-        const std::uint32_t* cellOf = normalLayout.cellOfPixel.data();
-        for (std::uint32_t i : in)
-            if (blockOk[cellOf[pts.pixel[i]]])
-                kept.push_back(i);
-        return kept;
+        return keepInOkCells(in, pts, normalLayout, blockOk);
     };
     if (robust) {
         // With the floor located, the local normals near it were judged already (against the

@@ -228,13 +228,18 @@ std::vector<std::uint32_t> planeInliers(const PointSet& pts, const Plane& plane,
 std::vector<std::uint32_t> planeInliers(const PointSet& pts, const std::vector<std::uint32_t>& among,
                                         const Plane& plane, double threshold)
 {
-    std::vector<std::uint32_t> out;
-    out.reserve(among.size());
+    // Branch-free (points near the threshold come and go in no pattern); one spare slot.
+    std::vector<std::uint32_t> out(among.size() + 1);
     const float nx = float(plane.normal.x()), ny = float(plane.normal.y()), nz = float(plane.normal.z());
     const float d = float(plane.d), t = float(threshold);
-    for (std::uint32_t i : among)
-        if (std::abs(nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + d) <= t)
-            out.push_back(i);
+    const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
+    std::uint32_t* o = out.data();
+    std::size_t k = 0;
+    for (std::uint32_t i : among) {
+        o[k] = i;
+        k += std::size_t(std::abs(nx * X[i] + ny * Y[i] + nz * Z[i] + d) <= t);
+    }
+    out.resize(k);
     return out;
 }
 

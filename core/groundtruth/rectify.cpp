@@ -77,15 +77,15 @@ void rectify(const Frame& frame, const RayTable& rays, const PointSet& pts,
         std::uint32_t pix[kBlock];
         double sb[4] = {0, 0, 0, 0}, sa[4] = {0, 0, 0, 0};
         const std::uint32_t* P = pts.pixel.data();
-        const float *PX = pts.x.data(), *PY = pts.y.data(), *PZ = pts.z.data();
         for (std::size_t k0 = 0; k0 < floorPoints.size(); k0 += kBlock) {
             std::size_t nb = 0;
             for (std::size_t j = k0; j < std::min(floorPoints.size(), k0 + kBlock); ++j) {
-                const std::uint32_t k = floorPoints[j];
-                const std::uint32_t i = P[k];
+                const std::uint32_t i = P[floorPoints[j]];
                 pix[nb] = i;
-                e0s[nb] = nx * PX[k] + ny * PY[k] + nz * PZ[k] + d;
-                dens[nb] = nx * X[i] + ny * Y[i] + nz;
+                const double den = nx * X[i] + ny * Y[i] + nz;
+                // The raw point is the pixel's ray at its z: its residual is z den + d.
+                e0s[nb] = double(rf[i] * 1e-3f * S[i]) * den + d;
+                dens[nb] = den;
                 mms[nb] = double(S[i]);
                 nb += m[i] ? 1 : 0; // a pixel the connectivity filter dropped is overwritten
             }

@@ -205,54 +205,60 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     if (all.count() < 3 || !(sigmaRel > 0))
         return out;
     const double capacity = double((2 * h + 1) * (2 * h + 1)) * g.block() * g.block();
-    // Summed-area tables of the per-cell residual sums and counts: O(1) window sums.
-    const std::size_t stride = std::size_t(cols) + 1;
-    std::vector<double> satR(stride * (std::size_t(rows) + 1)), satN(satR.size());
+    // The residual sum over a window is linear in the plane: n . S + d N, with S the window's
+    // coordinate sums and N its count. So the window sums (summed-area tables) are made once,
+    // and each round costs four products per cell. Cells whose window is mostly empty have no
+    // reliable local mean and are left out.
+    struct Window {
+        double sx, sy, sz, n;
+        std::uint32_t cell;
+    };
+    std::vector<Window> windows;
+    {
+        const std::size_t stride = std::size_t(cols) + 1;
+        std::vector<std::array<double, 4>> sat(stride * (std::size_t(rows) + 1), {0, 0, 0, 0});
+        for (int by = 0; by < rows; ++by) {
+            std::array<double, 4> row{0, 0, 0, 0};
+            for (int bx = 0; bx < cols; ++bx) {
+                const Moments& m = g.at(bx, by);
+                row[0] += m.s[1], row[1] += m.s[2], row[2] += m.s[3], row[3] += m.s[0];
+                const std::size_t o = std::size_t(by + 1) * stride + std::size_t(bx + 1);
+                for (int k = 0; k < 4; ++k)
+                    sat[o][std::size_t(k)] = sat[o - stride][std::size_t(k)] + row[std::size_t(k)];
+            }
+        }
+        for (int by = 0; by < rows; ++by) {
+            const std::size_t y0 = std::size_t(std::max(0, by - h)), y1 = std::size_t(std::min(rows, by + h + 1));
+            for (int bx = 0; bx < cols; ++bx) {
+                if (g.at(bx, by).count() <= 0)
+                    continue;
+                const std::size_t x0 = std::size_t(std::max(0, bx - h)), x1 = std::size_t(std::min(cols, bx + h + 1));
+                double w[4];
+                for (std::size_t k = 0; k < 4; ++k)
+                    w[k] = sat[y1 * stride + x1][k] - sat[y0 * stride + x1][k] - sat[y1 * stride + x0][k] +
+                           sat[y0 * stride + x0][k];
+                if (w[3] < 0.5 * capacity)
+                    continue;
+                windows.push_back({w[0], w[1], w[2], w[3], std::uint32_t(std::size_t(by) * std::size_t(cols) + std::size_t(bx))});
+            }
+        }
+    }
     for (int it = 0; it < 16; ++it) {
         const Plane cam = out.plane.towardsCamera();
         // Perpendicular noise: sigmaRel * range * cos(incidence) = sigmaRel * |n . p|.
         const double sigma = sigmaRel * std::abs(cam.normal.dot(all.centroid()));
-        for (int by = 0; by < rows; ++by) {
-            double rowR = 0, rowN = 0;
-            for (int bx = 0; bx < cols; ++bx) {
-                const Moments& m = g.at(bx, by);
-                // Sum of residuals n . p + d over the cell, from its moments.
-                if (m.count() > 0) {
-                    rowR += cam.normal.x() * m.s[1] + cam.normal.y() * m.s[2] + cam.normal.z() * m.s[3] +
-                            cam.d * m.count();
-                    rowN += m.count();
-                }
-                const std::size_t o = std::size_t(by + 1) * stride + std::size_t(bx + 1);
-                satR[o] = satR[o - stride] + rowR;
-                satN[o] = satN[o - stride] + rowN;
-            }
-        }
-        auto box = [&](const std::vector<double>& sat, int x0, int y0, int x1, int y1) {
-            return sat[std::size_t(y1) * stride + std::size_t(x1)] - sat[std::size_t(y0) * stride + std::size_t(x1)] -
-                   sat[std::size_t(y1) * stride + std::size_t(x0)] + sat[std::size_t(y0) * stride + std::size_t(x0)];
-        };
+        const double nx = cam.normal.x(), ny = cam.normal.y(), nz = cam.normal.z(), d = cam.d;
         const double annealed = 3.0 * sigma * std::pow(0.6, it);
         const double annealedNear = 3.0 * sigma * std::pow(0.85, it);
         Moments kept;
-        for (int by = 0; by < rows; ++by) {
-            const int y0 = std::max(0, by - h), y1 = std::min(rows, by + h + 1);
-            for (int bx = 0; bx < cols; ++bx) {
-                const Moments& m = g.at(bx, by);
-                if (m.count() <= 0)
-                    continue;
-                const int x0 = std::max(0, bx - h), x1 = std::min(cols, bx + h + 1);
-                const double n = box(satN, x0, y0, x1, y1);
-                if (n < 0.5 * capacity)
-                    continue; // window mostly empty: no reliable local mean
-                const double mean = box(satR, x0, y0, x1, y1) / n;
-                const double noise = sigma / std::sqrt(n);
-                // Far side (MPI): tightened to rejectSigma noise units. Camera side (objects on
-                // the floor): a looser, slower limit, since a biased start shows the clean floor
-                // on that side.
-                if (mean >= -std::max(rejectSigma * noise, annealed) &&
-                    mean <= std::max(4.0 * noise, annealedNear))
-                    kept.add(m);
-            }
+        for (const Window& w : windows) {
+            const double mean = (nx * w.sx + ny * w.sy + nz * w.sz) / w.n + d;
+            const double noise = sigma / std::sqrt(w.n);
+            // Far side (MPI): tightened to rejectSigma noise units. Camera side (objects on
+            // the floor): a looser, slower limit, since a biased start shows the clean floor
+            // on that side.
+            if (mean >= -std::max(rejectSigma * noise, annealed) && mean <= std::max(4.0 * noise, annealedNear))
+                kept.add(g.cell(w.cell));
         }
         if (kept.count() < double(std::max<std::size_t>(3, minKept)))
             break; // would collapse: keep the last good fit
