@@ -155,12 +155,21 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
         a.source = "user";
         c.axis = upwardAxis(p.axis);
         // The user's axis is kept; the floor along it is located when it can be (else the
-        // largest plane within the angles is taken, as without the estimator).
-        used = estimateFloor(pts, {c.axis, need});
+        // largest plane within the angles is taken, as without the estimator). The reference
+        // mode takes the largest plane, as the reference code did.
+        if (p.mode != GtMode::Reference)
+            used = estimateFloor(pts, {c.axis, need});
         break;
     }
     if (used.found) {
         c.axis = used.axis;
+        for (const HorizontalPlane& h : used.planes)
+            if (h.heightM < used.floor.d - 0.1)
+                a.otherPlaneHeightsM.push_back(used.floor.d - h.heightM);
+    }
+    // The reference mode reproduces the reference code: PCL on the whole cloud, only the axis
+    // may differ. The other modes fit among the points near the located floor.
+    if (used.found && p.mode != GtMode::Reference) {
         c.banded = true;
         // Hypotheses only from floor-like points near the floor: a desk or box top 15 cm or more
         // above it is never one, nor a plane tilted into the walls' feet (at grazing views the
@@ -169,9 +178,6 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
         const auto layout = blockLayoutFor(pts.width, pts.height, std::max(2, p.normalWindow / 2));
         c.cellOk = blockNormalsAgree(pts, near, *layout, c.axis, p.normalAngleDeg);
         c.band = keepInOkCells(near, pts, *layout, c.cellOk);
-        for (const HorizontalPlane& h : used.planes)
-            if (h.heightM < used.floor.d - 0.1)
-                a.otherPlaneHeightsM.push_back(used.floor.d - h.heightM);
     }
     a.vector = c.axis;
     pitchRollOfAxis(a.vector, a.pitchDeg, a.rollDeg);
