@@ -31,12 +31,12 @@ struct StageOutcome {
 /// `band`, when given, holds the points near the estimated floor: hypotheses come from them.
 StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double threshold, double angle,
                       std::uint64_t seed, int refineRounds, const CancelCheck& cancelled,
-                      const std::vector<std::uint32_t>* band = nullptr)
+                      const RawVector<std::uint32_t>* band = nullptr)
 {
     StageOutcome s;
     if (p.mode == GtMode::Reference) {
         // PCL fits what it is given: the band's points, mapped back.
-        const PointSet sub = band ? pts.subset(*band) : PointSet{};
+        const PointSet sub = band ? pts.subset(std::vector<std::uint32_t>(band->begin(), band->end())) : PointSet{};
         auto r = pclPerpendicularPlane(band ? sub : pts, threshold, p.axis, angle, p.maxIterations, p.probability,
                                        seed);
         if (band)
@@ -87,15 +87,16 @@ struct AxisChoice {
     Eigen::Vector3d axis;
     AxisReport report;
     bool banded = false;
-    std::vector<std::uint32_t> band;
+    RawVector<std::uint32_t> band;
     std::vector<std::uint8_t> cellOk; ///< floor-like local normals near the floor (when banded)
 };
 
-/// The points of `in` whose cell of `layout` is ok (branch-free).
-std::vector<std::uint32_t> keepInOkCells(const std::vector<std::uint32_t>& in, const PointSet& pts,
-                                         const BlockLayout& layout, const std::vector<std::uint8_t>& ok)
+/// The points of `in` whose cell of `layout` is ok (branch-free), as a std::vector or RawVector.
+template <typename Out = std::vector<std::uint32_t>>
+Out keepInOkCells(const std::vector<std::uint32_t>& in, const PointSet& pts, const BlockLayout& layout,
+                  const std::vector<std::uint8_t>& ok)
 {
-    std::vector<std::uint32_t> kept(in.size() + 1);
+    Out kept(in.size() + 1);
     const std::uint32_t* cellOf = layout.cellOfPixel.data();
     const std::uint32_t* P = pts.pixel.data();
     const std::uint8_t* good = ok.data();
@@ -174,10 +175,11 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
         // Hypotheses only from floor-like points near the floor: a desk or box top 15 cm or more
         // above it is never one, nor a plane tilted into the walls' feet (at grazing views the
         // loose band holds more wall than floor).
-        std::vector<std::uint32_t> near = planeInliers(pts, used.floor, std::max(0.15, 1.5 * p.looseThresholdM));
+        const double nearM = std::max(0.15, 1.5 * p.looseThresholdM);
         const auto layout = blockLayoutFor(pts.width, pts.height, std::max(2, p.normalWindow / 2));
+        const std::vector<std::uint32_t> near = planeInliers(pts, used.floor, nearM);
         c.cellOk = blockNormalsAgree(pts, near, *layout, c.axis, p.normalAngleDeg);
-        c.band = keepInOkCells(near, pts, *layout, c.cellOk);
+        c.band = keepInOkCells<RawVector<std::uint32_t>>(near, pts, *layout, c.cellOk);
     }
     a.vector = c.axis;
     pitchRollOfAxis(a.vector, a.pitchDeg, a.rollDeg);
@@ -244,7 +246,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     AxisChoice axis = chooseAxis(pts, given, need, ctx, r.warnings);
     p.axis = axis.axis;
     r.axis = axis.report;
-    const std::vector<std::uint32_t>* band = axis.banded ? &axis.band : nullptr;
+    const RawVector<std::uint32_t>* band = axis.banded ? &axis.band : nullptr;
     checkpoint();
 
     // Stage 1: the loose plane.
@@ -360,31 +362,11 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         // times the camera height (the perpendicular noise). Measured, because depth whose
         // noise is correlated over pixels (registered to another camera, filtered) hides it
         // from the frame's estimate.
-        RawVector<std::uint32_t> band(pts.size() + 1);
-        RawVector<float> residual(pts.size() + 1);
-        {
-            // One branch-free pass: the loose band around the plane, normal-filtered, with the
-            // residuals (every point is written; only the kept ones advance the end).
-            const float nx = float(floor.normal.x()), ny = float(floor.normal.y()), nz = float(floor.normal.z());
-            const float fd = float(floor.d), t = float(p.looseThresholdM);
-            const std::uint32_t* cellOf = normalLayout.cellOfPixel.data();
-            const std::uint8_t* ok = blockOk.data();
-            const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
-            const std::uint32_t* P = pts.pixel.data();
-            std::uint32_t* bi = band.data();
-            float* br = residual.data();
-            std::size_t k = 0;
-            for (std::size_t i = 0; i < pts.size(); ++i) {
-                const float res = nx * X[i] + ny * Y[i] + nz * Z[i] + fd;
-                bi[k] = std::uint32_t(i);
-                br[k] = res;
-                k += std::size_t((std::abs(res) <= t) & (ok[cellOf[P[i]]] != 0));
-            }
-            band.resize(k);
-            residual.resize(k);
-        }
-        std::vector<float> front; // an even sample of at most ~64k: enough for a quartile
-        const std::size_t step = std::max<std::size_t>(1, band.size() / 131072);
+        RawVector<float> residual;
+        const RawVector<std::uint32_t> band =
+            bandInOkCells(pts, floor, p.looseThresholdM, normalLayout, blockOk, &residual);
+        std::vector<float> front; // an even sample of at most ~32k: enough for a quartile
+        const std::size_t step = std::max<std::size_t>(1, band.size() / 65536);
         for (std::size_t k = 0; k < band.size(); k += step)
             if (residual[k] > 0)
                 front.push_back(residual[k]);

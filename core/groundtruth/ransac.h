@@ -31,7 +31,7 @@ struct RansacSettings {
     /// When set: hypotheses are drawn, scored and verified (on an even sample of at most 64k)
     /// among these points only (the floor-like points near the estimated floor, so that a desk's
     /// plane is never a hypothesis), while the winner's inliers are still counted on every point.
-    const std::vector<std::uint32_t>* sampleFrom = nullptr;
+    const RawVector<std::uint32_t>* sampleFrom = nullptr;
 };
 
 struct RansacOutcome {

@@ -85,6 +85,12 @@ std::vector<std::uint8_t> blockNormalsAgree(const PointSet& pts, const std::vect
                                             const BlockLayout& layout, const Eigen::Vector3d& normal,
                                             double maxAngleDeg);
 
+/// The points within `threshold` of `plane` whose cell of `layout` is ok, in one branch-free
+/// pass; `residuals`, when given, receives their signed distances (float n . p + d).
+RawVector<std::uint32_t> bandInOkCells(const PointSet& pts, const Plane& plane, double threshold,
+                                       const BlockLayout& layout, const std::vector<std::uint8_t>& ok,
+                                       RawVector<float>* residuals = nullptr);
+
 struct SpatialRefineOutcome {
     Plane plane;
     std::size_t keptPoints = 0; ///< points in the blocks of the final fit
