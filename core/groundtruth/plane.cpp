@@ -83,25 +83,25 @@ PointSet PointSet::fromDepth(const cv::Mat& depthMm, const RayTable& rays)
     s.width = depth.cols;
     s.height = depth.rows;
     const std::size_t n = depth.total();
-    s.x.resize(n);
-    s.y.resize(n);
-    s.z.resize(n);
-    s.pixel.resize(n);
+    s.x.resize(n + 1); // one spare slot: every pixel is written, the valid ones kept
+    s.y.resize(n + 1);
+    s.z.resize(n + 1);
+    s.pixel.resize(n + 1);
     const float* D = depth.ptr<float>(0);
     const float* X = rays.x().data();
     const float* Y = rays.y().data();
     const float* S = rays.s().data();
+    float *ox = s.x.data(), *oy = s.y.data(), *oz = s.z.data();
+    std::uint32_t* op = s.pixel.data();
     std::size_t k = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const float d = D[i];
-        if (!(d > 0 && d < 1e30f)) // also rejects NaN and infinity
-            continue;
         const float z = d * 1e-3f * S[i];
-        s.x[k] = X[i] * z;
-        s.y[k] = Y[i] * z;
-        s.z[k] = z;
-        s.pixel[k] = std::uint32_t(i);
-        ++k;
+        ox[k] = X[i] * z;
+        oy[k] = Y[i] * z;
+        oz[k] = z;
+        op[k] = std::uint32_t(i);
+        k += std::size_t(d > 0 && d < 1e30f); // also rejects NaN and infinity
     }
     s.x.resize(k);
     s.y.resize(k);
