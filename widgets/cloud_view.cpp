@@ -628,14 +628,18 @@ void CloudView::updatePointSize()
         const double pixel = 2.0 * camera->GetDistance() *
                              std::tan(camera->GetViewAngle() * M_PI / 360.0) / px[1];
         const double magnification = spacing / pixel;
-        // Level of detail: with two or more points per screen pixel each way, every other row
-        // and column is drawn (a quarter of the points, the same picture; llvmpipe's render
-        // time is proportional to the points drawn).
-        // On a slow renderer (software OpenGL: drawing every point would take over kSlowMs) the
-        // view already thins out at about one point per pixel.
+        // Level of detail: with two or more points per screen pixel each way, every N-th row
+        // and column is drawn, N the smallest that spaces the drawn points kLodMagnification
+        // pixels or more (the same picture; llvmpipe's render time is proportional to the
+        // points drawn). On a slow renderer (software OpenGL: drawing every point would take
+        // over kSlowMs) they are spaced about a pixel and a half (points of two pixels or more
+        // still close the surfaces): it thins out at about one point per pixel already.
         const std::size_t all = rawValid_ + (gt_->actor->GetVisibility() ? rawValid_ : 0);
         const bool slow = msPerPoint_ * double(all) > kSlowMs;
-        const int lod = adaptiveDetail_ && (magnification < kLodMagnification || (slow && magnification < 1.1)) ? 2 : 1;
+        const double spacingWanted = slow ? 1.5 : kLodMagnification;
+        const int lod = adaptiveDetail_ && magnification > 0
+                            ? std::clamp(int(std::ceil(spacingWanted / magnification - 1e-9)), 1, 4)
+                            : 1;
         if (lod != lod_) {
             lod_ = lod;
             fillLayer(*raw_, rawCloud_, false);
@@ -645,7 +649,9 @@ void CloudView::updatePointSize()
                 colorLayer(*gt_, true);
             }
         }
-        size = std::max(size, float(std::min(8.0, std::ceil(magnification * lod_ * 1.05))));
+        // Thinned out by 3 or more, points a pixel larger close the gaps where the surface is
+        // nearer (magnified more) than its median depth.
+        size = std::max(size, float(std::min(8.0, std::ceil(magnification * lod_ * 1.05) + (lod_ >= 3 ? 1 : 0))));
     }
     for (Layer* layer : {raw_.get(), gt_.get()})
         if (size != layer->actor->GetProperty()->GetPointSize())

@@ -9,8 +9,9 @@
 /// sensor along +Z with -Y up, is set for the first cloud (and on resetCamera()) only, and so
 /// is kept while stepping frames. Point, colour and cell arrays are updated in place. When the view shows two or more
 /// points per screen pixel each way - or about one, when the renderer is slow (software OpenGL
-/// taking over 30 ms for every point) - only every other row and column of the cloud is drawn
-/// (nearly the same picture at a quarter of the render time).
+/// taking over 30 ms for every point) - only every N-th row and column of the cloud is drawn,
+/// N chosen so that the drawn points lie about one (slow: about a pixel and a half) screen pixel
+/// apart (nearly the same picture at 1/N^2 of the render time; N at most 4).
 
 #include "color_maps.h"
 #include "depth_view.h"
@@ -119,9 +120,9 @@ public:
     /// Number of raw points shown (the valid points of the last cloud).
     std::size_t pointCount() const;
     /// Points drawn by the last render (fewer than pointCount() when the view shows more
-    /// points than it has pixels: every other row and column is then drawn).
+    /// points than it has pixels: every N-th row and column is then drawn).
     std::size_t drawnPointCount() const;
-    /// 1 when every point is drawn, 2 when every other row and column.
+    /// N: every N-th row and column is drawn (1: every point).
     int levelOfDetail() const { return lod_; }
     /// Thinning out dense views (on by default); off draws every point at every magnification.
     void setAdaptiveDetail(bool on);
@@ -213,7 +214,7 @@ private:
     double tanHalfX_ = 0.6, tanHalfY_ = 0.45, medianZ_ = 2.0;
     int cloudRows_ = 0;      ///< height of the last organized cloud (its angular resolution)
     int cloudColumns_ = 0;
-    int lod_ = 1;            ///< 1: every point drawn; 2: every other row and column
+    int lod_ = 1;            ///< every lod_-th row and column drawn (1: every point)
     double msPerPoint_ = 0;  ///< render time per drawn point, from the last render
     bool adaptiveDetail_ = true;
     float basePointSize_ = 2.f;

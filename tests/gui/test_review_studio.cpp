@@ -367,9 +367,11 @@ void TestReviewStudio::latencies()
         return t;
     };
     const Timings full = measure(false);
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(&w), QStringLiteral("latency-%1-full.png").arg(QTest::currentDataTag()));
     const int fullLod = w.cloudView()->levelOfDetail();
     const Timings adaptive = measure(true);
     const int adaptiveLod = w.cloudView()->levelOfDetail();
+    tofmpi::test::saveScreenshot(VtkViewWidget::grabWithViews(&w), QStringLiteral("latency-%1-adaptive.png").arg(QTest::currentDataTag()));
     QCOMPARE(int(full.edit.size()), int(values.size()));
     QCOMPARE(int(adaptive.edit.size()), int(values.size()));
     QCOMPARE(int(full.step.size()), steps);
