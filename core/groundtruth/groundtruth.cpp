@@ -31,7 +31,7 @@ struct StageOutcome {
 /// `band`, when given, holds the points near the estimated floor: hypotheses come from them.
 StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double threshold, double angle,
                       std::uint64_t seed, int refineRounds, const CancelCheck& cancelled,
-                      const RawVector<std::uint32_t>* band = nullptr)
+                      const RawVector<std::uint32_t>* band = nullptr, bool wantInliers = true)
 {
     StageOutcome s;
     if (p.mode == GtMode::Reference) {
@@ -57,6 +57,7 @@ StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double th
         rs.refineRounds = refineRounds;
         rs.cancelled = cancelled;
         rs.sampleFrom = band;
+        rs.inliersWanted = wantInliers;
         auto r = ransacPlane(pts, rs);
         s.found = r.found;
         s.plane = r.plane;
@@ -255,16 +256,19 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     const bool robust = p.mode == GtMode::Robust;
     const int lsRounds = robust ? 0 : 1;
     const int tightLs = 1;
-    StageOutcome loose = fitStage(pts, p, p.looseThresholdM, p.looseAngleDeg, p.seed, lsRounds, cancelled, band);
-    if (!loose.found || loose.inliers.size() < need)
-        noPlane(ctx, "loose", p.looseThresholdM, p.looseAngleDeg, p, loose.inliers.size());
-    r.loose = {loose.plane, loose.inliers.size(), loose.iterations, loose.plane.angleToAxisDeg(p.axis)};
-    r.looseMask = maskOf(pts, loose.inliers);
+    // Robust mode with the floor located: the loose inliers are needed only as a mask, a count
+    // and, normal-filtered, the candidates of stage 2, all made in one pass below.
+    const bool fused = robust && band != nullptr;
+    StageOutcome loose =
+        fitStage(pts, p, p.looseThresholdM, p.looseAngleDeg, p.seed, lsRounds, cancelled, band, !fused);
+    if (!loose.found)
+        noPlane(ctx, "loose", p.looseThresholdM, p.looseAngleDeg, p, 0);
     checkpoint();
 
     // Robust mode: keep only loose inliers whose local surface faces like the floor (drops the
     // bottom of walls and the sides of boxes that the loose band reaches).
-    std::vector<std::uint32_t> candidates = loose.inliers;
+    std::vector<std::uint32_t> candidates;
+    std::size_t looseCount = loose.inliers.size();
     const auto layoutPtr = blockLayoutFor(pts.width, pts.height, p.normalWindow); // refinement grid
     const auto normalLayoutPtr = blockLayoutFor(pts.width, pts.height, std::max(2, p.normalWindow / 2));
     const BlockLayout& layout = *layoutPtr;
@@ -274,15 +278,44 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     auto normalFilter = [&](const std::vector<std::uint32_t>& in) {
         return keepInOkCells(in, pts, normalLayout, blockOk);
     };
-    if (robust) {
+    if (fused) {
         // With the floor located, the local normals near it were judged already (against the
         // floor axis, on the same blocks): the loose inliers lie among those points.
-        blockOk = band ? std::move(axis.cellOk)
-                       : blockNormalsAgree(pts, loose.inliers, normalLayout, loose.plane.normal, p.normalAngleDeg);
-        std::vector<std::uint32_t> kept = normalFilter(candidates);
-        r.droppedByNormals = candidates.size() - kept.size();
-        candidates = std::move(kept);
+        blockOk = std::move(axis.cellOk);
+        r.looseMask = cv::Mat::zeros(pts.height, pts.width, CV_8UC1);
+        std::uint8_t* mask = r.looseMask.ptr<std::uint8_t>(0);
+        const float nx = float(loose.plane.normal.x()), ny = float(loose.plane.normal.y());
+        const float nz = float(loose.plane.normal.z()), d = float(loose.plane.d), t = float(p.looseThresholdM);
+        const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
+        const std::uint32_t* P = pts.pixel.data();
+        const std::uint32_t* cellOf = normalLayout.cellOfPixel.data();
+        const std::uint8_t* ok = blockOk.data();
+        candidates.resize(pts.size() + 1);
+        std::uint32_t* c = candidates.data();
+        std::size_t k = 0, inliers = 0;
+        for (std::size_t i = 0; i < pts.size(); ++i) { // branch-free
+            const bool in = std::abs(nx * X[i] + ny * Y[i] + nz * Z[i] + d) <= t;
+            mask[P[i]] = in ? 255 : 0;
+            inliers += std::size_t(in);
+            c[k] = std::uint32_t(i);
+            k += std::size_t(in & (ok[cellOf[P[i]]] != 0));
+        }
+        candidates.resize(k);
+        looseCount = inliers;
+        r.droppedByNormals = looseCount - candidates.size();
+    } else {
+        r.looseMask = maskOf(pts, loose.inliers);
+        candidates = loose.inliers;
+        if (robust) {
+            blockOk = blockNormalsAgree(pts, loose.inliers, normalLayout, loose.plane.normal, p.normalAngleDeg);
+            std::vector<std::uint32_t> kept = normalFilter(candidates);
+            r.droppedByNormals = candidates.size() - kept.size();
+            candidates = std::move(kept);
+        }
     }
+    if (looseCount < need)
+        noPlane(ctx, "loose", p.looseThresholdM, p.looseAngleDeg, p, looseCount);
+    r.loose = {loose.plane, looseCount, loose.iterations, loose.plane.angleToAxisDeg(p.axis)};
 
     // Stage 2: the tight plane, on the (filtered) loose inliers or on the whole cloud.
     StageOutcome tight;
@@ -342,9 +375,9 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         noFloor(ctx, "no floor: the plane found is above the camera (a ceiling or the underside of "
                      "something), not a floor below it");
     r.axis.floorHeightM = floor.d;
-    if (robust && loose.inliers.size() > 0 && r.droppedByNormals > loose.inliers.size() / 2) {
+    if (robust && looseCount > 0 && r.droppedByNormals > looseCount / 2) {
         std::ostringstream os;
-        os << "no floor: the plane found is mostly wall: " << (100 * r.droppedByNormals / loose.inliers.size())
+        os << "no floor: the plane found is mostly wall: " << (100 * r.droppedByNormals / looseCount)
            << "% of its loose inliers face another way";
         noFloor(ctx, os.str());
     }

@@ -134,6 +134,11 @@ RansacOutcome ransacPlane(const PointSet& pts, const RansacSettings& s)
     }
     if (bestCount < 3)
         return out;
+    if (!s.inliersWanted && s.refineRounds <= 0) {
+        out.plane = best;
+        out.found = true;
+        return out;
+    }
     out.inliers = planeInliers(pts, best, s.threshold);
     // Least squares on the inliers, then recount; keep a refinement only if it still
     // satisfies the angle constraint (the check PCL's optimizeCoefficients can miss).

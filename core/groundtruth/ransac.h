@@ -32,6 +32,9 @@ struct RansacSettings {
     /// among these points only (the floor-like points near the estimated floor, so that a desk's
     /// plane is never a hypothesis), while the winner's inliers are still counted on every point.
     const RawVector<std::uint32_t>* sampleFrom = nullptr;
+    /// False: the winner's inliers are not listed (RansacOutcome::inliers stays empty) when
+    /// no refinement round needs them; the caller counts them itself.
+    bool inliersWanted = true;
 };
 
 struct RansacOutcome {
