@@ -267,7 +267,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
 
     // Robust mode: keep only loose inliers whose local surface faces like the floor (drops the
     // bottom of walls and the sides of boxes that the loose band reaches).
-    std::vector<std::uint32_t> candidates;
+    RawVector<std::uint32_t> candidates;
     std::size_t looseCount = loose.inliers.size();
     const auto layoutPtr = blockLayoutFor(pts.width, pts.height, p.normalWindow); // refinement grid
     const auto normalLayoutPtr = blockLayoutFor(pts.width, pts.height, std::max(2, p.normalWindow / 2));
@@ -276,7 +276,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     // Local normals per block of loose inliers, used for stage 2 and for the final selection.
     std::vector<std::uint8_t> blockOk;
     auto normalFilter = [&](const std::vector<std::uint32_t>& in) {
-        return keepInOkCells(in, pts, normalLayout, blockOk);
+        return keepInOkCells<RawVector<std::uint32_t>>(in, pts, normalLayout, blockOk);
     };
     if (fused) {
         // With the floor located, the local normals near it were judged already (against the
@@ -305,10 +305,10 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         r.droppedByNormals = looseCount - candidates.size();
     } else {
         r.looseMask = maskOf(pts, loose.inliers);
-        candidates = loose.inliers;
+        candidates.assign(loose.inliers.begin(), loose.inliers.end());
         if (robust) {
             blockOk = blockNormalsAgree(pts, loose.inliers, normalLayout, loose.plane.normal, p.normalAngleDeg);
-            std::vector<std::uint32_t> kept = normalFilter(candidates);
+            RawVector<std::uint32_t> kept = normalFilter(loose.inliers);
             r.droppedByNormals = candidates.size() - kept.size();
             candidates = std::move(kept);
         }
@@ -333,7 +333,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         if (onSample.found)
             tight.inliers = planeInliers(pts, candidates, onSample.plane, p.tightThresholdM);
     } else if (p.tightOnLooseInliers) {
-        const PointSet sub = pts.subset(candidates);
+        const PointSet sub = pts.subset(std::vector<std::uint32_t>(candidates.begin(), candidates.end()));
         tight = fitStage(sub, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, tightLs, cancelled);
         for (auto& i : tight.inliers)
             i = candidates[i];

@@ -225,8 +225,10 @@ std::vector<std::uint32_t> planeInliers(const PointSet& pts, const Plane& plane,
     return out;
 }
 
-std::vector<std::uint32_t> planeInliers(const PointSet& pts, const std::vector<std::uint32_t>& among,
-                                        const Plane& plane, double threshold)
+namespace {
+template <typename Indices>
+std::vector<std::uint32_t> inliersAmong(const PointSet& pts, const Indices& among, const Plane& plane,
+                                        double threshold)
 {
     // Branch-free (points near the threshold come and go in no pattern); one spare slot.
     std::vector<std::uint32_t> out(among.size() + 1);
@@ -241,6 +243,19 @@ std::vector<std::uint32_t> planeInliers(const PointSet& pts, const std::vector<s
     }
     out.resize(k);
     return out;
+}
+} // namespace
+
+std::vector<std::uint32_t> planeInliers(const PointSet& pts, const std::vector<std::uint32_t>& among,
+                                        const Plane& plane, double threshold)
+{
+    return inliersAmong(pts, among, plane, threshold);
+}
+
+std::vector<std::uint32_t> planeInliers(const PointSet& pts, const RawVector<std::uint32_t>& among,
+                                        const Plane& plane, double threshold)
+{
+    return inliersAmong(pts, among, plane, threshold);
 }
 
 double planeRms(const PointSet& pts, const std::vector<std::uint32_t>& indices, const Plane& plane)

@@ -95,6 +95,8 @@ std::size_t countWithin(const float* x, const float* y, const float* z, std::siz
 std::vector<std::uint32_t> planeInliers(const PointSet& pts, const Plane& plane, double threshold);
 std::vector<std::uint32_t> planeInliers(const PointSet& pts, const std::vector<std::uint32_t>& among,
                                         const Plane& plane, double threshold);
+std::vector<std::uint32_t> planeInliers(const PointSet& pts, const RawVector<std::uint32_t>& among,
+                                        const Plane& plane, double threshold);
 /// RMS distance to the plane of the given points (metres).
 double planeRms(const PointSet& pts, const std::vector<std::uint32_t>& indices, const Plane& plane);
 
