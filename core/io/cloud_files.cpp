@@ -4,6 +4,9 @@
 #include "common/files.h"
 #include "io/png_encode.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -73,7 +76,25 @@ cv::Mat depthToU16(const cv::Mat& depthMm)
     for (int y = 0; y < depthMm.rows; ++y) {
         const float* src = depthMm.ptr<float>(y);
         std::uint16_t* dst = out.ptr<std::uint16_t>(y);
-        for (int x = 0; x < depthMm.cols; ++x) {
+        int x = 0;
+#if defined(__SSE2__)
+        // Eight at a time, the same values: truncation of d + 0.5 clamped to 65535, 0 where
+        // d <= 0 or NaN (_mm_min_ps gives the bound for NaN, the mask then zeroes it); 0..65535
+        // packed to 16 bits with signed saturation around an offset of 32768.
+        const __m128 half = _mm_set1_ps(0.5f), top = _mm_set1_ps(65535.f), zero = _mm_setzero_ps();
+        const __m128i offset = _mm_set1_epi32(32768), flip = _mm_set1_epi16(std::int16_t(-32768));
+        for (; x + 8 <= depthMm.cols; x += 8) {
+            const __m128 a = _mm_loadu_ps(src + x), b = _mm_loadu_ps(src + x + 4);
+            const __m128i ia = _mm_and_si128(_mm_cvttps_epi32(_mm_min_ps(_mm_add_ps(a, half), top)),
+                                             _mm_castps_si128(_mm_cmpgt_ps(a, zero)));
+            const __m128i ib = _mm_and_si128(_mm_cvttps_epi32(_mm_min_ps(_mm_add_ps(b, half), top)),
+                                             _mm_castps_si128(_mm_cmpgt_ps(b, zero)));
+            const __m128i packed =
+                _mm_xor_si128(_mm_packs_epi32(_mm_sub_epi32(ia, offset), _mm_sub_epi32(ib, offset)), flip);
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + x), packed);
+        }
+#endif
+        for (; x < depthMm.cols; ++x) {
             const float d = src[x]; // nearest mm; NaN and <= 0 give 0, saturating at 65535
             dst[x] = d > 0 ? (d < 65534.5f ? std::uint16_t(d + 0.5f) : std::uint16_t(65535)) : 0;
         }

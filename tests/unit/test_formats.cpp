@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "geometry/sidecar.h"
 #include "io/adi_bin_writer.h"
+#include "io/cloud_files.h"
 #include "io/pcd.h"
 #include "io/recording.h"
 #include "support/test_support.h"
@@ -16,6 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstring>
+#include <limits>
 
 using namespace tofmpi;
 using tofmpi::test::errorOf;
@@ -73,6 +75,29 @@ class TestFormats : public QObject {
     std::string path(const char* name) const { return dir_.filePath(name).toStdString(); }
 
 private Q_SLOTS:
+    /// 16-bit depth: nearest millimetre, 0 for <= 0 and NaN, 65535 from 65534.5 up (the
+    /// vectorized path and the scalar tail give the same values).
+    void depthToU16Rounds()
+    {
+        const std::vector<float> special = {0.f, -1.f, 0.49f, 0.5f, 0.51f, 1.5f, 2.4999f, 1234.5f,
+                                            65534.49f, 65534.5f, 65535.f, 70000.f, 1e30f,
+                                            std::numeric_limits<float>::infinity(),
+                                            -std::numeric_limits<float>::infinity(),
+                                            std::numeric_limits<float>::quiet_NaN(), -0.f, 3.f};
+        cv::Mat d(3, 37, CV_32FC1);
+        cv::RNG rng(5);
+        for (int i = 0; i < int(d.total()); ++i)
+            d.at<float>(i) = i < int(special.size()) ? special[std::size_t(i)] : float(rng.uniform(-10.0, 70000.0));
+        const cv::Mat u = tofmpi::depthToU16(d);
+        QCOMPARE(u.type(), CV_16UC1);
+        for (int i = 0; i < int(d.total()); ++i) {
+            const float v = d.at<float>(i);
+            const int want = v > 0 ? (v < 65534.5f ? int(v + 0.5f) : 65535) : 0;
+            QVERIFY2(u.at<std::uint16_t>(i) == want,
+                     qPrintable(QString("%1 -> %2, expected %3").arg(double(v)).arg(u.at<std::uint16_t>(i)).arg(want)));
+        }
+    }
+
     void aditofA0DepthAndIr()
     {
         QByteArray b;
