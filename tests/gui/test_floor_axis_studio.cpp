@@ -36,6 +36,19 @@ class TestFloorAxisStudio : public QObject {
                                20000);
     }
 
+    /// Opens `rec` in `w`, shows it and waits for its first ground truth.
+    static bool openShown(MainWindow& w, const QString& rec)
+    {
+        QString error;
+        if (!w.openRecording(rec, &error)) {
+            qWarning("%s", qPrintable(error));
+            return false;
+        }
+        w.resize(1600, 900);
+        w.show();
+        return QTest::qWaitForWindowExposed(&w) && settled(w);
+    }
+
 public:
     /// Called by QTEST_MAIN before the QApplication exists.
     static void initMain() { tofmpi::test::initGuiTestProcess(); }
@@ -59,12 +72,7 @@ private Q_SLOTS:
         const QString rec = tmp_.filePath("tilted.bin");
         tofmpi::synthesizeRecording(rec.toStdString(), sp);
         MainWindow w;
-        QString error;
-        QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
-        w.resize(1600, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(settled(w));
+        QVERIFY(openShown(w, rec));
         tofmpi::gui::ParameterPanel* panel = w.parameterPanel();
         QCOMPARE(panel->axisSourceCombo()->currentData().toInt(), int(tofmpi::AxisSource::Auto));
         QCOMPARE(QString::fromStdString(w.result()->axis.source), QString("auto-frame"));
@@ -136,11 +144,7 @@ private Q_SLOTS:
         w.closeRecording(); // saves the project and lets go of its lock
 
         MainWindow again;
-        QVERIFY2(again.openRecording(rec, &error), qPrintable(error));
-        again.resize(1600, 900);
-        again.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&again));
-        QVERIFY(settled(again));
+        QVERIFY(openShown(again, rec));
         QComboBox* source2 = again.parameterPanel()->axisSourceCombo();
         source2->setCurrentIndex(recordingItem);
         Q_EMIT source2->activated(recordingItem);
