@@ -353,6 +353,14 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
                                                 p.refineRejectSigma, need);
         floor = refined.plane.towardsCamera();
         r.refinementPoints = refined.keptPoints;
+        if (double(refined.keptPoints) < kMinRefinementShare * double(tight.inliers.size())) {
+            std::ostringstream os;
+            os << "the MPI-aware refinement rests on only "
+               << int(std::lround(100.0 * double(refined.keptPoints) / double(tight.inliers.size())))
+               << "% of the tight inliers: the floor plane may be tilted (seen with level cameras); "
+                  "check the ground truth before accepting the frame";
+            r.warnings.push_back(os.str());
+        }
     } else if (robust) {
         r.warnings.push_back("the depth noise could not be estimated; the tight plane is a plain "
                              "least-squares fit");

@@ -193,6 +193,12 @@ private Q_SLOTS:
         QCOMPARE(QString::fromStdString(r.axis.source), QString("auto-frame"));
         QVERIFY2(std::abs(r.axis.pitchDeg - truePitch) <= 1.0, "pitch off by more than 1 deg");
         QVERIFY2(std::abs(r.axis.rollDeg - trueRoll) <= 1.0, "roll off by more than 1 deg");
+        // A ground truth off the floor must say so (a warning), never look right.
+        const bool accurate = sc.gtRms <= 2.5 && sc.gtRms <= 0.5 * sc.rawRms;
+        const bool warned = std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+            return w.find("refinement rests on only") != std::string::npos;
+        });
+        QVERIFY2(accurate || warned, "an inaccurate ground truth without a warning");
         const bool knownGap = pitch == 0 && roll == 12 && seedBase() == 7001;
         if (knownGap)
             QEXPECT_FAIL("", "known: at grazing views (pitch 0) the MPI-aware refinement of the tight plane can "
