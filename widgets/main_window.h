@@ -218,6 +218,8 @@ private:
                     std::shared_ptr<const GtDisplay> display);
     void showFailure(const QString& message);
     void onRendered();
+    /// afterStep_, cleared.
+    std::function<void()> takeAfterStep();
     void scheduleProjectSave();
     void saveProjectNow();
     void addRecentFile(const QString& path);
@@ -261,7 +263,8 @@ private:
     // Latency measurement: set when a change is made, read when the 3D view has rendered it.
     std::optional<std::chrono::steady_clock::time_point> previewStart_, stepStart_;
     bool previewDrawn_ = false, stepDrawn_ = false;
-    std::function<void()> afterStep_; ///< a cached ground truth waiting for the step's render
+    /// What waits for a step's render: showing a cached ground truth, or requesting one.
+    std::function<void()> afterStep_;
     double previewLatencyMs_ = 0, stepLatencyMs_ = 0;
 
     QUndoStack* undo_ = nullptr;

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <utility>
 
 namespace tofmpi::gui {
 
@@ -90,11 +91,8 @@ void MainWindow::showFrame(int index)
         stepDrawn_ = true;
         // Should no view draw (all hidden), what waits for the drawing runs anyway.
         QTimer::singleShot(kStepWaitMs, this, [this] {
-            if (afterStep_) {
-                auto apply = std::move(afterStep_);
-                afterStep_ = nullptr;
+            if (auto apply = takeAfterStep())
                 apply();
-            }
         });
     } catch (const std::exception& e) {
         const QString message = QString::fromStdString(e.what());
@@ -226,17 +224,19 @@ void MainWindow::showFailure(const QString& message)
     previewDrawn_ = true;
 }
 
+std::function<void()> MainWindow::takeAfterStep()
+{
+    return std::exchange(afterStep_, nullptr);
+}
+
 void MainWindow::onRendered()
 {
     if (stepStart_ && stepDrawn_) {
         stepLatencyMs_ = msSince(*stepStart_);
         stepStart_.reset();
         Q_EMIT stepShown(current_, stepLatencyMs_);
-        if (afterStep_) {
-            auto apply = std::move(afterStep_);
-            afterStep_ = nullptr;
+        if (auto apply = takeAfterStep())
             QTimer::singleShot(0, this, apply);
-        }
     }
     if (previewStart_ && previewDrawn_) {
         previewLatencyMs_ = msSince(*previewStart_);

@@ -28,20 +28,16 @@ struct StageOutcome {
     int iterations = 0;
 };
 
-/// `band`, when given, holds the points near the estimated floor: hypotheses come from them.
+/// `band`, when given, holds the points near the estimated floor: hypotheses come from them
+/// (robust and plain modes; the reference mode fits the whole cloud).
 StageOutcome fitStage(const PointSet& pts, const GroundTruthParams& p, double threshold, double angle,
                       std::uint64_t seed, int refineRounds, const CancelCheck& cancelled,
                       const RawVector<std::uint32_t>* band = nullptr, bool wantInliers = true)
 {
     StageOutcome s;
     if (p.mode == GtMode::Reference) {
-        // PCL fits what it is given: the band's points, mapped back.
-        const PointSet sub = band ? pts.subset(std::vector<std::uint32_t>(band->begin(), band->end())) : PointSet{};
-        auto r = pclPerpendicularPlane(band ? sub : pts, threshold, p.axis, angle, p.maxIterations, p.probability,
-                                       seed);
-        if (band)
-            for (auto& i : r.inliers)
-                i = (*band)[i];
+        // PCL on the whole cloud, as the reference code (the reference mode is never banded).
+        auto r = pclPerpendicularPlane(pts, threshold, p.axis, angle, p.maxIterations, p.probability, seed);
         s.found = r.found;
         s.plane = r.plane;
         s.inliers = std::move(r.inliers);
@@ -92,12 +88,11 @@ struct AxisChoice {
     std::vector<std::uint8_t> cellOk; ///< floor-like local normals near the floor (when banded)
 };
 
-/// The points of `in` whose cell of `layout` is ok (branch-free), as a std::vector or RawVector.
-template <typename Out = std::vector<std::uint32_t>>
-Out keepInOkCells(const std::vector<std::uint32_t>& in, const PointSet& pts, const BlockLayout& layout,
-                  const std::vector<std::uint8_t>& ok)
+/// The points of `in` whose cell of `layout` is ok (branch-free).
+RawVector<std::uint32_t> keepInOkCells(const std::vector<std::uint32_t>& in, const PointSet& pts,
+                                       const BlockLayout& layout, const std::vector<std::uint8_t>& ok)
 {
-    Out kept(in.size() + 1);
+    RawVector<std::uint32_t> kept(in.size() + 1);
     const std::uint32_t* cellOf = layout.cellOfPixel.data();
     const std::uint32_t* P = pts.pixel.data();
     const std::uint8_t* good = ok.data();
@@ -180,7 +175,7 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
         const auto layout = blockLayoutFor(pts.width, pts.height, std::max(2, p.normalWindow / 2));
         const std::vector<std::uint32_t> near = planeInliers(pts, used.floor, nearM);
         c.cellOk = blockNormalsAgree(pts, near, *layout, c.axis, p.normalAngleDeg);
-        c.band = keepInOkCells<RawVector<std::uint32_t>>(near, pts, *layout, c.cellOk);
+        c.band = keepInOkCells(near, pts, *layout, c.cellOk);
     }
     a.vector = c.axis;
     pitchRollOfAxis(a.vector, a.pitchDeg, a.rollDeg);
@@ -276,32 +271,14 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     // Local normals per block of loose inliers, used for stage 2 and for the final selection.
     std::vector<std::uint8_t> blockOk;
     auto normalFilter = [&](const std::vector<std::uint32_t>& in) {
-        return keepInOkCells<RawVector<std::uint32_t>>(in, pts, normalLayout, blockOk);
+        return keepInOkCells(in, pts, normalLayout, blockOk);
     };
     if (fused) {
         // With the floor located, the local normals near it were judged already (against the
         // floor axis, on the same blocks): the loose inliers lie among those points.
         blockOk = std::move(axis.cellOk);
-        r.looseMask = cv::Mat::zeros(pts.height, pts.width, CV_8UC1);
-        std::uint8_t* mask = r.looseMask.ptr<std::uint8_t>(0);
-        const float nx = float(loose.plane.normal.x()), ny = float(loose.plane.normal.y());
-        const float nz = float(loose.plane.normal.z()), d = float(loose.plane.d), t = float(p.looseThresholdM);
-        const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
-        const std::uint32_t* P = pts.pixel.data();
-        const std::uint32_t* cellOf = normalLayout.cellOfPixel.data();
-        const std::uint8_t* ok = blockOk.data();
-        candidates.resize(pts.size() + 1);
-        std::uint32_t* c = candidates.data();
-        std::size_t k = 0, inliers = 0;
-        for (std::size_t i = 0; i < pts.size(); ++i) { // branch-free
-            const bool in = std::abs(nx * X[i] + ny * Y[i] + nz * Z[i] + d) <= t;
-            mask[P[i]] = in ? 255 : 0;
-            inliers += std::size_t(in);
-            c[k] = std::uint32_t(i);
-            k += std::size_t(in & (ok[cellOf[P[i]]] != 0));
-        }
-        candidates.resize(k);
-        looseCount = inliers;
+        candidates = bandInOkCells(pts, loose.plane, p.looseThresholdM, normalLayout, blockOk, nullptr,
+                                   &r.looseMask, &looseCount);
         r.droppedByNormals = looseCount - candidates.size();
     } else {
         r.looseMask = maskOf(pts, loose.inliers);
@@ -333,7 +310,7 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         if (onSample.found)
             tight.inliers = planeInliers(pts, candidates, onSample.plane, p.tightThresholdM);
     } else if (p.tightOnLooseInliers) {
-        const PointSet sub = pts.subset(std::vector<std::uint32_t>(candidates.begin(), candidates.end()));
+        const PointSet sub = pts.subset(candidates);
         tight = fitStage(sub, p, p.tightThresholdM, p.tightAngleDeg, p.seed + 1, tightLs, cancelled);
         for (auto& i : tight.inliers)
             i = candidates[i];

@@ -116,24 +116,31 @@ PointSet PointSet::fromFrame(const Frame& frame)
                                 : fromCloud(frameCloud(frame));
 }
 
-PointSet PointSet::subset(const std::vector<std::uint32_t>& indices) const
+namespace {
+template <typename Indices>
+PointSet subsetOf(const PointSet& from, const Indices& indices)
 {
     PointSet s;
-    s.width = width;
-    s.height = height;
+    s.width = from.width;
+    s.height = from.height;
     s.x.resize(indices.size());
     s.y.resize(indices.size());
     s.z.resize(indices.size());
     s.pixel.resize(indices.size());
     for (std::size_t k = 0; k < indices.size(); ++k) {
         const std::uint32_t i = indices[k];
-        s.x[k] = x[i];
-        s.y[k] = y[i];
-        s.z[k] = z[i];
-        s.pixel[k] = pixel[i];
+        s.x[k] = from.x[i];
+        s.y[k] = from.y[i];
+        s.z[k] = from.z[i];
+        s.pixel[k] = from.pixel[i];
     }
     return s;
 }
+} // namespace
+
+PointSet PointSet::subset(const std::vector<std::uint32_t>& indices) const { return subsetOf(*this, indices); }
+
+PointSet PointSet::subset(const RawVector<std::uint32_t>& indices) const { return subsetOf(*this, indices); }
 
 bool fitPlaneLeastSquares(const PointSet& pts, const std::vector<std::uint32_t>& indices,
                           const Plane& orientLike, Plane& out)

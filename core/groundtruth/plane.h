@@ -76,6 +76,7 @@ struct PointSet {
     static PointSet fromFrame(const Frame& frame);
     /// The subset given by indices into this set.
     PointSet subset(const std::vector<std::uint32_t>& indices) const;
+    PointSet subset(const RawVector<std::uint32_t>& indices) const;
 };
 
 /// Least-squares plane (total least squares: the normal is the eigenvector of the smallest

@@ -73,7 +73,7 @@ void rectify(const Frame& frame, const RayTable& rays, const PointSet& pts,
         // In blocks: the arithmetic of a block on contiguous arrays (vectorized), then the
         // writes; four partial sums each, so that no addition waits for the one before.
         constexpr std::size_t kBlock = 256;
-        double e0s[kBlock], dens[kBlock], mms[kBlock];
+        double e0s[kBlock], dens[kBlock], scales[kBlock], mms[kBlock];
         std::uint32_t pix[kBlock];
         double sb[4] = {0, 0, 0, 0}, sa[4] = {0, 0, 0, 0};
         const std::uint32_t* P = pts.pixel.data();
@@ -86,11 +86,11 @@ void rectify(const Frame& frame, const RayTable& rays, const PointSet& pts,
                 // The raw point is the pixel's ray at its z: its residual is z den + d.
                 e0s[nb] = double(rf[i] * 1e-3f * S[i]) * den + d;
                 dens[nb] = den;
-                mms[nb] = double(S[i]);
+                scales[nb] = double(S[i]);
                 nb += m[i] ? 1 : 0; // a pixel the connectivity filter dropped is overwritten
             }
             for (std::size_t j = 0; j < nb; ++j)
-                mms[j] = -d * 1e3 / (dens[j] * mms[j]);
+                mms[j] = -d * 1e3 / (dens[j] * scales[j]);
             floorPx += nb;
             for (std::size_t j = 0; j < nb; ++j) {
                 sb[j & 3] += e0s[j] * e0s[j];

@@ -132,15 +132,34 @@ BlockGrid::BlockGrid(const PointSet& pts, const std::vector<std::uint32_t>& indi
         cells_[runCell].add(run);
 }
 
-namespace {
-using CellSums = std::vector<std::array<float, 4>>; ///< count and coordinate sums per cell
-
-/// Per cell: whether the surface normal from the neighbouring cells' centroids is within
-/// maxAngleDeg of `normal` (cells without enough support pass).
-std::vector<std::uint8_t> judgeCellNormals(const CellSums& cells, const BlockLayout& layout,
-                                           const Eigen::Vector3d& normal, double maxAngleDeg)
+std::vector<std::uint8_t> blockNormalsAgree(const PointSet& pts, const std::vector<std::uint32_t>& indices,
+                                            const BlockLayout& layout, const Eigen::Vector3d& normal,
+                                            double maxAngleDeg)
 {
+    // Centroid sums only (the normals need no second moments): 4 numbers a cell.
     const int cols = layout.cols, rows = layout.rows;
+    std::vector<std::array<float, 4>> cells(std::size_t(cols) * std::size_t(rows), {0, 0, 0, 0});
+    const std::uint32_t* cellOfPixel = layout.cellOfPixel.data();
+    {
+        // Runs of neighbours share a cell: summed in registers, stored when the cell changes.
+        std::uint32_t runCell = 0;
+        float n = 0, sx = 0, sy = 0, sz = 0;
+        for (std::uint32_t i : indices) {
+            const std::uint32_t c = cellOfPixel[pts.pixel[i]];
+            if (c != runCell) {
+                auto& m = cells[runCell];
+                m[0] += n, m[1] += sx, m[2] += sy, m[3] += sz;
+                n = sx = sy = sz = 0;
+                runCell = c;
+            }
+            n += 1;
+            sx += pts.x[i];
+            sy += pts.y[i];
+            sz += pts.z[i];
+        }
+        auto& m = cells[runCell];
+        m[0] += n, m[1] += sx, m[2] += sy, m[3] += sz;
+    }
     const double minCos = std::cos(maxAngleDeg * M_PI / 180.0);
     const float minPoints = 0.25f * float(layout.block * layout.block);
     std::vector<std::uint8_t> ok(cells.size(), 1);
@@ -171,47 +190,16 @@ std::vector<std::uint8_t> judgeCellNormals(const CellSums& cells, const BlockLay
         }
     return ok;
 }
-} // namespace
-
-
-std::vector<std::uint8_t> blockNormalsAgree(const PointSet& pts, const std::vector<std::uint32_t>& indices,
-                                            const BlockLayout& layout, const Eigen::Vector3d& normal,
-                                            double maxAngleDeg)
-{
-    // Centroid sums only (the normals need no second moments): 4 numbers a cell.
-    CellSums cells(std::size_t(layout.cols) * std::size_t(layout.rows), {0, 0, 0, 0});
-    const std::uint32_t* cellOfPixel = layout.cellOfPixel.data();
-    {
-        // Runs of neighbours share a cell: summed in registers, stored when the cell changes.
-        std::uint32_t runCell = 0;
-        float n = 0, sx = 0, sy = 0, sz = 0;
-        for (std::uint32_t i : indices) {
-            const std::uint32_t c = cellOfPixel[pts.pixel[i]];
-            if (c != runCell) {
-                auto& m = cells[runCell];
-                m[0] += n, m[1] += sx, m[2] += sy, m[3] += sz;
-                n = sx = sy = sz = 0;
-                runCell = c;
-            }
-            n += 1;
-            sx += pts.x[i];
-            sy += pts.y[i];
-            sz += pts.z[i];
-        }
-        auto& m = cells[runCell];
-        m[0] += n, m[1] += sx, m[2] += sy, m[3] += sz;
-    }
-    return judgeCellNormals(cells, layout, normal, maxAngleDeg);
-}
 
 RawVector<std::uint32_t> bandInOkCells(const PointSet& pts, const Plane& plane, double threshold,
                                        const BlockLayout& layout, const std::vector<std::uint8_t>& ok,
-                                       RawVector<float>* residuals)
+                                       RawVector<float>* residuals, cv::Mat* withinMask, std::size_t* within)
 {
     RawVector<std::uint32_t> band(pts.size() + 1);
-    RawVector<float> scratch;
-    RawVector<float>& res = residuals ? *residuals : scratch;
-    res.resize(pts.size() + 1);
+    if (residuals)
+        residuals->resize(pts.size() + 1);
+    if (withinMask)
+        *withinMask = cv::Mat::zeros(pts.height, pts.width, CV_8UC1);
     const float nx = float(plane.normal.x()), ny = float(plane.normal.y()), nz = float(plane.normal.z());
     const float fd = float(plane.d), t = float(threshold);
     const std::uint32_t* cellOf = layout.cellOfPixel.data();
@@ -219,17 +207,26 @@ RawVector<std::uint32_t> bandInOkCells(const PointSet& pts, const Plane& plane, 
     const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
     const std::uint32_t* P = pts.pixel.data();
     std::uint32_t* bi = band.data();
-    float* br = res.data();
-    std::size_t k = 0;
+    float* br = residuals ? residuals->data() : nullptr;
+    std::uint8_t* mask = withinMask ? withinMask->ptr<std::uint8_t>(0) : nullptr;
+    std::size_t k = 0, near = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
         // Every point is written; only the kept ones advance the end.
         const float r = nx * X[i] + ny * Y[i] + nz * Z[i] + fd;
+        const bool in = std::abs(r) <= t;
         bi[k] = std::uint32_t(i);
-        br[k] = r;
-        k += std::size_t((std::abs(r) <= t) & (good[cellOf[P[i]]] != 0));
+        if (br)
+            br[k] = r;
+        if (mask)
+            mask[P[i]] = in ? 255 : 0;
+        near += std::size_t(in);
+        k += std::size_t(in & (good[cellOf[P[i]]] != 0));
     }
     band.resize(k);
-    res.resize(k);
+    if (residuals)
+        residuals->resize(k);
+    if (within)
+        *within = near;
     return band;
 }
 

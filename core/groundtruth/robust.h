@@ -86,10 +86,13 @@ std::vector<std::uint8_t> blockNormalsAgree(const PointSet& pts, const std::vect
                                             double maxAngleDeg);
 
 /// The points within `threshold` of `plane` whose cell of `layout` is ok, in one branch-free
-/// pass; `residuals`, when given, receives their signed distances (float n . p + d).
+/// pass. When given: `residuals` receives their signed distances (float n . p + d), `withinMask`
+/// (CV_8UC1, the cloud's size, made here) marks every point within `threshold` whatever its
+/// cell, and `within` counts those.
 RawVector<std::uint32_t> bandInOkCells(const PointSet& pts, const Plane& plane, double threshold,
                                        const BlockLayout& layout, const std::vector<std::uint8_t>& ok,
-                                       RawVector<float>* residuals = nullptr);
+                                       RawVector<float>* residuals, cv::Mat* withinMask = nullptr,
+                                       std::size_t* within = nullptr);
 
 struct SpatialRefineOutcome {
     Plane plane;
