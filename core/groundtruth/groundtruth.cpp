@@ -334,8 +334,8 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
             std::ostringstream os;
             os << "the MPI-aware refinement rests on only "
                << int(std::lround(100.0 * double(refined.keptPoints) / double(tight.inliers.size())))
-               << "% of the tight inliers: the floor plane may be tilted (seen with level cameras); "
-                  "check the ground truth before accepting the frame";
+               << "% of the tight inliers (multipath displaces the rest of the floor): the floor plane "
+                  "may be off by a few millimetres; check the ground truth before accepting the frame";
             r.warnings.push_back(os.str());
         }
     } else if (robust) {

@@ -35,10 +35,11 @@ struct FittedPlane {
 /// A frame whose own floor axis differs more than this from its recording's says so.
 constexpr double kFrameAxisToleranceDeg = 3.0;
 
-/// A robust result whose MPI-aware refinement rests on less than this share of the tight
-/// inliers warns: it has annealed into a few windows and its plane may be tilted (measured on
-/// ray-cast rooms: 14 of the 15 frames off by more than 2.5 mm are below it, 4 of 105 good ones).
-constexpr double kMinRefinementShare = 0.25;
+/// A robust result whose MPI-aware refinement finds less than this share of the tight inliers
+/// on the multipath-free envelope warns: the rest of the floor is displaced by multipath, and
+/// the envelope may have had to follow it (measured on ray-cast rooms over seven seeds: all
+/// 10 of 210 frames off by more than 2.5 mm are below it, and 31 of the 200 good ones).
+constexpr double kMinRefinementShare = 0.14;
 
 /// The floor axis a result used, and what the frame itself says about its floor.
 struct AxisReport {

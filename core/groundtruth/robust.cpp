@@ -1,5 +1,6 @@
 #include "groundtruth/robust.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -282,34 +283,88 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
             }
         }
     }
-    for (int it = 0; it < 16; ++it) {
-        const Plane cam = out.plane.towardsCamera();
-        // Perpendicular noise: sigmaRel * range * cos(incidence) = sigmaRel * |n . p|.
-        const double sigma = sigmaRel * std::abs(cam.normal.dot(all.centroid()));
-        const double nx = cam.normal.x(), ny = cam.normal.y(), nz = cam.normal.z(), d = cam.d;
-        const double annealed = 3.0 * sigma * std::pow(0.6, it);
-        const double annealedNear = 3.0 * sigma * std::pow(0.85, it);
-        Moments kept;
-        for (const Window& w : windows) {
-            const double mean = (nx * w.sx + ny * w.sy + nz * w.sz) / w.n + d;
-            const double noise = sigma / std::sqrt(w.n);
-            // Far side (MPI): tightened to rejectSigma noise units. Camera side (objects on
-            // the floor): a looser, slower limit, since a biased start shows the clean floor
-            // on that side.
-            if (mean >= -std::max(rejectSigma * noise, annealed) && mean <= std::max(4.0 * noise, annealedNear))
-                kept.add(g.cell(w.cell));
+    const Plane cam = out.plane.towardsCamera();
+    // Perpendicular noise of one point: sigmaRel * range * cos(incidence) = sigmaRel * |n . p|.
+    const double sigma = sigmaRel * std::abs(cam.normal.dot(all.centroid()));
+    // 1. The camera-side envelope of the window means: a quantile regression (kEnvelopeQuantile)
+    // of their heights over the initial plane, by iteratively reweighted least squares. MPI
+    // only pushes windows to the far side, so the true floor lies along the envelope; unlike
+    // a rejection loop, the envelope has to follow the least disturbed windows over the
+    // whole floor (its first moments balance), so it cannot anneal into a strip and tilt.
+    // Windows overlap: every other one (every third on a megapixel grid) is enough for it.
+    const Eigen::Vector3d n0 = cam.normal, e1 = n0.unitOrthogonal(), e2 = n0.cross(e1);
+    struct Height {
+        double h, u, v, n;
+    };
+    std::vector<Height> heights;
+    const int step = std::max(1, (windowBlocks + 1) / 2);
+    heights.reserve(windows.size());
+    for (const Window& w : windows) {
+        const std::uint32_t bx = w.cell % std::uint32_t(cols), by = w.cell / std::uint32_t(cols);
+        if (bx % std::uint32_t(step) || by % std::uint32_t(step))
+            continue;
+        const Eigen::Vector3d m = Eigen::Vector3d(w.sx, w.sy, w.sz) / w.n;
+        heights.push_back({n0.dot(m) + cam.d, e1.dot(m), e2.dot(m), w.n});
+    }
+    double uvExtent = 0; // the floor's reach in the plane: converts a tilt change into metres
+    for (const Height& q : heights)
+        uvExtent = std::max(uvExtent, std::max(std::abs(q.u), std::abs(q.v)));
+    if (heights.size() < 3)
+        return out;
+    Eigen::Vector3d beta = Eigen::Vector3d::Zero(); // height = a + b u + c v
+    const double floorR = 0.05 * sigma / std::sqrt(capacity); // IRLS guard: a twentieth of the noise
+    for (int it = 0; it < 40; ++it) {
+        double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0;
+        for (const Height& q : heights) {
+            double weight = q.n;
+            if (it > 0) {
+                const double r = q.h - beta[0] - beta[1] * q.u - beta[2] * q.v;
+                weight *= (r > 0 ? kEnvelopeQuantile : 1.0 - kEnvelopeQuantile) / std::max(std::abs(r), floorR);
+            }
+            const double wu = weight * q.u, wv = weight * q.v;
+            a00 += weight, a01 += wu, a02 += wv, a11 += wu * q.u, a12 += wu * q.v, a22 += wv * q.v;
+            b0 += weight * q.h, b1 += wu * q.h, b2 += wv * q.h;
         }
-        if (kept.count() < double(std::max<std::size_t>(3, minKept)))
-            break; // would collapse: keep the last good fit
-        Plane next;
-        if (!kept.plane(out.plane, next))
+        Eigen::Matrix3d A;
+        A << a00, a01, a02, a01, a11, a12, a02, a12, a22;
+        const Eigen::Vector3d next = A.ldlt().solve(Eigen::Vector3d(b0, b1, b2));
+        if (!next.allFinite())
             break;
-        const double change = (next.normal - out.plane.normal).norm() + std::abs(next.d - out.plane.d);
-        out.plane = next;
+        // Converged when no window height moves by more than a micrometre.
+        const double change = std::abs(next[0] - beta[0]) + std::abs(next[1] - beta[1]) * uvExtent +
+                              std::abs(next[2] - beta[2]) * uvExtent;
+        beta = next;
+        if (change < 1e-6)
+            break;
+    }
+    Plane envelope;
+    {
+        const Eigen::Vector3d n = n0 - beta[1] * e1 - beta[2] * e2;
+        const double len = n.norm();
+        envelope.normal = n / len;
+        envelope.d = (cam.d - beta[0]) / len;
+    }
+    if (!envelope.normal.allFinite() || !std::isfinite(envelope.d))
+        return out;
+    // 2. The plane: least squares on the cells whose window mean lies on the envelope (within
+    // rejectSigma noise units on the far side, 4 on the camera side), so that the sensor noise
+    // of the fit is untruncated and unbiased.
+    Moments kept;
+    for (const Window& w : windows) {
+        const double mean = (envelope.normal.x() * w.sx + envelope.normal.y() * w.sy + envelope.normal.z() * w.sz) / w.n +
+                            envelope.d;
+        const double noise = sigma / std::sqrt(w.n);
+        if (mean >= -rejectSigma * noise && mean <= 4.0 * noise)
+            kept.add(g.cell(w.cell));
+    }
+    out.rounds = 1;
+    Plane fitted;
+    if (kept.count() >= double(std::max<std::size_t>(3, minKept)) && kept.plane(cam, fitted)) {
+        out.plane = fitted;
         out.keptPoints = std::size_t(kept.count());
-        out.rounds = it + 1;
-        if (change < 1e-10 && annealed < 1e-6)
-            break;
+    } else {
+        out.plane = envelope;
+        out.keptPoints = std::size_t(kept.count());
     }
     return out;
 }

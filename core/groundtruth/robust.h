@@ -7,12 +7,14 @@
 ///
 /// Why the refinement works: multipath only ever lengthens the measured path, so MPI moves
 /// floor points away from the camera (to the negative side of a camera-facing plane), and it
-/// does so smoothly over the image (near concave corners). Sensor noise is symmetric and
-/// spatially white. Averaging plane residuals over a window of pixels divides the noise by the
-/// square root of the point count but keeps the MPI bias; windows whose mean lies clearly on
-/// the far side are excluded, the plane is refitted by least squares on the rest (whose own
-/// noise stays untruncated, so the fit is unbiased), and the rejection threshold is tightened
-/// over a few rounds. A plane that MPI would tilt is pulled back onto the undisturbed floor.
+/// does so smoothly over the image (near concave corners, and over much of a floor seen at
+/// grazing angles). Sensor noise is symmetric and spatially white. Averaging plane residuals
+/// over a window of pixels divides the noise by the square root of the point count but keeps
+/// the MPI bias, so the undisturbed floor is the camera-side envelope of the window means.
+/// The refinement finds that envelope by a high-quantile regression of the window means (it
+/// has to touch the least disturbed windows all over the floor, so it neither follows the
+/// bias like a plain fit nor collapses into a strip and tilts like a rejection loop), then
+/// fits the plane by least squares on the cells whose window lies on it.
 
 #include "groundtruth/plane.h"
 
@@ -94,15 +96,20 @@ RawVector<std::uint32_t> bandInOkCells(const PointSet& pts, const Plane& plane, 
                                        RawVector<float>* residuals, cv::Mat* withinMask = nullptr,
                                        std::size_t* within = nullptr);
 
+/// The quantile of the window means that the refinement's envelope follows.
+constexpr double kEnvelopeQuantile = 0.99;
+
 struct SpatialRefineOutcome {
     Plane plane;
     std::size_t keptPoints = 0; ///< points in the blocks of the final fit
-    int rounds = 0;
+    int rounds = 0;             ///< 1 when the plane was refined, 0 when left as given
 };
 
 /// MPI-aware refinement (see the file comment) of `initial` over the points of `grid`;
 /// `sigmaRel` is the relative noise, `windowBlocks` the odd smoothing window in blocks,
-/// `rejectSigma` the final one-sided threshold in noise units of the window mean.
+/// `rejectSigma` the far-side limit of the final fit's windows, in noise units of the window
+/// mean. Without enough windows it returns `initial`; when the final fit keeps fewer than
+/// `minKept` points, the envelope itself.
 SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& grid, const Plane& initial, double sigmaRel,
                                         int windowBlocks, double rejectSigma, std::size_t minKept);
 

@@ -110,6 +110,13 @@ SceneParams smallRoom(double pitchDeg, double rollDeg, std::uint64_t seedOffset)
     return sp;
 }
 
+/// Whether a result carries a warning containing `text`.
+bool warns(const GroundTruthResult& r, const char* text)
+{
+    return std::any_of(r.warnings.begin(), r.warnings.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; });
+}
+
 double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
     return std::acos(std::clamp(std::abs(a.normalized().dot(b.normalized())), 0.0, 1.0)) * 180.0 / M_PI;
@@ -195,22 +202,14 @@ private Q_SLOTS:
         QVERIFY2(std::abs(r.axis.rollDeg - trueRoll) <= 1.0, "roll off by more than 1 deg");
         // A ground truth off the floor must say so (a warning), never look right.
         const bool accurate = sc.gtRms <= 2.5 && sc.gtRms <= 0.5 * sc.rawRms;
-        const bool warned = std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
-            return w.find("refinement rests on only") != std::string::npos;
-        });
+        const bool warned = warns(r, "refinement rests on only");
         QVERIFY2(accurate || warned, "an inaccurate ground truth without a warning");
-        const bool knownGap = pitch == 0 && roll == 12 && seedBase() == 7001;
-        if (knownGap)
-            QEXPECT_FAIL("", "known: at grazing views (pitch 0) the MPI-aware refinement of the tight plane can "
-                             "settle on the multipath tail along a near wall (13.9 mm here, raw 13.8): the "
-                             "plane tilts, not the axis (its estimate is within 0.1 deg)", Continue);
         QVERIFY2(sc.gtRms <= 2.5 && sc.gtRms <= 0.5 * sc.rawRms,
                  "ground-truth floor more than 2.5 mm RMS from the true floor or not half the raw error");
         QVERIFY2(sc.covered >= 0.80, "less than 80% of the floor rectified");
         QVERIFY2(sc.otherChanged <= 0.02, "more than 2% of other surfaces changed");
         QVERIFY2(sc.deskChanged <= 0.01, "the desk was rectified");
-        if (!knownGap) // there the tilted plane also misses the camera height
-            QVERIFY(std::abs(r.axis.floorHeightM - s.floorD) < 0.02);
+        QVERIFY(std::abs(r.axis.floorHeightM - s.floorD) < 0.02);
     }
 
     void framesWithoutFloorFail_data()
@@ -367,12 +366,12 @@ private Q_SLOTS:
         p.axis = axisFromPitchRoll(25.5, -8.3); // a consensus close to this frame's own
         const GroundTruthResult near = computeGroundTruth(frameOf(s, 0), p);
         QCOMPARE(QString::fromStdString(near.axis.source), QString("auto-recording"));
-        QVERIFY(near.warnings.empty());
+        QVERIFY(!warns(near, "differs by"));
         QVERIFY(near.axis.frameEstimated && near.axis.frameDisagreementDeg < kFrameAxisToleranceDeg);
         p.axis = axisFromPitchRoll(31, -8); // 6 deg off: the frame says so
         const GroundTruthResult far = computeGroundTruth(frameOf(s, 0), p);
         QVERIFY(far.axis.frameDisagreementDeg > kFrameAxisToleranceDeg);
-        QVERIFY(!far.warnings.empty() && QString::fromStdString(far.warnings[0]).contains("differs by"));
+        QVERIFY(warns(far, "differs by"));
     }
 
     void recordingConsensus()
@@ -419,9 +418,9 @@ private Q_SLOTS:
         GroundTruthParams p = issueParams();
         p.axisSource = AxisSource::Recording;
         p.axis = ra.axis;
-        QVERIFY(computeGroundTruth(rec->readFrame(2), p).warnings.empty());
+        QVERIFY(!warns(computeGroundTruth(rec->readFrame(2), p), "differs by"));
         const GroundTruthResult odd = computeGroundTruth(rec->readFrame(4), p);
-        QVERIFY(!odd.warnings.empty() && QString::fromStdString(odd.warnings[0]).contains("differs by"));
+        QVERIFY(warns(odd, "differs by"));
         // Far off (12 deg): its floor is not found along the recording's axis; the error says why.
         p.axis = axisFromPitchRoll(40, -7);
         const std::string e = errorOf([&] { computeGroundTruth(rec->readFrame(2), p); });
