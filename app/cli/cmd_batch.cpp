@@ -159,7 +159,9 @@ int runBatchGt(const std::vector<std::string>& argv)
         names += (names.empty() ? "" : ", ") + n;
     a.epilog("--accept-if: clauses NAME OP NUMBER joined by &&, OP one of < <= > >= == !=; NAME one of\n" + names +
              ".\nA frame that meets it is accepted; one that does not is left pending with a note naming\n"
-             "the clause. Frames a curator already decided in an existing project keep their decision.\n" +
+             "the clause. A frame whose result carries a warning is left pending too, unless the rule\n"
+             "judges 'warnings' itself (e.g. 'warnings <= 1') or is 'always'. Frames a curator already\n"
+             "decided in an existing project keep their decision.\n" +
              kBatchEpilog + exitCodesHelp());
     if (!a.parse(argv))
         return 0;

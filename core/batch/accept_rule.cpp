@@ -6,6 +6,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -31,6 +32,7 @@ const std::map<std::string, std::function<double(const ResultSummary&)>>& quanti
         {"floor_pixels", [](const ResultSummary& s) { return double(s.floorPixels); }},
         {"changed_pixels", [](const ResultSummary& s) { return double(s.changedPixels); }},
         {"valid_points", [](const ResultSummary& s) { return double(s.validPoints); }},
+        {"warnings", [](const ResultSummary& s) { return double(s.warnings.size()); }},
     };
     return q;
 }
@@ -66,8 +68,10 @@ AcceptRule parseAcceptRule(const std::string& text)
     AcceptRule rule;
     rule.text = text;
     const QString t = QString::fromStdString(text).trimmed();
-    if (t == QLatin1String("always"))
+    if (t == QLatin1String("always")) {
+        rule.always = true;
         return rule;
+    }
     if (t == QLatin1String("never")) {
         rule.never = true;
         return rule;
@@ -106,6 +110,13 @@ bool AcceptRule::accepts(const ResultSummary& s, std::string* why) const
     if (never) {
         if (why)
             *why = "the rule is 'never'";
+        return false;
+    }
+    const bool judgesWarnings =
+        std::any_of(clauses.begin(), clauses.end(), [](const Clause& c) { return c.name == "warnings"; });
+    if (!always && !judgesWarnings && !s.warnings.empty()) {
+        if (why)
+            *why = "the result carries a warning: " + s.warnings.front();
         return false;
     }
     for (const Clause& c : clauses) {

@@ -7,6 +7,9 @@
 ///   floor_fraction    floor pixels / valid points       fill_rate       floor pixels with ground truth
 ///   floor_rms_before_mm, floor_rms_after_mm             normals_angle_deg (loose vs tight normal)
 ///   tight_inliers, loose_inliers, floor_pixels, changed_pixels, valid_points
+///   warnings          how many warnings the result carries
+/// A result with a warning (something the engine cannot stand behind) is left for review unless
+/// the rule has a clause on `warnings` (e.g. `warnings <= 1`) or is `always`.
 /// `always` accepts every frame whose ground truth was made, `never` none (all left for review).
 
 #include "review/project.h"
@@ -23,10 +26,11 @@ struct AcceptRule {
     };
     std::vector<Clause> clauses;
     bool never = false;
+    bool always = false;
     std::string text; ///< as given
 
-    /// True when the summary is valid and every clause holds; otherwise `why` (optional) gets
-    /// the first failing clause with the frame's value, e.g. "floor_rms_after_mm = 6.1, not <= 5".
+    /// True when the summary is valid, carries no warning (see above) and every clause holds;
+    /// otherwise `why` (optional) gets the reason, e.g. "floor_rms_after_mm = 6.1, not <= 5".
     bool accepts(const ResultSummary& summary, std::string* why = nullptr) const;
 };
 

@@ -183,11 +183,6 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
         QJsonObject sj = summaryToJson(s);
         sj.remove("ms");
         e["summary"] = sj;
-        QJsonArray warnings;
-        for (const auto& w : r.warnings)
-            warnings.append(QString::fromStdString(w));
-        if (!warnings.isEmpty())
-            e["warnings"] = warnings;
         e["tool_version"] = TOFMPI_VERSION;
         return e;
     };

@@ -330,12 +330,14 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
                                                 p.refineRejectSigma, need);
         floor = refined.plane.towardsCamera();
         r.refinementPoints = refined.keptPoints;
-        if (double(refined.keptPoints) < kMinRefinementShare * double(tight.inliers.size())) {
+        const double keptShare = double(refined.keptPoints) / double(tight.inliers.size());
+        if (keptShare < kMinRefinementShare || refined.displacedShare > kMaxDisplacedShare) {
             std::ostringstream os;
-            os << "the MPI-aware refinement rests on only "
-               << int(std::lround(100.0 * double(refined.keptPoints) / double(tight.inliers.size())))
-               << "% of the tight inliers (multipath displaces the rest of the floor): the floor plane "
-                  "may be off by a few millimetres; check the ground truth before accepting the frame";
+            os << "the MPI-aware refinement rests on " << int(std::lround(100.0 * keptShare))
+               << "% of the tight inliers, and multipath displaces "
+               << int(std::lround(100.0 * refined.displacedShare))
+               << "% of the floor beyond the noise: the floor plane may be off by a few millimetres; "
+                  "check the ground truth before accepting the frame";
             r.warnings.push_back(os.str());
         }
     } else if (robust) {

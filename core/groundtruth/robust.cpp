@@ -366,6 +366,15 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
         out.plane = envelope;
         out.keptPoints = std::size_t(kept.count());
     }
+    // How much of the floor multipath displaces beyond the noise, seen from the final plane.
+    const Plane fin = out.plane.towardsCamera();
+    double displaced = 0, total = 0;
+    for (const Window& w : windows) {
+        const double mean = (fin.normal.x() * w.sx + fin.normal.y() * w.sy + fin.normal.z() * w.sz) / w.n + fin.d;
+        total += w.n;
+        displaced += mean < -kDisplacedNoiseUnits * sigma / std::sqrt(w.n) ? w.n : 0.0;
+    }
+    out.displacedShare = total > 0 ? displaced / total : 0.0;
     return out;
 }
 

@@ -98,11 +98,15 @@ RawVector<std::uint32_t> bandInOkCells(const PointSet& pts, const Plane& plane, 
 
 /// The quantile of the window means that the refinement's envelope follows.
 constexpr double kEnvelopeQuantile = 0.99;
+/// A window whose mean lies more than this many of its noise units beyond the final plane
+/// counts as displaced by multipath.
+constexpr double kDisplacedNoiseUnits = 5.0;
 
 struct SpatialRefineOutcome {
     Plane plane;
     std::size_t keptPoints = 0; ///< points in the blocks of the final fit
     int rounds = 0;             ///< 1 when the plane was refined, 0 when left as given
+    double displacedShare = 0;  ///< of the windows' points: displaced by multipath (see above)
 };
 
 /// MPI-aware refinement (see the file comment) of `initial` over the points of `grid`;

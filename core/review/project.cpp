@@ -180,6 +180,7 @@ ResultSummary summarizeResult(const GroundTruthResult& r)
     s.axisPitchDeg = r.axis.pitchDeg;
     s.axisRollDeg = r.axis.rollDeg;
     s.floorHeightM = r.axis.floorHeightM;
+    s.warnings = r.warnings;
     s.ms = r.ms;
     return s;
 }

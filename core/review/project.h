@@ -61,6 +61,7 @@ struct ResultSummary {
     std::string axisSource;      ///< user | auto-frame | auto-recording | camera ("" before 0.2)
     double axisPitchDeg = 0, axisRollDeg = 0; ///< the floor axis the result used
     double floorHeightM = 0;     ///< camera above the floor plane
+    std::vector<std::string> warnings; ///< what the engine could not stand behind
     double ms = 0;
 };
 ResultSummary summarizeResult(const GroundTruthResult& result);

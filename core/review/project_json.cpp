@@ -203,6 +203,12 @@ QJsonObject summaryToJson(const ResultSummary& s)
         o["axis_roll_deg"] = number(s.axisRollDeg);
         o["floor_height_m"] = number(s.floorHeightM);
     }
+    if (!s.warnings.empty()) {
+        QJsonArray w;
+        for (const auto& text : s.warnings)
+            w.append(qs(text));
+        o["warnings"] = w;
+    }
     o["ms"] = number(s.ms);
     return o;
 }
@@ -228,6 +234,16 @@ ResultSummary summaryFromJson(const QJsonObject& o, const std::string& context)
     s.axisPitchDeg = f.real("axis_pitch_deg", false);
     s.axisRollDeg = f.real("axis_roll_deg", false);
     s.floorHeightM = f.real("floor_height_m", false);
+    if (f.has("warnings")) {
+        const QJsonValue w = f.value("warnings");
+        if (!w.isArray())
+            f.fail("warnings", "is not an array of texts");
+        for (const QJsonValue& text : w.toArray()) {
+            if (!text.isString())
+                f.fail("warnings", "is not an array of texts");
+            s.warnings.push_back(text.toString().toStdString());
+        }
+    }
     s.ms = f.real("ms", false);
     return s;
 }

@@ -202,6 +202,21 @@ private Q_SLOTS:
         QVERIFY(!parseAcceptRule("floor_rms_after_mm < 0.4").accepts(s));
         QVERIFY(parseAcceptRule("always").accepts(s));
         QVERIFY(!parseAcceptRule("never").accepts(s));
+        // A warning the engine gives leaves the frame for review, unless the rule judges warnings.
+        s.warnings = {"the MPI-aware refinement rests on 9% of the tight inliers"};
+        QVERIFY(!parseAcceptRule("inlier_fraction >= 0.3").accepts(s, &why));
+        QVERIFY2(why.find("carries a warning: the MPI-aware refinement rests on 9%") != std::string::npos,
+                 why.c_str());
+        QVERIFY(!parseAcceptRule(defaultAcceptRule()).accepts(s));
+        QVERIFY(parseAcceptRule("inlier_fraction >= 0.3 && warnings <= 1").accepts(s));
+        QVERIFY(!parseAcceptRule("warnings == 0").accepts(s, &why));
+        QVERIFY2(why.find("warnings = 1, not == 0") != std::string::npos, why.c_str());
+        QVERIFY(parseAcceptRule("always").accepts(s));
+        const ResultSummary back = summaryFromJson(summaryToJson(s), "test");
+        QCOMPARE(back.warnings, s.warnings);
+        QVERIFY(!summaryToJson(ResultSummary{}).contains("warnings"));
+        QVERIFY(!test::errorOf([] { summaryFromJson(QJsonObject{{"warnings", "one"}}, "ctx"); }).empty());
+        s.warnings.clear();
         s.valid = false;
         QVERIFY(!parseAcceptRule("always").accepts(s));
         for (const char* bad : {"", "inliers >= 3", "fill_rate => 1", "fill_rate >= x", "fill_rate >= 1 ||"})

@@ -202,7 +202,7 @@ private Q_SLOTS:
         QVERIFY2(std::abs(r.axis.rollDeg - trueRoll) <= 1.0, "roll off by more than 1 deg");
         // A ground truth off the floor must say so (a warning), never look right.
         const bool accurate = sc.gtRms <= 2.5 && sc.gtRms <= 0.5 * sc.rawRms;
-        const bool warned = warns(r, "refinement rests on only");
+        const bool warned = warns(r, "MPI-aware refinement rests on");
         QVERIFY2(accurate || warned, "an inaccurate ground truth without a warning");
         QVERIFY2(sc.gtRms <= 2.5 && sc.gtRms <= 0.5 * sc.rawRms,
                  "ground-truth floor more than 2.5 mm RMS from the true floor or not half the raw error");
