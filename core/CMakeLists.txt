@@ -11,6 +11,7 @@ add_library(tofmpi_core STATIC
   geometry/estimate.cpp
   geometry/sidecar.cpp
   io/frame.cpp
+  io/reader_table.cpp
   io/recording.cpp
   io/adi_bin.cpp
   io/adi_bin_writer.cpp

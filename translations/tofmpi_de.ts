@@ -706,8 +706,8 @@ Prüfprojekt: %1</translation>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <source>Recordings (*.bin *.raw *.pcd *.png);;All files (*)</source>
-        <translation>Aufnahmen (*.bin *.raw *.pcd *.png);;Alle Dateien (*)</translation>
+        <source>Recordings (%1);;All files (*)</source>
+        <translation>Aufnahmen (%1);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Recording info — %1</source>

@@ -706,8 +706,8 @@ proiect de verificare: %1</translation>
         <translation>Deschide înregistrarea</translation>
     </message>
     <message>
-        <source>Recordings (*.bin *.raw *.pcd *.png);;All files (*)</source>
-        <translation>Înregistrări (*.bin *.raw *.pcd *.png);;Toate fișierele (*)</translation>
+        <source>Recordings (%1);;All files (*)</source>
+        <translation>Înregistrări (%1);;Toate fișierele (*)</translation>
     </message>
     <message>
         <source>Recording info — %1</source>

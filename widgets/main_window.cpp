@@ -17,6 +17,7 @@
 #include "common/error.h"
 #include "geometry/sidecar.h"
 #include "io/describe.h"
+#include "io/reader_table.h"
 
 #include <QAction>
 #include <QApplication>
@@ -552,7 +553,7 @@ void MainWindow::chooseRecording()
     const QString dir = path_.isEmpty() ? QString() : QFileInfo(path_).absolutePath();
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Open recording"), dir,
-        tr("Recordings (*.bin *.raw *.pcd *.png);;All files (*)"));
+        tr("Recordings (%1);;All files (*)").arg(QString::fromStdString(tofmpi::recordingFilePatterns())));
     if (!path.isEmpty())
         openRecording(path);
 }

@@ -1,6 +1,8 @@
 #include "cli/commands.h"
 
+#include "common/error.h"
 #include "io/describe.h"
+#include "io/reader_table.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -14,11 +16,37 @@ int runInfo(const std::vector<std::string>& argv)
 {
     Args a("tofmpi info", "Describe a recording: format, frames, size, planes, intrinsics and their\n"
                           "source, depth kind, and depth statistics of the first frame.");
-    a.positional("FILE", "recording file, PNG folder or PCD file").flag("json", "print JSON");
+    a.positional("FILE", "recording file, PNG folder or PCD file", false)
+        .flag("json", "print JSON")
+        .flag("formats", "list the formats the tool reads (with --json: their names, titles, notes and "
+                         "file patterns) instead of describing a recording");
     addOpenOptions(a);
-    a.epilog(exitCodesHelp());
+    a.epilog("Formats read (detected from the content; --format NAME forces one):\n" + formatListText() + "\n" +
+             exitCodesHelp());
     if (!a.parse(argv))
         return 0;
+    if (a.has("formats")) {
+        if (a.has("json")) {
+            QJsonArray list;
+            for (const ReaderEntry& e : readerTable()) {
+                QJsonObject o;
+                o["name"] = e.name;
+                o["title"] = e.title;
+                o["notes"] = e.notes;
+                QJsonArray patterns;
+                for (const char* x : e.extensions)
+                    patterns.append(x);
+                o["patterns"] = patterns;
+                list.append(o);
+            }
+            std::cout << QJsonDocument(list).toJson(QJsonDocument::Indented).toStdString();
+        } else {
+            std::cout << formatListText();
+        }
+        return 0;
+    }
+    if (a.positionalValue("FILE").empty())
+        throwUsageError("tofmpi info: FILE is required (or --formats)");
     const auto rec = openForCli(a.positionalValue("FILE"), a);
     const QJsonObject d = describeRecording(*rec);
     if (a.has("json")) {

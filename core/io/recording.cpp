@@ -4,10 +4,9 @@
 #include "geometry/estimate.h"
 #include "geometry/presets.h"
 #include "geometry/sidecar.h"
+#include "io/reader_table.h"
 #include "io/readers.h"
 
-#include <QDir>
-#include <QFileInfo>
 
 #include <algorithm>
 #include <cctype>
@@ -17,27 +16,15 @@
 namespace tofmpi {
 
 namespace {
-struct FormatName {
-    Format format;
-    const char* name;
-};
-const FormatName kFormatNames[] = {
-    {Format::Auto, "auto"},           {Format::AdiBin, "adi-bin"},
-    {Format::AditofA0, "aditof-a0"},  {Format::AditofA0Depth, "aditof-a0-depth"},
-    {Format::AditofA1a, "aditof-a1a"}, {Format::AditofA1b, "aditof-a1b"},
-    {Format::RawPlane, "raw"},        {Format::PngFolder, "png"},
-    {Format::Pcd, "pcd"},
-};
-
 /// Horizontal field of view assumed when nothing at all is known about a camera.
 constexpr double kGenericFovDeg = 70.0;
 } // namespace
 
 std::string formatName(Format f)
 {
-    for (const auto& n : kFormatNames)
-        if (n.format == f)
-            return n.name;
+    for (const ReaderEntry& e : readerTable())
+        if (e.format == f)
+            return e.name;
     return "auto";
 }
 
@@ -45,21 +32,21 @@ Format parseFormat(const std::string& name)
 {
     std::string n = name;
     std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (n == "auto" || n == "aditof") // aditof: let detection pick the variant
+        return Format::Auto;
     if (n == "bin")
         return Format::AdiBin;
-    if (n == "aditof")
-        return Format::Auto; // let detection pick the variant
-    for (const auto& f : kFormatNames)
-        if (n == f.name)
-            return f.format;
+    for (const ReaderEntry& e : readerTable())
+        if (n == e.name)
+            return e.format;
     throwUsageError("unknown format '" + name + "' (known: " + formatNames() + ")");
 }
 
 std::string formatNames()
 {
-    std::string s;
-    for (const auto& n : kFormatNames)
-        s += (s.empty() ? "" : ", ") + std::string(n.name);
+    std::string s = "auto";
+    for (const ReaderEntry& e : readerTable())
+        s += ", " + std::string(e.name);
     return s;
 }
 
@@ -193,56 +180,6 @@ CameraModel Recording::cameraFor(int width, int height) const
             return c;
         }
     return info_.camera.scaledTo(width, height);
-}
-
-Format detectFormat(const std::string& path)
-{
-    const QFileInfo fi(QString::fromStdString(path));
-    if (!fi.exists())
-        throwInputError(path, "no such file or folder");
-    if (fi.isDir()) {
-        const QStringList pngs =
-            QDir(fi.absoluteFilePath()).entryList({"*.png", "*.PNG"}, QDir::Files);
-        if (!pngs.isEmpty())
-            return Format::PngFolder;
-        throwInputError(path, "folder holds no PNG depth images");
-    }
-    const MappedFile file(path);
-    const std::uint8_t* d = file.data();
-    const std::uint64_t n = file.size();
-    if (n == 0)
-        throwInputError(path, "file is empty");
-    if (detail::probePng(d, n))
-        return Format::PngFolder;
-    if (detail::probePcd(d, n))
-        return Format::Pcd;
-    const Format demo = detail::probeAditofDemo(d, n);
-    if (demo != Format::Auto)
-        return demo;
-    if (detail::probeAdiBin(d, n))
-        return Format::AdiBin;
-    int w = 0, h = 0;
-    if (detail::probeRawPlane(n, w, h))
-        return Format::RawPlane;
-    throwInputError(path, "unknown recording format (" + std::to_string(n) +
-                              " bytes); force one with --format (" + formatNames() + ")");
-}
-
-std::unique_ptr<Recording> openRecording(const std::string& path, const OpenOptions& options)
-{
-    const Format f = options.format == Format::Auto ? detectFormat(path) : options.format;
-    switch (f) {
-    case Format::AdiBin: return detail::openAdiBin(path, options);
-    case Format::AditofA0:
-    case Format::AditofA0Depth:
-    case Format::AditofA1a:
-    case Format::AditofA1b: return detail::openAditofDemo(path, options, f);
-    case Format::RawPlane: return detail::openRawPlanes(path, options);
-    case Format::PngFolder: return detail::openPngFolder(path, options);
-    case Format::Pcd: return detail::openPcd(path, options);
-    case Format::Auto: break;
-    }
-    throwInputError(path, "cannot determine the format");
 }
 
 namespace detail {

@@ -89,7 +89,8 @@ protected:
 /// frames and adds a warning to info().warnings.
 std::unique_ptr<Recording> openRecording(const std::string& path, const OpenOptions& options = {});
 
-/// Detects the format from the content (and, for folders, the files inside).
+/// Detects the format from the content (and, for folders, the files inside): every reader of
+/// the table in reader_table.h sniffs it, the most confident wins.
 Format detectFormat(const std::string& path);
 
 } // namespace tofmpi

@@ -96,6 +96,17 @@ private Q_SLOTS:
         const Run t = runCli({"info", sample_});
         QCOMPARE(t.code, 0);
         QVERIFY(t.out.contains("intrinsics:") && t.out.contains("sidecar"));
+        // The formats read, from the reader table.
+        const Run f = runCli({"info", "--formats", "--json"});
+        QCOMPARE(f.code, 0);
+        const QJsonArray formats = QJsonDocument::fromJson(f.out.toUtf8()).array();
+        QVERIFY(formats.size() >= 8);
+        QCOMPARE(formats.at(0).toObject().value("name").toString(), QString("adi-bin"));
+        QVERIFY(formats.at(0).toObject().value("patterns").toArray().contains(QString("*.bin")));
+        QVERIFY(runCli({"info", "--formats"}).out.contains("pcd"));
+        const Run none = runCli({"info"});
+        QCOMPARE(none.code, 2);
+        QVERIFY2(none.err.contains("FILE is required"), qPrintable(none.err));
     }
 
     void infoOnSharedRecordings()

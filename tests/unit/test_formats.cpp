@@ -7,6 +7,7 @@
 #include "io/adi_bin_writer.h"
 #include "io/cloud_files.h"
 #include "io/pcd.h"
+#include "io/reader_table.h"
 #include "io/recording.h"
 #include "support/test_support.h"
 
@@ -418,6 +419,37 @@ private Q_SLOTS:
                  e.c_str());
         QVERIFY_THROWS_EXCEPTION(Error, parseFormat("mp4"));
         QCOMPARE(parseFormat("bin"), Format::AdiBin);
+        QCOMPARE(parseFormat("auto"), Format::Auto);
+        QDir().mkpath(QString::fromStdString(path("empty-folder")));
+        const std::string f = errorOf([&] { openRecording(path("empty-folder")); });
+        QVERIFY2(QString::fromStdString(f).contains("folder holds no recording"), f.c_str());
+    }
+
+    /// One table of readers: names round-trip, every entry sniffs and opens, and what people read
+    /// (the README's table, --format's list, the File > Open patterns) is made from it.
+    void readerTableIsTheOneList()
+    {
+        QVERIFY(readerTable().size() >= 8);
+        for (const ReaderEntry& e : readerTable()) {
+            QCOMPARE(parseFormat(e.name), e.format);
+            QCOMPARE(formatName(e.format), std::string(e.name));
+            QVERIFY(e.sniff && e.open && !e.extensions.empty());
+            QVERIFY2(formatNames().find(e.name) != std::string::npos, e.name);
+            QVERIFY2(formatListText().find(e.name) != std::string::npos, e.name);
+            for (const char* x : e.extensions)
+                QVERIFY2(recordingFilePatterns().find(x) != std::string::npos, x);
+            // No sniffer claims bytes that are nobody's.
+            const QByteArray noise(1001, 'q');
+            SniffInput in;
+            in.path = "noise.dat";
+            in.data = reinterpret_cast<const std::uint8_t*>(noise.constData());
+            in.size = std::uint64_t(noise.size());
+            QCOMPARE(e.sniff(in), int(kSniffNo));
+        }
+        QVERIFY_THROWS_EXCEPTION(Error, readerEntry(Format::Auto));
+        const QByteArray readme = test::readBytes(QT_TESTCASE_SOURCEDIR "/../README.md");
+        QVERIFY2(readme.contains(QByteArray::fromStdString(formatTableMarkdown())),
+                 ("README.md's format table is not the reader table's; it should read:\n" + formatTableMarkdown()).c_str());
     }
 };
 

@@ -1,0 +1,168 @@
+#include "io/reader_table.h"
+
+#include "common/error.h"
+#include "io/readers.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+#include <algorithm>
+#include <sstream>
+
+namespace tofmpi {
+
+namespace {
+
+/// aditof-demo headers say which variant they are; a variant's sniffer claims only its own.
+template <Format V>
+int sniffAditof(const SniffInput& in)
+{
+    // Above a ToF SDK .bin (whose 128-byte metadata can look like a short demo header, never
+    // the reverse): the order detection always had.
+    return !in.isFolder && detail::probeAditofDemo(in.data, in.size) == V ? kSniffLikely + 10 : kSniffNo;
+}
+
+template <Format V>
+std::unique_ptr<Recording> openAditof(const std::string& path, const OpenOptions& options)
+{
+    return detail::openAditofDemo(path, options, V);
+}
+
+int sniffAdiBin(const SniffInput& in)
+{
+    return !in.isFolder && detail::probeAdiBin(in.data, in.size) ? kSniffLikely : kSniffNo;
+}
+
+int sniffRaw(const SniffInput& in)
+{
+    int w = 0, h = 0;
+    return !in.isFolder && detail::probeRawPlane(in.size, w, h) ? kSniffSizeOnly : kSniffNo;
+}
+
+int sniffPng(const SniffInput& in)
+{
+    if (in.isFolder)
+        return QDir(QString::fromStdString(in.path)).entryList({"*.png", "*.PNG"}, QDir::Files).isEmpty()
+                   ? kSniffNo
+                   : kSniffCertain;
+    return detail::probePng(in.data, in.size) ? kSniffCertain : kSniffNo;
+}
+
+int sniffPcd(const SniffInput& in)
+{
+    return !in.isFolder && detail::probePcd(in.data, in.size) ? kSniffCertain : kSniffNo;
+}
+
+} // namespace
+
+const std::vector<ReaderEntry>& readerTable()
+{
+    static const std::vector<ReaderEntry> table = {
+        {Format::AdiBin, "adi-bin", "ToF SDK v5-v6 `.bin` (ADSD3500, ADTF3175)",
+         "128-byte metadata per frame, re-read every frame; depth, AB, confidence, XYZ planes by their "
+         "flags; radial depth",
+         {"*.bin"}, sniffAdiBin, detail::openAdiBin},
+        {Format::AditofA0, "aditof-a0", "aditof-demo v1.x (12-byte header, depth + IR)", "640x960 block per frame",
+         {"*.bin", "*.raw"}, sniffAditof<Format::AditofA0>, openAditof<Format::AditofA0>},
+        {Format::AditofA0Depth, "aditof-a0-depth", "aditof-demo v2.0.0 (12-byte header, depth only)", "",
+         {"*.bin", "*.raw"}, sniffAditof<Format::AditofA0Depth>, openAditof<Format::AditofA0Depth>},
+        {Format::AditofA1a, "aditof-a1a", "aditof-demo v2.0.1 (77-byte header)", "intrinsics in the header",
+         {"*.bin", "*.raw"}, sniffAditof<Format::AditofA1a>, openAditof<Format::AditofA1a>},
+        {Format::AditofA1b, "aditof-a1b", "aditof-demo v3.x (86-byte header)",
+         "depth, IR (+ RGB); intrinsics in the header; Z depth, already undistorted", {"*.bin", "*.raw"},
+         sniffAditof<Format::AditofA1b>, openAditof<Format::AditofA1b>},
+        {Format::RawPlane, "raw", "headerless planes",
+         "`--width --height --type depth\\|ab\\|confidence\\|xyz`; a single plane of a known sensor size is "
+         "recognised",
+         {"*.raw", "*.bin"}, sniffRaw, detail::openRawPlanes},
+        {Format::PngFolder, "png", "16-bit PNG depth images (a file or a folder)",
+         "one channel, or the reference dataset's 3-channel layout", {"*.png"}, sniffPng, detail::openPngFolder},
+        {Format::Pcd, "pcd", "PCD (ascii, binary, binary_compressed)",
+         "organized, or unorganized with `--width --height`", {"*.pcd"}, sniffPcd, detail::openPcd},
+    };
+    return table;
+}
+
+const ReaderEntry& readerEntry(Format format)
+{
+    for (const ReaderEntry& e : readerTable())
+        if (e.format == format)
+            return e;
+    throwUsageError("no reader for format '" + formatName(format) + "'");
+}
+
+std::string formatTableMarkdown()
+{
+    std::ostringstream os;
+    os << "| format | `--format` | notes |\n|---|---|---|\n";
+    for (const ReaderEntry& e : readerTable())
+        os << "| " << e.title << " | `" << e.name << "` |" << (*e.notes ? " " : "") << e.notes << " |\n";
+    return os.str();
+}
+
+std::string formatListText()
+{
+    std::size_t width = 0;
+    for (const ReaderEntry& e : readerTable())
+        width = std::max(width, std::string(e.name).size());
+    std::ostringstream os;
+    for (const ReaderEntry& e : readerTable()) {
+        std::string title = e.title;
+        title.erase(std::remove(title.begin(), title.end(), '`'), title.end());
+        os << "  " << e.name << std::string(width + 2 - std::string(e.name).size(), ' ') << title << "\n";
+    }
+    return os.str();
+}
+
+std::string recordingFilePatterns()
+{
+    std::vector<std::string> patterns;
+    for (const ReaderEntry& e : readerTable())
+        for (const char* x : e.extensions)
+            if (std::find(patterns.begin(), patterns.end(), x) == patterns.end())
+                patterns.push_back(x);
+    std::string s;
+    for (std::size_t i = 0; i < patterns.size(); ++i)
+        s += (i ? " " : "") + patterns[i];
+    return s;
+}
+
+Format detectFormat(const std::string& path)
+{
+    const QFileInfo fi(QString::fromStdString(path));
+    if (!fi.exists())
+        throwInputError(path, "no such file or folder");
+    SniffInput in;
+    in.path = path;
+    std::unique_ptr<MappedFile> file;
+    if (fi.isDir()) {
+        in.isFolder = true;
+    } else {
+        file = std::make_unique<MappedFile>(path);
+        in.data = file->data();
+        in.size = file->size();
+        if (in.size == 0)
+            throwInputError(path, "file is empty");
+    }
+    const ReaderEntry* best = nullptr;
+    int bestScore = kSniffNo;
+    for (const ReaderEntry& e : readerTable()) {
+        const int score = e.sniff(in);
+        if (score > bestScore)
+            best = &e, bestScore = score;
+    }
+    if (best)
+        return best->format;
+    if (in.isFolder)
+        throwInputError(path, "folder holds no recording (PNG depth images are read from folders)");
+    throwInputError(path, "unknown recording format (" + std::to_string(in.size) +
+                              " bytes); force one with --format (" + formatNames() + ")");
+}
+
+std::unique_ptr<Recording> openRecording(const std::string& path, const OpenOptions& options)
+{
+    const Format f = options.format == Format::Auto ? detectFormat(path) : options.format;
+    return readerEntry(f).open(path, options);
+}
+
+} // namespace tofmpi
