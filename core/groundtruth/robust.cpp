@@ -312,7 +312,7 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     if (heights.size() < 3)
         return out;
     Eigen::Vector3d beta = Eigen::Vector3d::Zero(); // height = a + b u + c v
-    const double floorR = 0.05 * sigma / std::sqrt(capacity); // IRLS guard: a twentieth of the noise
+    const double floorR = std::max(1e-9, 0.05 * sigma / std::sqrt(capacity)); // IRLS guard: noise / 20
     for (int it = 0; it < 40; ++it) {
         double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0;
         for (const Height& q : heights) {
