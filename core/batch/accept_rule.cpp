@@ -68,10 +68,8 @@ AcceptRule parseAcceptRule(const std::string& text)
     AcceptRule rule;
     rule.text = text;
     const QString t = QString::fromStdString(text).trimmed();
-    if (t == QLatin1String("always")) {
-        rule.always = true;
+    if (t == QLatin1String("always"))
         return rule;
-    }
     if (t == QLatin1String("never")) {
         rule.never = true;
         return rule;
@@ -112,9 +110,11 @@ bool AcceptRule::accepts(const ResultSummary& s, std::string* why) const
             *why = "the rule is 'never'";
         return false;
     }
+    // `always` (no clauses) takes warned results too; a rule of clauses does unless one judges them.
     const bool judgesWarnings =
+        clauses.empty() ||
         std::any_of(clauses.begin(), clauses.end(), [](const Clause& c) { return c.name == "warnings"; });
-    if (!always && !judgesWarnings && !s.warnings.empty()) {
+    if (!judgesWarnings && !s.warnings.empty()) {
         if (why)
             *why = "the result carries a warning: " + s.warnings.front();
         return false;

@@ -25,8 +25,7 @@ struct AcceptRule {
         double value = 0;
     };
     std::vector<Clause> clauses;
-    bool never = false;
-    bool always = false;
+    bool never = false; ///< `never`; `always` is the rule without clauses
     std::string text; ///< as given
 
     /// True when the summary is valid, carries no warning (see above) and every clause holds;

@@ -286,6 +286,11 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     const Plane cam = out.plane.towardsCamera();
     // Perpendicular noise of one point: sigmaRel * range * cos(incidence) = sigmaRel * |n . p|.
     const double sigma = sigmaRel * std::abs(cam.normal.dot(all.centroid()));
+    // A window's mean signed distance to a plane, and its noise.
+    auto meanTo = [](const Plane& pl, const Window& w) {
+        return (pl.normal.x() * w.sx + pl.normal.y() * w.sy + pl.normal.z() * w.sz) / w.n + pl.d;
+    };
+    auto noiseOf = [sigma](const Window& w) { return sigma / std::sqrt(w.n); };
     // 1. The camera-side envelope of the window means: a quantile regression (kEnvelopeQuantile)
     // of their heights over the initial plane, by iteratively reweighted least squares. MPI
     // only pushes windows to the far side, so the true floor lies along the envelope; unlike
@@ -306,11 +311,11 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
         const Eigen::Vector3d m = Eigen::Vector3d(w.sx, w.sy, w.sz) / w.n;
         heights.push_back({n0.dot(m) + cam.d, e1.dot(m), e2.dot(m), w.n});
     }
+    if (heights.size() < 3)
+        return out;
     double uvExtent = 0; // the floor's reach in the plane: converts a tilt change into metres
     for (const Height& q : heights)
         uvExtent = std::max(uvExtent, std::max(std::abs(q.u), std::abs(q.v)));
-    if (heights.size() < 3)
-        return out;
     Eigen::Vector3d beta = Eigen::Vector3d::Zero(); // height = a + b u + c v
     const double floorR = std::max(1e-9, 0.05 * sigma / std::sqrt(capacity)); // IRLS guard: noise / 20
     for (int it = 0; it < 40; ++it) {
@@ -351,28 +356,21 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     // of the fit is untruncated and unbiased.
     Moments kept;
     for (const Window& w : windows) {
-        const double mean = (envelope.normal.x() * w.sx + envelope.normal.y() * w.sy + envelope.normal.z() * w.sz) / w.n +
-                            envelope.d;
-        const double noise = sigma / std::sqrt(w.n);
+        const double mean = meanTo(envelope, w), noise = noiseOf(w);
         if (mean >= -rejectSigma * noise && mean <= 4.0 * noise)
             kept.add(g.cell(w.cell));
     }
     out.rounds = 1;
+    out.keptPoints = std::size_t(kept.count());
     Plane fitted;
-    if (kept.count() >= double(std::max<std::size_t>(3, minKept)) && kept.plane(cam, fitted)) {
-        out.plane = fitted;
-        out.keptPoints = std::size_t(kept.count());
-    } else {
-        out.plane = envelope;
-        out.keptPoints = std::size_t(kept.count());
-    }
+    const bool enough = kept.count() >= double(std::max<std::size_t>(3, minKept)) && kept.plane(cam, fitted);
+    out.plane = enough ? fitted : envelope;
     // How much of the floor multipath displaces beyond the noise, seen from the final plane.
     const Plane fin = out.plane.towardsCamera();
     double displaced = 0, total = 0;
     for (const Window& w : windows) {
-        const double mean = (fin.normal.x() * w.sx + fin.normal.y() * w.sy + fin.normal.z() * w.sz) / w.n + fin.d;
         total += w.n;
-        displaced += mean < -kDisplacedNoiseUnits * sigma / std::sqrt(w.n) ? w.n : 0.0;
+        displaced += meanTo(fin, w) < -kDisplacedNoiseUnits * noiseOf(w) ? w.n : 0.0;
     }
     out.displacedShare = total > 0 ? displaced / total : 0.0;
     return out;

@@ -234,15 +234,10 @@ ResultSummary summaryFromJson(const QJsonObject& o, const std::string& context)
     s.axisPitchDeg = f.real("axis_pitch_deg", false);
     s.axisRollDeg = f.real("axis_roll_deg", false);
     s.floorHeightM = f.real("floor_height_m", false);
-    if (f.has("warnings")) {
-        const QJsonValue w = f.value("warnings");
-        if (!w.isArray())
+    for (const QJsonValue& text : f.array("warnings", false)) {
+        if (!text.isString())
             f.fail("warnings", "is not an array of texts");
-        for (const QJsonValue& text : w.toArray()) {
-            if (!text.isString())
-                f.fail("warnings", "is not an array of texts");
-            s.warnings.push_back(text.toString().toStdString());
-        }
+        s.warnings.push_back(text.toString().toStdString());
     }
     s.ms = f.real("ms", false);
     return s;
