@@ -17,6 +17,14 @@ add_library(tofmpi_core STATIC
   io/adi_bin_writer.cpp
   io/aditof_demo.cpp
   io/raw_plane.cpp
+  io/interleaved.cpp
+  io/adcam.cpp
+  io/adcam_format.cpp
+  io/adcam_writer.cpp
+  io/ros_bin.cpp
+  io/ros_messages.cpp
+  io/topic_recording.cpp
+  io/ros1_bag.cpp
   io/png_folder.cpp
   io/pcd.cpp
   io/cloud_files.cpp
@@ -59,6 +67,21 @@ target_link_libraries(tofmpi_core PUBLIC
   ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_COMMON_LIBRARIES}
   PNG::PNG ZLIB::ZLIB)
 target_include_directories(tofmpi_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+# ROS 1 bags: Debian's librosbag-storage-dev (plain libraries: its CMake files need catkin).
+find_path(TOFMPI_ROSBAG_INCLUDE_DIR rosbag/bag.h REQUIRED)
+# bag.h includes <pluginlib/class_loader.hpp>, and that the ROS 2 helpers it is built on; Debian
+# keeps each in a folder of its own (/usr/include/pluginlib/pluginlib/...).
+set(TOFMPI_ROSBAG_INCLUDE_DIRS ${TOFMPI_ROSBAG_INCLUDE_DIR})
+foreach(pkg pluginlib class_loader rcpputils rcutils ament_index_cpp)
+  find_path(TOFMPI_${pkg}_INCLUDE_DIR ${pkg} PATHS /usr/include/${pkg} NO_DEFAULT_PATH REQUIRED)
+  list(APPEND TOFMPI_ROSBAG_INCLUDE_DIRS ${TOFMPI_${pkg}_INCLUDE_DIR})
+endforeach()
+set(TOFMPI_ROSBAG_INCLUDE_DIRS ${TOFMPI_ROSBAG_INCLUDE_DIRS} CACHE INTERNAL "")
+foreach(lib rosbag_storage rostime cpp_common roscpp_serialization console_bridge)
+  find_library(TOFMPI_LIB_${lib} ${lib} REQUIRED)
+  target_link_libraries(tofmpi_core PRIVATE ${TOFMPI_LIB_${lib}})
+endforeach()
+target_include_directories(tofmpi_core SYSTEM PRIVATE ${TOFMPI_ROSBAG_INCLUDE_DIRS})
 set_target_properties(tofmpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # tofmpi_model: the FPN correction model (libtorch). A library of its own so that programs

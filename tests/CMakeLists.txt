@@ -6,9 +6,13 @@ set(CMAKE_AUTOMOC ON)
 set(TOFMPI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with the shared data")
 find_program(XVFB_RUN xvfb-run)
 
-add_library(tofmpi_test_support STATIC support/test_support.cpp support/scene.cpp)
+add_library(tofmpi_test_support STATIC support/test_support.cpp support/scene.cpp support/ros1_bag_writer.cpp)
 target_include_directories(tofmpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tofmpi_test_support PUBLIC Qt6::Test tofmpi_core)
+# The ROS 1 bag writer of the fixtures (librosbag-storage, found by core/CMakeLists.txt).
+target_include_directories(tofmpi_test_support SYSTEM PRIVATE ${TOFMPI_ROSBAG_INCLUDE_DIRS})
+target_link_libraries(tofmpi_test_support PRIVATE ${TOFMPI_LIB_rosbag_storage} ${TOFMPI_LIB_rostime}
+                      ${TOFMPI_LIB_cpp_common} ${TOFMPI_LIB_roscpp_serialization} ${TOFMPI_LIB_console_bridge})
 target_compile_definitions(tofmpi_test_support PUBLIC
   TOFMPI_SHARED_DIR="${TOFMPI_SHARED_DIR}"
   TOFMPI_BUILD_DIR="${PROJECT_BINARY_DIR}")
@@ -52,6 +56,11 @@ file(CHMOD ${PROJECT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OW
 tofmpi_test(test_geometry SOURCES unit/test_geometry.cpp LABELS unit)
 tofmpi_test(test_readers SOURCES unit/test_readers.cpp LABELS unit data)
 tofmpi_test(test_formats SOURCES unit/test_formats.cpp LABELS unit)
+tofmpi_test(test_interleaved SOURCES unit/test_interleaved.cpp LABELS unit data)
+tofmpi_test(test_adcam SOURCES unit/test_adcam.cpp LABELS unit)
+tofmpi_test(test_ros_bin SOURCES unit/test_ros_bin.cpp LABELS unit)
+tofmpi_test(test_ros1_bag SOURCES unit/test_ros1_bag.cpp LABELS unit)
+target_compile_definitions(test_ros1_bag PRIVATE TOFMPI_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/support")
 tofmpi_test(test_synth SOURCES unit/test_synth.cpp LABELS unit)
 tofmpi_test(test_plane_real SOURCES unit/test_plane_real.cpp LIBS ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
             LABELS unit data)
@@ -104,6 +113,8 @@ if(TOFMPI_BUILD_GUI)
   add_dependencies(test_review_studio tofmpi-studio)
   tofmpi_test(test_floor_axis_studio GUI SOURCES gui/test_floor_axis_studio.cpp LIBS tofmpi_widgets LABELS gui)
   vtk_module_autoinit(TARGETS test_floor_axis_studio MODULES ${VTK_LIBRARIES})
+  tofmpi_test(test_recordings_studio GUI SOURCES gui/test_recordings_studio.cpp LIBS tofmpi_widgets LABELS gui data)
+  vtk_module_autoinit(TARGETS test_recordings_studio MODULES ${VTK_LIBRARIES})
   tofmpi_test(test_i18n GUI SOURCES gui/test_i18n.cpp LIBS tofmpi_widgets LABELS gui)
   vtk_module_autoinit(TARGETS test_i18n MODULES ${VTK_LIBRARIES})
   # The files lupdate reads for the catalogues (widgets/CMakeLists.txt), one per line.

@@ -562,6 +562,18 @@
 <context>
     <name>tofmpi::gui::MainWindow</name>
     <message>
+        <source>Depth topic</source>
+        <translation>Tiefen-Topic</translation>
+    </message>
+    <message>
+        <source>%1 holds several depth topics. Which one is reviewed? (The choice is kept in the review project.)</source>
+        <translation>%1 enthält mehrere Tiefen-Topics. Welches wird geprüft? (Die Wahl wird im Prüfprojekt gespeichert.)</translation>
+    </message>
+    <message>
+        <source>%1 — %2, %3x%4, frames: %5</source>
+        <translation>%1 — %2, %3x%4, Bilder: %5</translation>
+    </message>
+    <message>
         <source>; kept in the review project</source>
         <translation>; im Review-Projekt gespeichert</translation>
     </message>

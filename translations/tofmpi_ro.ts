@@ -562,6 +562,18 @@
 <context>
     <name>tofmpi::gui::MainWindow</name>
     <message>
+        <source>Depth topic</source>
+        <translation>Topic de adâncime</translation>
+    </message>
+    <message>
+        <source>%1 holds several depth topics. Which one is reviewed? (The choice is kept in the review project.)</source>
+        <translation>%1 conține mai multe topicuri de adâncime. Care este revizuit? (Alegerea se păstrează în proiectul de revizuire.)</translation>
+    </message>
+    <message>
+        <source>%1 — %2, %3x%4, frames: %5</source>
+        <translation>%1 — %2, %3x%4, cadre: %5</translation>
+    </message>
+    <message>
         <source>; kept in the review project</source>
         <translation>; păstrată în proiectul de revizuire</translation>
     </message>

@@ -18,6 +18,7 @@
 #include "geometry/sidecar.h"
 #include "io/describe.h"
 #include "io/reader_table.h"
+#include "io/topic_recording.h"
 
 #include <QAction>
 #include <QApplication>
@@ -36,6 +37,7 @@
 #include <QIcon>
 #include <QJsonDocument>
 #include <QLabel>
+#include <QInputDialog>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
@@ -280,8 +282,11 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
 {
     std::unique_ptr<tofmpi::Recording> opened;
     QString message;
+    tofmpi::OpenOptions chosen = options;
+    if (!keepView && !chooseTopic(path, projectPath, chosen))
+        return false; // the user cancelled the topic choice
     try {
-        opened = tofmpi::openRecording(path.toStdString(), options);
+        opened = tofmpi::openRecording(path.toStdString(), chosen);
         if (!opened || opened->frameCount() <= 0)
             message = tr("%1: the recording has no frames").arg(path);
     } catch (const tofmpi::Error& e) {
@@ -299,7 +304,7 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
     const bool sameFile = keepView && path == path_;
     const int keepFrame = sameFile ? current_ : 0;
     const QString keepProject = sameFile && project_ ? QString::fromStdString(project_->path()) : projectPath;
-    options_ = options;
+    options_ = chosen;
     recording_ = std::move(opened);
     frame_.reset();
     shownResult_.reset();
@@ -314,6 +319,13 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
     if (!sameFile)
         undo_->clear();
     openProject(keepProject);
+    if (project_ && !recording_->info().topic.empty()) {
+        try { // remembered, so that the next opening (and export-dataset) reads the same topic
+            project_->setRecordingTopic(recording_->info().topic);
+        } catch (const tofmpi::Error& e) {
+            notices << QString::fromStdString(e.what());
+        }
+    }
     if (project_ && !project_->recordingCheck().matches && !project_->recordingCheck().message.empty())
         notices << tr("Review project: %1").arg(QString::fromStdString(project_->recordingCheck().message));
     if (!project_)
@@ -338,6 +350,56 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
     showFrame(std::clamp(start, 0, recording_->frameCount() - 1));
     addRecentFile(QFileInfo(path).absoluteFilePath());
     Q_EMIT recordingOpened(path);
+    return true;
+}
+
+bool MainWindow::chooseTopic(const QString& path, const QString& projectPath, tofmpi::OpenOptions& options)
+{
+    if (!options.topic.empty())
+        return true;
+    try {
+        const QString pp = projectPath.isEmpty()
+                               ? QString::fromStdString(tofmpi::reviewProjectPathFor(path.toStdString(), nullptr))
+                               : projectPath;
+        if (QFileInfo::exists(pp)) {
+            const std::string topic = tofmpi::ReviewProject::load(pp.toStdString()).recordingTopic();
+            if (!topic.empty()) {
+                options.topic = topic;
+                return true;
+            }
+        }
+        std::vector<tofmpi::DepthTopicCandidate> metric;
+        for (const auto& c : tofmpi::depthTopicCandidates(path.toStdString(), options))
+            if (c.metric)
+                metric.push_back(c);
+        if (metric.size() < 2)
+            return true; // one (or none: the opening says why)
+        QStringList labels;
+        for (const auto& c : metric)
+            labels << tr("%1 \u2014 %2, %3x%4, frames: %5")
+                          .arg(QString::fromStdString(c.name),
+                               c.encoding.empty() ? QStringLiteral("PointCloud2") : QString::fromStdString(c.encoding))
+                          .arg(c.width)
+                          .arg(c.height)
+                          .arg(qulonglong(c.messages));
+        int pick = -1;
+        if (topicChooser_) {
+            pick = topicChooser_(path, labels);
+        } else {
+            bool ok = false;
+            const QString item = QInputDialog::getItem(
+                this, tr("Depth topic"),
+                tr("%1 holds several depth topics. Which one is reviewed? (The choice is kept in the review project.)")
+                    .arg(QFileInfo(path).fileName()),
+                labels, 0, false, &ok);
+            pick = ok ? int(labels.indexOf(item)) : -1;
+        }
+        if (pick < 0 || pick >= int(metric.size()))
+            return false;
+        options.topic = metric[std::size_t(pick)].name;
+    } catch (const tofmpi::Error&) {
+        // The opening reports what is wrong with the file.
+    }
     return true;
 }
 

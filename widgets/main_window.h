@@ -78,6 +78,10 @@ public:
     /// and the 3D view; with `saveSidecar` also writes them as the recording's .camera.json.
     bool applyCamera(const tofmpi::CameraModel& camera, bool saveSidecar, QString* error = nullptr);
     const tofmpi::OpenOptions& openOptions() const { return options_; }
+    /// Picks one of several depth topics of a ROS recording (the labels shown), or returns -1 to
+    /// cancel the opening. Default: a dialog; tests set their own.
+    using TopicChooser = std::function<int(const QString& path, const QStringList& labels)>;
+    void setTopicChooser(TopicChooser chooser) { topicChooser_ = std::move(chooser); }
     /// Saves the project and closes the recording.
     void closeRecording();
 
@@ -208,6 +212,9 @@ private:
     bool open(const QString& path, const tofmpi::OpenOptions& options, QString* error,
               bool keepView, const QString& projectPath);
     void openProject(const QString& projectPath);
+    /// The depth topic to open a ROS recording with: the project's, or the user's choice among
+    /// several; false when the user cancelled.
+    bool chooseTopic(const QString& path, const QString& projectPath, tofmpi::OpenOptions& options);
     void reportError(const QString& title, const QString& message, QString* error);
     void decide(tofmpi::FrameStatus status, const QString& note, bool keepNote);
     void pushParams(std::vector<int> frames, std::optional<tofmpi::GroundTruthParams> params,
@@ -229,6 +236,7 @@ private:
 
     std::unique_ptr<tofmpi::Recording> recording_;
     tofmpi::OpenOptions options_;
+    TopicChooser topicChooser_;
     std::shared_ptr<const tofmpi::Frame> frame_;
     std::unique_ptr<tofmpi::ReviewProject> project_;
     QString path_;

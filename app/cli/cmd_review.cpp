@@ -62,6 +62,8 @@ int runReview(const std::vector<std::string>& argv)
     if (!where.empty())
         std::cerr << "note: " << where << "\n";
     ReviewProject project = ReviewProject::openOrCreate(file, rec->frameCount(), GroundTruthParams{}, projectPath);
+    if (!rec->info().topic.empty())
+        project.setRecordingTopic(rec->info().topic);
     if (!project.recordingCheck().matches && !project.recordingCheck().message.empty())
         std::cerr << "warning: " << project.recordingCheck().message << "\n";
     const FrameRange range = parseFrameRange(a.str("frames"), project.frameCount());

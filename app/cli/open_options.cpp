@@ -3,6 +3,7 @@
 #include "common/error.h"
 #include "geometry/presets.h"
 #include "geometry/sidecar.h"
+#include "io/interleaved.h"
 
 #include <iostream>
 #include <sstream>
@@ -31,7 +32,13 @@ void addOpenOptions(Args& a)
         .option("camera-json", "FILE", "camera JSON file (same keys as the .camera.json sidecar)")
         .option("camera-preset", "NAME", "nominal camera preset: " + presets)
         .option("depth-kind", "z|radial", "what depth pixels measure (default: from the format)")
-        .option("pcd-unit", "METRES", "size of one PCD coordinate unit in metres", "1");
+        .option("pcd-unit", "METRES", "size of one PCD coordinate unit in metres", "1")
+        .option("topic", "NAME", "depth topic of a ROS recording (default: the one that looks like depth)")
+        .option("packing", "D-C-A", "bits of depth-confidence-AB of interleaved dumps: " + interleavedPackingNames(),
+                "16-8-16")
+        .option("ab-shift", "PX", "AB displacement along the rows of interleaved dumps to undo (default: " +
+                                      std::to_string(kSampleDumpAbShiftPx) + " for 16-8-16 512x512 dumps, as ADI's "
+                                      "samples, else 0)");
 }
 
 OpenOptions openOptionsFrom(const Args& a)
@@ -79,6 +86,11 @@ OpenOptions openOptionsFrom(const Args& a)
     o.pcdUnitMetres = a.real("pcd-unit");
     if (!(o.pcdUnitMetres > 0))
         throwUsageError("--pcd-unit must be positive");
+    o.interleavedPacking = parseInterleavedPacking(a.str("packing")).name();
+    if (a.has("topic"))
+        o.topic = a.str("topic");
+    if (a.has("ab-shift"))
+        o.abShiftPx = int(a.integer("ab-shift", 0, 16384));
     return o;
 }
 

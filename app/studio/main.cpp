@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/memory.h"
+#include "io/reader_table.h"
 #include "io/recording.h"
 #include "model/inference.h"
 #include "synth/synth.h"
@@ -41,9 +42,9 @@ const char* const kUsage =
     "\n"
     "The review studio: step through a ToF recording, tune the two-stage RANSAC ground truth\n"
     "per frame while it updates live in 2D and 3D, and accept, reject or flag each frame.\n"
-    "FILE is any recording that 'tofmpi info' opens (ToF SDK .bin, aditof-demo .bin, raw\n"
-    "planes, PNG folders, PCD). Without FILE the synthetic sample recording is opened (made\n"
-    "on first use if the build's copy is missing).\n"
+    "FILE is any recording that 'tofmpi info' opens, of a format detected from its content\n"
+    "(see Formats below). Without FILE the synthetic sample recording is opened (made on\n"
+    "first use if the build's copy is missing).\n"
     "\n"
     "Decisions and parameters are saved at once, atomically, in the review project\n"
     "FILE.tofmpi.json beside the recording (created on first use); reopening restores them\n"
@@ -190,6 +191,9 @@ int main(int argc, char** argv)
             break;
         if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
             std::fputs(kUsage, stdout);
+            std::fputs(("\nFormats (detected; the studio opens each with its defaults):\n" +
+                        tofmpi::formatListText()).c_str(),
+                       stdout);
             return 0;
         }
         if (std::strcmp(argv[i], "--version") == 0 || std::strcmp(argv[i], "-v") == 0) {

@@ -80,6 +80,8 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
                         {"recording_hash", QString::fromStdString(s.hash)},
                         {"frames", s.recording->frameCount()},
                         {"project", QString::fromStdString(s.project)}};
+        if (!s.recording->info().topic.empty()) // a ROS recording: the depth topic read
+            rec["topic"] = QString::fromStdString(s.recording->info().topic);
         if (p.recordingAxis) {
             RecordingAxisParams rp;
             rp.minSupport = std::size_t(std::max(3, p.params.minInliers));
@@ -250,6 +252,8 @@ QJsonObject writeBatchGtProjects(const QJsonObject& manifest, const std::string&
             throwInputError(projectPath, "is not in the output folder " + outDir);
         ReviewProject project = ReviewProject::openOrCreate(recording, frames, params, projectPath);
         project.lockForWriting();
+        if (r.contains("topic"))
+            project.setRecordingTopic(r.value("topic").toString().toStdString());
         if (r.contains("axis_frames_sampled")) {
             // The recording's estimated axis, cached in its project for the studio and `gt`.
             RecordingAxis ra;

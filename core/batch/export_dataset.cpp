@@ -114,7 +114,10 @@ BatchSummary exportDataset(const ExportDatasetParams& p, const std::function<voi
         Source s;
         s.projectPath = project.path();
         s.recordingPath = project.recordingPath();
-        s.recording = openRecording(s.recordingPath, p.open);
+        OpenOptions open = p.open;
+        if (open.topic.empty()) // the depth topic the project was reviewed on
+            open.topic = project.recordingTopic();
+        s.recording = openRecording(s.recordingPath, open);
         project.verifyRecording(s.recording->frameCount());
         if (!project.recordingCheck().matches)
             throwInputError(project.path(), project.recordingCheck().message +

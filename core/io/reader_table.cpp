@@ -48,6 +48,31 @@ int sniffPng(const SniffInput& in)
     return detail::probePng(in.data, in.size) ? kSniffCertain : kSniffNo;
 }
 
+int sniffAdcam(const SniffInput& in)
+{
+    if (in.isFolder)
+        return kSniffNo;
+    const int p = detail::probeAdcam(in.data, in.size);
+    return p >= 100 ? kSniffCertain : p > 0 ? kSniffLikely : kSniffNo;
+}
+
+int sniffRosBin(const SniffInput& in)
+{
+    // No magic number, but a header whose first-frame position follows its camera info.
+    return !in.isFolder && detail::probeRosBin(in.data, in.size) ? kSniffLikely + 20 : kSniffNo;
+}
+
+int sniffRos1Bag(const SniffInput& in)
+{
+    return !in.isFolder && detail::probeRos1Bag(in.data, in.size) ? kSniffCertain : kSniffNo;
+}
+
+int sniffInterleaved(const SniffInput& in)
+{
+    // Above a headerless plane (whose sizes never coincide with these): 5 bytes a pixel.
+    return !in.isFolder && detail::probeInterleaved(in.data, in.size) ? kSniffSizeOnly + 5 : kSniffNo;
+}
+
 int sniffPcd(const SniffInput& in)
 {
     return !in.isFolder && detail::probePcd(in.data, in.size) ? kSniffCertain : kSniffNo;
@@ -62,6 +87,20 @@ const std::vector<ReaderEntry>& readerTable()
          "128-byte metadata per frame, re-read every frame; depth, AB, confidence, XYZ planes by their "
          "flags; radial depth",
          {"*.bin"}, sniffAdiBin, detail::openAdiBin},
+        {Format::Adcam, "adcam", "libaditof / ADCAM `.adcam` (ADSD3100, ADSD3030, ADTF3066)",
+         "records scanned (a recording never stopped opens); header variants by size (664, 668 rotation, 832 "
+         "RGBD); depth, AB, confidence; intrinsics from the header (binning, crop, rational distortion); the "
+         "frame header in the AB plane; rotated frames; radial depth",
+         {"*.adcam"}, sniffAdcam, detail::openAdcam},
+        {Format::RosBin, "ros-bin", "ADI ROS `.bin` video (adi_3dtof_adtf31xx, floor detector, safety bubble)",
+         "versions 1-4; camera info K, D (8 or 16), R, P; per-frame timestamps; depth and AB (confidence v3, "
+         "XYZ v4); radial depth",
+         {"*.bin"}, sniffRosBin, detail::openRosBin},
+        {Format::Ros1Bag, "ros1-bag", "ROS 1 bag (`aditof_roscpp`, ADTF31xx driver, Pico Zense, any driver)",
+         "the bag's own index, never a full read; bz2/lz4 chunks; depth `sensor_msgs/Image` mono16/16UC1 (mm) or "
+         "32FC1 (m), or an organized PointCloud2 (`--topic` picks one); its CameraInfo (plumb_bob, "
+         "rational_polynomial); AB/IR beside it; rgba8 refused",
+         {"*.bag"}, sniffRos1Bag, detail::openRos1Bag},
         {Format::AditofA0, "aditof-a0", "aditof-demo v1.x (12-byte header, depth + IR)", "640x960 block per frame",
          {"*.bin", "*.raw"}, sniffAditof<Format::AditofA0>, openAditof<Format::AditofA0>},
         {Format::AditofA0Depth, "aditof-a0-depth", "aditof-demo v2.0.0 (12-byte header, depth only)", "",
@@ -79,6 +118,10 @@ const std::vector<ReaderEntry>& readerTable()
          "one channel, or the reference dataset's 3-channel layout", {"*.png"}, sniffPng, detail::openPngFolder},
         {Format::Pcd, "pcd", "PCD (ascii, binary, binary_compressed)",
          "organized, or unorganized with `--width --height`", {"*.pcd"}, sniffPcd, detail::openPcd},
+        {Format::Interleaved, "interleaved", "ADSD3500 interleaved depth/confidence/AB dumps (no header)",
+         "3-5 bytes a pixel (`--packing`, default 16-8-16), size from the file or `--width --height`; radial "
+         "depth; the sample dumps' 32 px AB displacement undone (`--ab-shift`)",
+         {"*.bin", "*.raw"}, sniffInterleaved, detail::openInterleaved},
     };
     return table;
 }

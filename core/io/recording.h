@@ -23,6 +23,10 @@ enum class Format {
     RawPlane,     ///< headerless planes of a given width, height and type
     PngFolder,    ///< folder of 16-bit PNG depth images (or one PNG file)
     Pcd,          ///< PCD point cloud (organized, or unorganized with a given size)
+    Interleaved,  ///< ADSD3500 interleaved depth/confidence/AB dumps (no header)
+    Adcam,        ///< libaditof / ADCAM `.adcam` stream recordings
+    RosBin,       ///< ADI ROS packages' `.bin` video (header, camera info, depth + AB pairs)
+    Ros1Bag,      ///< ROS 1 bag (sensor_msgs/Image depth, CameraInfo, AB/IR, PointCloud2)
 };
 
 std::string formatName(Format f);
@@ -44,6 +48,9 @@ struct OpenOptions {
     std::string cameraPreset;                    ///< preset name instead of detection
     std::optional<DepthKind> depthKind;          ///< override the detected depth kind
     double pcdUnitMetres = 1.0;                  ///< PCD coordinates times this = metres
+    std::string interleavedPacking;              ///< interleaved dumps: "16-8-16" (default) ...
+    int abShiftPx = -1;                          ///< interleaved dumps: AB displacement to undo; -1 auto
+    std::string topic;                           ///< ROS recordings: the depth topic ("" = choose)
 };
 
 struct RecordingInfo {
@@ -56,6 +63,7 @@ struct RecordingInfo {
     CameraModel camera;            ///< of the first frame
     std::vector<std::string> warnings; ///< e.g. truncated tail ignored
     std::map<std::string, std::string> header; ///< format-specific header fields for display
+    std::string topic;             ///< ROS recordings: the depth topic read
     std::uint64_t bytes = 0;
 };
 

@@ -530,6 +530,19 @@ void ReviewProject::setRecordingAxis(const RecordingAxis& axis)
     });
 }
 
+void ReviewProject::setRecordingTopic(const std::string& topic)
+{
+    if (topic == recordingTopic_)
+        return;
+    commit([&] {
+        HistoryEvent e;
+        e.action = "recording-topic";
+        e.note = topic;
+        recordingTopic_ = topic;
+        append(std::move(e));
+    });
+}
+
 void ReviewProject::setSummary(int index, const ResultSummary& summary)
 {
     checkIndex(index);

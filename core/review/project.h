@@ -158,6 +158,9 @@ public:
     /// studio, `gt --axis recording` and batch-gt do not estimate it again; none until then.
     /// Not to be used when the recording changed (recordingCheck()).
     const std::optional<RecordingAxis>& recordingAxis() const { return recordingAxis_; }
+    /// The depth topic of a ROS recording (bags, rosbag2, MCAP) the project reviews; empty for
+    /// other formats or until chosen. The studio and the commands open the recording with it.
+    const std::string& recordingTopic() const { return recordingTopic_; }
 
     // ---- Mutations. Each validates, appends to the history and saves before returning; on a
     // failed save (Error(Output)) the project in memory is left as it was before the call.
@@ -191,6 +194,8 @@ public:
     /// Caches the recording's axis (recorded as "recording-axis", its pitch and roll in the
     /// note). Throws Error(Usage) for an axis that is not a finite unit vector.
     void setRecordingAxis(const RecordingAxis& axis);
+    /// Remembers the depth topic the recording is reviewed on (recorded as "recording-topic").
+    void setRecordingTopic(const std::string& topic);
 
     // ---- Cheap updates kept in memory until the next save() or mutation.
     void setSummary(int index, const ResultSummary& summary);
@@ -222,6 +227,7 @@ private:
     std::string created_, modified_;
     GroundTruthParams defaults_;
     std::optional<RecordingAxis> recordingAxis_;
+    std::string recordingTopic_;
     int currentFrame_ = 0;
     std::vector<FrameReview> frames_;
     std::vector<HistoryEvent> history_;

@@ -258,6 +258,8 @@ QJsonObject ReviewProject::toJson() const
     rec["hash"] = qs(recordingHash_);
     rec["hashMethod"] = qs(hashMethod_);
     rec["frames"] = recordingFrames_;
+    if (!recordingTopic_.empty())
+        rec["topic"] = qs(recordingTopic_);
     o["recording"] = rec;
     o["defaults"] = paramsToJson(defaults_);
     if (recordingAxis_) {
@@ -350,6 +352,7 @@ ReviewProject ReviewProject::load(const std::string& projectPath)
     p.recordingHash_ = rec.string("hash", true);
     p.hashMethod_ = rec.string("hashMethod", true);
     p.recordingFrames_ = int(rec.integer("frames", true, 0));
+    p.recordingTopic_ = rec.string("topic", false);
 
     p.defaults_ = paramsFromJson(top.object("defaults", true), file + ": defaults");
 

@@ -3,6 +3,10 @@
 // the problem, that the program ended normally (no crash, no "internal error"), and that no
 // output was left behind.
 
+#include "io/adcam.h"
+#include "io/ros_bin.h"
+#include "io/ros_messages.h"
+#include "support/ros1_bag_writer.h"
 #include "review/project.h"
 #include "support/test_support.h"
 
@@ -13,6 +17,8 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+
+#include <opencv2/core.hpp>
 
 #include <cstring>
 #include <unistd.h>
@@ -105,6 +111,56 @@ private Q_SLOTS:
         write("corrupt.tofmpi.json", R"({"format": "tofmpi-review", "version": 1, "frames": [ {"index": )");
         write("model.tofmpi", QByteArray(2000, '\x42'));
         write("params.json", R"({"loose_threshold_m": -3})");
+        // .adcam: a header of an unknown size, a first frame record cut short.
+        {
+            AdcamHeader h;
+            h.width = 64;
+            h.height = 48;
+            h.frameContent = {"depth", "ab"};
+            AdcamWriter w(f("good.adcam").toStdString(), h);
+            w.writeFrame(cv::Mat(48, 64, CV_16UC1, cv::Scalar(1500)), cv::Mat(48, 64, CV_16UC1, cv::Scalar(9)));
+            w.finish();
+            QByteArray a = test::readBytes(f("good.adcam").toStdString());
+            write("cutframe.adcam", a.left(a.size() - 100));
+            const std::uint32_t odd = 700;
+            std::memcpy(a.data() + 4, &odd, 4);
+            write("oddheader.adcam", a);
+        }
+        // ROS .bin: a first-frame position that does not follow the camera info.
+        {
+            RosBinHeader h;
+            h.width = 64;
+            h.height = 48;
+            h.K = {50, 0, 32, 0, 50, 24, 0, 0, 1};
+            RosBinFrame fr;
+            fr.depth = cv::Mat(48, 64, CV_16UC1, cv::Scalar(1500));
+            writeRosBin(f("ros.bin").toStdString(), h, {fr});
+            QByteArray a = test::readBytes(f("ros.bin").toStdString());
+            const std::uint32_t pos = 999;
+            std::memcpy(a.data() + 20, &pos, 4);
+            write("rospos.bin", a);
+        }
+        // ROS 1 bags: depth in false colour; two depth topics.
+        {
+            auto image = [](const cv::Mat& m, const char* encoding) {
+                RosImage img;
+                img.height = std::uint32_t(m.rows);
+                img.width = std::uint32_t(m.cols);
+                img.encoding = encoding;
+                img.step = std::uint32_t(m.cols * m.elemSize());
+                img.data = m.data;
+                img.dataBytes = m.total() * m.elemSize();
+                return encodeRosImage(img, RosEncoding::Ros1);
+            };
+            const cv::Mat rgba(24, 32, CV_8UC4, cv::Scalar(1, 2, 3, 255)), depth(24, 32, CV_16UC1, cv::Scalar(1500));
+            test::Ros1BagWriter a(f("rgba.bag").toStdString());
+            a.write("/aditof_roscpp/aditof_depth", "sensor_msgs/Image", 1000, image(rgba, "rgba8"));
+            a.close();
+            test::Ros1BagWriter b(f("two.bag").toStdString());
+            b.write("/cam1/depth_image", "sensor_msgs/Image", 1000, image(depth, "mono16"));
+            b.write("/cam2/depth_image", "sensor_msgs/Image", 1000, image(depth, "mono16"));
+            b.close();
+        }
         QDir().mkpath(f("unreadable"));
         // A recording whose depth is all invalid (every pixel beyond the sensor range).
         const Run z = runCli({"synth", "--out", f("dark.bin"), "--frames", "1", "--width", "160", "--height", "120",
@@ -157,6 +213,31 @@ private Q_SLOTS:
         QTest::newRow("width x height mismatch")
             << QStringList{"info", "small.raw", "--format", "raw", "--width", "100", "--height", "100"} << 3
             << QStringList{"small.raw", "100x100", "needs 20000"} << "";
+        QTest::newRow("interleaved dump of no known size") << QStringList{"info", "small.raw", "--format", "interleaved"}
+                                                           << 3 << QStringList{"small.raw", "not a whole number of frames"}
+                                                           << "";
+        QTest::newRow("interleaved dump smaller than a frame")
+            << QStringList{"export", "small.raw", "--format", "interleaved", "--width", "100", "--height", "100", "--to", out}
+            << 3 << QStringList{"small.raw", "100x100", "needs 50000"} << out;
+        QTest::newRow("unknown interleaved packing")
+            << QStringList{"info", "small.raw", "--format", "interleaved", "--packing", "9-9-9"} << 2
+            << QStringList{"9-9-9", "16-8-16"} << "";
+        QTest::newRow(".adcam header of an unknown size") << QStringList{"info", "oddheader.adcam"} << 3
+                                                         << QStringList{"oddheader.adcam", "700", "664, 668 or 832"} << "";
+        QTest::newRow(".adcam first frame cut short")
+            << QStringList{"gt", "cutframe.adcam", "--out", out} << 3
+            << QStringList{"cutframe.adcam", "frame 0 at byte offset 676", "truncated record"} << out;
+        QTest::newRow("ROS .bin with a misplaced first frame")
+            << QStringList{"info", "rospos.bin", "--format", "ros-bin"} << 3
+            << QStringList{"rospos.bin", "first-frame position 999 at byte offset 20"} << "";
+        QTest::newRow("bag with false-colour depth") << QStringList{"gt", "rgba.bag", "--out", out} << 3
+                                                     << QStringList{"rgba.bag", "rgba8", "false colour", "MONO16"} << out;
+        QTest::newRow("bag with two depth topics")
+            << QStringList{"export", "two.bag", "--to", out} << 3
+            << QStringList{"two.bag", "/cam1/depth_image", "/cam2/depth_image", "--topic"} << out;
+        QTest::newRow("bag without the topic asked for")
+            << QStringList{"info", "two.bag", "--topic", "/cam9/depth_image"} << 3
+            << QStringList{"two.bag", "no topic /cam9/depth_image"} << "";
         QTest::newRow("NaN intrinsics option") << QStringList{"info", "s.bin", "--intrinsics", "nan,500,80,60"} << 2
                                                << QStringList{"--intrinsics", "nan"} << "";
         QTest::newRow("zero intrinsics option") << QStringList{"info", "s.bin", "--intrinsics", "0,0,80,60"} << 2

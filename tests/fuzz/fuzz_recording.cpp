@@ -1,10 +1,12 @@
 // Fuzz target of one recording reader (FUZZ_READER names it, see CMakeLists.txt): the input is
 // the file; the reader opens it and reads up to 4 frames, whose pixels are all touched.
-//   adi_bin, aditof (the first byte picks A0, A0', A1a or A1b), raw (the first two bytes pick
-//   the size and plane type), png (a single PNG file), pcd, detect (format detection)
+//   adi_bin, adcam, ros_bin, ros1_bag, aditof (the first byte picks A0, A0', A1a or A1b), raw (the first two bytes pick
+//   the size and plane type), interleaved (three bytes pick the size, packing and AB shift),
+//   png (a single PNG file), pcd, detect (format detection)
 
 #include "fuzz_support.h"
 
+#include "io/interleaved.h"
 #include "io/recording.h"
 
 #include <opencv2/core.hpp>
@@ -31,6 +33,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string reader = FUZZ_READER;
     if (reader == "adi_bin") {
         o.format = Format::AdiBin;
+    } else if (reader == "ros1_bag") {
+        o.format = Format::Ros1Bag;
+        suffix = ".bag";
+    } else if (reader == "ros_bin") {
+        o.format = Format::RosBin;
+    } else if (reader == "adcam") {
+        o.format = Format::Adcam;
+        suffix = ".adcam";
     } else if (reader == "aditof") {
         if (size < 1)
             return 0;
@@ -48,6 +58,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         o.rawType = t[(data[0] >> 6) & 3];
         data += 2;
         size -= 2;
+    } else if (reader == "interleaved") {
+        if (size < 3)
+            return 0;
+        o.format = Format::Interleaved;
+        o.width = 1 + data[0] % 64;
+        o.height = 1 + data[1] % 64;
+        const auto& packings = interleavedPackings();
+        o.interleavedPacking = packings[(data[2] & 7) % packings.size()].name();
+        o.abShiftPx = ((data[2] >> 3) & 15) == 15 ? -1 : (data[2] >> 3) & 15;
+        if (data[2] & 0x80) // the size from the file
+            o.width = o.height = 0;
+        data += 3;
+        size -= 3;
     } else if (reader == "png") {
         o.format = Format::PngFolder;
         suffix = ".png";

@@ -7,9 +7,14 @@
 #include "geometry/sidecar.h"
 #include "groundtruth/params.h"
 #include "io/adi_bin_writer.h"
+#include "io/adcam.h"
 #include "io/cloud_files.h"
+#include "io/interleaved.h"
 #include "io/pcd.h"
 #include "io/recording.h"
+#include "io/ros_bin.h"
+#include "io/ros_messages.h"
+#include "support/ros1_bag_writer.h"
 #include "review/project.h"
 #include "synth/synth.h"
 
@@ -18,6 +23,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
@@ -122,6 +128,133 @@ int main(int argc, char** argv)
         put("raw", "depth_32x24.bin", b);
         b[0] = char(31 | 0xc0); // xyz
         put("raw", "xyz_32x24.bin", b);
+    }
+    // interleaved: three bytes (width, height, packing and AB shift), then 2 frames of each
+    // packing, written by the tool's writer.
+    {
+        const auto& packings = interleavedPackings();
+        for (std::size_t k = 0; k < packings.size(); ++k) {
+            InterleavedFrame fr;
+            f0.depth.convertTo(fr.depth, CV_16U);
+            fr.confidence = cv::Mat(sp.height, sp.width, CV_8UC1, cv::Scalar(7));
+            fr.ab = fr.depth.clone();
+            writeInterleavedDump((tmp + "/i.raw").toStdString(), {fr, fr}, packings[k], 3);
+            QByteArray b;
+            append<std::uint8_t>(b, std::uint8_t(sp.width - 1));
+            append<std::uint8_t>(b, std::uint8_t(sp.height - 1));
+            append<std::uint8_t>(b, std::uint8_t(k | (3 << 3)));
+            put("interleaved", QString("packing_%1.raw").arg(k), b + fileBytes(tmp + "/i.raw"));
+        }
+    }
+    // adcam: every header variant (rotated, metadata in AB, u16 confidence, a never-stopped one).
+    {
+        int n = 0;
+        for (std::uint32_t size : {kAdcamHeaderH1, kAdcamHeaderH2, kAdcamHeaderH3}) {
+            AdcamHeader h;
+            h.size = size;
+            h.width = std::uint32_t(sp.width);
+            h.height = std::uint32_t(sp.height);
+            h.frameContent = {"depth", "ab", "conf", "metadata"};
+            h.metadataInAb = size != kAdcamHeaderH1;
+            h.rotationEnabled = size == kAdcamHeaderH3;
+            h.dealias.intrinsics = {40.f, 40.f, 16.f, 12.f, 0, 0, -0.1f, 0.01f, 0, 0, 0, 0, 0.001f, 0.002f};
+            cv::Mat depth, ab;
+            f0.depth.convertTo(depth, CV_16U);
+            f0.ab.convertTo(ab, CV_16U);
+            if (h.rotationEnabled) {
+                std::swap(h.width, h.height);
+                cv::rotate(depth, depth, cv::ROTATE_90_CLOCKWISE);
+                cv::rotate(ab, ab, cv::ROTATE_90_CLOCKWISE);
+            }
+            AdcamWriter w((tmp + "/r.adcam").toStdString(), h);
+            const cv::Mat conf = size == kAdcamHeaderH2 ? cv::Mat(depth.size(), CV_16UC1, cv::Scalar(3))
+                                                        : cv::Mat(depth.size(), CV_32FC1, cv::Scalar(0.5));
+            for (int k = 0; k < 2; ++k)
+                w.writeFrame(depth, ab, conf);
+            if (size == kAdcamHeaderH1)
+                w.abandon();
+            else
+                w.finish();
+            put("adcam", QString("header_%1.adcam").arg(size), fileBytes(tmp + "/r.adcam"));
+            if (n++ == 0)
+                put("detect", "adcam.adcam", fileBytes(tmp + "/r.adcam"));
+        }
+    }
+    // ros_bin: versions 1 to 4 (16, 8, 5 and no distortion coefficients).
+    {
+        const std::vector<std::vector<double>> ds = {std::vector<double>(16, 0.01), std::vector<double>(8, 0.01),
+                                                     std::vector<double>(5, 0.01), {}};
+        for (std::uint32_t v = 1; v <= 4; ++v) {
+            RosBinHeader h;
+            h.width = std::uint32_t(sp.width);
+            h.height = std::uint32_t(sp.height);
+            h.version = v;
+            h.K = {40, 0, 16, 0, 40, 12, 0, 0, 1};
+            h.D = ds[v - 1];
+            RosBinFrame fr;
+            f0.depth.convertTo(fr.depth, CV_16U);
+            f0.ab.convertTo(fr.ab, CV_16U);
+            fr.stampNs = 123456789;
+            writeRosBin((tmp + "/ros.bin").toStdString(), h, {fr, fr});
+            put("ros_bin", QString("v%1.bin").arg(v), fileBytes(tmp + "/ros.bin"));
+            if (v == 2)
+                put("detect", "ros_v2.bin", fileBytes(tmp + "/ros.bin"));
+        }
+    }
+    // ros1_bag: the ADTF31xx driver's topics (lz4 chunks) and aditof_roscpp's with a cloud (bz2).
+    {
+        cv::Mat depth, ab;
+        f0.depth.convertTo(depth, CV_16U);
+        f0.ab.convertTo(ab, CV_16U);
+        auto image = [&](const cv::Mat& m, const char* encoding, std::int64_t t) {
+            RosImage img;
+            img.header.stampNs = t;
+            img.height = std::uint32_t(m.rows);
+            img.width = std::uint32_t(m.cols);
+            img.encoding = encoding;
+            img.step = std::uint32_t(m.cols * 2);
+            img.data = m.data;
+            img.dataBytes = m.total() * 2;
+            return encodeRosImage(img, RosEncoding::Ros1);
+        };
+        RosCameraInfo ci;
+        ci.width = std::uint32_t(sp.width);
+        ci.height = std::uint32_t(sp.height);
+        ci.distortionModel = "rational_polynomial";
+        ci.D = {-0.1, 0.01, 0, 0, 0, 0, 0, 0};
+        ci.K = {40, 0, 16, 0, 40, 12, 0, 0, 1};
+        const std::string bag = (tmp + "/s.bag").toStdString();
+        {
+            test::Ros1BagWriter w(bag, test::BagCompression::Lz4);
+            w.write("/cam1/camera_info", "sensor_msgs/CameraInfo", 1000, encodeRosCameraInfo(ci, RosEncoding::Ros1));
+            for (int k = 0; k < 2; ++k) {
+                w.write("/cam1/depth_image", "sensor_msgs/Image", 1000 + k, image(depth, "16UC1", 1000 + k));
+                w.write("/cam1/ab_image", "sensor_msgs/Image", 1000 + k, image(ab, "mono16", 1000 + k));
+            }
+            w.close();
+        }
+        put("ros1_bag", "adtf31xx_lz4.bag", fileBytes(tmp + "/s.bag"));
+        put("detect", "adtf31xx_lz4.bag", fileBytes(tmp + "/s.bag"));
+        {
+            test::Ros1BagWriter w(bag, test::BagCompression::Bz2);
+            ci.distortionModel = "plumb_bob";
+            ci.D = {-0.1, 0.01, 0, 0, 0};
+            w.write("/aditof_roscpp/aditof_camera_info", "sensor_msgs/CameraInfo", 1000,
+                    encodeRosCameraInfo(ci, RosEncoding::Ros1));
+            w.write("/aditof_roscpp/aditof_depth", "sensor_msgs/Image", 1000, image(depth, "mono16", 1000));
+            std::vector<std::uint8_t> points(std::size_t(sp.width) * sp.height * 12, 0);
+            RosPointCloud2 c;
+            c.width = std::uint32_t(sp.width);
+            c.height = std::uint32_t(sp.height);
+            c.fields = {{"x", 0, 1, 7}, {"y", 4, 1, 7}, {"z", 8, 1, 7}};
+            c.pointStep = 12;
+            c.rowStep = 12 * c.width;
+            c.data = points.data();
+            c.dataBytes = points.size();
+            w.write("/aditof_roscpp/aditof_pcloud", "sensor_msgs/PointCloud2", 1000, encodeRosPointCloud2(c, RosEncoding::Ros1));
+            w.close();
+        }
+        put("ros1_bag", "aditof_roscpp_bz2.bag", fileBytes(tmp + "/s.bag"));
     }
     // png: a 16-bit depth PNG; pcd: binary and ASCII.
     {

@@ -248,19 +248,14 @@ private Q_SLOTS:
     {
         // The real ADSD3500 mode-3 dump: a person on the left, the cubicle wall, a desk on the
         // right 0.3 m below the camera (the largest horizontal plane), and a strip of floor along
-        // the bottom rows. Its depth plane (u16 LE, first 2 of every 5 bytes) read as a raw
-        // 512 x 512 radial plane with the nominal ADSD3500 intrinsics (no distortion model: the
-        // floor and the desk come out 15 deg apart, hence several orientations are searched).
+        // the bottom rows. Opened by the interleaved reader: 512 x 512 radial depth with the
+        // nominal ADSD3500 intrinsics (no distortion model: the floor and the desk come out
+        // 15 deg apart, hence several orientations are searched).
         TOFMPI_REQUIRE_SHARED("data/real/adsd3500_interleaved/frame_mode3.bin");
-        const QByteArray bytes = readBytes(sharedPath("data/real/adsd3500_interleaved/frame_mode3.bin"));
-        QCOMPARE(bytes.size(), qsizetype(512 * 512 * 5));
-        Frame f;
-        f.index = 0;
-        f.depth.create(512, 512, CV_32FC1);
-        const auto* b = reinterpret_cast<const unsigned char*>(bytes.constData());
-        for (int i = 0; i < 512 * 512; ++i)
-            f.depth.at<float>(i) = float(b[5 * i] | (b[5 * i + 1] << 8));
-        f.camera = cameraPreset("adsd3500-512").camera;
+        const auto rec = openRecording(sharedPath("data/real/adsd3500_interleaved/frame_mode3.bin"));
+        QCOMPARE(rec->info().format, Format::Interleaved);
+        const Frame f = rec->readFrame(0);
+        QCOMPARE(f.camera.depthKind, DepthKind::Radial);
         GroundTruthParams p = issueParams();
         p.looseThresholdM = 0.05;
         const GroundTruthResult r = computeGroundTruth(f, p);
