@@ -25,6 +25,9 @@ add_library(tofmpi_core STATIC
   io/ros_messages.cpp
   io/topic_recording.cpp
   io/ros1_bag.cpp
+  io/ros2_bag.cpp
+  io/mcap.cpp
+  io/mcap_writer.cpp
   io/png_folder.cpp
   io/pcd.cpp
   io/cloud_files.cpp
@@ -77,6 +80,11 @@ foreach(pkg pluginlib class_loader rcpputils rcutils ament_index_cpp)
   list(APPEND TOFMPI_ROSBAG_INCLUDE_DIRS ${TOFMPI_${pkg}_INCLUDE_DIR})
 endforeach()
 set(TOFMPI_ROSBAG_INCLUDE_DIRS ${TOFMPI_ROSBAG_INCLUDE_DIRS} CACHE INTERNAL "")
+# rosbag2 .db3 (libsqlite3) and MCAP chunks (libzstd, liblz4).
+foreach(lib sqlite3 zstd lz4)
+  find_library(TOFMPI_LIB_${lib} ${lib} REQUIRED)
+  target_link_libraries(tofmpi_core PRIVATE ${TOFMPI_LIB_${lib}})
+endforeach()
 foreach(lib rosbag_storage rostime cpp_common roscpp_serialization console_bridge)
   find_library(TOFMPI_LIB_${lib} ${lib} REQUIRED)
   target_link_libraries(tofmpi_core PRIVATE ${TOFMPI_LIB_${lib}})

@@ -60,6 +60,7 @@ tofmpi_test(test_interleaved SOURCES unit/test_interleaved.cpp LABELS unit data)
 tofmpi_test(test_adcam SOURCES unit/test_adcam.cpp LABELS unit)
 tofmpi_test(test_ros_bin SOURCES unit/test_ros_bin.cpp LABELS unit)
 tofmpi_test(test_ros1_bag SOURCES unit/test_ros1_bag.cpp LABELS unit)
+tofmpi_test(test_ros2_bag SOURCES unit/test_ros2_bag.cpp LIBS ${TOFMPI_LIB_sqlite3} ${TOFMPI_LIB_zstd} LABELS unit)
 target_compile_definitions(test_ros1_bag PRIVATE TOFMPI_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/support")
 tofmpi_test(test_synth SOURCES unit/test_synth.cpp LABELS unit)
 tofmpi_test(test_plane_real SOURCES unit/test_plane_real.cpp LIBS ${PCL_SAMPLE_CONSENSUS_LIBRARIES}

@@ -117,6 +117,20 @@ void writeFileAtomically(const std::string& path, const QByteArray& bytes)
         throwOutputError(path, "cannot finish writing: " + f.errorString().toStdString());
 }
 
+void finishTemporaryFile(std::FILE*& file, const std::string& tmp, const std::string& path)
+{
+    if (!file)
+        return;
+    const bool ok = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
+    std::fclose(file);
+    file = nullptr;
+    if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int e = errno;
+        std::remove(tmp.c_str());
+        throwOutputError(path, std::string("cannot finish writing: ") + std::strerror(e));
+    }
+}
+
 void ensureDirectory(const std::string& path)
 {
     const QString p = QString::fromStdString(path);

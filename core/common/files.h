@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 namespace tofmpi {
@@ -46,6 +47,11 @@ QByteArray readWholeFile(const std::string& path, std::int64_t maxBytes);
 /// Writes bytes to path through a temporary file in the same folder and a rename; throws
 /// Error(Output) naming the file on failure.
 void writeFileAtomically(const std::string& path, const QByteArray& bytes);
+
+/// The end of a file written under a temporary name `tmp`: flushes (and syncs) and closes `file`
+/// (set to null), then renames it to `path`; on failure removes `tmp` and throws Error(Output)
+/// naming `path`. The writers of recordings (.bin, .adcam, MCAP) finish this way.
+void finishTemporaryFile(std::FILE*& file, const std::string& tmp, const std::string& path);
 
 /// Creates a folder (and parents); throws Error(Output) if it cannot.
 void ensureDirectory(const std::string& path);

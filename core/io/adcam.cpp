@@ -27,25 +27,6 @@ struct Record {
     std::uint32_t size;
 };
 
-/// How smooth an image of u16 depth is down its columns at width w (as interleaved.cpp): used to
-/// tell frames stored turned from frames stored as the header's size says.
-double roughness(const std::uint8_t* data, int w, int h)
-{
-    double steps = 0, sum = 0;
-    std::size_t n = 0;
-    const int du = std::max(1, w / 64), dv = std::max(1, h / 64);
-    for (int v = 0; v + 1 < h; v += dv)
-        for (int u = 0; u < w; u += du) {
-            const int a = loadU16(data + 2 * (std::size_t(v) * w + u)), b = loadU16(data + 2 * (std::size_t(v + 1) * w + u));
-            if (a == 0 || b == 0)
-                continue;
-            steps += std::abs(a - b);
-            sum += a;
-            ++n;
-        }
-    return n >= 16 && sum > 0 ? steps / sum : 1e9;
-}
-
 /// Whether float32 confidence is plausible: finite, non-negative, not tiny (u16 pairs read as
 /// floats are mostly denormal or tiny), on a sample.
 bool confidenceLooksFloat(const std::uint8_t* conf, std::size_t pixels)
@@ -188,7 +169,7 @@ private:
             // H0/H1 files from 2026-03 on may hold frames turned without a flag, the header's
             // size unturned (ADTF3066): the image tells.
             const std::uint8_t* d = file_.data() + records_[0].offset;
-            if (roughness(d, height_, width_) < 0.5 * roughness(d, width_, height_)) {
+            if (depthColumnRoughness(d, height_, width_, 2) < 0.5 * depthColumnRoughness(d, width_, height_, 2)) {
                 std::swap(width_, height_);
                 rotated_ = true;
                 info_.warnings.push_back(info_.path + ": the frames are stored turned 90 deg (" + std::to_string(width_) +

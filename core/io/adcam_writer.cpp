@@ -4,6 +4,7 @@
 #include "io/adcam.h"
 
 #include "common/error.h"
+#include "common/files.h"
 
 #include <cerrno>
 #include <cstring>
@@ -93,14 +94,13 @@ void AdcamWriter::close(bool patchCount)
     bool ok = true;
     if (patchCount) // absolute offset 8: the header's numberOfFrames
         ok = std::fseek(file_, 8, SEEK_SET) == 0 && std::fwrite(&frames_, 4, 1, file_) == 1;
-    ok = ok && std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
-    std::fclose(file_);
-    file_ = nullptr;
-    if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-        const int e = errno;
+    if (!ok) {
+        std::fclose(file_);
+        file_ = nullptr;
         std::remove(tmp_.c_str());
-        throwOutputError(path_, std::string("cannot finish writing: ") + std::strerror(e));
+        throwOutputError(path_, std::string("cannot patch the frame count: ") + std::strerror(errno));
     }
+    finishTemporaryFile(file_, tmp_, path_);
 }
 
 void AdcamWriter::finish()

@@ -1,6 +1,7 @@
 #include "io/adi_bin_writer.h"
 
 #include "common/error.h"
+#include "common/files.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -68,16 +69,7 @@ void AdiBinWriter::writeFrame(AdiBinMetadata meta, const cv::Mat& depth, const c
 
 void AdiBinWriter::finish()
 {
-    if (!file_)
-        return;
-    const bool ok = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
-    std::fclose(file_);
-    file_ = nullptr;
-    if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-        const int e = errno;
-        std::remove(tmp_.c_str());
-        throwOutputError(path_, std::string("cannot finish writing: ") + std::strerror(e));
-    }
+    finishTemporaryFile(file_, tmp_, path_);
 }
 
 } // namespace tofmpi

@@ -80,27 +80,6 @@ inline Pixel unpack(const std::uint8_t* b, const InterleavedPacking& p)
     return px;
 }
 
-/// How smooth the depth of a frame is down its columns at width w (mean |step| over the mean
-/// depth, on a sample): the true width gives the smoothest image.
-double columnRoughness(const std::uint8_t* data, int w, int h, int bpp)
-{
-    double steps = 0, sum = 0;
-    std::size_t n = 0;
-    const int du = std::max(1, w / 64), dv = std::max(1, h / 64);
-    for (int v = 0; v + 1 < h; v += dv)
-        for (int u = 0; u < w; u += du) {
-            const std::uint8_t* a = data + (std::size_t(v) * w + u) * bpp;
-            const std::uint8_t* b = a + std::size_t(w) * bpp;
-            const int da = a[0] | (a[1] << 8), db = b[0] | (b[1] << 8);
-            if (da == 0 || db == 0)
-                continue;
-            steps += std::abs(da - db);
-            sum += da;
-            ++n;
-        }
-    return n >= 16 && sum > 0 ? steps / sum : 1e9;
-}
-
 struct SizeChoice {
     int width = 0, height = 0;
     std::string note; ///< a warning when the size was ambiguous
@@ -126,7 +105,7 @@ SizeChoice chooseSize(const std::uint8_t* data, std::uint64_t size, int bpp)
         return c;
     double best = 0;
     for (const auto& [w, h] : fits) {
-        const double r = columnRoughness(data, w, h, bpp);
+        const double r = detail::depthColumnRoughness(data, w, h, bpp);
         if (c.width == 0 || r < best)
             c.width = w, c.height = h, best = r;
     }
@@ -249,6 +228,26 @@ private:
 } // namespace
 
 namespace detail {
+
+double depthColumnRoughness(const std::uint8_t* data, int w, int h, int bpp)
+{
+    // Every 64th column of every 64th row: mean |step| down the column over the mean depth.
+    double steps = 0, sum = 0;
+    std::size_t n = 0;
+    const int du = std::max(1, w / 64), dv = std::max(1, h / 64);
+    for (int v = 0; v + 1 < h; v += dv)
+        for (int u = 0; u < w; u += du) {
+            const std::uint8_t* a = data + (std::size_t(v) * w + u) * bpp;
+            const std::uint8_t* b = a + std::size_t(w) * bpp;
+            const int da = a[0] | (a[1] << 8), db = b[0] | (b[1] << 8);
+            if (da == 0 || db == 0)
+                continue;
+            steps += std::abs(da - db);
+            sum += da;
+            ++n;
+        }
+    return n >= 16 && sum > 0 ? steps / sum : 1e9;
+}
 
 bool probeInterleaved(const std::uint8_t* data, std::uint64_t size)
 {

@@ -67,6 +67,22 @@ int sniffRos1Bag(const SniffInput& in)
     return !in.isFolder && detail::probeRos1Bag(in.data, in.size) ? kSniffCertain : kSniffNo;
 }
 
+int sniffRos2Bag(const SniffInput& in)
+{
+    if (in.isFolder)
+        return detail::isRos2BagFolder(in.path) ? kSniffCertain : kSniffNo;
+    if (QFileInfo(QString::fromStdString(in.path)).fileName() == "metadata.yaml") // the bag, picked by its metadata
+        return detail::isRos2BagFolder(QFileInfo(QString::fromStdString(in.path)).absolutePath().toStdString())
+                   ? kSniffCertain
+                   : kSniffNo;
+    return detail::probeDb3(in.data, in.size) ? kSniffLikely : kSniffNo; // any SQLite file
+}
+
+int sniffMcap(const SniffInput& in)
+{
+    return !in.isFolder && detail::probeMcap(in.data, in.size) ? kSniffCertain : kSniffNo;
+}
+
 int sniffInterleaved(const SniffInput& in)
 {
     // Above a headerless plane (whose sizes never coincide with these): 5 bytes a pixel.
@@ -101,6 +117,14 @@ const std::vector<ReaderEntry>& readerTable()
          "32FC1 (m), or an organized PointCloud2 (`--topic` picks one); its CameraInfo (plumb_bob, "
          "rational_polynomial); AB/IR beside it; rgba8 refused",
          {"*.bag"}, sniffRos1Bag, detail::openRos1Bag},
+        {Format::Ros2Bag, "ros2-bag", "rosbag2 (a folder with `metadata.yaml`, or a `.db3`)",
+         "sqlite3 storage through libsqlite3 (the messages table is the index; zstd per message), or mcap storage "
+         "(split files read as one); CDR messages; topics as for ROS 1 bags",
+         {"metadata.yaml", "*.db3"}, sniffRos2Bag, detail::openRos2Bag},
+        {Format::Mcap, "mcap", "MCAP (rosbag2's mcap storage, Foxglove)",
+         "read through its summary and message indexes (a file without them is scanned once); zstd and lz4 "
+         "chunks; CDR or ROS 1 messages; topics as for ROS 1 bags",
+         {"*.mcap"}, sniffMcap, detail::openMcap},
         {Format::AditofA0, "aditof-a0", "aditof-demo v1.x (12-byte header, depth + IR)", "640x960 block per frame",
          {"*.bin", "*.raw"}, sniffAditof<Format::AditofA0>, openAditof<Format::AditofA0>},
         {Format::AditofA0Depth, "aditof-a0-depth", "aditof-demo v2.0.0 (12-byte header, depth only)", "",

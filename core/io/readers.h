@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace tofmpi {
 class MessageSource;
@@ -18,6 +19,18 @@ namespace tofmpi::detail {
 std::shared_ptr<const MessageSource> openMessageSource(const std::string& path, Format format);
 std::shared_ptr<const MessageSource> openRos1BagSource(const std::string& path);
 std::unique_ptr<Recording> openRos1Bag(const std::string& path, const OpenOptions& options);
+std::shared_ptr<const MessageSource> openRos2BagSource(const std::string& path);
+std::unique_ptr<Recording> openRos2Bag(const std::string& path, const OpenOptions& options);
+std::shared_ptr<const MessageSource> openMcapSource(const std::string& path);
+std::shared_ptr<const MessageSource> openMcapFolderSource(const std::string& folder, const std::vector<std::string>& files,
+                                                          const std::string& yaml, const std::string& storage);
+std::unique_ptr<Recording> openMcap(const std::string& path, const OpenOptions& options);
+/// SQLite's magic (a rosbag2 .db3)?
+bool probeDb3(const std::uint8_t* data, std::uint64_t size);
+/// A folder with a metadata.yaml (a rosbag2 bag)?
+bool isRos2BagFolder(const std::string& path);
+/// The MCAP magic?
+bool probeMcap(const std::uint8_t* data, std::uint64_t size);
 /// The ROS 1 bag magic "#ROSBAG V2.0\n"?
 bool probeRos1Bag(const std::uint8_t* data, std::uint64_t size);
 
@@ -45,6 +58,12 @@ bool probeRosBin(const std::uint8_t* data, std::uint64_t size);
 bool probeInterleaved(const std::uint8_t* data, std::uint64_t size);
 /// A headerless plane of a well-known size (W*H*2 bytes per frame)? Fills width/height.
 bool probeRawPlane(std::uint64_t size, int& width, int& height);
+
+/// How smooth a frame's u16 depth (the first 2 of every `bpp` bytes) is down its columns when
+/// read `w` wide: the mean |step| over the mean depth on a sample (1e9 without enough pixels).
+/// The true width gives the smoothest image: headerless sizes and unflagged rotations are told
+/// by it.
+double depthColumnRoughness(const std::uint8_t* data, int w, int h, int bpp);
 
 /// "<file>: frame <k> at byte offset <o>: <problem>"
 std::string frameContext(const std::string& file, int frame, std::uint64_t offset);

@@ -27,6 +27,8 @@ enum class Format {
     Adcam,        ///< libaditof / ADCAM `.adcam` stream recordings
     RosBin,       ///< ADI ROS packages' `.bin` video (header, camera info, depth + AB pairs)
     Ros1Bag,      ///< ROS 1 bag (sensor_msgs/Image depth, CameraInfo, AB/IR, PointCloud2)
+    Ros2Bag,      ///< rosbag2: a folder with metadata.yaml (sqlite3 or mcap storage), or a .db3
+    Mcap,         ///< a single MCAP file (ROS 2 CDR or ROS 1 messages)
 };
 
 std::string formatName(Format f);

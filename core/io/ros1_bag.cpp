@@ -11,7 +11,10 @@
 #include <rosbag/exceptions.h>
 #include <rosbag/view.h>
 
+#include "common/files.h"
+
 #include <cstring>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
@@ -32,10 +35,100 @@ struct ByteStream {
     }
 };
 
+/// The fields of a record header ("name=value" entries with a u32 length each), or what is wrong.
+bool headerFields(const std::uint8_t* p, std::uint32_t n, std::map<std::string, std::string>& out)
+{
+    std::uint32_t at = 0;
+    while (at < n) {
+        if (n - at < 4)
+            return false;
+        std::uint32_t len;
+        std::memcpy(&len, p + at, 4);
+        at += 4;
+        if (len > n - at)
+            return false;
+        const std::string f(reinterpret_cast<const char*>(p + at), len);
+        const auto eq = f.find('=');
+        if (eq == std::string::npos)
+            return false;
+        out[f.substr(0, eq)] = f.substr(eq + 1);
+        at += len;
+    }
+    return true;
+}
+
+std::uint32_t fieldU32(const std::map<std::string, std::string>& f, const char* name)
+{
+    const auto it = f.find(name);
+    std::uint32_t v = 0;
+    if (it != f.end() && it->second.size() == 4)
+        std::memcpy(&v, it->second.data(), 4);
+    return v;
+}
+
+/// Checks every record of the bag against the file's size before librosbag reads it (the library
+/// trusts the lengths it reads and allocates what they say): each top-level record, the records
+/// of uncompressed chunks, the index and chunk-info counts, the chunks' uncompressed sizes.
+void validateBag(const std::string& path)
+{
+    const MappedFile file(path);
+    const std::uint8_t* b = file.data();
+    const std::uint64_t size = file.size();
+    std::function<void(std::uint64_t, std::uint64_t, bool)> walk = [&](std::uint64_t at, std::uint64_t end, bool inChunk) {
+        while (at < end) {
+            const std::string where = "the record at byte offset " + std::to_string(at);
+            if (end - at < 8)
+                throwInputError(path, where + " is cut short (" + std::to_string(end - at) + " bytes)");
+            std::uint32_t hl, dl;
+            std::memcpy(&hl, b + at, 4);
+            if (hl > end - at - 8)
+                throwInputError(path, where + " announces a header of " + std::to_string(hl) + " bytes, more than the file holds");
+            std::memcpy(&dl, b + at + 4 + hl, 4);
+            if (dl > end - at - 8 - hl)
+                throwInputError(path, where + " announces " + std::to_string(dl) + " bytes of data, more than the " +
+                                          (inChunk ? "chunk" : "file") + " holds");
+            std::map<std::string, std::string> f;
+            if (!headerFields(b + at + 4, hl, f) || !f.count("op") || f["op"].size() != 1)
+                throwInputError(path, where + " has a malformed header");
+            const std::uint8_t op = std::uint8_t(f["op"][0]);
+            const std::uint64_t data = at + 8 + hl;
+            if (op == 0x05) {
+                const std::string c = f.count("compression") ? f["compression"] : "";
+                const std::uint32_t usize = fieldU32(f, "size");
+                if (c != "none" && c != "bz2" && c != "lz4")
+                    throwInputError(path, where + ": a chunk compressed with '" + c + "'");
+                if (usize > (1u << 30) || (c == "none" && usize != dl))
+                    throwInputError(path, where + ": a chunk of " + std::to_string(usize) + " bytes uncompressed (" +
+                                              std::to_string(dl) + " stored)");
+                if (c == "none")
+                    walk(data, data + dl, true);
+            } else if (op == 0x04 && fieldU32(f, "ver") == 1 && std::uint64_t(fieldU32(f, "count")) * 12 != dl) {
+                throwInputError(path, where + ": an index of " + std::to_string(fieldU32(f, "count")) + " entries in " +
+                                          std::to_string(dl) + " bytes");
+            } else if (op == 0x06 && std::uint64_t(fieldU32(f, "count")) * 8 != dl) {
+                throwInputError(path, where + ": chunk information of " + std::to_string(fieldU32(f, "count")) +
+                                          " connections in " + std::to_string(dl) + " bytes");
+            } else if (op == 0x07) {
+                std::map<std::string, std::string> conn;
+                if (!headerFields(b + data, dl, conn))
+                    throwInputError(path, where + ": a malformed connection header");
+            } else if (op == 0x03 && f.count("index_pos") && f["index_pos"].size() == 8) {
+                std::uint64_t index;
+                std::memcpy(&index, f["index_pos"].data(), 8);
+                if (index > size)
+                    throwInputError(path, where + ": the index position " + std::to_string(index) + " is past the end");
+            }
+            at = data + dl;
+        }
+    };
+    walk(13, size, false);
+}
+
 class Ros1BagSource final : public MessageSource {
 public:
     explicit Ros1BagSource(const std::string& path) : path_(path)
     {
+        validateBag(path);
         try {
             bag_.open(path, rosbag::bagmode::Read);
             rosbag::View all(bag_);

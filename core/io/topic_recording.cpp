@@ -418,6 +418,8 @@ std::shared_ptr<const MessageSource> openMessageSource(const std::string& path, 
 {
     switch (format) {
     case Format::Ros1Bag: return openRos1BagSource(path);
+    case Format::Ros2Bag: return openRos2BagSource(path);
+    case Format::Mcap: return openMcapSource(path);
     default: return nullptr;
     }
 }

@@ -24,6 +24,7 @@ struct TopicSummary {
 struct MessageRef {
     std::int64_t timeNs = 0;
     std::uint64_t a = 0, b = 0;
+    std::uint32_t part = 0; ///< the file of a recording split into several
 };
 
 /// A container of topics. read() is safe to call from several threads at once.

@@ -142,25 +142,20 @@ private Q_SLOTS:
         }
         // ROS 1 bags: depth in false colour; two depth topics.
         {
-            auto image = [](const cv::Mat& m, const char* encoding) {
-                RosImage img;
-                img.height = std::uint32_t(m.rows);
-                img.width = std::uint32_t(m.cols);
-                img.encoding = encoding;
-                img.step = std::uint32_t(m.cols * m.elemSize());
-                img.data = m.data;
-                img.dataBytes = m.total() * m.elemSize();
-                return encodeRosImage(img, RosEncoding::Ros1);
-            };
             const cv::Mat rgba(24, 32, CV_8UC4, cv::Scalar(1, 2, 3, 255)), depth(24, 32, CV_16UC1, cv::Scalar(1500));
             test::Ros1BagWriter a(f("rgba.bag").toStdString());
-            a.write("/aditof_roscpp/aditof_depth", "sensor_msgs/Image", 1000, image(rgba, "rgba8"));
+            a.write("/aditof_roscpp/aditof_depth", "sensor_msgs/Image", 1000, test::imageMessage(rgba, "rgba8", 1000));
             a.close();
             test::Ros1BagWriter b(f("two.bag").toStdString());
-            b.write("/cam1/depth_image", "sensor_msgs/Image", 1000, image(depth, "mono16"));
-            b.write("/cam2/depth_image", "sensor_msgs/Image", 1000, image(depth, "mono16"));
+            b.write("/cam1/depth_image", "sensor_msgs/Image", 1000, test::imageMessage(depth, "mono16", 1000));
+            b.write("/cam2/depth_image", "sensor_msgs/Image", 1000, test::imageMessage(depth, "mono16", 1000));
             b.close();
         }
+        // rosbag2: a folder whose metadata names a missing storage file; an MCAP without records.
+        QDir().mkpath(f("ros2"));
+        write("ros2/metadata.yaml", "rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: sqlite3\n"
+                                    "  relative_file_paths:\n    - gone_0.db3\n");
+        write("empty.mcap", QByteArray("\x89MCAP0\r\n", 8) + QByteArray(40, '\x01'));
         QDir().mkpath(f("unreadable"));
         // A recording whose depth is all invalid (every pixel beyond the sensor range).
         const Run z = runCli({"synth", "--out", f("dark.bin"), "--frames", "1", "--width", "160", "--height", "120",
@@ -238,6 +233,11 @@ private Q_SLOTS:
         QTest::newRow("bag without the topic asked for")
             << QStringList{"info", "two.bag", "--topic", "/cam9/depth_image"} << 3
             << QStringList{"two.bag", "no topic /cam9/depth_image"} << "";
+        QTest::newRow("rosbag2 folder missing its storage file") << QStringList{"gt", "ros2", "--out", out} << 3
+                                                                 << QStringList{"metadata.yaml", "gone_0.db3", "missing"}
+                                                                 << out;
+        QTest::newRow("MCAP without a depth topic") << QStringList{"info", "empty.mcap"} << 3
+                                                    << QStringList{"empty.mcap", "no depth topic"} << "";
         QTest::newRow("NaN intrinsics option") << QStringList{"info", "s.bin", "--intrinsics", "nan,500,80,60"} << 2
                                                << QStringList{"--intrinsics", "nan"} << "";
         QTest::newRow("zero intrinsics option") << QStringList{"info", "s.bin", "--intrinsics", "0,0,80,60"} << 2

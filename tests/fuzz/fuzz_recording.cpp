@@ -1,6 +1,6 @@
 // Fuzz target of one recording reader (FUZZ_READER names it, see CMakeLists.txt): the input is
 // the file; the reader opens it and reads up to 4 frames, whose pixels are all touched.
-//   adi_bin, adcam, ros_bin, ros1_bag, aditof (the first byte picks A0, A0', A1a or A1b), raw (the first two bytes pick
+//   adi_bin, adcam, ros_bin, ros1_bag, ros2_bag (a .db3), mcap, aditof (the first byte picks A0, A0', A1a or A1b), raw (the first two bytes pick
 //   the size and plane type), interleaved (three bytes pick the size, packing and AB shift),
 //   png (a single PNG file), pcd, detect (format detection)
 
@@ -36,6 +36,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else if (reader == "ros1_bag") {
         o.format = Format::Ros1Bag;
         suffix = ".bag";
+    } else if (reader == "ros2_bag") {
+        o.format = Format::Ros2Bag;
+        suffix = ".db3";
+    } else if (reader == "mcap") {
+        o.format = Format::Mcap;
+        suffix = ".mcap";
     } else if (reader == "ros_bin") {
         o.format = Format::RosBin;
     } else if (reader == "adcam") {

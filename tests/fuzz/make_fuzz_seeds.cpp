@@ -13,6 +13,7 @@
 #include "io/pcd.h"
 #include "io/recording.h"
 #include "io/ros_bin.h"
+#include "io/mcap.h"
 #include "io/ros_messages.h"
 #include "support/ros1_bag_writer.h"
 #include "review/project.h"
@@ -24,6 +25,8 @@
 #include <QJsonObject>
 
 #include <opencv2/core.hpp>
+
+#include <sqlite3.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
@@ -206,16 +209,8 @@ int main(int argc, char** argv)
         cv::Mat depth, ab;
         f0.depth.convertTo(depth, CV_16U);
         f0.ab.convertTo(ab, CV_16U);
-        auto image = [&](const cv::Mat& m, const char* encoding, std::int64_t t) {
-            RosImage img;
-            img.header.stampNs = t;
-            img.height = std::uint32_t(m.rows);
-            img.width = std::uint32_t(m.cols);
-            img.encoding = encoding;
-            img.step = std::uint32_t(m.cols * 2);
-            img.data = m.data;
-            img.dataBytes = m.total() * 2;
-            return encodeRosImage(img, RosEncoding::Ros1);
+        auto image = [](const cv::Mat& m, const char* encoding, std::int64_t t) {
+            return test::imageMessage(m, encoding, t);
         };
         RosCameraInfo ci;
         ci.width = std::uint32_t(sp.width);
@@ -255,6 +250,58 @@ int main(int argc, char** argv)
             w.close();
         }
         put("ros1_bag", "aditof_roscpp_bz2.bag", fileBytes(tmp + "/s.bag"));
+    }
+    // ros2_bag and mcap: the ADTF31xx driver's topics in CDR, as a rosbag2 .db3 and as MCAP
+    // (zstd, lz4, plain; with and without a summary).
+    {
+        cv::Mat depth;
+        f0.depth.convertTo(depth, CV_16U);
+        RosCameraInfo ci;
+        ci.width = std::uint32_t(depth.cols);
+        ci.height = std::uint32_t(depth.rows);
+        ci.distortionModel = "plumb_bob";
+        ci.D = {-0.1, 0.01, 0, 0, 0};
+        ci.K = {40, 0, 16, 0, 40, 12, 0, 0, 1};
+        const std::vector<std::uint8_t> im = test::imageMessage(depth, "mono16", 1001, RosEncoding::Cdr),
+                                        info = encodeRosCameraInfo(ci, RosEncoding::Cdr);
+        const std::string db = (tmp + "/s.db3").toStdString();
+        QFile::remove(tmp + "/s.db3");
+        sqlite3* h = nullptr;
+        sqlite3_open(db.c_str(), &h);
+        sqlite3_exec(h,
+                     "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT, type TEXT, serialization_format TEXT, "
+                     "offered_qos_profiles TEXT);"
+                     "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER, timestamp INTEGER, data BLOB);"
+                     "INSERT INTO topics VALUES(1, '/cam1/depth_image', 'sensor_msgs/msg/Image', 'cdr', '');"
+                     "INSERT INTO topics VALUES(2, '/cam1/camera_info', 'sensor_msgs/msg/CameraInfo', 'cdr', '');",
+                     nullptr, nullptr, nullptr);
+        sqlite3_stmt* st = nullptr;
+        sqlite3_prepare_v2(h, "INSERT INTO messages(topic_id, timestamp, data) VALUES(?, ?, ?)", -1, &st, nullptr);
+        for (int k = 0; k < 3; ++k) {
+            const auto& m = k == 0 ? info : im;
+            sqlite3_bind_int(st, 1, k == 0 ? 2 : 1);
+            sqlite3_bind_int64(st, 2, 1000 + k);
+            sqlite3_bind_blob(st, 3, m.data(), int(m.size()), SQLITE_TRANSIENT);
+            sqlite3_step(st);
+            sqlite3_reset(st);
+        }
+        sqlite3_finalize(st);
+        sqlite3_close(h);
+        put("ros2_bag", "adtf31xx.db3", fileBytes(tmp + "/s.db3"));
+        int n = 0;
+        for (McapCompression c : {McapCompression::Zstd, McapCompression::Lz4, McapCompression::None})
+            for (bool summary : {true, false}) {
+                McapWriter w((tmp + "/s.mcap").toStdString(), c, 4096, summary);
+                const std::uint16_t d = w.addChannel("/cam1/depth_image", "sensor_msgs/msg/Image");
+                const std::uint16_t i = w.addChannel("/cam1/camera_info", "sensor_msgs/msg/CameraInfo");
+                w.write(i, 1000, info);
+                w.write(d, 1001, im);
+                w.write(d, 1002, im);
+                w.close();
+                put("mcap", QString("s%1.mcap").arg(n++), fileBytes(tmp + "/s.mcap"));
+                if (n == 1)
+                    put("detect", "s.mcap", fileBytes(tmp + "/s.mcap"));
+            }
     }
     // png: a 16-bit depth PNG; pcd: binary and ASCII.
     {

@@ -37,19 +37,6 @@ cv::Mat roomDepth(int w, int h, std::uint64_t seed)
     return d;
 }
 
-std::vector<std::uint8_t> imageBytes(const cv::Mat& m, std::int64_t t)
-{
-    tofmpi::RosImage img;
-    img.header.stampNs = t;
-    img.height = std::uint32_t(m.rows);
-    img.width = std::uint32_t(m.cols);
-    img.encoding = "mono16";
-    img.step = std::uint32_t(m.cols * 2);
-    img.data = m.data;
-    img.dataBytes = m.total() * 2;
-    return tofmpi::encodeRosImage(img, tofmpi::RosEncoding::Ros1);
-}
-
 } // namespace
 
 class TestRecordingsStudio : public QObject {
@@ -126,11 +113,11 @@ private Q_SLOTS:
             tofmpi::test::Ros1BagWriter bag(rec.toStdString(), tofmpi::test::BagCompression::Lz4);
             for (int k = 0; k < 3; ++k) {
                 const std::int64_t t = 1700000000000000000LL + k * 100000000LL;
-                bag.write("/cam1/depth_image", "sensor_msgs/Image", t, imageBytes(roomDepth(160, 120, 50 + k), t));
-                bag.write("/cam2/depth_image", "sensor_msgs/Image", t, imageBytes(roomDepth(160, 120, 60 + k), t));
+                bag.write("/cam1/depth_image", "sensor_msgs/Image", t, tofmpi::test::imageMessage(roomDepth(160, 120, 50 + k), "mono16", t));
+                bag.write("/cam2/depth_image", "sensor_msgs/Image", t, tofmpi::test::imageMessage(roomDepth(160, 120, 60 + k), "mono16", t));
             }
             bag.write("/cam2/depth_image", "sensor_msgs/Image", 1700000000900000000LL,
-                      imageBytes(roomDepth(160, 120, 63), 1700000000900000000LL));
+                      tofmpi::test::imageMessage(roomDepth(160, 120, 63), "mono16", 1700000000900000000LL));
             bag.close();
         }
         QStringList asked;

@@ -46,6 +46,21 @@ struct Serializer<tofmpi::test::RawMessage> {
 
 namespace tofmpi::test {
 
+std::vector<std::uint8_t> imageMessage(const cv::Mat& m, const std::string& encoding, std::int64_t stampNs,
+                                       RosEncoding enc)
+{
+    RosImage img;
+    img.header.stampNs = stampNs;
+    img.header.frameId = "tof";
+    img.height = std::uint32_t(m.rows);
+    img.width = std::uint32_t(m.cols);
+    img.encoding = encoding;
+    img.step = std::uint32_t(m.cols * m.elemSize());
+    img.data = m.data;
+    img.dataBytes = m.total() * m.elemSize();
+    return encodeRosImage(img, enc);
+}
+
 struct Ros1BagWriter::Impl {
     rosbag::Bag bag;
 };

@@ -4,6 +4,10 @@
 /// fuzz seeds, benchmarks): sensor_msgs/Image, CameraInfo and PointCloud2 bytes made by
 /// encodeRos*() of io/ros_messages.h, with the md5 sums ROS gives those types.
 
+#include "io/ros_messages.h"
+
+#include <opencv2/core/mat.hpp>
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -12,6 +16,10 @@
 namespace tofmpi::test {
 
 enum class BagCompression { None, Bz2, Lz4 };
+
+/// A sensor_msgs/Image of `m` (its rows packed, little-endian) in `enc`, frame id "tof".
+std::vector<std::uint8_t> imageMessage(const cv::Mat& m, const std::string& encoding, std::int64_t stampNs,
+                                       RosEncoding enc = RosEncoding::Ros1);
 
 class Ros1BagWriter {
 public:

@@ -29,21 +29,6 @@ namespace {
 constexpr int kW = 40, kH = 30;
 constexpr std::int64_t kT0 = 1700000000LL * 1000000000LL;
 
-std::vector<std::uint8_t> imageBytes(const cv::Mat& m, const std::string& encoding, std::int64_t stamp,
-                                     RosEncoding enc = RosEncoding::Ros1)
-{
-    RosImage img;
-    img.header.stampNs = stamp;
-    img.header.frameId = "tof";
-    img.height = std::uint32_t(m.rows);
-    img.width = std::uint32_t(m.cols);
-    img.encoding = encoding;
-    img.step = std::uint32_t(m.cols * m.elemSize());
-    img.data = m.data;
-    img.dataBytes = m.total() * m.elemSize();
-    return encodeRosImage(img, enc);
-}
-
 std::vector<std::uint8_t> infoBytes(const std::string& model, std::vector<double> D, RosEncoding enc = RosEncoding::Ros1)
 {
     RosCameraInfo ci;
@@ -127,9 +112,9 @@ private Q_SLOTS:
                         infoBytes("rational_polynomial", {-0.1, 0.02, 0.001, 0.002, 0.0, 0.05, 0.01, 0.001}));
                 for (int k = 0; k < 4; ++k) {
                     const std::int64_t t = kT0 + k * 100000000LL;
-                    w.write("/cam1/depth_image", "sensor_msgs/Image", t, imageBytes(depthMm(k), "16UC1", t));
+                    w.write("/cam1/depth_image", "sensor_msgs/Image", t, tofmpi::test::imageMessage(depthMm(k), "16UC1", t));
                     const cv::Mat ab(kH, kW, CV_16UC1, cv::Scalar(100 + k));
-                    w.write("/cam1/ab_image", "sensor_msgs/Image", t, imageBytes(ab, "mono16", t));
+                    w.write("/cam1/ab_image", "sensor_msgs/Image", t, tofmpi::test::imageMessage(ab, "mono16", t));
                 }
                 w.close();
             }
@@ -155,7 +140,7 @@ private Q_SLOTS:
             Ros1BagWriter w(f("metres.bag"));
             cv::Mat m(kH, kW, CV_32FC1, cv::Scalar(1.25f));
             m.at<float>(3, 4) = std::numeric_limits<float>::quiet_NaN();
-            w.write("/camera/depth/image_raw", "sensor_msgs/Image", kT0, imageBytes(m, "32FC1", kT0));
+            w.write("/camera/depth/image_raw", "sensor_msgs/Image", kT0, tofmpi::test::imageMessage(m, "32FC1", kT0));
             w.close();
         }
         Frame fr = openRecording(f("metres.bag"))->readFrame(0);
@@ -168,7 +153,7 @@ private Q_SLOTS:
             for (const char* cam : {"/cam1", "/cam2"}) {
                 w.write(std::string(cam) + "/camera_info", "sensor_msgs/CameraInfo", kT0, infoBytes("plumb_bob", {}));
                 w.write(std::string(cam) + "/depth_image", "sensor_msgs/Image", kT0,
-                        imageBytes(depthMm(cam[4] - '0'), "mono16", kT0));
+                        tofmpi::test::imageMessage(depthMm(cam[4] - '0'), "mono16", kT0));
             }
             w.close();
         }
@@ -193,7 +178,7 @@ private Q_SLOTS:
         {
             Ros1BagWriter w(f("rgba.bag"));
             const cv::Mat rgba(kH, kW, CV_8UC4, cv::Scalar(10, 20, 30, 255));
-            w.write("/aditof_roscpp/aditof_depth", "sensor_msgs/Image", kT0, imageBytes(rgba, "rgba8", kT0));
+            w.write("/aditof_roscpp/aditof_depth", "sensor_msgs/Image", kT0, tofmpi::test::imageMessage(rgba, "rgba8", kT0));
             w.close();
         }
         e = errorOf([&] { openRecording(f("rgba.bag")); }, &code);
@@ -246,11 +231,11 @@ private Q_SLOTS:
         // A depth message whose data is shorter than its size says.
         {
             Ros1BagWriter w(f("short.bag"));
-            std::vector<std::uint8_t> m = imageBytes(depthMm(0), "mono16", kT0);
+            std::vector<std::uint8_t> m = tofmpi::test::imageMessage(depthMm(0), "mono16", kT0);
             m.resize(m.size() - 100);
             const std::uint32_t len = std::uint32_t(kW * kH * 2 - 100);
             std::memcpy(m.data() + m.size() - len - 4, &len, 4);
-            w.write("/cam1/depth_image", "sensor_msgs/Image", kT0, imageBytes(depthMm(0), "mono16", kT0));
+            w.write("/cam1/depth_image", "sensor_msgs/Image", kT0, tofmpi::test::imageMessage(depthMm(0), "mono16", kT0));
             w.write("/cam1/depth_image", "sensor_msgs/Image", kT0 + 1000, m);
             w.close();
         }
