@@ -96,14 +96,17 @@ public:
         const std::uint64_t size = file_.size();
         if (size < 8 || std::memcmp(b, kMagic, 8) != 0)
             throwInputError(path, "not an MCAP file: it does not start with the MCAP magic");
-        const bool closed = size >= 8 + 37 + 8 && std::memcmp(b + size - 8, kMagic, 8) == 0 && b[size - 37 - 8] == kFooter;
+        // The footer record: opcode, length 20, summary start u64, summary offset start u64, crc u32.
+        constexpr std::uint64_t kFooterBytes = 1 + 8 + 20;
+        const std::uint64_t footer = size >= 8 + kFooterBytes + 8 ? size - 8 - kFooterBytes : 0;
+        const bool closed = footer && std::memcmp(b + size - 8, kMagic, 8) == 0 && b[footer] == kFooter;
         std::uint64_t summaryStart = 0;
         if (closed) {
-            Cursor f(b + size - 8 - 37 + 9, 28, path, size - 8 - 37 + 9);
+            Cursor f(b + footer + 9, 20, path, footer + 9);
             summaryStart = f.get<std::uint64_t>("the footer");
         }
-        if (summaryStart != 0 && summaryStart < size - 45)
-            readSummary(summaryStart, size - 45);
+        if (summaryStart >= 8 && summaryStart < footer)
+            readSummary(summaryStart, footer);
         else
             scan(closed ? "the file has no summary" : "the file does not end with a footer (a recording not finished)");
         bool ros1 = false, cdr = false;
@@ -140,7 +143,7 @@ public:
         std::vector<MessageRef> refs;
         for (std::size_t k = 0; k < chunks_.size(); ++k)
             for (const auto& [channel, at] : chunks_[k].messageIndexes) {
-                if (channels_.at(channel).topic != topic)
+                if (!channels_.count(channel) || channels_.at(channel).topic != topic)
                     continue;
                 Cursor r = record(at, kMessageIndex, "a message index");
                 if (r.get<std::uint16_t>("a message index") != channel)
@@ -154,7 +157,7 @@ public:
                 }
             }
         for (const auto& [t, at] : loose_) // messages outside chunks (scanned files)
-            if (channels_.at(at.first).topic == topic)
+            if (channels_.count(at.first) && channels_.at(at.first).topic == topic)
                 refs.push_back({t, ~0ull, at.second});
         for (const Scanned& m : scanned_) // messages in chunks of a scanned file
             if (channels_.count(m.channel) && channels_.at(m.channel).topic == topic)
@@ -453,7 +456,9 @@ public:
     {
         MessageRef r = ref;
         r.part = 0;
-        return parts_.at(ref.part)->read(topic, r);
+        if (ref.part >= parts_.size())
+            throwInputError("rosbag2 folder", "topic " + topic + ": no file " + std::to_string(ref.part));
+        return parts_[ref.part]->read(topic, r);
     }
     RosEncoding encoding() const override { return parts_.front()->encoding(); }
     std::string describe() const override

@@ -246,7 +246,10 @@ private Q_SLOTS:
             QCOMPARE(detectFormat(path), Format::Mcap);
             const auto rec = openRecording(path);
             checkCamera(*rec, 6);
-            QVERIFY2(rec->info().formatDetail.find("chunks") != std::string::npos, rec->info().formatDetail.c_str());
+            // Read through the summary and the message indexes: 6 chunks, nothing scanned.
+            QVERIFY2(rec->info().formatDetail.find("13 messages in 6 chunks") != std::string::npos &&
+                         rec->info().formatDetail.find("read once") == std::string::npos,
+                     rec->info().formatDetail.c_str());
         }
         // Without a summary (a recorder that was killed): scanned once, said so.
         writeMcap(d("open.mcap").toStdString(), msgs, McapCompression::Zstd, 2 * kW * kH * 2, false);
