@@ -90,13 +90,7 @@ protected:
             std::memcpy(f.ab.data, p + px * 2, px * 2);
             if (header_.metadataInAb && px * 2 >= kAdcamAbMetadataBytes) {
                 // The ADSD3500 frame header, where the SDK keeps it; its pixels are no image.
-                const AdiBinMetadata m = AdiBinMetadata::parse(f.ab.data);
-                f.meta.frameNumber = m.frameNumber;
-                f.meta.timestampS = m.elapsedTimeSeconds + m.elapsedTimeFractional / 4294967296.0;
-                f.meta.hasTemperatures = true;
-                f.meta.sensorTemperatureC = m.sensorTemperature;
-                f.meta.laserTemperatureC = m.laserTemperature;
-                f.meta.imagerMode = m.imagerMode;
+                AdiBinMetadata::parse(f.ab.data).fillFrameMeta(f.meta);
                 std::memset(f.ab.data, 0, kAdcamAbMetadataBytes);
             }
         }

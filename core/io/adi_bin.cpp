@@ -81,6 +81,16 @@ void AdiBinMetadata::serialize(std::uint8_t* b) const
     std::memcpy(b + 32, &laserTemperature, 4);
 }
 
+void AdiBinMetadata::fillFrameMeta(FrameMeta& meta) const
+{
+    meta.frameNumber = frameNumber;
+    meta.timestampS = elapsedTimeSeconds + elapsedTimeFractional / 4294967296.0;
+    meta.hasTemperatures = true;
+    meta.sensorTemperatureC = sensorTemperature;
+    meta.laserTemperatureC = laserTemperature;
+    meta.imagerMode = imagerMode;
+}
+
 namespace detail {
 
 namespace {
@@ -158,12 +168,7 @@ protected:
             f.xyz.create(h, w, CV_16SC3);
             std::memcpy(f.xyz.data, p, px * 6);
         }
-        f.meta.frameNumber = m.frameNumber;
-        f.meta.timestampS = m.elapsedTimeSeconds + m.elapsedTimeFractional / 4294967296.0;
-        f.meta.hasTemperatures = true;
-        f.meta.sensorTemperatureC = m.sensorTemperature;
-        f.meta.laserTemperatureC = m.laserTemperature;
-        f.meta.imagerMode = m.imagerMode;
+        m.fillFrameMeta(f.meta);
         f.meta.byteOffset = e.offset;
         f.meta.sourceFile = info_.path;
         f.camera = cameraFor(w, h);

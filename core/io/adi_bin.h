@@ -4,6 +4,7 @@
 /// header, each = 128-byte metadata, then depth (u16), AB (u16), confidence (f32) and XYZ
 /// (3 x i16 mm, interleaved) planes, each present when its metadata flag says so.
 
+#include "io/frame.h"
 #include <cstdint>
 #include <string>
 
@@ -27,6 +28,8 @@ struct AdiBinMetadata {
     /// Empty if plausible, otherwise what is wrong.
     std::string problem() const;
     static AdiBinMetadata parse(const std::uint8_t* bytes);
+    /// Frame number, timestamp (seconds + fraction / 2^32), temperatures and imager mode.
+    void fillFrameMeta(FrameMeta& meta) const;
     void serialize(std::uint8_t* bytes) const; ///< writes kSize bytes (undefined ones zeroed)
 };
 

@@ -55,9 +55,6 @@ bool abShiftOnByDefault(const InterleavedPacking& packing, int width, int height
 
 namespace {
 
-/// Sensor sizes a dump's size is matched against.
-constexpr int kKnownSizes[][2] = {{1024, 1024}, {512, 512}, {640, 480}, {640, 512}, {512, 640},
-                                  {256, 320},   {320, 256}, {640, 360}};
 
 struct Pixel {
     std::uint16_t depth, confidence, ab;
@@ -89,10 +86,10 @@ struct SizeChoice {
 std::vector<std::pair<int, int>> fittingSizes(std::uint64_t size, int bpp)
 {
     std::vector<std::pair<int, int>> fits;
-    for (const auto& k : kKnownSizes) {
-        const std::uint64_t fb = std::uint64_t(k[0]) * std::uint64_t(k[1]) * std::uint64_t(bpp);
+    for (const auto& [w, h] : detail::knownSensorSizes()) {
+        const std::uint64_t fb = std::uint64_t(w) * std::uint64_t(h) * std::uint64_t(bpp);
         if (size >= fb && size % fb == 0)
-            fits.push_back({k[0], k[1]});
+            fits.push_back({w, h});
     }
     return fits;
 }

@@ -124,15 +124,20 @@ private:
 
 } // namespace
 
+const std::vector<std::pair<int, int>>& knownSensorSizes()
+{
+    static const std::vector<std::pair<int, int>> known = {{1024, 1024}, {512, 512}, {640, 480}, {640, 512},
+                                                           {512, 640},   {256, 320}, {320, 256}, {640, 360}};
+    return known;
+}
+
 bool probeRawPlane(std::uint64_t size, int& width, int& height)
 {
-    static const int known[][2] = {{1024, 1024}, {512, 512}, {640, 480}, {640, 512},
-                                   {512, 640},   {256, 320}, {320, 256}, {640, 360}};
     int matches = 0;
-    for (const auto& k : known)
-        if (std::uint64_t(k[0]) * k[1] * 2 == size) {
-            width = k[0];
-            height = k[1];
+    for (const auto& [w, h] : knownSensorSizes())
+        if (std::uint64_t(w) * std::uint64_t(h) * 2 == size) {
+            width = w;
+            height = h;
             ++matches;
         }
     return matches == 1;

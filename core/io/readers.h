@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tofmpi {
@@ -56,6 +57,8 @@ int probeAdcam(const std::uint8_t* data, std::uint64_t size);
 bool probeRosBin(const std::uint8_t* data, std::uint64_t size);
 /// A whole number of 5-byte interleaved frames of a known sensor size?
 bool probeInterleaved(const std::uint8_t* data, std::uint64_t size);
+/// The sensor sizes (width, height) headerless files are matched against.
+const std::vector<std::pair<int, int>>& knownSensorSizes();
 /// A headerless plane of a well-known size (W*H*2 bytes per frame)? Fills width/height.
 bool probeRawPlane(std::uint64_t size, int& width, int& height);
 

@@ -139,7 +139,7 @@ public:
             throwInputError(path, "topic " + depth_ + " holds no message");
         info_.frames = int(std::min<std::size_t>(index_.size(), 1u << 30));
         // The first frame gives the size; the CameraInfo, the AB topic and the depth kind follow.
-        const Frame first = decode(0, false);
+        const Frame first = decode(0, false, &encoding_);
         info_.width = first.depth.cols;
         info_.height = first.depth.rows;
         pairTopics(topics);
@@ -290,8 +290,8 @@ private:
             info_.warnings.push_back(info_.path + ": " + cameraInfo_ + " holds no usable K");
     }
 
-    /// Frame k of the depth topic (with its AB when `withAb`).
-    Frame decode(int k, bool withAb) const
+    /// Frame k of the depth topic (with its AB when `withAb`); `encoding` receives the image's.
+    Frame decode(int k, bool withAb, std::string* encoding = nullptr) const
     {
         const std::vector<std::uint8_t> bytes = source_->read(depth_, index_[std::size_t(k)]);
         const std::string ctx = topicContext(info_.path, depth_, k);
@@ -302,8 +302,8 @@ private:
             const RosImage m = decodeRosImage(bytes.data(), bytes.size(), source_->encoding(), ctx);
             f.depth = imageToMat(m, ctx, true);
             f.meta.timestampS = double(m.header.stampNs) * 1e-9;
-            if (k == 0 && encoding_.empty())
-                encoding_ = m.encoding;
+            if (encoding)
+                *encoding = m.encoding;
         }
         if (withAb && !abIndex_.empty()) {
             // The AB message nearest in time (the drivers stamp both alike).
@@ -404,7 +404,7 @@ private:
 
     std::shared_ptr<const MessageSource> source_;
     std::string depth_, cameraInfo_, ab_;
-    mutable std::string encoding_; ///< of the first depth message (set while opening)
+    std::string encoding_; ///< of the first depth message
     bool cloud_ = false;
     std::vector<MessageRef> index_, abIndex_;
     std::optional<CameraModel> headerCamera_;
