@@ -22,6 +22,7 @@ add_library(tofmpi_core STATIC
   io/adcam_format.cpp
   io/adcam_writer.cpp
   io/ros_bin.cpp
+  io/fsf.cpp
   io/ros_messages.cpp
   io/topic_recording.cpp
   io/ros1_bag.cpp

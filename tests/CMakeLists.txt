@@ -6,13 +6,15 @@ set(CMAKE_AUTOMOC ON)
 set(TOFMPI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with the shared data")
 find_program(XVFB_RUN xvfb-run)
 
-add_library(tofmpi_test_support STATIC support/test_support.cpp support/scene.cpp support/ros1_bag_writer.cpp)
+add_library(tofmpi_test_support STATIC support/test_support.cpp support/scene.cpp support/ros1_bag_writer.cpp
+            support/ros2_db3_writer.cpp)
 target_include_directories(tofmpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tofmpi_test_support PUBLIC Qt6::Test tofmpi_core)
 # The ROS 1 bag writer of the fixtures (librosbag-storage, found by core/CMakeLists.txt).
 target_include_directories(tofmpi_test_support SYSTEM PRIVATE ${TOFMPI_ROSBAG_INCLUDE_DIRS})
 target_link_libraries(tofmpi_test_support PRIVATE ${TOFMPI_LIB_rosbag_storage} ${TOFMPI_LIB_rostime}
-                      ${TOFMPI_LIB_cpp_common} ${TOFMPI_LIB_roscpp_serialization} ${TOFMPI_LIB_console_bridge})
+                      ${TOFMPI_LIB_cpp_common} ${TOFMPI_LIB_roscpp_serialization} ${TOFMPI_LIB_console_bridge}
+                      ${TOFMPI_LIB_sqlite3} ${TOFMPI_LIB_zstd})
 target_compile_definitions(tofmpi_test_support PUBLIC
   TOFMPI_SHARED_DIR="${TOFMPI_SHARED_DIR}"
   TOFMPI_BUILD_DIR="${PROJECT_BINARY_DIR}")
@@ -59,8 +61,9 @@ tofmpi_test(test_formats SOURCES unit/test_formats.cpp LABELS unit)
 tofmpi_test(test_interleaved SOURCES unit/test_interleaved.cpp LABELS unit data)
 tofmpi_test(test_adcam SOURCES unit/test_adcam.cpp LABELS unit)
 tofmpi_test(test_ros_bin SOURCES unit/test_ros_bin.cpp LABELS unit)
+tofmpi_test(test_fsf SOURCES unit/test_fsf.cpp LABELS unit)
 tofmpi_test(test_ros1_bag SOURCES unit/test_ros1_bag.cpp LABELS unit)
-tofmpi_test(test_ros2_bag SOURCES unit/test_ros2_bag.cpp LIBS ${TOFMPI_LIB_sqlite3} ${TOFMPI_LIB_zstd} LABELS unit)
+tofmpi_test(test_ros2_bag SOURCES unit/test_ros2_bag.cpp LABELS unit)
 target_compile_definitions(test_ros1_bag PRIVATE TOFMPI_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/support")
 tofmpi_test(test_synth SOURCES unit/test_synth.cpp LABELS unit)
 tofmpi_test(test_plane_real SOURCES unit/test_plane_real.cpp LIBS ${PCL_SAMPLE_CONSENSUS_LIBRARIES}

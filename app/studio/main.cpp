@@ -10,7 +10,7 @@
 #include "common/memory.h"
 #include "io/reader_table.h"
 #include "io/recording.h"
-#include "model/inference.h"
+#include "model/process.h"
 #include "synth/synth.h"
 #include "review/project.h"
 #include "tofmpi/version.h"

@@ -5,6 +5,9 @@
 //   A0' v2.0.0    : 12 B {u32 height(=480), u32 width, u32 fps}; frame = depth only
 //   A1a v2.0.1    : 77 B header (no RGB fields); frame = depth only
 //   A1b v3.x      : 86 B header; frame = depth, IR, then RGB (rgbW x rgbH u16) if rgbEnabled
+// and the ToF viewer's (ADIToFGUI v2.1-v4.3, ADSD3100/3030/ADTF3175) `.raw`:
+//   B1            : 12 B {u32 height, u32 width, u32 N (the requested frame count, 1-300)};
+//                   frame = AB W x H u16 first, then depth W x H u16
 
 #include "common/error.h"
 #include "io/readers.h"
@@ -22,6 +25,7 @@ struct DemoLayout {
     std::uint64_t headerBytes = 0;
     int width = 0, height = 0;        ///< of the depth image
     bool hasIr = false;
+    bool abFirst = false;             ///< the viewer's .raw: AB, then depth
     int rgbWidth = 0, rgbHeight = 0;  ///< 0 unless rgbEnabled
     std::uint64_t frameBytes() const
     {
@@ -56,6 +60,15 @@ DemoLayout layoutFor(Format variant, const std::uint8_t* d, std::uint64_t size)
         L.hasIr = variant == Format::AditofA0;
         return L;
     }
+    if (variant == Format::ViewerRaw) {
+        if (size < 12)
+            return {};
+        L.headerBytes = 12;
+        L.height = int(std::min<std::uint32_t>(loadU32(d), 1u << 20));
+        L.width = int(std::min<std::uint32_t>(loadU32(d + 4), 1u << 20));
+        L.hasIr = L.abFirst = true;
+        return L;
+    }
     const std::uint64_t need = variant == Format::AditofA1b ? 86 : 77;
     if (size < need || d[0] != 1)
         return {};
@@ -88,7 +101,9 @@ public:
         info_.bytes = file_.size();
         layout_ = layoutFor(variant, file_.data(), file_.size());
         if (layout_.variant == Format::Auto || !plausibleSize(layout_.width, layout_.height))
-            throwInputError(path, "not an aditof-demo recording of variant " + formatName(variant) +
+            throwInputError(path, std::string(variant == Format::ViewerRaw ? "not a ToF viewer .raw recording"
+                                                                           : "not an aditof-demo recording of variant " +
+                                                                                 formatName(variant)) +
                                       " (header missing or implausible size)");
         if (layout_.rgbWidth > 4096 || layout_.rgbHeight > 4096)
             throwInputError(path, "implausible RGB size in the header");
@@ -114,7 +129,18 @@ public:
             info_.planes.push_back("rgb");
         std::optional<CameraModel> headerCam;
         const std::uint8_t* d = file_.data();
-        if (variant == Format::AditofA0 || variant == Format::AditofA0Depth) {
+        DepthKind kind = DepthKind::Z;
+        if (variant == Format::ViewerRaw) {
+            info_.formatDetail = "ToF viewer .raw (12-byte header, AB then depth)";
+            info_.header["requested_frames"] = std::to_string(loadU32(d + 8));
+            info_.planes = {"depth", "ab"};
+            if (loadU32(d + 8) != std::uint32_t(info_.frames))
+                info_.warnings.push_back(path + ": " + std::to_string(loadU32(d + 8)) + " frames were requested, " +
+                                         std::to_string(info_.frames) + " were recorded");
+            // The ToF SDK's depth on these sensors is the distance along the ray; no intrinsics
+            // in the file.
+            kind = DepthKind::Radial;
+        } else if (variant == Format::AditofA0 || variant == Format::AditofA0Depth) {
             info_.formatDetail = variant == Format::AditofA0
                                      ? "aditof-demo v1.x (12-byte header, depth + IR)"
                                      : "aditof-demo v2.0.0 (12-byte header, depth only)";
@@ -151,7 +177,7 @@ public:
             if (c.K.valid())
                 headerCam = c;
         }
-        resolveCamera(options, headerCam, DepthKind::Z);
+        resolveCamera(options, headerCam, kind);
     }
 
 protected:
@@ -162,13 +188,13 @@ protected:
         const int w = layout_.width, h = layout_.height;
         const std::size_t px = std::size_t(w) * h;
         Frame f;
+        const std::uint8_t* depth = layout_.abFirst ? p + px * 2 : p;
         cv::Mat raw(h, w, CV_16UC1);
-        std::memcpy(raw.data, p, px * 2);
+        std::memcpy(raw.data, depth, px * 2);
         raw.convertTo(f.depth, CV_32F);
-        p += px * 2;
         if (layout_.hasIr) {
             f.ab.create(h, w, CV_16UC1);
-            std::memcpy(f.ab.data, p, px * 2);
+            std::memcpy(f.ab.data, layout_.abFirst ? p : p + px * 2, px * 2);
         }
         f.meta.byteOffset = off;
         f.meta.frameNumber = std::uint32_t(index);
@@ -214,6 +240,23 @@ Format probeAditofDemo(const std::uint8_t* d, std::uint64_t size)
         }
     }
     return Format::Auto;
+}
+
+bool probeViewerRaw(const std::uint8_t* d, std::uint64_t size)
+{
+    const DemoLayout L = layoutFor(Format::ViewerRaw, d, size);
+    if (L.variant == Format::Auto || !plausibleSize(std::uint32_t(L.width), std::uint32_t(L.height)) ||
+        size < L.headerBytes + L.frameBytes())
+        return false;
+    const std::uint64_t frames = (size - L.headerBytes) / L.frameBytes();
+    const std::uint32_t requested = loadU32(d + 8);
+    if (frames == requested && (size - L.headerBytes) % L.frameBytes() == 0)
+        return true; // every requested frame, nothing else
+    // Stopped early or cut: only for the sizes of the viewer's sensors.
+    for (const auto& [w, h] : knownSensorSizes())
+        if (w == L.width && h == L.height)
+            return requested >= frames && requested <= 100000;
+    return false;
 }
 
 std::unique_ptr<Recording> openAditofDemo(const std::string& path, const OpenOptions& options,

@@ -89,6 +89,18 @@ int sniffInterleaved(const SniffInput& in)
     return !in.isFolder && detail::probeInterleaved(in.data, in.size) ? kSniffSizeOnly + 5 : kSniffNo;
 }
 
+int sniffFsf(const SniffInput& in)
+{
+    return !in.isFolder && detail::probeFsf(in.data, in.size) ? kSniffCertain : kSniffNo;
+}
+
+int sniffViewerRaw(const SniffInput& in)
+{
+    // Below the aditof-demo headers, whose 12-byte variant has the same shape and claims its
+    // own sizes (640x960, 640x480) first.
+    return !in.isFolder && detail::probeViewerRaw(in.data, in.size) ? kSniffLikely + 5 : kSniffNo;
+}
+
 int sniffPcd(const SniffInput& in)
 {
     return !in.isFolder && detail::probePcd(in.data, in.size) ? kSniffCertain : kSniffNo;
@@ -125,6 +137,14 @@ const std::vector<ReaderEntry>& readerTable()
          "read through its summary and message indexes (a file without them is scanned once); zstd and lz4 "
          "chunks; CDR or ROS 1 messages; topics as for ROS 1 bags",
          {"*.mcap"}, sniffMcap, detail::openMcap},
+        {Format::Fsf, "fsf", "FSF (ToF viewer v2.1-v4.1 `_XYZ.fsf`)",
+         "the frame offset table is the index; depth from the RADIAL stream (else DEPTH = Z), AB from ACTIVE_BR; "
+         "streams found by their type, not their order; no intrinsics in the file; raw-only files refused",
+         {"*.fsf"}, sniffFsf, detail::openFsf},
+        {Format::ViewerRaw, "viewer-raw", "ToF viewer `.raw` (ADIToFGUI v2.1-v4.3)",
+         "12-byte header {height, width, requested frames}; AB, then depth; radial depth; a recording stopped early "
+         "opens what it holds",
+         {"*.raw"}, sniffViewerRaw, openAditof<Format::ViewerRaw>},
         {Format::AditofA0, "aditof-a0", "aditof-demo v1.x (12-byte header, depth + IR)", "640x960 block per frame",
          {"*.bin", "*.raw"}, sniffAditof<Format::AditofA0>, openAditof<Format::AditofA0>},
         {Format::AditofA0Depth, "aditof-a0-depth", "aditof-demo v2.0.0 (12-byte header, depth only)", "",

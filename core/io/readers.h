@@ -43,12 +43,18 @@ std::unique_ptr<Recording> openPngFolder(const std::string& path, const OpenOpti
 std::unique_ptr<Recording> openPcd(const std::string& path, const OpenOptions& options);
 std::unique_ptr<Recording> openAdcam(const std::string& path, const OpenOptions& options);
 std::unique_ptr<Recording> openRosBin(const std::string& path, const OpenOptions& options);
+std::unique_ptr<Recording> openFsf(const std::string& path, const OpenOptions& options);
 std::unique_ptr<Recording> openInterleaved(const std::string& path, const OpenOptions& options);
 
 /// Content probes, used by detectFormat().
 bool probeAdiBin(const std::uint8_t* data, std::uint64_t size);
 /// Returns the aditof-demo variant, or Format::Auto when the bytes are not one.
 Format probeAditofDemo(const std::uint8_t* data, std::uint64_t size);
+/// The ToF viewer's `.raw` (12-byte header {height, width, requested frames}, AB then depth):
+/// all requested frames, or fewer of a known sensor size.
+bool probeViewerRaw(const std::uint8_t* data, std::uint64_t size);
+/// The "FSF\0" magic at byte 4?
+bool probeFsf(const std::uint8_t* data, std::uint64_t size);
 bool probePcd(const std::uint8_t* data, std::uint64_t size);
 bool probePng(const std::uint8_t* data, std::uint64_t size);
 /// The record tag and formatVersion 1: 100 with a known header size, 60 with another, else 0.

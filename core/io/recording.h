@@ -29,6 +29,8 @@ enum class Format {
     Ros1Bag,      ///< ROS 1 bag (sensor_msgs/Image depth, CameraInfo, AB/IR, PointCloud2)
     Ros2Bag,      ///< rosbag2: a folder with metadata.yaml (sqlite3 or mcap storage), or a .db3
     Mcap,         ///< a single MCAP file (ROS 2 CDR or ROS 1 messages)
+    Fsf,          ///< FSF (Frame Storage Format) of ADI's ToF viewer v2.1-v4.1
+    ViewerRaw,    ///< the ToF viewer's `.raw` (12-byte header, AB then depth)
 };
 
 std::string formatName(Format f);

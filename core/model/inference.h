@@ -6,6 +6,7 @@
 /// (the mask is applied per sample), and the output is scaled back to millimetres.
 
 #include "model/fpn.h"
+#include "model/process.h" // flushDenormals
 
 #include <opencv2/core/mat.hpp>
 
@@ -24,12 +25,6 @@ struct NormalizedDepth {
 /// `context` when it has no valid pixel.
 NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& context);
 
-/// Flushes denormal floats to zero on the calling thread. The CPU computes denormals ~100x
-/// slower, and trained weights (weight decay drives unused ones towards zero) hold them: a
-/// residual-head model ran 3x slower on 2 threads than on 1, its second thread on denormals.
-/// Threads inherit the setting when they are created, so programs call it first thing in
-/// main(), before libtorch or Qt start any thread; training and inference call it again.
-void flushDenormals();
 /// The same normalization applied to another image (a ground truth): depth / scaleMm.
 torch::Tensor normalizeLike(const cv::Mat& depthMm, float scaleMm);
 

@@ -2,17 +2,20 @@
 // the run (in $TMPDIR, removed at the end): opening and indexing, reading any frame, against
 // reading the whole file once (the baseline, in the same run).
 //   bench_readers [--benchmark_filter=...]
-// The ROS 1 bag (2.1 GB of depth images) is written whole. The .adcam and ROS .bin files
+// The ROS 1 bag, the rosbag2 .db3 and the MCAP file (2.1 GB of depth images each) are written
+// whole. The .adcam and ROS .bin files
 // (depth + AB, 4.2 GB each) are written sparse: its records are all there, their
 // payloads are holes but for the first frames, so writing it costs seconds and no disk; a frame
 // read from a hole costs what a frame in the page cache costs.
 
 #include "common/memory.h"
 #include "io/adcam.h"
+#include "io/mcap.h"
 #include "io/recording.h"
 #include "io/ros_bin.h"
 #include "io/ros_messages.h"
 #include "support/ros1_bag_writer.h"
+#include "support/ros2_db3_writer.h"
 
 #include <QDir>
 
@@ -46,6 +49,27 @@ cv::Mat rampDepth(int k)
         for (int u = 0; u < kSide; ++u)
             d.at<std::uint16_t>(v, u) = std::uint16_t(900 + v + u / 4 + k);
     return d;
+}
+
+void openAndIndex(benchmark::State& state, const std::string& path)
+{
+    for (auto _ : state) {
+        auto rec = openRecording(path);
+        if (rec->frameCount() != kFrames)
+            state.SkipWithError("wrong frame count");
+        benchmark::DoNotOptimize(rec);
+    }
+}
+
+void readRandomFrames(benchmark::State& state, const std::string& path)
+{
+    auto rec = openRecording(path);
+    std::uint32_t x = 12345;
+    for (auto _ : state) {
+        x = x * 1103515245u + 12345u;
+        Frame f = rec->readFrame(int((x >> 8) % kFrames));
+        benchmark::DoNotOptimize(f.depth.data);
+    }
 }
 
 const std::string& adcamFile()
@@ -87,28 +111,10 @@ const std::string& adcamFile()
     return path;
 }
 
-void BM_AdcamOpenAndIndex(benchmark::State& state)
-{
-    const std::string& path = adcamFile();
-    for (auto _ : state) {
-        auto rec = openRecording(path);
-        if (rec->frameCount() != kFrames)
-            state.SkipWithError("wrong frame count");
-        benchmark::DoNotOptimize(rec);
-    }
-}
+void BM_AdcamOpenAndIndex(benchmark::State& state) { openAndIndex(state, adcamFile()); }
 BENCHMARK(BM_AdcamOpenAndIndex)->Unit(benchmark::kMillisecond);
 
-void BM_AdcamReadRandomFrame(benchmark::State& state)
-{
-    auto rec = openRecording(adcamFile());
-    std::uint32_t x = 12345;
-    for (auto _ : state) {
-        x = x * 1103515245u + 12345u;
-        Frame f = rec->readFrame(int((x >> 8) % kFrames));
-        benchmark::DoNotOptimize(f.depth.data);
-    }
-}
+void BM_AdcamReadRandomFrame(benchmark::State& state) { readRandomFrames(state, adcamFile()); }
 BENCHMARK(BM_AdcamReadRandomFrame)->Unit(benchmark::kMillisecond);
 
 const std::string& rosBinFile()
@@ -149,28 +155,10 @@ const std::string& rosBinFile()
     return path;
 }
 
-void BM_RosBinOpenAndIndex(benchmark::State& state)
-{
-    const std::string& path = rosBinFile();
-    for (auto _ : state) {
-        auto rec = openRecording(path);
-        if (rec->frameCount() != kFrames)
-            state.SkipWithError("wrong frame count");
-        benchmark::DoNotOptimize(rec);
-    }
-}
+void BM_RosBinOpenAndIndex(benchmark::State& state) { openAndIndex(state, rosBinFile()); }
 BENCHMARK(BM_RosBinOpenAndIndex)->Unit(benchmark::kMillisecond);
 
-void BM_RosBinReadRandomFrame(benchmark::State& state)
-{
-    auto rec = openRecording(rosBinFile());
-    std::uint32_t x = 12345;
-    for (auto _ : state) {
-        x = x * 1103515245u + 12345u;
-        Frame f = rec->readFrame(int((x >> 8) % kFrames));
-        benchmark::DoNotOptimize(f.depth.data);
-    }
-}
+void BM_RosBinReadRandomFrame(benchmark::State& state) { readRandomFrames(state, rosBinFile()); }
 BENCHMARK(BM_RosBinReadRandomFrame)->Unit(benchmark::kMillisecond);
 
 /// 1,000 depth images of 1024x1024 (mono16, 2 MB each) on the ADTF31xx driver's topic, with a
@@ -204,29 +192,65 @@ const std::string& bagFile()
     return path;
 }
 
-void BM_BagOpenAndIndex(benchmark::State& state)
-{
-    const std::string& path = bagFile();
-    for (auto _ : state) {
-        auto rec = openRecording(path);
-        if (rec->frameCount() != kFrames)
-            state.SkipWithError("wrong frame count");
-        benchmark::DoNotOptimize(rec);
-    }
-}
+void BM_BagOpenAndIndex(benchmark::State& state) { openAndIndex(state, bagFile()); }
 BENCHMARK(BM_BagOpenAndIndex)->Unit(benchmark::kMillisecond);
 
-void BM_BagReadRandomFrame(benchmark::State& state)
-{
-    auto rec = openRecording(bagFile());
-    std::uint32_t x = 12345;
-    for (auto _ : state) {
-        x = x * 1103515245u + 12345u;
-        Frame f = rec->readFrame(int((x >> 8) % kFrames));
-        benchmark::DoNotOptimize(f.depth.data);
-    }
-}
+void BM_BagReadRandomFrame(benchmark::State& state) { readRandomFrames(state, bagFile()); }
 BENCHMARK(BM_BagReadRandomFrame)->Unit(benchmark::kMillisecond);
+
+/// The same 1,000 depth images and CameraInfo in CDR, as rosbag2 records them: `.db3` (sqlite3
+/// storage) and `.mcap` (mcap storage, uncompressed chunks as rosbag2's default).
+std::vector<test::Ros2Message> cdrMessages()
+{
+    RosCameraInfo ci;
+    ci.width = ci.height = kSide;
+    ci.distortionModel = "rational_polynomial";
+    ci.D = {-0.1, 0.01, 0, 0, 0, 0, 0, 0};
+    ci.K = {505, 0, 512, 0, 505, 512, 0, 0, 1};
+    std::vector<test::Ros2Message> m = {{"/cam1/camera_info", 1000000000LL, encodeRosCameraInfo(ci, RosEncoding::Cdr)}};
+    const cv::Mat d = rampDepth(0);
+    for (int k = 0; k < kFrames; ++k) {
+        const std::int64_t t = 1000000000LL + std::int64_t(k) * 33333333;
+        m.push_back({"/cam1/depth_image", t, test::imageMessage(d, "16UC1", t, RosEncoding::Cdr)});
+    }
+    return m;
+}
+
+const std::string& db3File()
+{
+    static const std::string path = [] {
+        const std::string p = QDir::temp().filePath("tofmpi_bench_1000x1024.db3").toStdString();
+        test::writeRos2Db3(p, cdrMessages());
+        madeFiles().push_back(p);
+        return p;
+    }();
+    return path;
+}
+
+const std::string& mcapFile()
+{
+    static const std::string path = [] {
+        const std::string p = QDir::temp().filePath("tofmpi_bench_1000x1024.mcap").toStdString();
+        McapWriter w(p, McapCompression::None, 4 << 20);
+        const std::uint16_t info = w.addChannel("/cam1/camera_info", "sensor_msgs/msg/CameraInfo");
+        const std::uint16_t depth = w.addChannel("/cam1/depth_image", "sensor_msgs/msg/Image");
+        for (const test::Ros2Message& m : cdrMessages())
+            w.write(m.topic == "/cam1/camera_info" ? info : depth, std::uint64_t(m.timeNs), m.data);
+        w.close();
+        madeFiles().push_back(p);
+        return p;
+    }();
+    return path;
+}
+
+void BM_Db3OpenAndIndex(benchmark::State& state) { openAndIndex(state, db3File()); }
+BENCHMARK(BM_Db3OpenAndIndex)->Unit(benchmark::kMillisecond);
+void BM_Db3ReadRandomFrame(benchmark::State& state) { readRandomFrames(state, db3File()); }
+BENCHMARK(BM_Db3ReadRandomFrame)->Unit(benchmark::kMillisecond);
+void BM_McapOpenAndIndex(benchmark::State& state) { openAndIndex(state, mcapFile()); }
+BENCHMARK(BM_McapOpenAndIndex)->Unit(benchmark::kMillisecond);
+void BM_McapReadRandomFrame(benchmark::State& state) { readRandomFrames(state, mcapFile()); }
+BENCHMARK(BM_McapReadRandomFrame)->Unit(benchmark::kMillisecond);
 
 /// Baseline: every byte of the file read once, through a memory map (one touch a page).
 void readWholeFile(benchmark::State& state, const std::string& path)
@@ -263,6 +287,18 @@ void BM_Baseline_RosBinReadWholeFile(benchmark::State& state)
     readWholeFile(state, rosBinFile());
 }
 BENCHMARK(BM_Baseline_RosBinReadWholeFile)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_Baseline_Db3ReadWholeFile(benchmark::State& state)
+{
+    readWholeFile(state, db3File());
+}
+BENCHMARK(BM_Baseline_Db3ReadWholeFile)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_Baseline_McapReadWholeFile(benchmark::State& state)
+{
+    readWholeFile(state, mcapFile());
+}
+BENCHMARK(BM_Baseline_McapReadWholeFile)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 } // namespace
 

@@ -4,6 +4,7 @@
 // output was left behind.
 
 #include "io/adcam.h"
+#include "io/fsf.h"
 #include "io/ros_bin.h"
 #include "io/ros_messages.h"
 #include "support/ros1_bag_writer.h"
@@ -140,6 +141,26 @@ private Q_SLOTS:
             std::memcpy(a.data() + 20, &pos, 4);
             write("rospos.bin", a);
         }
+        // FSF: raw captures only (data_collect); a frame table entry past the end of the file.
+        {
+            FsfFileSpec raw;
+            raw.streams = {{FsfStreamType::RawNorm, FsfChannel::S16, 48, 64, std::string(128, '\0'), ""}};
+            writeFsf(f("raw.fsf").toStdString(), raw, {{{cv::Mat(48, 64, CV_16SC1, cv::Scalar(7))}, 0}});
+            FsfFileSpec xyz;
+            xyz.streams = {{FsfStreamType::Radial, FsfChannel::U16, 48, 64, "", "DEPTH"}};
+            writeFsf(f("xyz.fsf").toStdString(), xyz, {{{cv::Mat(48, 64, CV_16UC1, cv::Scalar(1500))}, 0}});
+            QByteArray a = test::readBytes(f("xyz.fsf").toStdString());
+            const std::uint64_t far = 1u << 30;
+            std::memcpy(a.data() + a.size() - 8, &far, 8);
+            write("badtable.fsf", a);
+        }
+        // The ToF viewer's .raw: 300 frames requested, half a frame recorded.
+        {
+            QByteArray v(12, '\0');
+            const std::uint32_t hdr[3] = {256, 320, 300};
+            std::memcpy(v.data(), hdr, 12);
+            write("short.raw", v + QByteArray(320 * 256 * 2, '\x05'));
+        }
         // ROS 1 bags: depth in false colour; two depth topics.
         {
             const cv::Mat rgba(24, 32, CV_8UC4, cv::Scalar(1, 2, 3, 255)), depth(24, 32, CV_16UC1, cv::Scalar(1500));
@@ -225,6 +246,14 @@ private Q_SLOTS:
         QTest::newRow("ROS .bin with a misplaced first frame")
             << QStringList{"info", "rospos.bin", "--format", "ros-bin"} << 3
             << QStringList{"rospos.bin", "first-frame position 999 at byte offset 20"} << "";
+        QTest::newRow("FSF of raw captures only") << QStringList{"gt", "raw.fsf", "--out", out} << 3
+                                                  << QStringList{"raw.fsf", "no depth stream", "RAW_NORM", "_XYZ.fsf"} << out;
+        QTest::newRow("FSF frame table pointing past the end")
+            << QStringList{"export", "badtable.fsf", "--to", out} << 3
+            << QStringList{"badtable.fsf", "frame 0 at byte offset 1073741824", "frame table"} << out;
+        QTest::newRow("ToF viewer .raw cut inside its first frame")
+            << QStringList{"info", "short.raw", "--format", "viewer-raw"} << 3
+            << QStringList{"short.raw", "frame 0 at byte offset 12", "truncated"} << "";
         QTest::newRow("bag with false-colour depth") << QStringList{"gt", "rgba.bag", "--out", out} << 3
                                                      << QStringList{"rgba.bag", "rgba8", "false colour", "MONO16"} << out;
         QTest::newRow("bag with two depth topics")

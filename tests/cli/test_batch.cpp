@@ -126,7 +126,8 @@ class TestBatch : public QObject {
             }
             p.waitForFinished();
             // Whatever is there is complete: PNGs decode, projects and manifests load.
-            for (const auto& [rel, bytes] : filesUnder(out)) {
+            for (const auto& file : filesUnder(out)) {
+                const QString& rel = file.first; // (clang 14 captures no structured binding in a lambda)
                 if (rel.endsWith(".png"))
                     QVERIFY2(!readPng(out + "/" + rel).empty(), qPrintable(rel));
                 if (rel.endsWith(".tofmpi.json"))

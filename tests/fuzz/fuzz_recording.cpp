@@ -1,6 +1,6 @@
 // Fuzz target of one recording reader (FUZZ_READER names it, see CMakeLists.txt): the input is
 // the file; the reader opens it and reads up to 4 frames, whose pixels are all touched.
-//   adi_bin, adcam, ros_bin, ros1_bag, ros2_bag (a .db3), mcap, aditof (the first byte picks A0, A0', A1a or A1b), raw (the first two bytes pick
+//   adi_bin, adcam, ros_bin, ros1_bag, ros2_bag (a .db3), mcap, aditof (the first byte picks A0, A0', A1a, A1b or the ToF viewer's .raw), fsf, raw (the first two bytes pick
 //   the size and plane type), interleaved (three bytes pick the size, packing and AB shift),
 //   png (a single PNG file), pcd, detect (format detection)
 
@@ -42,6 +42,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else if (reader == "mcap") {
         o.format = Format::Mcap;
         suffix = ".mcap";
+    } else if (reader == "fsf") {
+        o.format = Format::Fsf;
+        suffix = ".fsf";
     } else if (reader == "ros_bin") {
         o.format = Format::RosBin;
     } else if (reader == "adcam") {
@@ -50,8 +53,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else if (reader == "aditof") {
         if (size < 1)
             return 0;
-        const Format f[] = {Format::AditofA0, Format::AditofA0Depth, Format::AditofA1a, Format::AditofA1b};
-        o.format = f[data[0] % 4];
+        const Format f[] = {Format::AditofA0, Format::AditofA0Depth, Format::AditofA1a, Format::AditofA1b,
+                            Format::ViewerRaw};
+        o.format = f[data[0] % 5];
         ++data;
         --size;
     } else if (reader == "raw") {

@@ -12,10 +12,12 @@
 #include "io/interleaved.h"
 #include "io/pcd.h"
 #include "io/recording.h"
+#include "io/fsf.h"
 #include "io/ros_bin.h"
 #include "io/mcap.h"
 #include "io/ros_messages.h"
 #include "support/ros1_bag_writer.h"
+#include "support/ros2_db3_writer.h"
 #include "review/project.h"
 #include "synth/synth.h"
 
@@ -26,7 +28,6 @@
 
 #include <opencv2/core.hpp>
 
-#include <sqlite3.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
@@ -89,8 +90,17 @@ int main(int argc, char** argv)
         w2.finish();
         put("adi_bin", "conf_xyz.bin", fileBytes(tmp + "/b.bin"));
     }
-    // aditof: first byte = variant (0 A0, 1 A0', 2 A1a, 3 A1b), then the file.
+    // aditof: first byte = variant (0 A0, 1 A0', 2 A1a, 3 A1b, 4 the ToF viewer's .raw), then the file.
     {
+        {
+            QByteArray b(1, char(4));
+            append<std::uint32_t>(b, 24); // height
+            append<std::uint32_t>(b, 32); // width
+            append<std::uint32_t>(b, 2);  // requested frames
+            b.append(QByteArray(2 * 2 * 32 * 24 * 2, '\x13'));
+            put("aditof", "viewer_raw.raw", b);
+            put("detect", "viewer_raw.raw", b.mid(1));
+        }
         for (int v = 0; v < 2; ++v) {
             QByteArray b(1, char(v));
             append<std::uint32_t>(b, v == 0 ? 960 : 480);
@@ -183,6 +193,30 @@ int main(int argc, char** argv)
                 put("detect", "adcam.adcam", fileBytes(tmp + "/r.adcam"));
         }
     }
+    // fsf: the viewer's five streams; AB and RADIAL only, with a confidence stream.
+    {
+        const int w = sp.width, h = sp.height;
+        FsfFileSpec viewer;
+        viewer.streams = {{FsfStreamType::ActiveBr, FsfChannel::U16, h, w, "ADI", "IR"},
+                          {FsfStreamType::Radial, FsfChannel::S16, h, w, "", "DEPTH"},
+                          {FsfStreamType::X, FsfChannel::S16, h, w, "", "X"},
+                          {FsfStreamType::Y, FsfChannel::S16, h, w, "", "Y"},
+                          {FsfStreamType::Depth, FsfChannel::S16, h, w, "", "Z"}};
+        cv::Mat d16, ab16;
+        f0.depth.convertTo(d16, CV_16S);
+        f0.ab.convertTo(ab16, CV_16U);
+        writeFsf((tmp + "/v.fsf").toStdString(), viewer, {{{ab16, d16, d16, d16, d16}, 0}, {{ab16, d16, d16, d16, d16}, 1}});
+        put("fsf", "viewer_xyz.fsf", fileBytes(tmp + "/v.fsf"));
+        put("detect", "viewer_xyz.fsf", fileBytes(tmp + "/v.fsf"));
+        FsfFileSpec two;
+        two.streams = {{FsfStreamType::Radial, FsfChannel::U16, h, w, "", ""},
+                       {FsfStreamType::Conf, FsfChannel::U16, h, w, "", ""},
+                       {FsfStreamType::ActiveBr, FsfChannel::U16, h, w, "ADI", "IR"}};
+        cv::Mat du;
+        f0.depth.convertTo(du, CV_16U);
+        writeFsf((tmp + "/t.fsf").toStdString(), two, {{{du, ab16, ab16}, 7}});
+        put("fsf", "radial_conf_ab.fsf", fileBytes(tmp + "/t.fsf"));
+    }
     // ros_bin: versions 1 to 4 (16, 8, 5 and no distortion coefficients).
     {
         const std::vector<std::vector<double>> ds = {std::vector<double>(16, 0.01), std::vector<double>(8, 0.01),
@@ -264,29 +298,8 @@ int main(int argc, char** argv)
         ci.K = {40, 0, 16, 0, 40, 12, 0, 0, 1};
         const std::vector<std::uint8_t> im = test::imageMessage(depth, "mono16", 1001, RosEncoding::Cdr),
                                         info = encodeRosCameraInfo(ci, RosEncoding::Cdr);
-        const std::string db = (tmp + "/s.db3").toStdString();
-        QFile::remove(tmp + "/s.db3");
-        sqlite3* h = nullptr;
-        sqlite3_open(db.c_str(), &h);
-        sqlite3_exec(h,
-                     "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT, type TEXT, serialization_format TEXT, "
-                     "offered_qos_profiles TEXT);"
-                     "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER, timestamp INTEGER, data BLOB);"
-                     "INSERT INTO topics VALUES(1, '/cam1/depth_image', 'sensor_msgs/msg/Image', 'cdr', '');"
-                     "INSERT INTO topics VALUES(2, '/cam1/camera_info', 'sensor_msgs/msg/CameraInfo', 'cdr', '');",
-                     nullptr, nullptr, nullptr);
-        sqlite3_stmt* st = nullptr;
-        sqlite3_prepare_v2(h, "INSERT INTO messages(topic_id, timestamp, data) VALUES(?, ?, ?)", -1, &st, nullptr);
-        for (int k = 0; k < 3; ++k) {
-            const auto& m = k == 0 ? info : im;
-            sqlite3_bind_int(st, 1, k == 0 ? 2 : 1);
-            sqlite3_bind_int64(st, 2, 1000 + k);
-            sqlite3_bind_blob(st, 3, m.data(), int(m.size()), SQLITE_TRANSIENT);
-            sqlite3_step(st);
-            sqlite3_reset(st);
-        }
-        sqlite3_finalize(st);
-        sqlite3_close(h);
+        test::writeRos2Db3((tmp + "/s.db3").toStdString(), {{"/cam1/camera_info", 1000, info}, {"/cam1/depth_image", 1001, im},
+                                                             {"/cam1/depth_image", 1002, im}});
         put("ros2_bag", "adtf31xx.db3", fileBytes(tmp + "/s.db3"));
         int n = 0;
         for (McapCompression c : {McapCompression::Zstd, McapCompression::Lz4, McapCompression::None})

@@ -106,6 +106,35 @@ private Q_SLOTS:
         tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), "recording-interleaved-mode3.png");
     }
 
+    void realFramesOpen_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("screenshot");
+        QTest::addColumn<int>("minChanged"); // pixels the ground truth moves with the studio's defaults
+        QTest::newRow("pico 3") << "data/real/pico/depth_pico_3.png" << "recording-pico3.png" << 10000;
+        QTest::newRow("pico 5") << "data/real/pico/depth_pico_5.png" << "recording-pico5.png" << 10000;
+        QTest::newRow("adsd3500 mode 2") << "data/real/adsd3500_interleaved/frame_mode2.bin"
+                                         << "recording-interleaved-mode2.png" << 0;
+    }
+
+    void realFramesOpen()
+    {
+        QFETCH(QString, file);
+        QFETCH(QString, screenshot);
+        QFETCH(int, minChanged);
+        const QString path = QString::fromStdString(tofmpi::test::sharedPath(file));
+        if (!QFileInfo::exists(path))
+            QSKIP(qPrintable("shared data " + path + " not found; skipping the test that needs it"));
+        MainWindow w;
+        QVERIFY(openShown(w, path,
+                          tmp_.filePath(screenshot + ".tofmpi.json")));
+        QCOMPARE(w.frameCount(), 1);
+        qInfo("%s: %zu pixels changed, %zu floor pixels", qPrintable(file), std::size_t(w.result()->changedPixels),
+              std::size_t(w.result()->floorPixels));
+        QVERIFY(int(w.result()->changedPixels) >= minChanged);
+        tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), screenshot);
+    }
+
     void bagWithTwoDepthTopicsAsksOnce()
     {
         const QString rec = tmp_.filePath("two.bag");

@@ -4,6 +4,8 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include <opencv2/core.hpp>
+
 namespace tofmpi::test {
 
 QString sharedDir()
@@ -47,6 +49,26 @@ std::string errorOf(const std::function<void()>& f, ErrorCode* code)
         return e.what();
     }
     return {};
+}
+
+double maxDiff(const cv::Mat& a, const cv::Mat& b)
+{
+    cv::Mat fa, fb;
+    a.convertTo(fa, CV_32F);
+    b.convertTo(fb, CV_32F);
+    return cv::norm(fa.reshape(1), fb.reshape(1), cv::NORM_INF);
+}
+
+bool anyContainsAll(const std::vector<std::string>& texts, const std::vector<std::string>& parts)
+{
+    for (const auto& t : texts) {
+        bool all = true;
+        for (const auto& p : parts)
+            all = all && t.find(p) != std::string::npos;
+        if (all)
+            return true;
+    }
+    return false;
 }
 
 } // namespace tofmpi::test

@@ -9,8 +9,11 @@
 
 #include "common/error.h"
 
+#include <opencv2/core/mat.hpp>
+
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace tofmpi::test {
 
@@ -23,6 +26,11 @@ QByteArray readBytes(const std::string& path);
 void writeBytes(const std::string& path, const QByteArray& bytes);
 /// The build folder (screenshots and artefacts go under it).
 QString buildDir();
+/// The largest absolute difference of two images of the same size, any type and channel count
+/// (compared as float).
+double maxDiff(const cv::Mat& a, const cv::Mat& b);
+/// Whether one of `texts` (warnings, messages) contains every one of `parts`.
+bool anyContainsAll(const std::vector<std::string>& texts, const std::vector<std::string>& parts);
 /// Runs f; returns the message of the tofmpi::Error it throws (and its code), or "" if none.
 std::string errorOf(const std::function<void()>& f, ErrorCode* code = nullptr);
 

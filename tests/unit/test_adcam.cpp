@@ -19,6 +19,8 @@
 
 using namespace tofmpi;
 using tofmpi::test::errorOf;
+using tofmpi::test::maxDiff;
+using tofmpi::test::anyContainsAll;
 
 namespace {
 
@@ -98,32 +100,12 @@ AdiBinMetadata metaOf(int k)
     return m;
 }
 
-double maxDiff(const cv::Mat& a, const cv::Mat& b)
-{
-    cv::Mat fa, fb;
-    a.convertTo(fa, CV_32F);
-    b.convertTo(fb, CV_32F);
-    return cv::norm(fa, fb, cv::NORM_INF);
-}
-
 /// Turned 90 deg clockwise, as libaditof's rotateEntireToFiBuffer: dst[c*H + (H-1-r)] = src[r*W + c].
 cv::Mat turned(const cv::Mat& m)
 {
     cv::Mat t;
     cv::rotate(m, t, cv::ROTATE_90_CLOCKWISE);
     return t;
-}
-
-bool contains(const std::vector<std::string>& warnings, const std::vector<const char*>& parts)
-{
-    for (const auto& w : warnings) {
-        bool all = true;
-        for (const char* p : parts)
-            all = all && w.find(p) != std::string::npos;
-        if (all)
-            return true;
-    }
-    return false;
 }
 
 } // namespace
@@ -207,7 +189,7 @@ private Q_SLOTS:
         rec = openRecording(f("half.adcam"));
         QCOMPARE(rec->frameCount(), 2);
         QCOMPARE(rec->info().planes, (std::vector<std::string>{"depth", "ab"}));
-        QVERIFY(contains(rec->info().warnings, {"half.adcam", "only depth and AB are read"}));
+        QVERIFY(anyContainsAll(rec->info().warnings, {"half.adcam", "only depth and AB are read"}));
         const Frame fr = rec->readFrame(1);
         QVERIFY(fr.confidence.empty());
         QCOMPARE(maxDiff(fr.depth, depthOf(512, 512, 1)), 0.0);
@@ -259,7 +241,7 @@ private Q_SLOTS:
             QCOMPARE(rec->info().width, 640);
             QCOMPARE(rec->info().height, 512);
             QVERIFY(rec->info().header.at("rotation").find("turned") != std::string::npos);
-            QCOMPARE(std::string(name) == "unflagged.adcam", contains(rec->info().warnings, {"no rotation flag"}));
+            QCOMPARE(std::string(name) == "unflagged.adcam", anyContainsAll(rec->info().warnings, {"no rotation flag"}));
             const Frame fr = rec->readFrame(0);
             QCOMPARE(maxDiff(fr.depth, turned(depth)), 0.0);
             // The same points: sensor pixel (u, v) is stored at (H - 1 - v, u), and its point turns
@@ -291,13 +273,13 @@ private Q_SLOTS:
         test::writeBytes(f("tag.adcam"), b);
         auto rec = openRecording(f("tag.adcam"));
         QCOMPARE(rec->frameCount(), 2);
-        QVERIFY(contains(rec->info().warnings, {"tag.adcam", "frame 2", std::to_string(header + 2 * frame).c_str(),
+        QVERIFY(anyContainsAll(rec->info().warnings, {"tag.adcam", "frame 2", std::to_string(header + 2 * frame).c_str(),
                                                 "12121212 is not FFFFFFFF"}));
         // A cut last record.
         test::writeBytes(f("cut.adcam"), bytes.left(bytes.size() - 1000));
         rec = openRecording(f("cut.adcam"));
         QCOMPARE(rec->frameCount(), 2);
-        QVERIFY(contains(rec->info().warnings, {"cut.adcam", "frame 2", "truncated record"}));
+        QVERIFY(anyContainsAll(rec->info().warnings, {"cut.adcam", "frame 2", "truncated record"}));
         // A record too small for a depth plane in the middle: the others read, that one fails.
         {
             AdcamWriter w(f("small.adcam"), qmpHeader(kAdcamHeaderH2));
@@ -308,7 +290,7 @@ private Q_SLOTS:
         }
         rec = openRecording(f("small.adcam"));
         QCOMPARE(rec->frameCount(), 3);
-        QVERIFY(contains(rec->info().warnings, {"small.adcam", "frame 1 at byte offset"}));
+        QVERIFY(anyContainsAll(rec->info().warnings, {"small.adcam", "frame 1 at byte offset"}));
         QCOMPARE(maxDiff(rec->readFrame(2).depth, depthOf(512, 512, 2)), 0.0);
         std::string e = errorOf([&] { rec->readFrame(1); }, &code);
         QCOMPARE(code, ErrorCode::InvalidInput);

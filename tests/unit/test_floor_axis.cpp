@@ -290,15 +290,18 @@ private Q_SLOTS:
         TOFMPI_REQUIRE_SHARED("data/real/pico/depth_pico_3.png");
         TOFMPI_REQUIRE_SHARED("data/real/pico/depth_pico_5.png");
         for (const char* name : {"data/real/pico/depth_pico_3.png", "data/real/pico/depth_pico_5.png"}) {
-            const cv::Mat png = cv::imread(sharedPath(name), cv::IMREAD_UNCHANGED);
-            QCOMPARE(png.type(), CV_16UC1);
-            Frame f;
-            f.index = 0;
-            png.convertTo(f.depth, CV_32F);
-            f.camera.width = png.cols;
-            f.camera.height = png.rows;
-            f.camera.K = {460.58518931365654, 460.2679961517268, 334.0805877590529, 169.80766383231037};
-            f.camera.depthKind = DepthKind::Z;
+            // Through the reader, as the tools open it: the 640 x 360 PNG gets the Pico Zense
+            // preset (Z depth) from its size.
+            const auto rec = openRecording(sharedPath(name));
+            QCOMPARE(rec->info().format, Format::PngFolder);
+            QCOMPARE(rec->info().width, 640);
+            QCOMPARE(rec->info().height, 360);
+            const Frame f = rec->readFrame(0);
+            QCOMPARE(f.camera.source, IntrinsicsSource::Preset);
+            QVERIFY2(f.camera.sourceDetail.find("pico-zense") != std::string::npos, f.camera.sourceDetail.c_str());
+            QCOMPARE(f.camera.K.fx, 460.58518931365654);
+            QCOMPARE(f.camera.depthKind, DepthKind::Z);
+            const cv::Mat& png = f.depth;
             GroundTruthParams p = issueParams();
             p.tightThresholdM = 0.03;
             const GroundTruthResult r = computeGroundTruth(f, p);

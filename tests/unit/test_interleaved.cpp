@@ -19,6 +19,7 @@
 
 using namespace tofmpi;
 using tofmpi::test::errorOf;
+using tofmpi::test::maxDiff;
 
 namespace {
 
@@ -52,14 +53,6 @@ cv::Mat kept(const cv::Mat& m, int bits)
                                       : bits == 4 ? float(int(out.at<float>(i)) & 0x0f)
                                                   : float(std::min<double>(out.at<float>(i), top));
     return out;
-}
-
-double maxDiff(const cv::Mat& a, const cv::Mat& b)
-{
-    cv::Mat fa, fb;
-    a.convertTo(fa, CV_32F);
-    b.convertTo(fb, CV_32F);
-    return cv::norm(fa, fb, cv::NORM_INF);
 }
 
 /// Mean |AB[x] - AB[x+1]| between columns x and x+1, over the rows.

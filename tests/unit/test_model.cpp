@@ -12,6 +12,7 @@
 
 #include "support/test_support.h"
 
+#include "common/memory.h"
 #include "geometry/camera.h"
 #include "geometry/cloud.h"
 #include "geometry/sidecar.h"
@@ -85,6 +86,10 @@ private Q_SLOTS:
     {
         torch::manual_seed(1);
         torch::set_num_threads(2);
+        // As tofmpi-model and the studio do: without it every Adam step faults the weights'
+        // temporaries in afresh from the system (residualHead: 24 s, 1.9 M page faults; with it
+        // 8 s, 0.27 M).
+        keepFreedFrameBuffers();
     }
 
     void architectureAndSizes()

@@ -22,6 +22,7 @@
 using namespace tofmpi;
 using tofmpi::test::BagCompression;
 using tofmpi::test::errorOf;
+using tofmpi::test::maxDiff;
 using tofmpi::test::Ros1BagWriter;
 
 namespace {
@@ -50,14 +51,6 @@ cv::Mat depthMm(int k)
         for (int u = 0; u < kW; ++u)
             d.at<std::uint16_t>(v, u) = std::uint16_t(1500 + 5 * v + u + 20 * k);
     return d;
-}
-
-double maxDiff(const cv::Mat& a, const cv::Mat& b)
-{
-    cv::Mat fa, fb;
-    a.convertTo(fa, CV_32F);
-    b.convertTo(fb, CV_32F);
-    return cv::norm(fa, fb, cv::NORM_INF);
 }
 
 } // namespace

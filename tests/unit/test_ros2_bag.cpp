@@ -8,6 +8,7 @@
 #include "io/recording.h"
 #include "io/ros_messages.h"
 #include "support/ros1_bag_writer.h"
+#include "support/ros2_db3_writer.h"
 #include "support/test_support.h"
 
 #include <QDir>
@@ -16,13 +17,12 @@
 
 #include <opencv2/core.hpp>
 
-#include <sqlite3.h>
-#include <zstd.h>
 
 #include <cstring>
 
 using namespace tofmpi;
 using tofmpi::test::errorOf;
+using tofmpi::test::maxDiff;
 
 namespace {
 
@@ -51,11 +51,7 @@ std::vector<std::uint8_t> info(RosEncoding enc = RosEncoding::Cdr)
     return encodeRosCameraInfo(ci, enc);
 }
 
-struct Msg {
-    std::string topic;
-    std::int64_t t;
-    std::vector<std::uint8_t> data;
-};
+using Msg = tofmpi::test::Ros2Message;
 
 /// The messages of an ADTF31xx camera: CameraInfo, then depth and AB of `frames` frames.
 std::vector<Msg> cameraMessages(int frames, RosEncoding enc = RosEncoding::Cdr)
@@ -71,46 +67,12 @@ std::vector<Msg> cameraMessages(int frames, RosEncoding enc = RosEncoding::Cdr)
 
 std::string typeOf(const std::string& topic)
 {
-    return topic.find("camera_info") != std::string::npos ? "sensor_msgs/msg/CameraInfo" : "sensor_msgs/msg/Image";
+    return tofmpi::test::imageOrCameraInfoType(topic);
 }
 
-/// A rosbag2 sqlite3 storage file, with the tables rosbag2 makes.
 void writeDb3(const std::string& path, const std::vector<Msg>& msgs, bool zstd = false, const char* format = "cdr")
 {
-    QFile::remove(QString::fromStdString(path));
-    sqlite3* db = nullptr;
-    QCOMPARE(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    sqlite3_exec(db,
-                 "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL, "
-                 "serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);"
-                 "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT NULL, "
-                 "data BLOB NOT NULL);",
-                 nullptr, nullptr, nullptr);
-    std::map<std::string, int> ids;
-    for (const Msg& m : msgs)
-        if (!ids.count(m.topic)) {
-            const int id = int(ids.size()) + 1;
-            ids[m.topic] = id;
-            const std::string sql = "INSERT INTO topics VALUES(" + std::to_string(id) + ", '" + m.topic + "', '" +
-                                    typeOf(m.topic) + "', '" + format + "', '')";
-            sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
-        }
-    sqlite3_stmt* s = nullptr;
-    sqlite3_prepare_v2(db, "INSERT INTO messages(topic_id, timestamp, data) VALUES(?, ?, ?)", -1, &s, nullptr);
-    for (const Msg& m : msgs) {
-        std::vector<std::uint8_t> data = m.data;
-        if (zstd) {
-            data.resize(ZSTD_compressBound(m.data.size()));
-            data.resize(ZSTD_compress(data.data(), data.size(), m.data.data(), m.data.size(), 1));
-        }
-        sqlite3_bind_int(s, 1, ids[m.topic]);
-        sqlite3_bind_int64(s, 2, m.t);
-        sqlite3_bind_blob(s, 3, data.data(), int(data.size()), SQLITE_TRANSIENT);
-        sqlite3_step(s);
-        sqlite3_reset(s);
-    }
-    sqlite3_finalize(s);
-    sqlite3_close(db);
+    tofmpi::test::writeRos2Db3(path, msgs, zstd, format);
 }
 
 void writeMetadata(const QString& folder, const QString& storage, const QStringList& files, const QString& mode = "")
@@ -134,16 +96,8 @@ void writeMcap(const std::string& path, const std::vector<Msg>& msgs, McapCompre
         if (!ch.count(m.topic))
             ch[m.topic] = w.addChannel(m.topic, typeOf(m.topic), encoding);
     for (const Msg& m : msgs)
-        w.write(ch[m.topic], std::uint64_t(m.t), m.data);
+        w.write(ch[m.topic], std::uint64_t(m.timeNs), m.data);
     w.close();
-}
-
-double maxDiff(const cv::Mat& a, const cv::Mat& b)
-{
-    cv::Mat fa, fb;
-    a.convertTo(fa, CV_32F);
-    b.convertTo(fb, CV_32F);
-    return cv::norm(fa, fb, cv::NORM_INF);
 }
 
 /// The ADTF31xx camera of cameraMessages(n), as it must read back.

@@ -17,6 +17,8 @@
 
 using namespace tofmpi;
 using tofmpi::test::errorOf;
+using tofmpi::test::maxDiff;
+using tofmpi::test::anyContainsAll;
 
 namespace {
 
@@ -50,26 +52,6 @@ RosBinFrame frameOf(int k, std::uint32_t version)
         f.xyz = cv::Mat(kH, kW, CV_16SC3, cv::Scalar(-5, 7, 1000 + k));
     f.stampNs = 1700000000000000000LL + std::int64_t(k) * 33333333;
     return f;
-}
-
-double maxDiff(const cv::Mat& a, const cv::Mat& b)
-{
-    cv::Mat fa, fb;
-    a.convertTo(fa, CV_32F);
-    b.convertTo(fb, CV_32F);
-    return cv::norm(fa.reshape(1), fb.reshape(1), cv::NORM_INF);
-}
-
-bool contains(const std::vector<std::string>& warnings, const std::vector<std::string>& parts)
-{
-    for (const auto& w : warnings) {
-        bool all = true;
-        for (const auto& p : parts)
-            all = all && w.find(p) != std::string::npos;
-        if (all)
-            return true;
-    }
-    return false;
 }
 
 } // namespace
@@ -145,8 +127,8 @@ private Q_SLOTS:
         test::writeBytes(f("cut.bin"), good.left(qsizetype(first + 2 * frame + 100)));
         auto rec = openRecording(f("cut.bin"));
         QCOMPARE(rec->frameCount(), 2);
-        QVERIFY(contains(rec->info().warnings, {"cut.bin", "frame 2", std::to_string(first + 2 * frame), "100 trailing"}));
-        QVERIFY(contains(rec->info().warnings, {"cut.bin", "header says 3 frames", "holds 2"}));
+        QVERIFY(anyContainsAll(rec->info().warnings, {"cut.bin", "frame 2", std::to_string(first + 2 * frame), "100 trailing"}));
+        QVERIFY(anyContainsAll(rec->info().warnings, {"cut.bin", "header says 3 frames", "holds 2"}));
         // Less than one frame.
         test::writeBytes(f("short.bin"), good.left(qsizetype(first + 10)));
         OpenOptions forced;
