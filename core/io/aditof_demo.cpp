@@ -104,7 +104,8 @@ public:
             throwInputError(path, std::string(variant == Format::ViewerRaw ? "not a ToF viewer .raw recording"
                                                                            : "not an aditof-demo recording of variant " +
                                                                                  formatName(variant)) +
-                                      " (header missing or implausible size)");
+                                      " (header missing, or an implausible size " + std::to_string(layout_.width) +
+                                      "x" + std::to_string(layout_.height) + " in its first bytes)");
         if (layout_.rgbWidth > 4096 || layout_.rgbHeight > 4096)
             throwInputError(path, "implausible RGB size in the header");
         const std::uint64_t payload = file_.size() - layout_.headerBytes;
@@ -252,9 +253,11 @@ bool probeViewerRaw(const std::uint8_t* d, std::uint64_t size)
     const std::uint32_t requested = loadU32(d + 8);
     if (frames == requested && (size - L.headerBytes) % L.frameBytes() == 0)
         return true; // every requested frame, nothing else
-    // Stopped early or cut: only for the sizes of the viewer's sensors.
-    for (const auto& [w, h] : knownSensorSizes())
-        if (w == L.width && h == L.height)
+    // Stopped early or cut: only at the sizes of the viewer's sensors (ADSD3100, ADSD3030,
+    // ADTF3175 modes), not 640x480 or 640x360, which aditof-demo and Pico files have.
+    static const int viewerSizes[][2] = {{1024, 1024}, {512, 512}, {512, 640}, {640, 512}, {256, 320}, {320, 256}};
+    for (const auto& wh : viewerSizes)
+        if (wh[0] == L.width && wh[1] == L.height)
             return requested >= frames && requested <= 100000;
     return false;
 }

@@ -80,7 +80,9 @@ cv::Mat asFloat(const FsfStream& s, const std::uint8_t* p, bool clampNegative)
         for (int i = 0; i < rows * cols; ++i) {
             const std::uint8_t* q = p + std::size_t(i) * s.bytesPerPixel;
             out.at<float>(i / cols, i % cols) =
-                s.channel == std::uint32_t(FsfChannel::U32) ? float(loadU32(q)) : float(std::int64_t(loadU64(q)));
+                s.channel == std::uint32_t(FsfChannel::U32)   ? float(loadU32(q))
+                : s.channel == std::uint32_t(FsfChannel::U64) ? float(loadU64(q))
+                                                              : float(std::int64_t(loadU64(q)));
         }
     } else {
         cv::Mat raw(rows, cols, cvType);
@@ -173,7 +175,7 @@ public:
             if (s.bytesPerPixel != fsfChannelBytes(s.channel))
                 fail(at + 12, name + ": " + std::to_string(s.bytesPerPixel) + " bytes per pixel for " +
                                   fsfChannelName(s.channel) + " data");
-            if (s.rows == 0 || s.cols == 0 || s.rows > 8192 || s.cols > 8192)
+            if (s.rows < 16 || s.cols < 16 || s.rows > 8192 || s.cols > 8192)
                 fail(at + 16, name + ": implausible size " + std::to_string(s.cols) + "x" + std::to_string(s.rows));
             if (s.optionalHeaderBytes > (1u << 20) || s.commentBytes > (1u << 16))
                 fail(at + 24, name + ": implausible optional header or comment size");
@@ -186,8 +188,11 @@ public:
             streams_.push_back(s);
         }
         frameBytes_ = frameBytes;
-        if (optBytes > (1u << 20) || commentBytes > (1u << 20) || infosEnd + optBytes + commentBytes > size)
-            fail(24, "optional file header (" + std::to_string(optBytes) + " bytes) and comment (" +
+        if (optBytes > (1u << 20) || commentBytes > (1u << 20))
+            fail(24, "an optional file header of " + std::to_string(optBytes) + " bytes and a comment of " +
+                         std::to_string(commentBytes) + " bytes (at most 1 MiB each)");
+        if (infosEnd + optBytes + commentBytes > size)
+            fail(24, "the optional file header (" + std::to_string(optBytes) + " bytes) and comment (" +
                          std::to_string(commentBytes) + " bytes) do not fit in the file");
         const std::uint64_t dataStart = infosEnd + optBytes + commentBytes;
         info_.header["version"] = std::to_string(major) + "." + std::to_string(minor);
@@ -204,9 +209,9 @@ public:
                                       "<name>_RAW.fsf and data_collect's FSF files hold raw phase captures only");
         const FsfStream& d = streams_[std::size_t(depth_)];
         if (d.channel != std::uint32_t(FsfChannel::U16) && d.channel != std::uint32_t(FsfChannel::S16))
-            throwInputError(path, "stream " + std::to_string(depth_) + " (" + d.describe() +
-                                      "): depth in " + fsfChannelName(d.channel) +
-                                      " has no known unit (ADI writes u16 or s16 millimetres)");
+            fail(kFsfFileHeaderBytes + kFsfStreamInfoBytes * std::uint64_t(depth_) + 8,
+                 "stream " + std::to_string(depth_) + " (" + d.describe() + "): depth in " + fsfChannelName(d.channel) +
+                     " has no known unit (ADI writes u16 or s16 millimetres)");
         ab_ = findStream(streams_, FsfStreamType::ActiveBr);
         conf_ = findStream(streams_, FsfStreamType::Conf);
         for (int* other : {&ab_, &conf_})
@@ -218,6 +223,14 @@ public:
         if (nFrames == 0)
             throwInputError(path, "holds no frames (0 in the header at byte offset 40)");
         indexFrames(tableAt, nFrames, dataStart);
+        // The viewer copies only half of a Z stream's bytes (its size is the element count):
+        // the stream header says how many it holds.
+        const std::uint64_t first = frameOffset(0) + d.offsetInFrame;
+        const std::uint32_t stored = loadU32(b + first + 4);
+        if (stored < d.dataBytes())
+            info_.warnings.push_back(frameContext(path, 0, first) + ": the depth stream (" + d.describe() + ") holds " +
+                                     std::to_string(stored) + " of its " + std::to_string(d.dataBytes()) +
+                                     " bytes, as the viewer writes its X/Y/Z streams; the rest of each frame is not depth");
 
         info_.width = int(d.cols);
         info_.height = int(d.rows);
@@ -237,7 +250,7 @@ public:
 protected:
     Frame readFrameImpl(int index) const override
     {
-        const std::uint64_t off = offsets_[std::size_t(index)];
+        const std::uint64_t off = frameOffset(index);
         const std::uint8_t* frame = file_.data() + off;
         auto data = [&](int stream) {
             const FsfStream& s = streams_[std::size_t(stream)];
@@ -259,15 +272,26 @@ protected:
     }
 
 private:
-    /// The frame offsets from the table at `tableAt`, each checked to hold a whole frame; a
-    /// table cut by the end of the file falls back to contiguous frames (as the writer stores
-    /// them); a bad entry after good ones opens the frames before it.
+    /// Where frame `index` starts: its entry of the table (checked at open), or contiguous
+    /// from the end of the header.
+    std::uint64_t frameOffset(int index) const
+    {
+        return tableAt_ ? loadU64(file_.data() + tableAt_ + 8 * std::uint64_t(index))
+                        : contiguousStart_ + std::uint64_t(index) * frameBytes_;
+    }
+
+    /// Checks the frame offset table at `tableAt`: each entry must hold a whole frame; a bad
+    /// entry after good ones opens the frames before it. A table cut by the end of the file
+    /// falls back to contiguous frames (as the writer stores them).
     void indexFrames(std::uint64_t tableAt, std::uint32_t nFrames, std::uint64_t dataStart)
     {
         const std::uint64_t size = file_.size();
         const std::string& path = info_.path;
+        if (nFrames > (1u << 30))
+            throwInputError(path, "byte offset 40: " + std::to_string(nFrames) + " frames (at most 2^30)");
+        std::uint64_t frames = 0;
         if (tableAt >= dataStart && tableAt <= size && (size - tableAt) / 8 >= nFrames) {
-            for (std::uint32_t k = 0; k < nFrames; ++k) {
+            for (std::uint32_t k = 0; k < nFrames; ++k, ++frames) {
                 const std::uint64_t o = loadU64(file_.data() + tableAt + 8 * std::uint64_t(k));
                 if (o < dataStart || o > size || size - o < frameBytes_) {
                     const std::string problem =
@@ -280,29 +304,28 @@ private:
                                              std::to_string(k) + " frames before it");
                     break;
                 }
-                offsets_.push_back(o);
             }
+            tableAt_ = tableAt;
             info_.header["frame_table"] = "at byte offset " + std::to_string(tableAt);
         } else {
             const std::uint64_t whole = size > dataStart ? (size - dataStart) / frameBytes_ : 0;
-            const std::uint64_t n = std::min<std::uint64_t>(whole, nFrames);
-            if (n == 0)
+            frames = std::min<std::uint64_t>(whole, nFrames);
+            if (frames == 0)
                 throwInputError(frameContext(path, 0, dataStart),
                                 "truncated: a frame needs " + std::to_string(frameBytes_) + " bytes, " +
                                     std::to_string(size > dataStart ? size - dataStart : 0) + " are left");
-            for (std::uint64_t k = 0; k < n; ++k)
-                offsets_.push_back(dataStart + k * frameBytes_);
+            contiguousStart_ = dataStart;
             info_.warnings.push_back(path + ": the frame offset table (byte offset " + std::to_string(tableAt) + ", " +
-                                     std::to_string(nFrames) + " entries) is not in the file: read " + std::to_string(n) +
-                                     " contiguous frames, as ADI's writer stores them");
+                                     std::to_string(nFrames) + " entries) is not in the file: read " +
+                                     std::to_string(frames) + " contiguous frames, as ADI's writer stores them");
             info_.header["frame_table"] = "missing; frames contiguous";
         }
-        info_.frames = int(offsets_.size());
+        info_.frames = int(frames);
     }
 
     MappedFile file_;
     std::vector<FsfStream> streams_;
-    std::vector<std::uint64_t> offsets_;
+    std::uint64_t tableAt_ = 0, contiguousStart_ = 0; ///< the frame offsets' source (see frameOffset)
     std::uint64_t frameBytes_ = 0;
     int depth_ = -1, ab_ = -1, conf_ = -1;
 };

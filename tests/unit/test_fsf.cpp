@@ -55,7 +55,7 @@ std::vector<FsfFrame> viewerFrames(int n)
     for (int k = 0; k < n; ++k) {
         FsfFrame f;
         f.timestamp = std::uint32_t(k);
-        f.planes = {plane(CV_16UC1, k, 7, 10), plane(CV_16SC1, k, 3, 800), plane(CV_16SC1, k, 5, -700),
+        f.planes = {plane(CV_16UC1, k, 7, 40000), plane(CV_16SC1, k, 3, 800), plane(CV_16SC1, k, 5, -700),
                     plane(CV_16SC1, k, 11, -500), plane(CV_16SC1, k, 13, 700)};
         frames.push_back(f);
     }
@@ -143,6 +143,19 @@ private Q_SLOTS:
         const std::uint64_t frameBytes = 5 * 8 + 3 + 2 + 5 + 1 + 1 + 1 + 5 * 2 * kW * kH;
         QCOMPARE(rec->readFrame(2).meta.byteOffset, 48 + 5 * 36 + 3 + 2 * frameBytes);
         QCOMPARE(std::stoull(info.header.at("frame_bytes")), frameBytes);
+
+        // The table is the index: with entries 0 and 2 swapped, frame 0 is the third record.
+        QByteArray b = test::readBytes(f("rec_XYZ.fsf"));
+        const qsizetype table = b.size() - 3 * 8;
+        QByteArray e0 = b.mid(table, 8), e2 = b.mid(table + 16, 8);
+        b.replace(table, 8, e2);
+        b.replace(table + 16, 8, e0);
+        test::writeBytes(f("swapped.fsf"), b);
+        const auto swapped = openRecording(f("swapped.fsf"));
+        QCOMPARE(maxDiff(swapped->readFrame(0).depth, frames[2].planes[1]), 0.0);
+        QCOMPARE(swapped->readFrame(0).meta.frameNumber, 2u);
+        QCOMPARE(swapped->readFrame(0).meta.byteOffset, rec->readFrame(2).meta.byteOffset);
+        QCOMPARE(maxDiff(swapped->readFrame(2).ab, frames[0].planes[0]), 0.0);
     }
 
     void streamsAreFoundByTypeNotOrder()
@@ -182,6 +195,20 @@ private Q_SLOTS:
         QCOMPARE(got.depth.at<float>(0), 0.f);
         QCOMPARE(got.depth.at<float>(1), float(z.at<std::int16_t>(1)));
         QVERIFY(got.ab.empty());
+        QVERIFY(!hasWarning(rec->info(), {"holds"}));
+
+        // A depth stream whose header says it holds half its bytes (the viewer's X/Y/Z bug):
+        // said, with the frame and offset.
+        QByteArray b = test::readBytes(f("z.fsf"));
+        std::uint64_t frame0 = 0;
+        std::memcpy(&frame0, b.constData() + b.size() - 8, 8);
+        const std::uint32_t half = kW * kH;
+        std::memcpy(b.data() + frame0 + 4, &half, 4);
+        test::writeBytes(f("halfz.fsf"), b);
+        const auto cut = openRecording(f("halfz.fsf"));
+        QVERIFY2(hasWarning(cut->info(), {"halfz.fsf: frame 0 at byte offset " + std::to_string(frame0),
+                                          "holds 4800 of its 9600 bytes"}),
+                 joined(cut->info().warnings).c_str());
     }
 
     void rawOnlyAndUnknownUnitsAreRefused()
@@ -238,7 +265,13 @@ private Q_SLOTS:
         auto rec = openRecording(f("entry.fsf"));
         QCOMPARE(rec->frameCount(), 2);
         QVERIFY(hasWarning(rec->info(), {"entry.fsf", "frame 2", std::to_string(far), "opened the 2 frames before it"}));
-        // The file cut inside the table and the last frame: the frames before it, contiguous.
+        // The file cut inside its table: the frames are all there, read contiguous.
+        test::writeBytes(f("cuttable.fsf"), good.left(tableAt + 12));
+        rec = openRecording(f("cuttable.fsf"));
+        QCOMPARE(rec->frameCount(), 3);
+        QVERIFY(hasWarning(rec->info(), {"frame offset table", "is not in the file", "3 contiguous frames"}));
+        QCOMPARE(maxDiff(rec->readFrame(2).depth, viewerFrames(3)[2].planes[1]), 0.0);
+        // Cut inside the last frame, the table gone: the frames before it, contiguous.
         test::writeBytes(f("cut.fsf"), good.left(tableAt - 100));
         rec = openRecording(f("cut.fsf"));
         QCOMPARE(rec->frameCount(), 2);
@@ -290,6 +323,10 @@ private Q_SLOTS:
         std::memcpy(a0.data(), hdr, 12);
         test::writeBytes(f("demo.raw"), a0 + QByteArray(640 * 480 * 2 * 2, '\x03'));
         QCOMPARE(detectFormat(f("demo.raw")), Format::AditofA0Depth);
+        // Nor is a cut aditof-demo file (its 640x480 is no viewer sensor's size) taken for a
+        // viewer recording stopped early.
+        test::writeBytes(f("demo_cut.raw"), a0 + QByteArray(640 * 480 * 2 * 45 + 100, '\x03'));
+        errorOf([&] { QVERIFY(detectFormat(f("demo_cut.raw")) != Format::ViewerRaw); }); // another format, or none
     }
 };
 
