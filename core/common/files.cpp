@@ -88,6 +88,16 @@ float loadF32(const std::uint8_t* p)
     return f;
 }
 
+std::uint64_t loadU64(const std::uint8_t* p) { return std::uint64_t(loadU32(p)) | (std::uint64_t(loadU32(p + 4)) << 32); }
+std::int64_t loadI64(const std::uint8_t* p) { return std::int64_t(loadU64(p)); }
+double loadF64(const std::uint8_t* p)
+{
+    const std::uint64_t u = loadU64(p);
+    double d;
+    std::memcpy(&d, &u, sizeof d);
+    return d;
+}
+
 QByteArray readWholeFile(const std::string& path, std::int64_t maxBytes)
 {
     QFile f(QString::fromStdString(path));

@@ -40,6 +40,9 @@ std::uint16_t loadU16(const std::uint8_t* p);
 std::uint32_t loadU32(const std::uint8_t* p);
 std::int32_t loadI32(const std::uint8_t* p);
 float loadF32(const std::uint8_t* p);
+std::uint64_t loadU64(const std::uint8_t* p);
+std::int64_t loadI64(const std::uint8_t* p);
+double loadF64(const std::uint8_t* p);
 
 /// Whole file; throws Error(InvalidInput) if missing, unreadable or larger than maxBytes.
 QByteArray readWholeFile(const std::string& path, std::int64_t maxBytes);

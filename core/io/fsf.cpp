@@ -19,13 +19,6 @@ namespace tofmpi {
 
 namespace {
 
-std::uint64_t loadU64(const std::uint8_t* p)
-{
-    std::uint64_t v;
-    std::memcpy(&v, p, 8);
-    return v;
-}
-
 struct FsfStream {
     std::uint32_t systemId = 0, type = 0, channel = 0, bytesPerPixel = 0, rows = 0, cols = 0;
     std::uint32_t optionalHeaderBytes = 0, commentBytes = 0, compression = 0;
@@ -39,22 +32,22 @@ struct FsfStream {
     }
 };
 
-/// Where the preferred depth stream is: radial first (the viewer's "DEPTH" stream), then the
-/// filtered radial, then Z (the viewer's Z stream is the one its bug cuts in half).
-int pickDepthStream(const std::vector<FsfStream>& streams)
-{
-    for (FsfStreamType t : {FsfStreamType::Radial, FsfStreamType::RadialFilt, FsfStreamType::Depth})
-        for (std::size_t i = 0; i < streams.size(); ++i)
-            if (streams[i].type == std::uint32_t(t))
-                return int(i);
-    return -1;
-}
-
+/// The first stream of type `t`, or -1.
 int findStream(const std::vector<FsfStream>& streams, FsfStreamType t)
 {
     for (std::size_t i = 0; i < streams.size(); ++i)
         if (streams[i].type == std::uint32_t(t))
             return int(i);
+    return -1;
+}
+
+/// Where the preferred depth stream is: radial first (the viewer's "DEPTH" stream), then the
+/// filtered radial, then Z (the viewer's Z stream is the one its bug cuts in half).
+int pickDepthStream(const std::vector<FsfStream>& streams)
+{
+    for (FsfStreamType t : {FsfStreamType::Radial, FsfStreamType::RadialFilt, FsfStreamType::Depth})
+        if (const int i = findStream(streams, t); i >= 0)
+            return i;
     return -1;
 }
 
@@ -343,6 +336,17 @@ std::unique_ptr<Recording> openFsf(const std::string& path, const OpenOptions& o
 }
 
 } // namespace detail
+
+FsfFileSpec fsfViewerXyzSpec(int rows, int cols)
+{
+    FsfFileSpec s;
+    s.streams = {{FsfStreamType::ActiveBr, FsfChannel::U16, rows, cols, "ADI", "IR"},
+                 {FsfStreamType::Radial, FsfChannel::S16, rows, cols, "", "DEPTH"},
+                 {FsfStreamType::X, FsfChannel::S16, rows, cols, "", "X"},
+                 {FsfStreamType::Y, FsfChannel::S16, rows, cols, "", "Y"},
+                 {FsfStreamType::Depth, FsfChannel::S16, rows, cols, "", "Z"}};
+    return s;
+}
 
 void writeFsf(const std::string& path, const FsfFileSpec& spec, const std::vector<FsfFrame>& frames)
 {

@@ -48,6 +48,10 @@ struct FsfFileSpec {
     std::uint16_t major = 1, minor = 1;
 };
 
+/// The `<name>_XYZ.fsf` streams of the ToF viewer, in the order it creates them: ACTIVE_BR u16
+/// ("ADI", "IR"), RADIAL s16 ("DEPTH"), X, Y and DEPTH (Z) s16.
+FsfFileSpec fsfViewerXyzSpec(int rows, int cols);
+
 /// One frame: one image per stream (rows x cols, 1 channel of the stream's format) and the
 /// frame's timestamp (the writers of ADI put the frame index there).
 struct FsfFrame {

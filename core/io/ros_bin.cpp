@@ -19,20 +19,6 @@ namespace {
 
 constexpr std::uint32_t kMaxD = 64;
 
-double loadF64(const std::uint8_t* p)
-{
-    double v;
-    std::memcpy(&v, p, 8);
-    return v;
-}
-
-std::int64_t loadI64(const std::uint8_t* p)
-{
-    std::int64_t v;
-    std::memcpy(&v, p, 8);
-    return v;
-}
-
 /// The header and camera-info block, or what is wrong with them ("" when fine).
 std::string parseHeader(const std::uint8_t* b, std::uint64_t size, RosBinHeader& h)
 {
@@ -45,7 +31,7 @@ std::string parseHeader(const std::uint8_t* b, std::uint64_t size, RosBinHeader&
     h.version = loadU32(b + 16);
     h.firstFramePosition = loadU32(b + 20);
     h.framePitch = loadU32(b + 24);
-    std::memcpy(&h.deviceTimestampNs, b + 28, 8);
+    h.deviceTimestampNs = loadU64(b + 28);
     std::ostringstream os;
     if (h.version < 1 || h.version > 4)
         os << "version " << h.version << " at byte offset 16 (known: 1 to 4)";

@@ -161,29 +161,33 @@ BENCHMARK(BM_RosBinOpenAndIndex)->Unit(benchmark::kMillisecond);
 void BM_RosBinReadRandomFrame(benchmark::State& state) { readRandomFrames(state, rosBinFile()); }
 BENCHMARK(BM_RosBinReadRandomFrame)->Unit(benchmark::kMillisecond);
 
-/// 1,000 depth images of 1024x1024 (mono16, 2 MB each) on the ADTF31xx driver's topic, with a
-/// CameraInfo, uncompressed: a 2.1 GB bag written through librosbag (the bag format has no holes).
-const std::string& bagFile()
+/// The messages of the bag, .db3 and .mcap files: 0 the CameraInfo, k > 0 depth image k - 1
+/// (1024x1024 16UC1, 2 MB), in ROS 1 or CDR serialization.
+test::Ros2Message cameraMessage(int k, RosEncoding enc = RosEncoding::Cdr)
 {
-    static const std::string path = [] {
-        const std::string p = QDir::temp().filePath("tofmpi_bench_1000x1024.bag").toStdString();
-        test::Ros1BagWriter w(p);
+    if (k == 0) {
         RosCameraInfo ci;
         ci.width = ci.height = kSide;
         ci.distortionModel = "rational_polynomial";
         ci.D = {-0.1, 0.01, 0, 0, 0, 0, 0, 0};
         ci.K = {505, 0, 512, 0, 505, 512, 0, 0, 1};
-        w.write("/cam1/camera_info", "sensor_msgs/CameraInfo", 1000000000LL, encodeRosCameraInfo(ci, RosEncoding::Ros1));
-        const cv::Mat d = rampDepth(0);
-        RosImage img;
-        img.width = img.height = kSide;
-        img.encoding = "16UC1";
-        img.step = 2 * kSide;
-        img.data = d.data;
-        img.dataBytes = d.total() * 2;
-        for (int k = 0; k < kFrames; ++k) {
-            img.header.stampNs = 1000000000LL + std::int64_t(k) * 33333333;
-            w.write("/cam1/depth_image", "sensor_msgs/Image", img.header.stampNs, encodeRosImage(img, RosEncoding::Ros1));
+        return {"/cam1/camera_info", 1000000000LL, encodeRosCameraInfo(ci, enc)};
+    }
+    static const cv::Mat d = rampDepth(0);
+    const std::int64_t t = 1000000000LL + std::int64_t(k - 1) * 33333333;
+    return {"/cam1/depth_image", t, test::imageMessage(d, "16UC1", t, enc)};
+}
+
+/// The messages on the ADTF31xx driver's topics, uncompressed: a 2.1 GB bag written through
+/// librosbag (the bag format has no holes).
+const std::string& bagFile()
+{
+    static const std::string path = [] {
+        const std::string p = QDir::temp().filePath("tofmpi_bench_1000x1024.bag").toStdString();
+        test::Ros1BagWriter w(p);
+        for (int k = 0; k <= kFrames; ++k) {
+            const test::Ros2Message m = cameraMessage(k, RosEncoding::Ros1);
+            w.write(m.topic, k == 0 ? "sensor_msgs/CameraInfo" : "sensor_msgs/Image", m.timeNs, m.data);
         }
         w.close();
         madeFiles().push_back(p);
@@ -198,29 +202,14 @@ BENCHMARK(BM_BagOpenAndIndex)->Unit(benchmark::kMillisecond);
 void BM_BagReadRandomFrame(benchmark::State& state) { readRandomFrames(state, bagFile()); }
 BENCHMARK(BM_BagReadRandomFrame)->Unit(benchmark::kMillisecond);
 
-/// The same 1,000 depth images and CameraInfo in CDR, as rosbag2 records them: `.db3` (sqlite3
-/// storage) and `.mcap` (mcap storage, uncompressed chunks as rosbag2's default).
-std::vector<test::Ros2Message> cdrMessages()
-{
-    RosCameraInfo ci;
-    ci.width = ci.height = kSide;
-    ci.distortionModel = "rational_polynomial";
-    ci.D = {-0.1, 0.01, 0, 0, 0, 0, 0, 0};
-    ci.K = {505, 0, 512, 0, 505, 512, 0, 0, 1};
-    std::vector<test::Ros2Message> m = {{"/cam1/camera_info", 1000000000LL, encodeRosCameraInfo(ci, RosEncoding::Cdr)}};
-    const cv::Mat d = rampDepth(0);
-    for (int k = 0; k < kFrames; ++k) {
-        const std::int64_t t = 1000000000LL + std::int64_t(k) * 33333333;
-        m.push_back({"/cam1/depth_image", t, test::imageMessage(d, "16UC1", t, RosEncoding::Cdr)});
-    }
-    return m;
-}
-
 const std::string& db3File()
 {
     static const std::string path = [] {
         const std::string p = QDir::temp().filePath("tofmpi_bench_1000x1024.db3").toStdString();
-        test::writeRos2Db3(p, cdrMessages());
+        std::vector<test::Ros2Message> all;
+        for (int k = 0; k <= kFrames; ++k)
+            all.push_back(cameraMessage(k));
+        test::writeRos2Db3(p, all);
         madeFiles().push_back(p);
         return p;
     }();
@@ -234,8 +223,10 @@ const std::string& mcapFile()
         McapWriter w(p, McapCompression::None, 4 << 20);
         const std::uint16_t info = w.addChannel("/cam1/camera_info", "sensor_msgs/msg/CameraInfo");
         const std::uint16_t depth = w.addChannel("/cam1/depth_image", "sensor_msgs/msg/Image");
-        for (const test::Ros2Message& m : cdrMessages())
-            w.write(m.topic == "/cam1/camera_info" ? info : depth, std::uint64_t(m.timeNs), m.data);
+        for (int k = 0; k <= kFrames; ++k) { // one message at a time: the file is 2 GB
+            const test::Ros2Message m = cameraMessage(k);
+            w.write(k == 0 ? info : depth, std::uint64_t(m.timeNs), m.data);
+        }
         w.close();
         madeFiles().push_back(p);
         return p;

@@ -196,12 +196,7 @@ int main(int argc, char** argv)
     // fsf: the viewer's five streams; AB and RADIAL only, with a confidence stream.
     {
         const int w = sp.width, h = sp.height;
-        FsfFileSpec viewer;
-        viewer.streams = {{FsfStreamType::ActiveBr, FsfChannel::U16, h, w, "ADI", "IR"},
-                          {FsfStreamType::Radial, FsfChannel::S16, h, w, "", "DEPTH"},
-                          {FsfStreamType::X, FsfChannel::S16, h, w, "", "X"},
-                          {FsfStreamType::Y, FsfChannel::S16, h, w, "", "Y"},
-                          {FsfStreamType::Depth, FsfChannel::S16, h, w, "", "Z"}};
+        const FsfFileSpec viewer = fsfViewerXyzSpec(h, w);
         cv::Mat d16, ab16;
         f0.depth.convertTo(d16, CV_16S);
         f0.ab.convertTo(ab16, CV_16U);

@@ -37,18 +37,6 @@ cv::Mat plane(int type, int k, int scale, int offset)
     return m;
 }
 
-/// The viewer's `_XYZ.fsf` streams, in the order it creates them.
-FsfFileSpec viewerSpec()
-{
-    FsfFileSpec s;
-    s.streams = {{FsfStreamType::ActiveBr, FsfChannel::U16, kH, kW, "ADI", "IR"},
-                 {FsfStreamType::Radial, FsfChannel::S16, kH, kW, "", "DEPTH"},
-                 {FsfStreamType::X, FsfChannel::S16, kH, kW, "", "X"},
-                 {FsfStreamType::Y, FsfChannel::S16, kH, kW, "", "Y"},
-                 {FsfStreamType::Depth, FsfChannel::S16, kH, kW, "", "Z"}};
-    return s;
-}
-
 std::vector<FsfFrame> viewerFrames(int n)
 {
     std::vector<FsfFrame> frames;
@@ -116,7 +104,7 @@ private Q_SLOTS:
     void viewerFileRoundTrips()
     {
         const auto frames = viewerFrames(3);
-        writeFsf(f("rec_XYZ.fsf"), viewerSpec(), frames);
+        writeFsf(f("rec_XYZ.fsf"), fsfViewerXyzSpec(kH, kW), frames);
         QCOMPARE(detectFormat(f("rec_XYZ.fsf")), Format::Fsf);
         const auto rec = openRecording(f("rec_XYZ.fsf"));
         const RecordingInfo& info = rec->info();
@@ -234,7 +222,7 @@ private Q_SLOTS:
 
     void damageIsNamed()
     {
-        writeFsf(f("good.fsf"), viewerSpec(), viewerFrames(3));
+        writeFsf(f("good.fsf"), fsfViewerXyzSpec(kH, kW), viewerFrames(3));
         const QByteArray good = test::readBytes(f("good.fsf"));
         auto patched = [&](const std::string& name, int offset, std::uint32_t value) {
             QByteArray b = good;

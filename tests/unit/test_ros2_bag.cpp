@@ -52,6 +52,7 @@ std::vector<std::uint8_t> info(RosEncoding enc = RosEncoding::Cdr)
 }
 
 using Msg = tofmpi::test::Ros2Message;
+using tofmpi::test::writeRos2Db3;
 
 /// The messages of an ADTF31xx camera: CameraInfo, then depth and AB of `frames` frames.
 std::vector<Msg> cameraMessages(int frames, RosEncoding enc = RosEncoding::Cdr)
@@ -65,15 +66,7 @@ std::vector<Msg> cameraMessages(int frames, RosEncoding enc = RosEncoding::Cdr)
     return out;
 }
 
-std::string typeOf(const std::string& topic)
-{
-    return tofmpi::test::imageOrCameraInfoType(topic);
-}
 
-void writeDb3(const std::string& path, const std::vector<Msg>& msgs, bool zstd = false, const char* format = "cdr")
-{
-    tofmpi::test::writeRos2Db3(path, msgs, zstd, format);
-}
 
 void writeMetadata(const QString& folder, const QString& storage, const QStringList& files, const QString& mode = "")
 {
@@ -94,7 +87,7 @@ void writeMcap(const std::string& path, const std::vector<Msg>& msgs, McapCompre
     std::map<std::string, std::uint16_t> ch;
     for (const Msg& m : msgs)
         if (!ch.count(m.topic))
-            ch[m.topic] = w.addChannel(m.topic, typeOf(m.topic), encoding);
+            ch[m.topic] = w.addChannel(m.topic, tofmpi::test::imageOrCameraInfoType(m.topic), encoding);
     for (const Msg& m : msgs)
         w.write(ch[m.topic], std::uint64_t(m.timeNs), m.data);
     w.close();
@@ -162,7 +155,7 @@ private Q_SLOTS:
     void rosbag2Sqlite()
     {
         QDir().mkpath(d("bag"));
-        writeDb3(d("bag/bag_0.db3").toStdString(), cameraMessages(4));
+        writeRos2Db3(d("bag/bag_0.db3").toStdString(), cameraMessages(4));
         writeMetadata(d("bag"), "sqlite3", {"bag_0.db3"});
         for (const QString& path : {d("bag"), d("bag/metadata.yaml"), d("bag/bag_0.db3")}) {
             QCOMPARE(detectFormat(path.toStdString()), Format::Ros2Bag);
@@ -173,12 +166,12 @@ private Q_SLOTS:
         // Split in two files, and compressed message by message.
         QDir().mkpath(d("split"));
         auto all = cameraMessages(5);
-        writeDb3(d("split/s_0.db3").toStdString(), {all.begin(), all.begin() + 5}, true);
-        writeDb3(d("split/s_1.db3").toStdString(), {all.begin() + 5, all.end()}, true);
+        writeRos2Db3(d("split/s_0.db3").toStdString(), {all.begin(), all.begin() + 5}, true);
+        writeRos2Db3(d("split/s_1.db3").toStdString(), {all.begin() + 5, all.end()}, true);
         writeMetadata(d("split"), "sqlite3", {"s_0.db3", "s_1.db3"}, "MESSAGE");
         checkCamera(*openRecording(d("split").toStdString()), 5);
         // Another serialization.
-        writeDb3(d("json.db3").toStdString(), cameraMessages(1), false, "json");
+        writeRos2Db3(d("json.db3").toStdString(), cameraMessages(1), false, "json");
         ErrorCode code{};
         std::string e = errorOf([&] { openRecording(d("json.db3").toStdString()); }, &code);
         QVERIFY2(code == ErrorCode::InvalidInput && e.find("json.db3") != std::string::npos && e.find("'json'") != std::string::npos,
