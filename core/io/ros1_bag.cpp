@@ -13,11 +13,17 @@
 
 #include "common/files.h"
 
+#include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <functional>
 #include <map>
 #include <mutex>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace tofmpi::detail {
 
@@ -65,57 +71,141 @@ std::uint32_t fieldU32(const std::map<std::string, std::string>& f, const char* 
     return v;
 }
 
+/// Reads a bag's record headers at their offsets (pread, not a memory map: the check touches a
+/// few bytes of every record, and faulting in a page of a 2 GB map for each cost 40 ms an open).
+class RecordReader {
+public:
+    explicit RecordReader(const std::string& path) : path_(path)
+    {
+        fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd_ < 0)
+            throwInputError(path, std::string("cannot open: ") + std::strerror(errno));
+        struct stat st {};
+        if (::fstat(fd_, &st) != 0) {
+            const int e = errno;
+            ::close(fd_);
+            throwInputError(path, std::string("cannot stat: ") + std::strerror(e));
+        }
+        size_ = std::uint64_t(st.st_size);
+    }
+    ~RecordReader() { ::close(fd_); }
+    RecordReader(const RecordReader&) = delete;
+    RecordReader& operator=(const RecordReader&) = delete;
+
+    std::uint64_t size() const { return size_; }
+
+    /// n bytes at byte offset at (the caller has checked them against the size). Reads a block of
+    /// at least 8 KiB and serves what follows from it: a record's header, the chunk's first record
+    /// and the next record mostly lie in one block.
+    void read(std::uint64_t at, std::uint32_t n, std::vector<std::uint8_t>& out) const
+    {
+        if (at < blockAt_ || at + n > blockAt_ + block_.size()) {
+            const std::uint64_t want = std::min<std::uint64_t>(std::max<std::uint32_t>(n, kBlock), size_ - std::min(at, size_));
+            block_.resize(std::size_t(want));
+            blockAt_ = at;
+            std::size_t got = 0;
+            while (got < want) {
+                const ssize_t r = ::pread(fd_, block_.data() + got, want - got, off_t(at + got));
+                if (r < 0 && errno == EINTR)
+                    continue;
+                if (r <= 0) {
+                    block_.clear();
+                    throwInputError(path_, "cannot read " + std::to_string(n) + " bytes at byte offset " +
+                                               std::to_string(at) +
+                                               (r < 0 ? std::string(": ") + std::strerror(errno) : std::string()));
+                }
+                got += std::size_t(r);
+            }
+            if (n > want) {
+                block_.clear();
+                throwInputError(path_, "cannot read " + std::to_string(n) + " bytes at byte offset " + std::to_string(at) +
+                                           ": the file ends first");
+            }
+        }
+        const std::uint8_t* p = block_.data() + (at - blockAt_);
+        out.assign(p, p + n);
+    }
+
+    std::uint32_t u32(std::uint64_t at) const
+    {
+        read(at, 4, scratch_);
+        return loadU32(scratch_.data());
+    }
+
+private:
+    std::string path_;
+    int fd_ = -1;
+    std::uint64_t size_ = 0;
+    static constexpr std::uint32_t kBlock = 8192;
+    mutable std::vector<std::uint8_t> block_;
+    mutable std::uint64_t blockAt_ = 0;
+    mutable std::vector<std::uint8_t> scratch_;
+};
+
+/// Longest record header and connection record accepted: a recorder writes a few hundred bytes
+/// and message definitions of some kilobytes.
+constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;
+constexpr std::uint32_t kMaxConnectionBytes = 64u << 20;
+
 /// Checks every record of the bag against the file's size before librosbag reads it (the library
 /// trusts the lengths it reads and allocates what they say): each top-level record, the records
 /// of uncompressed chunks, the index and chunk-info counts, the chunks' uncompressed sizes.
 void validateBag(const std::string& path)
 {
-    const MappedFile file(path);
-    const std::uint8_t* b = file.data();
+    const RecordReader file(path);
     const std::uint64_t size = file.size();
+    std::vector<std::uint8_t> header;
+    std::vector<std::uint8_t> body;
     std::function<void(std::uint64_t, std::uint64_t, bool)> walk = [&](std::uint64_t at, std::uint64_t end, bool inChunk) {
         while (at < end) {
-            const std::string where = "the record at byte offset " + std::to_string(at);
+            const auto where = [&] { return "the record at byte offset " + std::to_string(at); };
             if (end - at < 8)
-                throwInputError(path, where + " is cut short (" + std::to_string(end - at) + " bytes)");
-            std::uint32_t hl, dl;
-            std::memcpy(&hl, b + at, 4);
+                throwInputError(path, where() + " is cut short (" + std::to_string(end - at) + " bytes)");
+            const std::uint32_t hl = file.u32(at);
             if (hl > end - at - 8)
-                throwInputError(path, where + " announces a header of " + std::to_string(hl) + " bytes, more than the file holds");
-            std::memcpy(&dl, b + at + 4 + hl, 4);
+                throwInputError(path, where() + " announces a header of " + std::to_string(hl) + " bytes, more than the file holds");
+            if (hl > kMaxHeaderBytes)
+                throwInputError(path, where() + " announces a header of " + std::to_string(hl) + " bytes (at most " +
+                                          std::to_string(kMaxHeaderBytes) + ")");
+            file.read(at + 4, hl + 4, header);
+            const std::uint32_t dl = loadU32(header.data() + hl);
             if (dl > end - at - 8 - hl)
-                throwInputError(path, where + " announces " + std::to_string(dl) + " bytes of data, more than the " +
+                throwInputError(path, where() + " announces " + std::to_string(dl) + " bytes of data, more than the " +
                                           (inChunk ? "chunk" : "file") + " holds");
             std::map<std::string, std::string> f;
-            if (!headerFields(b + at + 4, hl, f) || !f.count("op") || f["op"].size() != 1)
-                throwInputError(path, where + " has a malformed header");
+            if (!headerFields(header.data(), hl, f) || !f.count("op") || f["op"].size() != 1)
+                throwInputError(path, where() + " has a malformed header");
             const std::uint8_t op = std::uint8_t(f["op"][0]);
             const std::uint64_t data = at + 8 + hl;
             if (op == 0x05) {
                 const std::string c = f.count("compression") ? f["compression"] : "";
                 const std::uint32_t usize = fieldU32(f, "size");
                 if (c != "none" && c != "bz2" && c != "lz4")
-                    throwInputError(path, where + ": a chunk compressed with '" + c + "'");
+                    throwInputError(path, where() + ": a chunk compressed with '" + c + "'");
                 if (usize > (1u << 30) || (c == "none" && usize != dl))
-                    throwInputError(path, where + ": a chunk of " + std::to_string(usize) + " bytes uncompressed (" +
+                    throwInputError(path, where() + ": a chunk of " + std::to_string(usize) + " bytes uncompressed (" +
                                               std::to_string(dl) + " stored)");
                 if (c == "none")
                     walk(data, data + dl, true);
             } else if (op == 0x04 && fieldU32(f, "ver") == 1 && std::uint64_t(fieldU32(f, "count")) * 12 != dl) {
-                throwInputError(path, where + ": an index of " + std::to_string(fieldU32(f, "count")) + " entries in " +
+                throwInputError(path, where() + ": an index of " + std::to_string(fieldU32(f, "count")) + " entries in " +
                                           std::to_string(dl) + " bytes");
             } else if (op == 0x06 && std::uint64_t(fieldU32(f, "count")) * 8 != dl) {
-                throwInputError(path, where + ": chunk information of " + std::to_string(fieldU32(f, "count")) +
+                throwInputError(path, where() + ": chunk information of " + std::to_string(fieldU32(f, "count")) +
                                           " connections in " + std::to_string(dl) + " bytes");
             } else if (op == 0x07) {
+                if (dl > kMaxConnectionBytes)
+                    throwInputError(path, where() + ": a connection header of " + std::to_string(dl) + " bytes (at most " +
+                                              std::to_string(kMaxConnectionBytes) + ")");
+                file.read(data, dl, body);
                 std::map<std::string, std::string> conn;
-                if (!headerFields(b + data, dl, conn))
-                    throwInputError(path, where + ": a malformed connection header");
+                if (!headerFields(body.data(), dl, conn))
+                    throwInputError(path, where() + ": a malformed connection header");
             } else if (op == 0x03 && f.count("index_pos") && f["index_pos"].size() == 8) {
                 std::uint64_t index;
                 std::memcpy(&index, f["index_pos"].data(), 8);
                 if (index > size)
-                    throwInputError(path, where + ": the index position " + std::to_string(index) + " is past the end");
+                    throwInputError(path, where() + ": the index position " + std::to_string(index) + " is past the end");
             }
             at = data + dl;
         }
