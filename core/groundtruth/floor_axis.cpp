@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -55,6 +56,39 @@ std::shared_ptr<const SampledLayout> sampledLayoutFor(int width, int height)
     if (cache.size() > 6)
         cache.erase(cache.begin());
     return l;
+}
+
+/// A point whose depth stands apart from its row neighbours (two pixels each side): the median of
+/// those is more than 3% of the depth away. These are a real sensor's phase-unwrapping errors
+/// and flying pixels (the ADSD3500's short-range mode has a few percent of them at 2 m, some in
+/// pairs); one of them in a window's moments outweighs the noise of all the others.
+bool isSpike(const PointSet& pts, std::size_t i, std::uint32_t rowStart, std::uint32_t rowEnd)
+{
+    const std::uint32_t* P = pts.pixel.data();
+    const float* Z = pts.z.data();
+    const std::uint32_t p = P[i];
+    float sum = 0, lo = std::numeric_limits<float>::max(), hi = -lo;
+    int n = 0;
+    auto take = [&](std::size_t j) {
+        const float z = Z[j];
+        sum += z;
+        lo = std::min(lo, z);
+        hi = std::max(hi, z);
+        ++n;
+    };
+    // Points come in pixel order: the neighbours within two pixels are the two points before
+    // and after, when they are in the row and that near.
+    for (std::size_t j = i >= 2 ? i - 2 : 0; j < i; ++j)
+        if (P[j] >= rowStart && p - P[j] <= 2)
+            take(j);
+    for (std::size_t j = i + 1; j <= i + 2 && j < pts.size(); ++j)
+        if (P[j] < rowEnd && P[j] - p <= 2)
+            take(j);
+    if (n < 2)
+        return false;
+    // The median of 2, 3 or 4 values: without the extremes, their mean.
+    const float median = n == 2 ? 0.5f * sum : n == 3 ? sum - lo - hi : 0.5f * (sum - lo - hi);
+    return std::abs(Z[i] - median) > 0.03f * std::abs(Z[i]);
 }
 
 struct Window {
@@ -301,7 +335,7 @@ FloorEstimate estimateFloor(const PointSet& pts, const FloorSearch& search)
             i = std::size_t(std::lower_bound(P + i, P + n, rowStart) - P);
             for (; i < n && P[i] < rowEnd; ++i) {
                 const std::uint32_t c = cellOf[P[i]];
-                if (c == kSkip)
+                if (c == kSkip || isSpike(pts, i, rowStart, rowEnd))
                     continue;
                 if (c != runCell) {
                     if (runCell != kSkip)

@@ -4,7 +4,8 @@
 ///
 /// Floors, desks, tables and box tops are parallel: they share the floor's normal, and walls
 /// and the sides of furniture are perpendicular to it. The estimator fits a small plane to
-/// every window of 2 x 2 pixel blocks (from the blocks' point moments), keeps the windows whose
+/// every window of 2 x 2 pixel blocks (from the blocks' point moments, without the points whose
+/// depth stands apart from their row neighbours: phase-unwrapping errors, flying pixels), keeps the windows whose
 /// normal is that of a floor seen by a camera pitched -15..60 deg (down positive) and rolled up to +-25 deg
 /// (with a margin), and takes the densest direction of their normals (a pitch/roll histogram,
 /// then a shrinking-window mean). Along that direction the horizontal windows fall into groups

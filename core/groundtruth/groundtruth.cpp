@@ -9,6 +9,8 @@
 
 #include <QJsonArray>
 
+#include <iomanip>
+
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
@@ -349,9 +351,18 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     r.normalsAngleDeg = Plane::angleBetweenDeg(loose.plane, floor);
     r.normalsAgree = r.normalsAngleDeg <= p.maxNormalDisagreementDeg;
     if (!r.normalsAgree) {
+        double lp, lr, tp, tr;
+        pitchRollOfAxis(loose.plane.normal, lp, lr);
+        pitchRollOfAxis(floor.normal, tp, tr);
         std::ostringstream os;
+        os.setf(std::ios::fixed);
+        os.precision(1);
         os << "the loose and tight normals differ by " << r.normalsAngleDeg << " deg (limit "
-           << p.maxNormalDisagreementDeg << "): the stages may have found different planes";
+           << p.maxNormalDisagreementDeg << "; loose plane " << std::setprecision(2) << loose.plane.d
+           << " m away, facing pitch " << std::setprecision(1) << lp << " roll " << lr << " deg; tight plane "
+           << std::setprecision(2) << floor.d << " m, pitch " << std::setprecision(1) << tp << " roll " << tr
+           << "): the stages may have found different planes, or the floor is not planar within the loose "
+              "threshold";
         // The reference mode reproduces the reference code, which went on: a loud warning there.
         if (p.mode != GtMode::Reference)
             noFloor(ctx, "no floor: " + os.str());

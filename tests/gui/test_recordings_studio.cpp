@@ -5,6 +5,7 @@
 
 #include "gt_worker.h"
 #include "main_window.h"
+#include "parameter_panel.h"
 #include "vtk_view_widget.h"
 #include "support/gui_test_support.h"
 #include "support/ros1_bag_writer.h"
@@ -111,10 +112,13 @@ private Q_SLOTS:
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("screenshot");
         QTest::addColumn<int>("minChanged"); // pixels the ground truth moves with the studio's defaults
-        QTest::newRow("pico 3") << "data/real/pico/depth_pico_3.png" << "recording-pico3.png" << 10000;
-        QTest::newRow("pico 5") << "data/real/pico/depth_pico_5.png" << "recording-pico5.png" << 10000;
+        // The short-range mode-2 frame's floor strip is not planar within the loose threshold:
+        // the studio may show the refusal (with its reason) instead of a ground truth.
+        QTest::addColumn<bool>("mayRefuse");
+        QTest::newRow("pico 3") << "data/real/pico/depth_pico_3.png" << "recording-pico3.png" << 10000 << false;
+        QTest::newRow("pico 5") << "data/real/pico/depth_pico_5.png" << "recording-pico5.png" << 10000 << false;
         QTest::newRow("adsd3500 mode 2") << "data/real/adsd3500_interleaved/frame_mode2.bin"
-                                         << "recording-interleaved-mode2.png" << 0;
+                                         << "recording-interleaved-mode2.png" << 4000 << true;
     }
 
     void realFramesOpen()
@@ -122,6 +126,7 @@ private Q_SLOTS:
         QFETCH(QString, file);
         QFETCH(QString, screenshot);
         QFETCH(int, minChanged);
+        QFETCH(bool, mayRefuse);
         const QString path = QString::fromStdString(tofmpi::test::sharedPath(file));
         if (!QFileInfo::exists(path))
             QSKIP(qPrintable("shared data " + path + " not found; skipping the test that needs it"));
@@ -129,9 +134,16 @@ private Q_SLOTS:
         QVERIFY(openShown(w, path,
                           tmp_.filePath(screenshot + ".tofmpi.json")));
         QCOMPARE(w.frameCount(), 1);
-        qInfo("%s: %zu pixels changed, %zu floor pixels", qPrintable(file), std::size_t(w.result()->changedPixels),
-              std::size_t(w.result()->floorPixels));
-        QVERIFY(int(w.result()->changedPixels) >= minChanged);
+        if (!w.result()) {
+            const QString shown = w.parameterPanel()->resultText();
+            qInfo("%s: refused: %s", qPrintable(file), qPrintable(shown));
+            QVERIFY2(mayRefuse, qPrintable(shown));
+            QVERIFY2(shown.contains(QStringLiteral("no floor")), qPrintable(shown));
+        } else {
+            qInfo("%s: %zu pixels changed, %zu floor pixels", qPrintable(file), std::size_t(w.result()->changedPixels),
+                  std::size_t(w.result()->floorPixels));
+            QVERIFY(int(w.result()->changedPixels) >= minChanged);
+        }
         tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), screenshot);
     }
 

@@ -281,6 +281,50 @@ private Q_SLOTS:
         QVERIFY2(r.axis.floorHeightM > 0.7 && r.axis.floorHeightM < 1.4, "the plane is not the floor");
     }
 
+    void realShortRangeFrameNeverRectifiesTheDesk()
+    {
+        // The same scene in the short-range mode 2: the floor strip at 1.3-2.2 m is near the mode's
+        // range limit, 15-20 mm noisy with some 3% phase-unwrapping errors (pixels at about half
+        // the range), and its near part bends away from the plane that mode 3 measures. Among
+        // those errors the strip's windows were not planar and the desk was taken for the floor.
+        // The floor must be found in the strip; the ground truth is then either the strip or a
+        // refusal that says why, never the desk.
+        TOFMPI_REQUIRE_SHARED("data/real/adsd3500_interleaved/frame_mode2.bin");
+        const auto rec = openRecording(sharedPath("data/real/adsd3500_interleaved/frame_mode2.bin"));
+        const Frame f = rec->readFrame(0);
+        const PointSet pts = PointSet::fromFrame(f);
+        const FloorEstimate e = estimateFloor(pts);
+        QVERIFY2(e.found, e.failure.c_str());
+        qInfo("real mode-2 frame: floor estimate pitch %.1f roll %.1f, %.3f m below the camera, %zu points; "
+              "%zu horizontal planes",
+              e.pitchDeg, e.rollDeg, e.floor.d, e.support, e.planes.size());
+        QVERIFY2(e.floor.d > 0.7 && e.floor.d < 1.4, "the floor estimate is not the floor strip");
+        std::size_t strip = 0;
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            if (std::abs(e.floor.distance(pts.point(i))) < 0.03 && int(pts.pixel[i]) / 512 >= 425)
+                ++strip;
+        QVERIFY2(strip >= 4000, "the floor estimate's plane does not run through the floor strip");
+        GroundTruthParams p = issueParams();
+        p.looseThresholdM = 0.05;
+        try {
+            const GroundTruthResult r = computeGroundTruth(f, p);
+            std::size_t changed = 0, inStrip = 0;
+            for (int y = 0; y < 512; ++y)
+                for (int x = 0; x < 512; ++x)
+                    if (r.changed.at<std::uint8_t>(y, x)) {
+                        ++changed;
+                        inStrip += y >= 425 && x >= 110 && x < 310;
+                    }
+            qInfo("ground truth: %zu pixels changed, %zu in the strip", changed, inStrip);
+            QVERIFY(changed >= 4000);
+            QVERIFY(inStrip >= 0.97 * double(changed));
+        } catch (const Error& err) {
+            const QString what = QString::fromUtf8(err.what());
+            qInfo("refused: %s", err.what());
+            QVERIFY2(what.contains("frame 0") && what.contains("no floor"), err.what());
+        }
+    }
+
     void realPicoFramesRectifyTheLabFloor()
     {
         // The paper's lab (Pico Zense, 640 x 360 Z depth registered to RGB, nominal intrinsics):
