@@ -294,6 +294,24 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
     }
     if (looseCount < need)
         noPlane(ctx, "loose", p.looseThresholdM, p.looseAngleDeg, p, looseCount);
+    if (robust && candidates.size() >= 3) {
+        // The robust mode's hypothesis is not refined by least squares (its inliers are only a
+        // mask and the candidates of stage 2); the plane compared with the tight one is, on an
+        // even sample of at most ~50k of them (as stage 2's hypothesis). On a narrow or noisy
+        // floor an unrefined hypothesis can lean 5 deg within the loose band.
+        const float* X = pts.x.data();
+        const float* Y = pts.y.data();
+        const float* Z = pts.z.data();
+        const std::size_t stride = std::max<std::size_t>(1, candidates.size() / 50000);
+        Moments m;
+        for (std::size_t k = 0; k < candidates.size(); k += stride) {
+            const std::uint32_t i = candidates[k];
+            m.add(X[i], Y[i], Z[i]);
+        }
+        Plane refined;
+        if (m.plane(loose.plane, refined))
+            loose.plane = refined;
+    }
     r.loose = {loose.plane, looseCount, loose.iterations, loose.plane.angleToAxisDeg(p.axis)};
 
     // Stage 2: the tight plane, on the (filtered) loose inliers or on the whole cloud.
@@ -393,12 +411,16 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         // times the camera height (the perpendicular noise). Measured, because depth whose
         // noise is correlated over pixels (registered to another camera, filtered) hides it
         // from the frame's estimate.
+        // With the floor located, only points near it are floor: the band is taken among the
+        // located floor's points (within 0.15 m of it, or 1.5 loose thresholds, in cells that
+        // face like it), not over the whole cloud again.
         RawVector<float> residual;
-        const RawVector<std::uint32_t> band =
-            bandInOkCells(pts, floor, p.looseThresholdM, normalLayout, blockOk, &residual);
+        const RawVector<std::uint32_t> floorBand =
+            fused ? bandAmong(pts, *band, floor, p.looseThresholdM, residual)
+                  : bandInOkCells(pts, floor, p.looseThresholdM, normalLayout, blockOk, &residual);
         std::vector<float> front; // an even sample of at most ~32k: enough for a quartile
-        const std::size_t step = std::max<std::size_t>(1, band.size() / 65536);
-        for (std::size_t k = 0; k < band.size(); k += step)
+        const std::size_t step = std::max<std::size_t>(1, floorBand.size() / 65536);
+        for (std::size_t k = 0; k < floorBand.size(); k += step)
             if (residual[k] > 0)
                 front.push_back(residual[k]);
         double sigmaFront = r.noiseRelative * floor.d;
@@ -407,10 +429,10 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
             sigmaFront = std::max(sigmaFront, double(front[front.size() / 4]) / 0.3186);
         }
         const float nearSide = float(std::min(p.looseThresholdM, std::max(0.004, 4.0 * sigmaFront)));
-        floorPoints.resize(band.size() + 1);
+        floorPoints.resize(floorBand.size() + 1);
         std::size_t kept = 0;
-        for (std::size_t k = 0; k < band.size(); ++k) { // branch-free, as the band
-            floorPoints[kept] = band[k];
+        for (std::size_t k = 0; k < floorBand.size(); ++k) { // branch-free, as the band
+            floorPoints[kept] = floorBand[k];
             kept += std::size_t(residual[k] <= nearSide);
         }
         floorPoints.resize(kept);

@@ -231,6 +231,28 @@ RawVector<std::uint32_t> bandInOkCells(const PointSet& pts, const Plane& plane, 
     return band;
 }
 
+RawVector<std::uint32_t> bandAmong(const PointSet& pts, const RawVector<std::uint32_t>& among, const Plane& plane,
+                                   double threshold, RawVector<float>& residuals)
+{
+    RawVector<std::uint32_t> band(among.size() + 1);
+    residuals.resize(among.size() + 1);
+    const float nx = float(plane.normal.x()), ny = float(plane.normal.y()), nz = float(plane.normal.z());
+    const float fd = float(plane.d), t = float(threshold);
+    const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
+    std::uint32_t* bi = band.data();
+    float* br = residuals.data();
+    std::size_t k = 0;
+    for (const std::uint32_t i : among) { // branch-free, as bandInOkCells
+        const float r = nx * X[i] + ny * Y[i] + nz * Z[i] + fd;
+        bi[k] = i;
+        br[k] = r;
+        k += std::size_t(std::abs(r) <= t);
+    }
+    band.resize(k);
+    residuals.resize(k);
+    return band;
+}
+
 SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial, double sigmaRel,
                                         int windowBlocks, double rejectSigma, std::size_t minKept)
 {

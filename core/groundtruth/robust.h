@@ -96,6 +96,11 @@ RawVector<std::uint32_t> bandInOkCells(const PointSet& pts, const Plane& plane, 
                                        RawVector<float>* residuals, cv::Mat* withinMask = nullptr,
                                        std::size_t* within = nullptr);
 
+/// The points of `among` (indices into pts) within `threshold` of `plane`, in their order, with
+/// their signed distances in `residuals`: bandInOkCells on a subset already judged by cell.
+RawVector<std::uint32_t> bandAmong(const PointSet& pts, const RawVector<std::uint32_t>& among, const Plane& plane,
+                                   double threshold, RawVector<float>& residuals);
+
 /// The quantile of the window means that the refinement's envelope follows.
 constexpr double kEnvelopeQuantile = 0.99;
 /// A window whose mean lies more than this many of its noise units beyond the final plane

@@ -112,13 +112,12 @@ private Q_SLOTS:
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("screenshot");
         QTest::addColumn<int>("minChanged"); // pixels the ground truth moves with the studio's defaults
-        // The short-range mode-2 frame's floor strip is not planar within the loose threshold:
-        // the studio may show the refusal (with its reason) instead of a ground truth.
+        // Whether the studio may show a refusal (with its reason, "no floor") instead of a result.
         QTest::addColumn<bool>("mayRefuse");
         QTest::newRow("pico 3") << "data/real/pico/depth_pico_3.png" << "recording-pico3.png" << 10000 << false;
         QTest::newRow("pico 5") << "data/real/pico/depth_pico_5.png" << "recording-pico5.png" << 10000 << false;
         QTest::newRow("adsd3500 mode 2") << "data/real/adsd3500_interleaved/frame_mode2.bin"
-                                         << "recording-interleaved-mode2.png" << 4000 << true;
+                                         << "recording-interleaved-mode2.png" << 4000 << false;
     }
 
     void realFramesOpen()

@@ -281,48 +281,42 @@ private Q_SLOTS:
         QVERIFY2(r.axis.floorHeightM > 0.7 && r.axis.floorHeightM < 1.4, "the plane is not the floor");
     }
 
-    void realShortRangeFrameNeverRectifiesTheDesk()
+    void realShortRangeFrameRectifiesTheFloorStrip()
     {
         // The same scene in the short-range mode 2: the floor strip at 1.3-2.2 m is near the mode's
         // range limit, 15-20 mm noisy with some 3% phase-unwrapping errors (pixels at about half
         // the range), and its near part bends away from the plane that mode 3 measures. Among
-        // those errors the strip's windows were not planar and the desk was taken for the floor.
-        // The floor must be found in the strip; the ground truth is then either the strip or a
-        // refusal that says why, never the desk.
+        // those errors the strip's windows were not planar and the desk was taken for the floor;
+        // then the unrefined loose hypothesis leaned 6 deg from the tight plane (a refusal).
         TOFMPI_REQUIRE_SHARED("data/real/adsd3500_interleaved/frame_mode2.bin");
         const auto rec = openRecording(sharedPath("data/real/adsd3500_interleaved/frame_mode2.bin"));
         const Frame f = rec->readFrame(0);
         const PointSet pts = PointSet::fromFrame(f);
         const FloorEstimate e = estimateFloor(pts);
         QVERIFY2(e.found, e.failure.c_str());
-        qInfo("real mode-2 frame: floor estimate pitch %.1f roll %.1f, %.3f m below the camera, %zu points; "
-              "%zu horizontal planes",
-              e.pitchDeg, e.rollDeg, e.floor.d, e.support, e.planes.size());
+        qInfo("real mode-2 frame: floor estimate pitch %.1f roll %.1f, %.3f m below the camera, %zu points",
+              e.pitchDeg, e.rollDeg, e.floor.d, e.support);
         QVERIFY2(e.floor.d > 0.7 && e.floor.d < 1.4, "the floor estimate is not the floor strip");
-        std::size_t strip = 0;
-        for (std::size_t i = 0; i < pts.size(); ++i)
-            if (std::abs(e.floor.distance(pts.point(i))) < 0.03 && int(pts.pixel[i]) / 512 >= 425)
-                ++strip;
-        QVERIFY2(strip >= 4000, "the floor estimate's plane does not run through the floor strip");
         GroundTruthParams p = issueParams();
         p.looseThresholdM = 0.05;
-        try {
-            const GroundTruthResult r = computeGroundTruth(f, p);
-            std::size_t changed = 0, inStrip = 0;
-            for (int y = 0; y < 512; ++y)
-                for (int x = 0; x < 512; ++x)
-                    if (r.changed.at<std::uint8_t>(y, x)) {
-                        ++changed;
-                        inStrip += y >= 425 && x >= 110 && x < 310;
-                    }
-            qInfo("ground truth: %zu pixels changed, %zu in the strip", changed, inStrip);
-            QVERIFY(changed >= 4000);
-            QVERIFY(inStrip >= 0.97 * double(changed));
-        } catch (const Error& err) {
-            const QString what = QString::fromUtf8(err.what());
-            qInfo("refused: %s", err.what());
-            QVERIFY2(what.contains("frame 0") && what.contains("no floor"), err.what());
-        }
+        const GroundTruthResult r = computeGroundTruth(f, p);
+        std::size_t changed = 0, inStrip = 0, person = 0, desk = 0;
+        for (int y = 0; y < 512; ++y)
+            for (int x = 0; x < 512; ++x)
+                if (r.changed.at<std::uint8_t>(y, x)) {
+                    ++changed;
+                    inStrip += y >= 425 && x >= 110 && x < 310;
+                    person += x < 200 && f.depth.at<float>(y, x) < 1400;
+                    desk += x >= 330 && y >= 320;
+                }
+        qInfo("ground truth: axis pitch %.1f roll %.1f, camera %.3f m above the floor; loose vs tight %.1f deg; "
+              "%zu pixels changed, %zu in the strip, %zu on the person, %zu on the desk",
+              r.axis.pitchDeg, r.axis.rollDeg, r.axis.floorHeightM, r.normalsAngleDeg, changed, inStrip, person, desk);
+        QVERIFY2(changed >= 4000, "the floor strip was not rectified");
+        QVERIFY2(inStrip >= 0.97 * double(changed), "pixels outside the floor strip changed");
+        QCOMPARE(person, std::size_t(0));
+        QCOMPARE(desk, std::size_t(0));
+        QVERIFY2(r.axis.floorHeightM > 0.7 && r.axis.floorHeightM < 1.4, "the plane is not the floor");
     }
 
     void realPicoFramesRectifyTheLabFloor()
