@@ -46,6 +46,7 @@ add_library(tofmpi_core STATIC
   groundtruth/rectify.cpp
   groundtruth/groundtruth.cpp
   metrics/curvature.cpp
+  metrics/frame_curvature.cpp
   metrics/histogram_plot.cpp
   review/project.cpp
   review/locate.cpp

@@ -479,6 +479,10 @@
         <translation>Krümmungsgradienten-Histogramme</translation>
     </message>
     <message>
+        <source>Each frame is measured on its ground truth&apos;s floor pixels, the same pixels for raw, ground truth and corrected, in their least-squares plane.</source>
+        <translation>Jedes Bild wird auf den Bodenpixeln seiner Ground Truth gemessen, denselben Pixeln für Rohdaten, Ground Truth und Korrektur, in deren Ausgleichsebene.</translation>
+    </message>
+    <message>
         <source>Accepted frames</source>
         <translation>Angenommene Bilder</translation>
     </message>

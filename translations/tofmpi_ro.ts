@@ -479,6 +479,10 @@
         <translation>Histograme ale gradientului de curbură</translation>
     </message>
     <message>
+        <source>Each frame is measured on its ground truth&apos;s floor pixels, the same pixels for raw, ground truth and corrected, in their least-squares plane.</source>
+        <translation>Fiecare cadru este măsurat pe pixelii podelei din adevărul de referință, aceiași pixeli pentru datele brute, adevărul de referință și corecție, în planul lor de cele mai mici pătrate.</translation>
+    </message>
+    <message>
         <source>Accepted frames</source>
         <translation>Cadre acceptate</translation>
     </message>

@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "groundtruth/groundtruth.h"
 #include "io/recording.h"
+#include "metrics/frame_curvature.h"
 #include "metrics/histogram_plot.h"
 #include "review/project.h"
 
@@ -76,6 +77,11 @@ HistogramDialog::HistogramDialog(const tofmpi::Recording& recording, const tofmp
     top->addWidget(cancelButton_);
     top->addStretch(1);
     layout->addLayout(top);
+    auto* definition = new QLabel(tr("Each frame is measured on its ground truth's floor pixels, the same pixels for "
+                                     "raw, ground truth and corrected, in their least-squares plane."),
+                                  this);
+    definition->setWordWrap(true);
+    layout->addWidget(definition);
     chart_ = new QChartView(this);
     chart_->setRenderHint(QPainter::Antialiasing);
     chart_->setMinimumSize(640, 380);
@@ -193,20 +199,19 @@ void HistogramDialog::start()
                 break;
             }
             try {
+                // Raw, ground truth and corrected on the frame's floor pixels (one pixel set),
+                // as `tofmpi metrics` and `tofmpi eval` measure them.
                 const tofmpi::Frame frame = recording->readFrame(jobs[k].index);
-                const std::string context = tofmpi::frameContext(frame);
-                const double raw = tofmpi::curvatureGradient(frame, cp).curvatureGradient;
                 const auto gt = tofmpi::computeGroundTruth(frame, jobs[k].params);
-                const double truth =
-                    tofmpi::curvatureGradient(gt.depth, frame.camera, cp, context + " ground truth").curvatureGradient;
-                double corrected = 0;
+                cv::Mat corrected;
                 if (correct)
-                    corrected = tofmpi::curvatureGradient(correct(frame), frame.camera, cp, context + " corrected")
-                                    .curvatureGradient;
-                values[0].push_back(raw);
-                values[1].push_back(truth);
+                    corrected = correct(frame);
+                const tofmpi::FrameCurvature fc =
+                    tofmpi::frameCurvature(frame, &gt, correct ? &corrected : nullptr, cp);
+                values[0].push_back(fc.raw.curvatureGradient);
+                values[1].push_back(fc.groundTruth.curvatureGradient);
                 if (correct)
-                    values[2].push_back(corrected);
+                    values[2].push_back(fc.corrected.curvatureGradient);
             } catch (const std::exception&) {
                 ++failures; // reported in the summary
             }

@@ -4,11 +4,16 @@
 #include "common/frame_range.h"
 #include "groundtruth/groundtruth.h"
 #include "metrics/curvature.h"
+#include "metrics/frame_curvature.h"
+#include "review/project.h"
+
+#include <QFileInfo>
 
 #include <QJsonArray>
 #include <QJsonDocument>
 
 #include <cstdio>
+#include <optional>
 #include <iostream>
 
 namespace tofmpi::cli {
@@ -16,19 +21,30 @@ namespace tofmpi::cli {
 int runMetrics(const std::vector<std::string>& argv)
 {
     Args a("tofmpi metrics",
-           "Curvature gradient (the paper's equation 5) of the largest plane per frame, for the raw\n"
-           "depth and its ground truth, with histograms over [0, 1].");
+           "Curvature gradient (the paper's equation 5) per frame, of the raw depth and its ground\n"
+           "truth, with histograms over [0, 1]. By default both are measured on the ground truth's\n"
+           "floor pixels, each in its least-squares plane (one pixel set, no random draw).");
     a.positional("FILE", "recording file, PNG folder or PCD file")
         .option("frames", "A-B", "frames: N, A-B, A-, -B or all", "all")
         .option("bins", "N", "histogram bins over [0, 1]", "10")
-        .option("metric-threshold", "FRACTION", "largest-plane RANSAC distance / median depth", "0.02")
-        .option("metric-seed", "S", "seed of the largest-plane RANSAC", "1")
-        .flag("no-gt", "raw frames only (no ground truth)")
+        .option("region", "floor|largest-plane",
+                "pixels measured: the ground truth's floor (the same pixels in raw and ground truth), or "
+                "each image's largest plane (clouds without a floor)",
+                "floor")
+        .option("metric", "least-squares|reference",
+                "plane of the metric's coordinates: least squares (a function of the surface), or the reference "
+                "code's point2plane.py (Open3D-style RANSAC, its normalisation bug; largest plane)",
+                "least-squares")
+        .option("metric-threshold", "FRACTION", "largest-plane inlier distance / median depth", "0.02")
+        .option("metric-seed", "S", "seed of the largest-plane RANSAC (the least-squares plane does not depend on it)", "1")
+        .flag("no-gt", "do not report the ground truth's metric (its floor is still the floor region)")
         .flag("json", "print JSON")
         .flag("csv", "print CSV (one line per frame)");
     addGroundTruthOptions(a);
     addOpenOptions(a);
-    a.epilog("Frames whose ground truth or metric fails are reported on stderr and left out of the\n"
+    a.epilog("The ground truth of a frame is computed with its parameters in the recording's review project\n"
+             "when it has one and no ground-truth option is given, else with the options.\n"
+             "Frames whose ground truth or metric fails are reported on stderr and left out of the\n"
              "histograms; the exit code is then 3.\n" +
              exitCodesHelp());
     if (!a.parse(argv))
@@ -39,13 +55,38 @@ int runMetrics(const std::vector<std::string>& argv)
     CurvatureParams mp;
     mp.thresholdRelative = a.real("metric-threshold");
     mp.seed = std::uint64_t(a.integer("metric-seed", 0, (1ll << 62)));
+    mp.region = parseMetricRegion(a.str("region"));
+    mp.definition = parseCurvatureDefinition(a.str("metric"));
+    if (mp.definition == CurvatureDefinition::Reference && a.has("region") && mp.region == MetricRegion::Floor)
+        throwUsageError("tofmpi metrics: --metric reference measures the largest plane, as point2plane.py; "
+                        "--region floor does not apply");
+    if (mp.definition == CurvatureDefinition::Reference)
+        mp.region = MetricRegion::LargestPlane;
     mp.validate();
+    const bool floorRegion = mp.region == MetricRegion::Floor;
     const int bins = int(a.integer("bins", 1, 1000));
     const auto rec = openForCli(a.positionalValue("FILE"), a);
-    if (!a.has("no-gt"))
+    const bool withGt = !a.has("no-gt");
+    const bool needGt = withGt || floorRegion;
+    // The frames' own parameters from the review project, unless the command line gives some.
+    std::optional<ReviewProject> project;
+    if (needGt && !groundTruthOptionsGiven(a)) {
+        const std::string path = reviewProjectPathFor(rec->info().path);
+        if (QFileInfo::exists(QString::fromStdString(path))) {
+            ReviewProject pr = ReviewProject::load(path);
+            if (pr.verifyRecording(rec->frameCount()).matches) {
+                std::fprintf(stderr, "ground-truth parameters of each frame from its review project %s\n", path.c_str());
+                project = std::move(pr);
+            } else {
+                std::fprintf(stderr, "warning: the review project %s does not match the recording (%s); the "
+                                     "options' parameters are used\n",
+                             path.c_str(), pr.recordingCheck().message.c_str());
+            }
+        }
+    }
+    if (needGt && !project)
         resolveRecordingAxis(gtParams, *rec);
     const FrameRange range = parseFrameRange(a.str("frames"), rec->frameCount());
-    const bool withGt = !a.has("no-gt");
 
     QJsonArray frames;
     std::vector<double> rawValues, gtValues;
@@ -58,18 +99,34 @@ int runMetrics(const std::vector<std::string>& argv)
         fo["index"] = i;
         try {
             const Frame frame = rec->readFrame(i);
-            const CurvatureResult raw = curvatureGradient(frame, mp);
+            std::optional<GroundTruthResult> g;
+            if (needGt) {
+                const GroundTruthParams fp = project ? project->paramsFor(i) : gtParams;
+                if (project)
+                    fo["gt_params"] = paramsToJson(fp);
+                try {
+                    g = computeGroundTruth(frame, fp);
+                } catch (const Error& e) {
+                    if (e.code() != ErrorCode::InvalidInput || !floorRegion)
+                        throw;
+                    throwInputError(e.what(), "the metric's floor region needs a ground truth; use --region "
+                                              "largest-plane for a cloud without a floor");
+                }
+            }
+            const FrameCurvature fc = frameCurvature(frame, g ? &*g : nullptr, nullptr, mp, withGt);
+            const CurvatureResult& raw = fc.raw;
+            const CurvatureResult& gt = fc.groundTruth;
             fo["curvature_gradient"] = raw.curvatureGradient;
             fo["raw"] = curvatureToJson(raw);
             rawValues.push_back(raw.curvatureGradient);
-            CurvatureResult gt;
             if (withGt) {
-                const GroundTruthResult g = computeGroundTruth(frame, gtParams);
-                gt = curvatureGradient(g.depth, frame.camera, mp,
-                                       rec->info().path + ": ground truth of frame " + std::to_string(i));
                 fo["gt"] = curvatureToJson(gt);
                 gtValues.push_back(gt.curvatureGradient);
             }
+            for (const CurvatureResult* c : {&raw, &gt})
+                if ((c == &raw || withGt) && !c->converged)
+                    std::fprintf(stderr, "warning: frame %d: the metric's plane did not settle in %d rounds\n", i,
+                                 c->rounds);
             if (a.has("csv")) {
                 std::printf("%d,%.6f,%.6f,%.4f,%zu", i, raw.curvatureGradient, raw.robustGradient,
                             raw.planeRms * 1e3, raw.inliers);
@@ -107,7 +164,9 @@ int runMetrics(const std::vector<std::string>& argv)
             h["gt"] = histogramToJson(hg);
         o["histograms"] = h;
         o["metric_threshold_relative"] = mp.thresholdRelative;
-        if (withGt)
+        o["metric"] = curvatureDefinitionToJson(mp);
+        o["gt_params_source"] = project ? "review project" : "options";
+        if (needGt && !project)
             o["gt_params"] = paramsToJson(gtParams);
         std::cout << QJsonDocument(o).toJson(QJsonDocument::Indented).toStdString();
     } else if (!a.has("csv")) {

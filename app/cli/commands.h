@@ -25,6 +25,8 @@ int runMerge(const std::vector<std::string>& args);
 /// Declares the ground-truth options (--preset, --mode, thresholds, angles, --axis...).
 void addGroundTruthOptions(Args& args);
 GroundTruthParams groundTruthParamsFrom(const Args& args);
+/// Whether any option of addGroundTruthOptions was given on the command line.
+bool groundTruthOptionsGiven(const Args& args);
 /// `--axis recording`: the recording's consensus floor axis into p.axis (from its review project
 /// when that holds one, else estimated from its frames, with a line on stderr); nothing for
 /// other axis sources.

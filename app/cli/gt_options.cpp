@@ -39,6 +39,16 @@ void addGroundTruthOptions(Args& a)
         .option("tight-on", "loose|all", "stage 2 on the loose inliers or the whole cloud");
 }
 
+bool groundTruthOptionsGiven(const Args& a)
+{
+    for (const char* name : {"preset", "mode", "loose-threshold", "loose-angle", "tight-threshold", "tight-angle", "axis",
+                             "axis-pitch", "axis-roll", "iterations", "probability", "seed", "min-inliers", "projection",
+                             "tight-on"})
+        if (a.has(name))
+            return true;
+    return false;
+}
+
 GroundTruthParams groundTruthParamsFrom(const Args& a)
 {
     GroundTruthParams p = groundTruthPreset(a.str("preset"));
@@ -105,8 +115,8 @@ void resolveRecordingAxis(GroundTruthParams& p, const Recording& rec)
     const std::string file = rec.info().path;
     const std::string projectPath = reviewProjectPathFor(file);
     if (QFileInfo::exists(QString::fromStdString(projectPath))) {
-        const ReviewProject project = ReviewProject::load(projectPath);
-        const bool same = project.recordingCheck().matches;
+        ReviewProject project = ReviewProject::load(projectPath);
+        const bool same = project.verifyRecording(rec.frameCount()).matches;
         if (same && project.recordingAxis()) {
             p.axis = project.recordingAxis()->axis;
             std::fprintf(stderr,

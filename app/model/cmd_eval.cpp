@@ -77,13 +77,19 @@ int runEval(const std::vector<std::string>& argv)
            "RMS error against the exact geometry for the raw depth, the engine's ground truth and the\n"
            "correction. With --dataset DIR it uses the test split of a reference-layout dataset and\n"
            "measures raw and corrected against the ground truth. Both report the curvature gradient\n"
-           "of raw, ground truth and corrected, with histograms.");
+           "of raw, ground truth and corrected, with histograms, measured on one pixel set: the\n"
+           "ground truth's floor (the engine's floor pixels, or the dataset ground truth's rectified\n"
+           "plane), each in its least-squares plane.");
     addModelOptions(a);
     a.option("synthetic", "N", "evaluate on N synthetic frames")
         .option("size", "WxH", "size of the synthetic frames", "320x240")
         .option("seed", "S", "seed of the synthetic scenes (the training's default is 1)", "1000")
         .option("dataset", "DIR", "evaluate on DIR/combined_ddd/test against DIR/depth_gt/test")
         .option("bins", "N", "histogram bins over [0, 1]", "10")
+        .option("region", "floor|largest-plane", "pixels of the curvature gradient: the ground truth's floor, or "
+                "each image's largest plane", "floor")
+        .option("metric", "least-squares|reference", "plane of the curvature gradient's coordinates (see metrics)",
+                "least-squares")
         .option("out", "DIR", "write eval.csv, eval.json and cg_histogram.{csv,svg,png} there")
         .flag("json", "print the report as JSON")
         .flag("quiet", "no progress");
@@ -100,6 +106,14 @@ int runEval(const std::vector<std::string>& argv)
     parseSizeOption(a, p.width, p.height);
     p.seed = std::uint64_t(a.integer("seed", 0, (1ll << 62)));
     p.bins = int(a.integer("bins", 1, 1000));
+    p.curvature.region = parseMetricRegion(a.str("region"));
+    p.curvature.definition = parseCurvatureDefinition(a.str("metric"));
+    if (p.curvature.definition == CurvatureDefinition::Reference && a.has("region") &&
+        p.curvature.region == MetricRegion::Floor)
+        throwUsageError("tofmpi eval: --metric reference measures the largest plane, as point2plane.py; "
+                        "--region floor does not apply");
+    if (p.curvature.definition == CurvatureDefinition::Reference)
+        p.curvature.region = MetricRegion::LargestPlane;
     p.validate();
     const std::string outDir = a.has("out") ? a.str("out") : std::string();
     if (!outDir.empty())

@@ -177,7 +177,8 @@ int runPredict(const std::vector<std::string>& argv)
     ensureDirectory(dir);
     QJsonArray frames;
     int failures = 0;
-    CurvatureParams cp;
+    CurvatureParams cp; // no ground truth here: each image's largest plane (least squares)
+    cp.region = MetricRegion::LargestPlane;
     for (int i = range.first; i <= range.last; ++i) {
         QJsonObject fo;
         fo["index"] = i;

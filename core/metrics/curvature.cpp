@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tofmpi {
 
@@ -25,6 +26,7 @@ void CurvatureParams::validate() const
     check(std::isfinite(probability) && probability > 0 && probability < 1,
           "probability must be in (0, 1)");
     check(minInliers >= 3, "minimum inliers must be at least 3");
+    check(maxRefineRounds >= 1 && maxRefineRounds <= 10000, "refinement rounds must be 1..10000");
     check(std::isfinite(lowPercentile) && std::isfinite(highPercentile) && lowPercentile >= 0 &&
               highPercentile <= 100 && lowPercentile < highPercentile,
           "percentiles must satisfy 0 <= low < high <= 100");
@@ -43,56 +45,39 @@ double curvatureGradientLiteral(const std::vector<double>& z)
     return s / double(z.size());
 }
 
-CurvatureResult curvatureGradient(const PointSet& pts, const CurvatureParams& p, const std::string& ctx)
+namespace {
+
+/// Equation 5 of the points `idx` of `pts` in the coordinates of `plane` (normal towards the
+/// camera): z is the signed distance to it.
+void measure(const PointSet& pts, const std::vector<std::uint32_t>& idx, const Plane& plane, const CurvatureParams& p,
+             CurvatureResult& r)
 {
-    p.validate();
-    CurvatureResult r;
-    r.points = pts.size();
-    if (pts.size() < std::size_t(std::max(3, p.minInliers)))
-        throwInputError(ctx, "has only " + std::to_string(pts.size()) +
-                                 " valid points; the curvature metric needs " +
-                                 std::to_string(std::max(3, p.minInliers)));
-    if (p.thresholdM > 0) {
-        r.threshold = p.thresholdM;
-    } else {
-        std::vector<float> z(pts.z.begin(), pts.z.end());
-        std::nth_element(z.begin(), z.begin() + long(z.size() / 2), z.end());
-        r.threshold = p.thresholdRelative * double(z[z.size() / 2]);
-    }
-    RansacSettings rs;
-    rs.threshold = r.threshold;
-    rs.maxAngleDeg = 90; // any orientation: the largest plane
-    rs.maxIterations = p.maxIterations;
-    rs.probability = p.probability;
-    rs.seed = p.seed;
-    rs.refineRounds = 0; // the best hypothesis, as Open3D's segment_plane of the reference
-    const RansacOutcome fit = ransacPlane(pts, rs);
-    if (!fit.found || fit.inliers.size() < std::size_t(p.minInliers))
-        throwInputError(ctx, "no plane with " + std::to_string(p.minInliers) + " points within " +
-                                 std::to_string(r.threshold) + " found for the curvature metric");
-    r.plane = fit.plane.towardsCamera();
-    r.inliers = fit.inliers.size();
-    // After the rotation that maps the normal to +z and the translation of the plane to z = 0,
-    // the z of a point is its signed distance to the plane.
-    std::vector<double> z(fit.inliers.size());
-    double sum = 0, sum2 = 0;
+    r.plane = plane;
+    r.inliers = idx.size();
+    std::vector<double> z(idx.size());
+    double sum = 0, extent = 0;
     for (std::size_t k = 0; k < z.size(); ++k) {
-        z[k] = r.plane.distance(pts.point(fit.inliers[k]));
+        const Eigen::Vector3d q = pts.point(idx[k]);
+        z[k] = plane.distance(q);
         sum += z[k];
-        sum2 += z[k] * z[k];
+        extent = std::max(extent, q.cwiseAbs().maxCoeff());
     }
     const double n = double(z.size());
     r.zMean = sum / n;
-    // The plane RMS is taken about the least-squares plane of the inliers (the RANSAC plane
-    // through three sample points is a poor reference for a spread).
+    // The spread is taken about the inliers' least-squares plane (in the reference mode the
+    // metric's plane may be another).
     Plane ls;
-    r.planeRms = fitPlaneLeastSquares(pts, fit.inliers, r.plane, ls) ? planeRms(pts, fit.inliers, ls)
-                                                                         : std::sqrt(sum2 / n);
+    r.planeRms = fitPlaneLeastSquares(pts, idx, plane, ls) ? planeRms(pts, idx, ls) : 0.0;
     const auto [mn, mx] = std::minmax_element(z.begin(), z.end());
     r.zMin = *mn;
     r.zMax = *mx;
     const double span = r.zMax - r.zMin;
-    r.curvatureGradient = span > 0 ? (r.zMax - r.zMean) / span : 0.5;
+    // A flat set (its spread within a few float steps of its coordinates): the least-squares
+    // definition calls it balanced (0.5); point2plane.py sets the "above" sum to 0.1 when it
+    // is 0, which gives 0.
+    const double resolution = 8.0 * double(std::numeric_limits<float>::epsilon()) * extent;
+    r.curvatureGradient = span > resolution ? (r.zMax - r.zMean) / span
+                                   : (p.definition == CurvatureDefinition::Reference ? 0.0 : 0.5);
     std::sort(z.begin(), z.end());
     auto pct = [&](double q) {
         const double pos = q / 100.0 * (n - 1);
@@ -101,8 +86,269 @@ CurvatureResult curvatureGradient(const PointSet& pts, const CurvatureParams& p,
         return i + 1 < z.size() ? z[i] * (1 - f) + z[i + 1] * f : z.back();
     };
     const double lo = pct(p.lowPercentile), hi = pct(p.highPercentile);
-    r.robustGradient = hi > lo ? std::clamp((hi - r.zMean) / (hi - lo), 0.0, 1.0) : 0.5;
+    r.robustGradient = hi - lo > resolution ? std::clamp((hi - r.zMean) / (hi - lo), 0.0, 1.0) : 0.5;
+}
+
+std::vector<std::uint32_t> within(const PointSet& pts, const Plane& plane, double threshold)
+{
+    std::vector<std::uint32_t> out;
+    out.reserve(pts.size());
+    const float nx = float(plane.normal.x()), ny = float(plane.normal.y()), nz = float(plane.normal.z());
+    const float d = float(plane.d), t = float(threshold);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        if (std::abs(nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + d) <= t)
+            out.push_back(std::uint32_t(i));
+    return out;
+}
+
+void requirePoints(const PointSet& pts, const CurvatureParams& p, const std::string& ctx)
+{
+    if (pts.size() < std::size_t(std::max(3, p.minInliers)))
+        throwInputError(ctx, "has only " + std::to_string(pts.size()) + " valid points; the curvature metric needs " +
+                                 std::to_string(std::max(3, p.minInliers)));
+}
+
+RansacOutcome largestPlaneHypothesis(const PointSet& pts, double threshold, int iterations, double probability,
+                                     const CurvatureParams& p, const std::string& ctx)
+{
+    RansacSettings rs;
+    rs.threshold = threshold;
+    rs.maxAngleDeg = 90; // any orientation: the largest plane
+    rs.maxIterations = iterations;
+    rs.probability = probability;
+    rs.seed = p.seed;
+    rs.refineRounds = 0;
+    RansacOutcome fit = ransacPlane(pts, rs);
+    if (!fit.found || fit.inliers.size() < std::size_t(p.minInliers))
+        throwInputError(ctx, "no plane with " + std::to_string(p.minInliers) + " points within " +
+                                 std::to_string(threshold) + " found for the curvature metric");
+    return fit;
+}
+
+/// Planes tried besides the first: a floor and a wall, or two walls, can be of a size.
+constexpr int kOtherPlanes = 2;
+
+struct Settled {
+    std::vector<std::uint32_t> set;
+    Plane plane;
+    int rounds = 0;
+    bool converged = false, cycled = false;
+};
+
+/// The least-squares fixed point from `set` (the inliers of `plane`): refit, reselect within
+/// the threshold, until the set repeats (a cycle of sets takes its largest).
+Settled settle(const PointSet& pts, Plane plane, std::vector<std::uint32_t> set, double threshold,
+               const CurvatureParams& p, const std::string& ctx)
+{
+    Settled out;
+    std::vector<std::vector<std::uint32_t>> seen; // the sets of the last rounds, for cycles
+    for (out.rounds = 1; out.rounds <= p.maxRefineRounds; ++out.rounds) {
+        Plane ls;
+        if (!fitPlaneLeastSquares(pts, set, plane, ls))
+            throwInputError(ctx, "the curvature metric's plane is degenerate");
+        plane = ls.towardsCamera();
+        std::vector<std::uint32_t> next = within(pts, plane, threshold);
+        if (next.size() < std::size_t(p.minInliers))
+            throwInputError(ctx, "the curvature metric's plane keeps only " + std::to_string(next.size()) +
+                                     " points within " + std::to_string(threshold));
+        if (next == set) {
+            out.converged = true;
+            break;
+        }
+        seen.push_back(set);
+        if (seen.size() > 8)
+            seen.erase(seen.begin());
+        const auto again = std::find(seen.begin(), seen.end(), next);
+        if (again != seen.end()) {
+            // A cycle (sets that select each other in turn): its largest set is taken (the
+            // first in index order among equals), so that the result does not depend on where
+            // the cycle was entered.
+            auto pick = again;
+            for (auto it = again; it != seen.end(); ++it)
+                if (it->size() > pick->size() || (it->size() == pick->size() && *it < *pick))
+                    pick = it;
+            set = *pick;
+            if (!fitPlaneLeastSquares(pts, set, plane, ls))
+                throwInputError(ctx, "the curvature metric's plane is degenerate");
+            plane = ls.towardsCamera();
+            out.converged = true;
+            out.cycled = true;
+            break;
+        }
+        set = std::move(next);
+    }
+    out.rounds = std::min(out.rounds, p.maxRefineRounds);
+    out.set = std::move(set);
+    out.plane = plane;
+    return out;
+}
+
+} // namespace
+
+const char* curvatureDefinitionName(CurvatureDefinition d)
+{
+    return d == CurvatureDefinition::Reference ? "reference" : "least-squares";
+}
+
+const char* metricRegionName(MetricRegion r)
+{
+    return r == MetricRegion::Floor ? "floor" : "largest-plane";
+}
+
+CurvatureDefinition parseCurvatureDefinition(const std::string& s)
+{
+    if (s == "least-squares")
+        return CurvatureDefinition::LeastSquares;
+    if (s == "reference")
+        return CurvatureDefinition::Reference;
+    throwUsageError("--metric must be least-squares or reference, not '" + s + "'");
+}
+
+MetricRegion parseMetricRegion(const std::string& s)
+{
+    if (s == "floor")
+        return MetricRegion::Floor;
+    if (s == "largest-plane")
+        return MetricRegion::LargestPlane;
+    throwUsageError("--region must be floor or largest-plane, not '" + s + "'");
+}
+
+CurvatureResult curvatureGradient(const PointSet& pts, const CurvatureParams& p, const std::string& ctx,
+                                  std::vector<std::uint32_t>* inliers)
+{
+    p.validate();
+    requirePoints(pts, p, ctx);
+    CurvatureResult r;
+    r.points = pts.size();
+    r.region = MetricRegion::LargestPlane;
+    r.definition = p.definition;
+    if (p.definition == CurvatureDefinition::Reference) {
+        // point2plane.py: the cloud divided by the largest coordinate of its third point (the
+        // reference's bug: it meant the z maximum), Open3D's segment_plane at 0.175 with 100
+        // iterations, whose plane is the least-squares plane of the best hypothesis' inliers.
+        const double scale = pts.point(2).maxCoeff();
+        if (!(scale > 0))
+            throwInputError(ctx, "the reference metric divides the cloud by the largest coordinate of its third "
+                                 "point, which is " + std::to_string(scale) + " here");
+        r.threshold = kReferenceThreshold * scale;
+        const RansacOutcome fit = largestPlaneHypothesis(pts, r.threshold, kReferenceIterations, 0.99999999, p, ctx);
+        Plane ls;
+        if (!fitPlaneLeastSquares(pts, fit.inliers, fit.plane.towardsCamera(), ls))
+            throwInputError(ctx, "the curvature metric's plane is degenerate");
+        r.rounds = 1;
+        r.converged = true;
+        measure(pts, fit.inliers, ls.towardsCamera(), p, r);
+        if (inliers)
+            *inliers = fit.inliers;
+        return r;
+    }
+    if (p.thresholdM > 0) {
+        r.threshold = p.thresholdM;
+    } else {
+        std::vector<float> z(pts.z.begin(), pts.z.end());
+        std::nth_element(z.begin(), z.begin() + long(z.size() / 2), z.end());
+        r.threshold = p.thresholdRelative * double(z[z.size() / 2]);
+    }
+    // The support from RANSAC; then the plane is the least-squares (orthogonal regression)
+    // plane of its own inliers: refit, reselect within the threshold, until the set repeats.
+    // Planes of similar size (a floor and a wall) are both settled: RANSAC is run again on the
+    // points the settled planes leave, and the largest fixed point is the metric's plane, so
+    // that which of them a seed's draws meet first does not matter.
+    const RansacOutcome fit = largestPlaneHypothesis(pts, r.threshold, p.maxIterations, p.probability, p, ctx);
+    Settled best = settle(pts, fit.plane.towardsCamera(), fit.inliers, r.threshold, p, ctx);
+    std::vector<std::uint8_t> taken(pts.size(), 0);
+    for (const std::uint32_t i : best.set)
+        taken[i] = 1;
+    for (int k = 1; k <= kOtherPlanes; ++k) {
+        std::vector<std::uint32_t> rest;
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            if (!taken[i])
+                rest.push_back(std::uint32_t(i));
+        if (rest.size() < std::max(std::size_t(p.minInliers), best.set.size() / 2))
+            break;
+        RansacSettings rs;
+        rs.threshold = r.threshold;
+        rs.maxAngleDeg = 90;
+        rs.maxIterations = p.maxIterations;
+        rs.probability = p.probability;
+        rs.seed = p.seed + std::uint64_t(k);
+        rs.refineRounds = 0;
+        const RansacOutcome other = ransacPlane(pts.subset(rest), rs);
+        if (!other.found || other.inliers.size() < best.set.size() / 2)
+            break;
+        Settled cand = settle(pts, other.plane.towardsCamera(), within(pts, other.plane, r.threshold), r.threshold, p, ctx);
+        for (const std::uint32_t i : cand.set)
+            taken[i] = 1;
+        if (cand.set.size() > best.set.size() || (cand.set.size() == best.set.size() && cand.set < best.set))
+            best = std::move(cand);
+    }
+    r.rounds = best.rounds;
+    r.converged = best.converged;
+    r.cycled = best.cycled;
+    measure(pts, best.set, best.plane, p, r);
+    if (inliers)
+        *inliers = std::move(best.set);
     return r;
+}
+
+CurvatureResult curvatureGradientOfRegion(const PointSet& pts, const std::vector<std::uint32_t>& region,
+                                          const CurvatureParams& p, const std::string& ctx)
+{
+    p.validate();
+    CurvatureResult r;
+    r.points = pts.size();
+    r.region = MetricRegion::Floor;
+    r.definition = CurvatureDefinition::LeastSquares;
+    if (region.size() < std::size_t(std::max(3, p.minInliers)))
+        throwInputError(ctx, "the metric's region holds only " + std::to_string(region.size()) +
+                                 " valid pixels; at least " + std::to_string(std::max(3, p.minInliers)) + " are needed");
+    Plane like;
+    like.normal = Eigen::Vector3d(0, 0, -1);
+    Plane ls;
+    if (!fitPlaneLeastSquares(pts, region, like, ls))
+        throwInputError(ctx, "the metric's region is not a surface (its least-squares plane is degenerate)");
+    r.rounds = 1;
+    r.converged = true;
+    measure(pts, region, ls.towardsCamera(), p, r);
+    return r;
+}
+
+std::vector<CurvatureResult> curvatureGradients(const std::vector<const PointSet*>& clouds, const cv::Mat& floorMask,
+                                                const CurvatureParams& p, const std::vector<std::string>& contexts)
+{
+    p.validate();
+    if (contexts.size() != clouds.size())
+        throwUsageError("curvatureGradients: one context per cloud");
+    std::vector<CurvatureResult> out;
+    if (p.region == MetricRegion::LargestPlane || p.definition == CurvatureDefinition::Reference) {
+        for (std::size_t k = 0; k < clouds.size(); ++k)
+            out.push_back(curvatureGradient(*clouds[k], p, contexts[k]));
+        return out;
+    }
+    if (clouds.empty())
+        return out;
+    // The floor region: the pixels of the mask valid in every cloud.
+    const int w = clouds.front()->width, h = clouds.front()->height;
+    if (floorMask.type() != CV_8UC1 || floorMask.cols != w || floorMask.rows != h)
+        throwUsageError("curvatureGradients: the floor mask must be an 8-bit image of the clouds' size");
+    std::vector<std::uint8_t> count(floorMask.total(), 0);
+    for (const PointSet* c : clouds) {
+        if (c->width != w || c->height != h)
+            throwUsageError("curvatureGradients: the clouds must have one size");
+        for (std::size_t i = 0; i < c->size(); ++i)
+            ++count[c->pixel[i]];
+    }
+    const std::uint8_t* m = floorMask.ptr<std::uint8_t>(0);
+    const std::uint8_t all = std::uint8_t(clouds.size());
+    for (std::size_t k = 0; k < clouds.size(); ++k) {
+        const PointSet& c = *clouds[k];
+        std::vector<std::uint32_t> region;
+        for (std::size_t i = 0; i < c.size(); ++i)
+            if (m[c.pixel[i]] && count[c.pixel[i]] == all)
+                region.push_back(std::uint32_t(i));
+        out.push_back(curvatureGradientOfRegion(c, region, p, contexts[k]));
+    }
+    return out;
 }
 
 CurvatureResult curvatureGradient(const Frame& frame, const CurvatureParams& p)
@@ -160,6 +406,10 @@ QJsonObject curvatureToJson(const CurvatureResult& r)
     o["z_max"] = r.zMax;
     o["z_mean"] = r.zMean;
     o["plane"] = planeToJson(r.plane);
+    o["region"] = metricRegionName(r.region);
+    o["definition"] = curvatureDefinitionName(r.definition);
+    o["rounds"] = r.rounds;
+    o["converged"] = r.converged;
     return o;
 }
 

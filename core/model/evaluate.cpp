@@ -1,5 +1,8 @@
 #include "model/evaluate.h"
 
+#include "geometry/cloud.h"
+#include "metrics/frame_curvature.h"
+
 #include "common/error.h"
 #include "geometry/camera.h"
 #include "groundtruth/groundtruth.h"
@@ -43,12 +46,20 @@ float at(const cv::Mat& m, int v, int u)
     return m.type() == CV_32FC1 ? m.at<float>(v, u) : float(m.at<std::uint16_t>(v, u));
 }
 
-double cgOf(const cv::Mat& depth, const CameraModel& camera, const CurvatureParams& p, const std::string& context)
+/// The three metrics of a frame on one pixel set; a frame without one (no plane, too few
+/// pixels) gets none, left out of the histograms.
+void curvaturesOf(FrameEvaluation& e, const std::vector<const PointSet*>& clouds, const cv::Mat& floorMask,
+                  const CurvatureParams& p, const std::string& context)
 {
     try {
-        return curvatureGradient(depth, camera, p, context).curvatureGradient;
-    } catch (const Error&) {
-        return FrameEvaluation::kNone; // no plane: left out of the histogram
+        const std::vector<CurvatureResult> r =
+            curvatureGradients(clouds, floorMask, p, {context + " raw", context + " ground truth", context + " corrected"});
+        e.rawCg = r[0].curvatureGradient, e.groundTruthCg = r[1].curvatureGradient, e.correctedCg = r[2].curvatureGradient;
+        e.cgPixels = r[0].inliers;
+    } catch (const Error& err) {
+        if (err.code() != ErrorCode::InvalidInput)
+            throw;
+        e.cgError = err.what();
     }
 }
 
@@ -86,9 +97,10 @@ FrameEvaluation evaluateSynthetic(CorrectionModel& model, const SynthParams& sce
         throwInputError(context, "has no valid floor pixel");
     e.pixels = raw.n;
     e.rawRmsMm = raw.value(), e.groundTruthRmsMm = truth.value(), e.correctedRmsMm = cor.value();
-    e.rawCg = cgOf(frame.depth, frame.camera, cp, context + " raw");
-    e.groundTruthCg = cgOf(gt.depth, frame.camera, cp, context + " ground truth");
-    e.correctedCg = cgOf(corrected, frame.camera, cp, context + " corrected");
+    const auto rays = rayTableFor(frame.camera);
+    const PointSet rawPts = PointSet::fromFrame(frame), gtPts = PointSet::fromDepth(gt.depth, *rays),
+                   corPts = PointSet::fromDepth(corrected, *rays);
+    curvaturesOf(e, {&rawPts, &gtPts, &corPts}, gt.floorMask, cp, context);
     return e;
 }
 
@@ -117,9 +129,29 @@ FrameEvaluation evaluatePair(CorrectionModel& model, const DatasetFiles& files, 
     e.pixels = changedRaw.n;
     e.rawRmsMm = changedRaw.value(), e.correctedRmsMm = changedCor.value();
     e.rawAllRmsMm = allRaw.value(), e.correctedAllRmsMm = allCor.value();
-    e.rawCg = cgOf(depth, camera, cp, files.input + " raw");
-    e.groundTruthCg = cgOf(gt, camera, cp, files.groundTruth);
-    e.correctedCg = cgOf(corrected, camera, cp, files.input + " corrected");
+    const auto rays = rayTableFor(camera);
+    const PointSet rawPts = PointSet::fromDepth(depth, *rays), gtPts = PointSet::fromDepth(gt, *rays),
+                   corPts = PointSet::fromDepth(corrected, *rays);
+    // The dataset holds no floor mask: the floor is the ground truth's rectified plane, the
+    // pixels within 2 mm of its largest plane (its depth is rounded to 1 mm along the ray).
+    cv::Mat floorMask = cv::Mat::zeros(depth.size(), CV_8UC1);
+    if (cp.region == MetricRegion::Floor && cp.definition == CurvatureDefinition::LeastSquares) {
+        CurvatureParams find = cp;
+        find.thresholdM = 0.002;
+        std::vector<std::uint32_t> onPlane;
+        try {
+            curvatureGradient(gtPts, find, files.groundTruth, &onPlane);
+        } catch (const Error& err) {
+            if (err.code() != ErrorCode::InvalidInput)
+                throw;
+            e.cgError = err.what();
+            return e;
+        }
+        std::uint8_t* m = floorMask.ptr<std::uint8_t>(0);
+        for (const std::uint32_t i : onPlane)
+            m[gtPts.pixel[i]] = 255;
+    }
+    curvaturesOf(e, {&rawPts, &gtPts, &corPts}, floorMask, cp, files.input);
     return e;
 }
 
@@ -136,6 +168,7 @@ EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& p,
     p.validate();
     EvaluationReport r;
     r.model = model.description();
+    r.curvature = p.curvature;
     std::vector<SynthParams> scenes;
     std::vector<DatasetFiles> files;
     CameraModel camera;
@@ -209,6 +242,7 @@ QJsonObject EvaluationReport::toJson() const
     o["raw_curvature_gradient"] = histogramToJson(rawCg);
     o["ground_truth_curvature_gradient"] = histogramToJson(groundTruthCg);
     o["corrected_curvature_gradient"] = histogramToJson(correctedCg);
+    o["curvature_metric"] = curvatureDefinitionToJson(curvature);
     QJsonArray list;
     for (const FrameEvaluation& e : frames) {
         QJsonObject f;
@@ -228,6 +262,9 @@ QJsonObject EvaluationReport::toJson() const
             f["raw_cg"] = number(e.rawCg);
             f["ground_truth_cg"] = number(e.groundTruthCg);
             f["corrected_cg"] = number(e.correctedCg);
+            f["cg_pixels"] = double(e.cgPixels);
+            if (!e.cgError.empty())
+                f["cg_error"] = QString::fromStdString(e.cgError);
             f["inference_ms"] = number(e.inferenceMs);
         }
         list.append(f);

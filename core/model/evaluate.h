@@ -10,6 +10,9 @@
 ///   pixels the ground truth rectified.
 /// Both give the curvature gradient (equation 5) of raw, ground truth and corrected per frame,
 /// their histograms, and per-frame inference time. A frame that fails is reported and skipped.
+/// The three are measured on one pixel set (see frame_curvature.h): the engine's floor pixels
+/// (synthetic), or the ground truth's rectified floor, the pixels within 2 mm of its largest
+/// plane (dataset), valid in all three images.
 
 #include "metrics/curvature.h"
 
@@ -45,6 +48,8 @@ struct FrameEvaluation {
     double rawRmsMm = kNone, groundTruthRmsMm = kNone, correctedRmsMm = kNone; ///< against the reference
     double rawAllRmsMm = kNone, correctedAllRmsMm = kNone; ///< dataset: over all valid pixels
     double rawCg = kNone, groundTruthCg = kNone, correctedCg = kNone;
+    std::size_t cgPixels = 0;        ///< pixels the three curvature gradients are measured on (floor region)
+    std::string cgError;             ///< non-empty: no curvature gradient (the reason)
     double inferenceMs = kNone;
 };
 
@@ -58,6 +63,7 @@ struct EvaluationReport {
     double reduction = 0;            ///< 1 - corrected / raw (of the mean RMS): 0.3 = 30 % lower
     double meanInferenceMs = 0;
     Histogram rawCg, groundTruthCg, correctedCg;
+    CurvatureParams curvature;       ///< how the curvature gradients were measured
     QJsonObject toJson() const;
 };
 

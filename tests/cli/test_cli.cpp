@@ -2,10 +2,12 @@
 // format, and the documented exit codes with clear messages for bad input.
 
 #include "geometry/sidecar.h"
+#include "groundtruth/params.h"
 #include "io/adi_bin_writer.h"
 #include "io/cloud_files.h"
 #include "io/pcd.h"
 #include "io/recording.h"
+#include "review/project.h"
 #include "support/scene.h"
 #include "support/test_support.h"
 
@@ -330,7 +332,63 @@ private Q_SLOTS:
             const double cg = f.toObject()["curvature_gradient"].toDouble(-1);
             QVERIFY(cg >= 0 && cg <= 1);
             QVERIFY(f.toObject().contains("gt"));
+            // Raw and ground truth on the ground truth's floor pixels: one pixel set.
+            const QJsonObject raw = f.toObject()["raw"].toObject(), gt = f.toObject()["gt"].toObject();
+            QCOMPARE(raw["region"].toString(), QString("floor"));
+            QCOMPARE(raw["definition"].toString(), QString("least-squares"));
+            QVERIFY(raw["inliers"].toDouble() > 1000);
+            QCOMPARE(raw["inliers"].toDouble(), gt["inliers"].toDouble());
         }
+        QCOMPARE(o["metric"].toObject()["region"].toString(), QString("floor"));
+        QVERIFY(o["metric"].toObject()["plane"].toString().contains("least-squares plane"));
+        // The largest plane's metric does not depend on the RANSAC seed.
+        QStringList values;
+        for (const char* seed : {"1", "7"}) {
+            const Run s = runCli({"metrics", sample_, "--frames", "0", "--no-gt", "--region", "largest-plane",
+                                  "--metric-seed", seed, "--json"});
+            QVERIFY2(s.code == 0, qPrintable(s.err));
+            values << QString::number(QJsonDocument::fromJson(s.out.toUtf8()).object()["frames"].toArray()[0]
+                                          .toObject()["curvature_gradient"].toDouble(), 'f', 12);
+        }
+        QCOMPARE(values[0], values[1]);
+        // The reference code's definition: the largest plane, and floor does not apply.
+        r = runCli({"metrics", sample_, "--frames", "0", "--no-gt", "--metric", "reference", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["frames"].toArray()[0].toObject()["raw"].toObject()
+                     ["definition"].toString(), QString("reference"));
+        QCOMPARE(runCli({"metrics", sample_, "--metric", "reference", "--region", "floor"}).code, 2);
+        // The floor region of a reviewed frame comes from its own parameters in the review
+        // project, unless ground-truth options are given.
+        {
+            const QString rec = dir_.filePath("metrics-review.bin");
+            QCOMPARE(runCli({"synth", "--out", rec, "--frames", "1", "--width", "160", "--height", "120", "--seed", "8",
+                             "--quiet"}).code, 0);
+            GroundTruthParams own = groundTruthPreset("paper");
+            own.looseThresholdM = 0.12;
+            own.tightThresholdM = 0.03;
+            ReviewProject::openOrCreate(rec.toStdString(), 1).setParams({0}, own);
+            auto inliersOf = [&](const QStringList& extra, QString* source) {
+                QStringList args{"metrics", rec, "--json"};
+                args << extra;
+                const Run m = runCli(args);
+                if (m.code != 0)
+                    qWarning("%s", qPrintable(m.err));
+                const QJsonObject j = QJsonDocument::fromJson(m.out.toUtf8()).object();
+                *source = j["gt_params_source"].toString();
+                return j["frames"].toArray()[0].toObject()["raw"].toObject()["inliers"].toDouble();
+            };
+            QString fromProject, fromOptions, fromDefaults;
+            const double a = inliersOf({}, &fromProject);
+            const double b = inliersOf({"--loose-threshold", "0.12", "--tight-threshold", "0.03"}, &fromOptions);
+            const double c = inliersOf({"--preset", "paper"}, &fromDefaults);
+            qInfo("floor region: %g pixels with the project's parameters, %g with the same as options, %g with the "
+                  "preset's", a, b, c);
+            QCOMPARE(fromProject, QString("review project"));
+            QCOMPARE(fromOptions, QString("options"));
+            QCOMPARE(a, b);
+            QVERIFY(a > 1000 && a != c);
+        }
+        QCOMPARE(runCli({"metrics", sample_, "--region", "wall"}).code, 2);
         const QJsonObject h = o["histograms"].toObject()["raw"].toObject();
         QCOMPARE(h["counts"].toArray().size(), 5);
         QCOMPARE(h["n"].toInt(), 2);
@@ -345,7 +403,11 @@ private Q_SLOTS:
         for (int i = 0; i < 3001; ++i)
             plane.points.emplace_back(0.001f * (i % 61), 0.2f + 0.0001f * (i / 61), 1.5f + 0.0003f * (i / 61));
         writePcd(dir_.filePath("plane.pcd").toStdString(), plane);
+        // No floor in it: the floor region is refused with the way out, the largest plane works.
         r = runCli({"metrics", dir_.filePath("plane.pcd"), "--no-gt", "--json"});
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("--region largest-plane"), qPrintable(r.err));
+        r = runCli({"metrics", dir_.filePath("plane.pcd"), "--no-gt", "--region", "largest-plane", "--json"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const double cg = QJsonDocument::fromJson(r.out.toUtf8()).object()["frames"].toArray()[0].toObject()["curvature_gradient"].toDouble(-1);
         QVERIFY(cg >= 0 && cg <= 1);
@@ -454,6 +516,11 @@ private Q_SLOTS:
         QCOMPARE(report["overlaps_training"].toBool(), false);
         QCOMPARE(report["raw_curvature_gradient"].toObject()["n"].toInt() +
                      report["corrected_curvature_gradient"].toObject()["n"].toInt() > 0, true);
+        // The three curvature gradients on one pixel set, the engine's floor.
+        QCOMPARE(report["curvature_metric"].toObject()["region"].toString(), QString("floor"));
+        for (const auto& f : report["frames"].toArray())
+            QVERIFY2(f.toObject()["cg_pixels"].toDouble() > 100 || f.toObject().contains("cg_error"),
+                     qPrintable(QJsonDocument(f.toObject()).toJson()));
         for (const char* f : {"eval.csv", "eval.json", "cg_histogram.csv", "cg_histogram.svg", "cg_histogram.png"})
             QVERIFY2(QFileInfo(evalDir + "/" + f).size() > 0, f);
         QCOMPARE(QString::fromUtf8(test::readBytes((evalDir + "/eval.csv").toStdString())).count('\n'), 4);
