@@ -52,6 +52,7 @@ add_library(tofmpi_core STATIC
   review/locate.cpp
   review/project_json.cpp
   synth/room.cpp
+  synth/physical.cpp
   synth/synth.cpp
   batch/batch_run.cpp
   batch/manifest.cpp

@@ -18,10 +18,13 @@ int runSynth(const std::vector<std::string>& argv)
         return s;
     };
     Args a("tofmpi synth",
-           "Write a ray-cast ToF SDK .bin recording of a room (floor, walls, boxes) with MPI-like\n"
-           "bending near concave corners, sensor noise and holes, plus sidecars: FILE.camera.json\n"
-           "(intrinsics), FILE.truth.json (per-frame true floor plane and pose) and FILE.truth.bin\n"
-           "(true depth; surface labels in its AB plane).");
+           "Write a ray-cast ToF SDK .bin recording of a room (floor, walls, boxes) with multipath,\n"
+           "sensor noise and holes, plus sidecars: FILE.camera.json (intrinsics), FILE.truth.json\n"
+           "(per-frame true floor plane and pose) and FILE.truth.bin (true depth; surface labels in\n"
+           "its AB plane). Multipath is a bending near concave corners (--mpi-model heuristic), or the\n"
+           "one-bounce light transport of a pulsed camera with a co-located source over Lambertian\n"
+           "surfaces (physical: the floor reads too far everywhere, most near bright walls; its\n"
+           "noise follows the returned energy; the truth holds the bias per pixel and the albedos).");
     a.option("out", "FILE", "output recording (.bin)")
         .option("frames", "N", "number of frames", std::to_string(d.frames))
         .option("seed", "S", "random seed", std::to_string(d.seed))
@@ -38,10 +41,20 @@ int runSynth(const std::vector<std::string>& argv)
         .option("wall-distance", "M", "back wall distance from the start", num(d.wallDistanceM))
         .option("room-height", "M", "ceiling height", num(d.roomHeightM))
         .option("boxes", "N", "boxes on the floor", std::to_string(d.boxes))
-        .option("mpi", "MM", "MPI bending amplitude at a concave corner", num(d.mpiAmplitudeMm))
-        .option("mpi-decay", "M", "distance over which the bending falls by 1/e", num(d.mpiDecayM))
-        .option("mpi-wall", "FACTOR", "wall bending relative to the floor's", num(d.mpiWallFactor))
-        .option("noise", "FRACTION", "depth noise sigma relative to the range", num(d.noiseRelative))
+        .option("mpi-model", "heuristic|physical", "how multipath is made", mpiModelName(d.mpiModel))
+        .option("floor-albedo", "A", "physical: floor albedo", num(d.physical.floorAlbedo))
+        .option("wall-albedo", "A", "physical: wall albedo", num(d.physical.wallAlbedo))
+        .option("ceiling-albedo", "A", "physical: ceiling albedo", num(d.physical.ceilingAlbedo))
+        .option("box-albedo", "A", "physical: box albedo", num(d.physical.boxAlbedo))
+        .option("albedo-jitter", "A", "physical: each albedo drawn per frame within +- this", num(d.physical.albedoJitter))
+        .option("pulse", "NS", "physical: pulse width of the two-gate camera (0: every return in the window)",
+                num(d.physical.pulseNs))
+        .option("noise-1m", "M", "physical: range sigma of albedo 0.5 at 1 m (grows as 1 / sqrt(energy))",
+                num(d.physical.noiseAtOneMetreM))
+        .option("mpi", "MM", "heuristic: MPI bending amplitude at a concave corner", num(d.mpiAmplitudeMm))
+        .option("mpi-decay", "M", "heuristic: distance over which the bending falls by 1/e", num(d.mpiDecayM))
+        .option("mpi-wall", "FACTOR", "heuristic: wall bending relative to the floor's", num(d.mpiWallFactor))
+        .option("noise", "FRACTION", "heuristic: depth noise sigma relative to the range", num(d.noiseRelative))
         .option("holes", "FRACTION", "fraction of isolated invalid pixels", num(d.holeFraction))
         .option("hole-blobs", "N", "small round holes per frame", std::to_string(d.holeBlobs))
         .option("max-range", "M", "sensor range; farther pixels are 0", num(d.maxRangeM))
@@ -69,6 +82,14 @@ int runSynth(const std::vector<std::string>& argv)
     p.wallDistanceM = a.real("wall-distance");
     p.roomHeightM = a.real("room-height");
     p.boxes = int(a.integer("boxes", 0, 20));
+    p.mpiModel = parseMpiModel(a.str("mpi-model"));
+    p.physical.floorAlbedo = a.real("floor-albedo");
+    p.physical.wallAlbedo = a.real("wall-albedo");
+    p.physical.ceilingAlbedo = a.real("ceiling-albedo");
+    p.physical.boxAlbedo = a.real("box-albedo");
+    p.physical.albedoJitter = a.real("albedo-jitter");
+    p.physical.pulseNs = a.real("pulse");
+    p.physical.noiseAtOneMetreM = a.real("noise-1m");
     p.mpiAmplitudeMm = a.real("mpi");
     p.mpiDecayM = a.real("mpi-decay");
     p.mpiWallFactor = a.real("mpi-wall");

@@ -55,9 +55,7 @@ private:
     bool haveSpare_ = false;
 };
 
-struct Box {
-    Eigen::Vector3d lo, hi;
-};
+using Box = SynthBox;
 
 std::vector<Box> makeBoxes(const SynthParams& p)
 {
@@ -101,6 +99,28 @@ SynthFrame renderSynthFrame(const SynthParams& p, int index)
     const Eigen::Vector3d C = out.positionM;
     const double halfW = p.roomWidthM / 2;
     const double A = p.mpiAmplitudeMm, L = std::max(1e-6, p.mpiDecayM);
+    const bool physical = p.mpiModel == MpiModel::Physical;
+    SurfaceHits hits;
+    std::vector<float> toDepthOf;
+    if (physical) {
+        // The frame's albedos, from their own generator (the heuristic frames' draws stay).
+        Rng arng(p.seed * 104729 + std::uint64_t(index) * 7 + 3);
+        const PhysicalMpiParams& m = p.physical;
+        auto draw = [&](double a) { return std::clamp(a + m.albedoJitter * arng.uniform(-1, 1), 0.02, 1.0); };
+        out.floorAlbedo = draw(m.floorAlbedo);
+        out.wallAlbedo = draw(m.wallAlbedo);
+        out.ceilingAlbedo = draw(m.ceilingAlbedo);
+        out.boxAlbedo = draw(m.boxAlbedo);
+        hits.width = w;
+        hits.height = h;
+        const std::size_t n = std::size_t(w) * std::size_t(h);
+        hits.point.resize(n);
+        hits.normal.resize(n);
+        hits.albedo.resize(n);
+        hits.solidAngle.resize(n);
+        hits.surface.resize(n);
+        toDepthOf.resize(n);
+    }
 
     for (int v = 0; v < h; ++v)
         for (int u = 0; u < w; ++u) {
@@ -135,6 +155,29 @@ SynthFrame renderSynthFrame(const SynthParams& p, int index)
                 }
             }
             const Eigen::Vector3d P = C + best * dw;
+            if (physical) {
+                const std::size_t i = std::size_t(v) * std::size_t(w) + std::size_t(u);
+                const double toDepth = p.depthKind == DepthKind::Radial ? 1.0 : dc.z();
+                hits.point[i] = P.cast<float>();
+                hits.normal[i] = normal.cast<float>();
+                hits.albedo[i] = float(label == LabelFloor ? out.floorAlbedo
+                                       : label == LabelCeiling ? out.ceilingAlbedo
+                                       : label >= LabelBoxFirst ? out.boxAlbedo
+                                                                : out.wallAlbedo);
+                // A pixel's solid angle: cos^3 of its angle off the axis over fx fy.
+                hits.solidAngle[i] = label == LabelNone ? 0.f : float(std::pow(dc.z(), 3) / (cam.K.fx * cam.K.fy));
+                int face = 0;
+                for (int a = 0; a < 3; ++a)
+                    if (normal[a] != 0)
+                        face = 2 * a + (normal[a] > 0 ? 1 : 0);
+                hits.surface[i] = std::uint16_t(label * 8 + face);
+                toDepthOf[i] = float(toDepth);
+                const double trueMm = best * toDepth * 1e3;
+                out.trueDepthF.at<float>(v, u) = float(trueMm);
+                out.trueDepth.at<std::uint16_t>(v, u) = cv::saturate_cast<std::uint16_t>(trueMm);
+                out.labels.at<std::uint16_t>(v, u) = std::uint16_t(label);
+                continue;
+            }
             // MPI-like bias: light bounces in concave corners lengthen the measured path.
             double mpi = 0;
             if (label == LabelFloor) {
@@ -162,6 +205,28 @@ SynthFrame renderSynthFrame(const SynthParams& p, int index)
                               rng.normal() * 4.0;
             out.ab.at<std::uint16_t>(v, u) = valid ? cv::saturate_cast<std::uint16_t>(ab) : 0;
         }
+    if (physical) {
+        // The pulsed camera's one-bounce measurement, then shot noise on the returned energy
+        // (sigma grows as 1 / sqrt(energy): dark and grazing surfaces are noisier) and holes
+        // where too little returns.
+        const PhysicalReturn ret = simulatePhysicalReturn(hits, C, boxes, p.physical);
+        const PhysicalMpiParams& m = p.physical;
+        for (int v = 0; v < h; ++v)
+            for (int u = 0; u < w; ++u) {
+                const std::size_t i = std::size_t(v) * std::size_t(w) + std::size_t(u);
+                const double range = ret.rangeM.at<float>(v, u), energy = ret.energy.at<float>(v, u);
+                const double trueRange = hits.solidAngle[i] > 0 ? (hits.point[i].cast<double>() - C).norm() : 0.0;
+                const double sigma = energy > 0 ? m.noiseAtOneMetreM * std::sqrt(0.5 / energy) : 0.0;
+                const double measured = range + rng.normal() * sigma;
+                const bool valid = range > 0 && energy >= m.minSignal && measured <= p.maxRangeM &&
+                                   rng.uniform() >= p.holeFraction;
+                out.depth.at<std::uint16_t>(v, u) =
+                    valid ? cv::saturate_cast<std::uint16_t>(measured * toDepthOf[i] * 1e3) : 0;
+                out.mpiMm.at<float>(v, u) = range > 0 ? float((range - trueRange) * 1e3) : 0.f;
+                const double ab = 4095.0 * std::min(1.0, 1.4 * energy) + rng.normal() * 4.0;
+                out.ab.at<std::uint16_t>(v, u) = valid ? cv::saturate_cast<std::uint16_t>(ab) : 0;
+            }
+    }
     // Small round holes (absorbing or specular patches).
     for (int k = 0; k < p.holeBlobs; ++k) {
         const int cx = int(rng.uniform(0, w)), cy = int(rng.uniform(0, h));

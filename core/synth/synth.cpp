@@ -34,6 +34,20 @@ bool finite(std::initializer_list<double> v)
 
 } // namespace
 
+const char* mpiModelName(MpiModel m)
+{
+    return m == MpiModel::Physical ? "physical" : "heuristic";
+}
+
+MpiModel parseMpiModel(const std::string& s)
+{
+    if (s == "heuristic")
+        return MpiModel::Heuristic;
+    if (s == "physical")
+        return MpiModel::Physical;
+    throwUsageError("--mpi-model must be heuristic or physical, not '" + s + "'");
+}
+
 void SynthParams::validate() const
 {
     require(finite({hfovDeg, cameraHeightM, pitchDeg, pitchSweepDeg, yawSweepDeg, walkM, roomWidthM,
@@ -60,6 +74,8 @@ void SynthParams::validate() const
     require(holeFraction >= 0 && holeFraction < 1, "hole fraction must be 0..1");
     require(holeBlobs >= 0 && holeBlobs <= 1000, "hole blobs must be 0..1000");
     require(maxRangeM > 0.1 && maxRangeM <= 65, "max range must be 0.1..65 m");
+    if (mpiModel == MpiModel::Physical)
+        physical.validate();
 }
 
 CameraModel SynthParams::camera() const
@@ -120,7 +136,9 @@ SynthOutput synthesizeRecording(const std::string& path, const SynthParams& p,
                 }
         }
         rec.writeFrame(m, f.depth, p.writeAb ? f.ab : cv::Mat(), cv::Mat(), xyz);
-        truth.writeFrame(m, f.trueDepth, f.labels);
+        // The physical model's truth also holds its noise-free MPI bias (mm along the ray) in
+        // the confidence plane.
+        truth.writeFrame(m, f.trueDepth, f.labels, p.mpiModel == MpiModel::Physical ? f.mpiMm : cv::Mat());
 
         QJsonObject fj;
         fj["index"] = k;
@@ -135,6 +153,22 @@ SynthOutput synthesizeRecording(const std::string& path, const SynthParams& p,
         double mpiMax = 0;
         cv::minMaxLoc(f.mpiMm, nullptr, &mpiMax);
         fj["mpi_max_mm"] = mpiMax;
+        if (p.mpiModel == MpiModel::Physical) {
+            std::vector<float> b;
+            for (int i = 0; i < int(f.labels.total()); ++i)
+                if (f.labels.at<std::uint16_t>(i) == LabelFloor)
+                    b.push_back(f.mpiMm.at<float>(i));
+            if (!b.empty()) {
+                std::nth_element(b.begin(), b.begin() + long(b.size() / 2), b.end());
+                fj["floor_mpi_median_mm"] = b[b.size() / 2];
+            }
+            QJsonObject albedo;
+            albedo["floor"] = f.floorAlbedo;
+            albedo["walls"] = f.wallAlbedo;
+            albedo["ceiling"] = f.ceilingAlbedo;
+            albedo["boxes"] = f.boxAlbedo;
+            fj["albedo"] = albedo;
+        }
         framesJson.append(fj);
         if (progress)
             progress(k + 1, p.frames);
@@ -155,6 +189,21 @@ SynthOutput synthesizeRecording(const std::string& path, const SynthParams& p,
     params["wall_distance_m"] = p.wallDistanceM;
     params["room_height_m"] = p.roomHeightM;
     params["boxes"] = p.boxes;
+    params["mpi_model"] = mpiModelName(p.mpiModel);
+    if (p.mpiModel == MpiModel::Physical) {
+        QJsonObject ph;
+        ph["floor_albedo"] = p.physical.floorAlbedo;
+        ph["wall_albedo"] = p.physical.wallAlbedo;
+        ph["ceiling_albedo"] = p.physical.ceilingAlbedo;
+        ph["box_albedo"] = p.physical.boxAlbedo;
+        ph["albedo_jitter"] = p.physical.albedoJitter;
+        ph["pulse_ns"] = p.physical.pulseNs;
+        ph["patch_step"] = p.physical.patchStep;
+        ph["receiver_step"] = p.physical.receiverStep;
+        ph["noise_at_1m_m"] = p.physical.noiseAtOneMetreM;
+        ph["min_signal"] = p.physical.minSignal;
+        params["physical"] = ph;
+    }
     params["mpi_amplitude_mm"] = p.mpiAmplitudeMm;
     params["mpi_decay_m"] = p.mpiDecayM;
     params["mpi_wall_factor"] = p.mpiWallFactor;
@@ -167,9 +216,12 @@ SynthOutput synthesizeRecording(const std::string& path, const SynthParams& p,
     doc["tool_version"] = TOFMPI_VERSION;
     doc["params"] = params;
     doc["camera"] = cameraToJson(cam);
-    doc["truth_bin"] = "true depth (same depth kind, mm) in the depth plane; surface label in "
-                       "the AB plane: 0 none, 1 floor, 2 back wall, 3 left wall, 4 right wall, "
-                       "5 ceiling, 6 rear wall, 10+k box k";
+    std::string truthBin = "true depth (same depth kind, mm) in the depth plane; surface label in the AB plane: "
+                           "0 none, 1 floor, 2 back wall, 3 left wall, 4 right wall, 5 ceiling, 6 rear wall, "
+                           "10+k box k";
+    if (p.mpiModel == MpiModel::Physical)
+        truthBin += "; the noise-free MPI bias (mm along the ray, float) in the confidence plane";
+    doc["truth_bin"] = QString::fromStdString(truthBin);
     doc["floor_plane_convention"] = "camera coordinates (x right, y down, z forward, metres); "
                                     "n . p + d = 0; n points towards the camera";
     doc["frames"] = framesJson;

@@ -6,6 +6,7 @@
 /// the benchmarks.
 
 #include "geometry/camera.h"
+#include "synth/physical.h"
 
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
@@ -16,6 +17,13 @@
 #include <vector>
 
 namespace tofmpi {
+
+/// How multipath is made: today's heuristic bump near concave corners, or the one-bounce
+/// simulation of a pulsed camera (physical.h).
+enum class MpiModel { Heuristic, Physical };
+const char* mpiModelName(MpiModel m); ///< "heuristic", "physical"
+/// Throws Error(Usage) naming the value.
+MpiModel parseMpiModel(const std::string& s);
 
 struct SynthParams {
     int frames = 12;
@@ -32,7 +40,9 @@ struct SynthParams {
     double wallDistanceM = 3.0;     ///< back wall ahead of the start position
     double roomHeightM = 2.6;
     int boxes = 2;
-    double mpiAmplitudeMm = 40.0;   ///< extra range at a concave corner
+    MpiModel mpiModel = MpiModel::Heuristic;
+    PhysicalMpiParams physical;     ///< the physical model's albedos, pulse and grids
+    double mpiAmplitudeMm = 40.0;   ///< heuristic: extra range at a concave corner
     double mpiDecayM = 0.15;        ///< e-folding distance of the bending away from the corner
     double mpiWallFactor = 0.5;     ///< walls bend this fraction of the floor's amplitude
     double noiseRelative = 0.003;   ///< sigma as a fraction of the range
@@ -65,7 +75,9 @@ struct SynthFrame {
     cv::Mat trueDepthF; ///< CV_32FC1 mm, exact geometry, unrounded
     cv::Mat ab;         ///< CV_16UC1 active brightness
     cv::Mat labels;     ///< CV_16UC1 SurfaceLabel per pixel
-    cv::Mat mpiMm;      ///< CV_32FC1 MPI bias added along the ray, mm
+    cv::Mat mpiMm;      ///< CV_32FC1 MPI bias added along the ray, mm (noise-free)
+    /// Albedos of the frame's surfaces (physical model; drawn within the jitter), else 0.
+    double floorAlbedo = 0, wallAlbedo = 0, ceilingAlbedo = 0, boxAlbedo = 0;
     SynthPlane floor;   ///< true floor plane in camera coordinates (normal towards the camera)
     double pitchDeg = 0, yawDeg = 0;
     Eigen::Vector3d positionM; ///< camera position in the room (x right, y forward, z up)

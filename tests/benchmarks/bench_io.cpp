@@ -1,4 +1,5 @@
-// Speed of opening and indexing recordings, reading frames, and depth -> cloud.
+// Speed of opening and indexing recordings, reading frames, depth -> cloud, and rendering a
+// synthetic frame (the physical multipath model against the heuristic one, 640x480, all cores).
 //   bench_io [--benchmark_filter=...]   (the 1,000-frame recording is written to $TMPDIR once)
 
 #include "geometry/cloud.h"
@@ -142,6 +143,20 @@ void BM_Baseline_DepthToCloudNaive(benchmark::State& state)
     }
 }
 BENCHMARK(BM_Baseline_DepthToCloudNaive)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// A 640x480 synthetic frame: Arg 0 the heuristic MPI (the baseline), 1 the one-bounce physical
+/// simulation (default grids).
+void BM_SynthFrame640x480(benchmark::State& state)
+{
+    SynthParams sp;
+    sp.frames = 1;
+    sp.mpiModel = state.range(0) ? MpiModel::Physical : MpiModel::Heuristic;
+    for (auto _ : state) {
+        const SynthFrame f = renderSynthFrame(sp, 0);
+        benchmark::DoNotOptimize(f.depth.data);
+    }
+}
+BENCHMARK(BM_SynthFrame640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace
 

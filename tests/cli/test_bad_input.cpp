@@ -282,6 +282,13 @@ private Q_SLOTS:
         QTest::newRow("absurd angle") << QStringList{"gt", "s.bin", "--tight-angle", "95"} << 2
                                       << QStringList{"tight angle", "(0, 90)"} << "";
         QTest::newRow("zero axis") << QStringList{"gt", "s.bin", "--axis", "0,0,0"} << 2 << QStringList{"axis"} << "";
+        QTest::newRow("unknown multipath model") << QStringList{"synth", "--out", out + "/m.bin", "--mpi-model", "ray"} << 2
+                                                 << QStringList{"--mpi-model", "ray"} << out;
+        QTest::newRow("physical albedo above 1")
+            << QStringList{"synth", "--out", out + "/a.bin", "--mpi-model", "physical", "--wall-albedo", "1.5"} << 2
+            << QStringList{"albedos", "(0, 1]"} << out;
+        QTest::newRow("unknown metric region") << QStringList{"metrics", "s.bin", "--region", "walls"} << 2
+                                               << QStringList{"--region", "walls"} << "";
         QTest::newRow("empty frame range") << QStringList{"export", "s.bin", "--frames", "5-2", "--to", out} << 2
                                            << QStringList{"5-2", "empty"} << out;
         QTest::newRow("no valid depth") << QStringList{"gt", "dark.bin", "--out", out} << 3
