@@ -16,7 +16,7 @@
 
 namespace tofmpi {
 
-MappedFile::MappedFile(const std::string& path) : path_(path)
+int openForReading(const std::string& path, std::uint64_t& size)
 {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0)
@@ -31,7 +31,13 @@ MappedFile::MappedFile(const std::string& path) : path_(path)
         ::close(fd);
         throwInputError(path, "is a folder, not a file");
     }
-    size_ = std::uint64_t(st.st_size);
+    size = std::uint64_t(st.st_size);
+    return fd;
+}
+
+MappedFile::MappedFile(const std::string& path) : path_(path)
+{
+    const int fd = openForReading(path, size_);
     if (size_ > 0) {
         void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
         if (p == MAP_FAILED) {

@@ -35,6 +35,10 @@ private:
     std::uint64_t size_ = 0;
 };
 
+/// Opens a file (not a folder) for reading: its descriptor (the caller closes it), its size in
+/// `size`. Throws Error(InvalidInput) naming the file and the reason.
+int openForReading(const std::string& path, std::uint64_t& size);
+
 /// Little-endian loads from a byte pointer (no alignment needed).
 std::uint16_t loadU16(const std::uint8_t* p);
 std::uint32_t loadU32(const std::uint8_t* p);

@@ -21,8 +21,6 @@
 #include <mutex>
 #include <sstream>
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 namespace tofmpi::detail {
@@ -75,19 +73,7 @@ std::uint32_t fieldU32(const std::map<std::string, std::string>& f, const char* 
 /// few bytes of every record, and faulting in a page of a 2 GB map for each cost 40 ms an open).
 class RecordReader {
 public:
-    explicit RecordReader(const std::string& path) : path_(path)
-    {
-        fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd_ < 0)
-            throwInputError(path, std::string("cannot open: ") + std::strerror(errno));
-        struct stat st {};
-        if (::fstat(fd_, &st) != 0) {
-            const int e = errno;
-            ::close(fd_);
-            throwInputError(path, std::string("cannot stat: ") + std::strerror(e));
-        }
-        size_ = std::uint64_t(st.st_size);
-    }
+    explicit RecordReader(const std::string& path) : path_(path), fd_(openForReading(path, size_)) {}
     ~RecordReader() { ::close(fd_); }
     RecordReader(const RecordReader&) = delete;
     RecordReader& operator=(const RecordReader&) = delete;
@@ -134,8 +120,8 @@ public:
 
 private:
     std::string path_;
-    int fd_ = -1;
     std::uint64_t size_ = 0;
+    int fd_ = -1;
     static constexpr std::uint32_t kBlock = 8192;
     mutable std::vector<std::uint8_t> block_;
     mutable std::uint64_t blockAt_ = 0;

@@ -176,6 +176,18 @@ Indirect indirectAt(const SurfaceHits& h, const Patches& P, std::uint32_t pixel,
 
 } // namespace
 
+void SurfaceHits::allocate(int w, int h)
+{
+    width = w;
+    height = h;
+    const std::size_t n = std::size_t(std::max(0, w)) * std::size_t(std::max(0, h));
+    point.assign(n, Eigen::Vector3f::Zero());
+    normal.assign(n, Eigen::Vector3f::Zero());
+    albedo.assign(n, 0.f);
+    solidAngle.assign(n, 0.f);
+    surface.assign(n, 0);
+}
+
 void PhysicalMpiParams::validate() const
 {
     auto require = [](bool ok, const char* what) {

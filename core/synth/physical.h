@@ -57,6 +57,8 @@ struct SurfaceHits {
     std::vector<float> albedo;
     std::vector<float> solidAngle;       ///< of the pixel from the camera (sr)
     std::vector<std::uint16_t> surface;  ///< surfaces differ in label or normal
+    /// width x height pixels that see nothing (solid angle 0).
+    void allocate(int width, int height);
 };
 
 struct PhysicalReturn {

@@ -111,15 +111,8 @@ SynthFrame renderSynthFrame(const SynthParams& p, int index)
         out.wallAlbedo = draw(m.wallAlbedo);
         out.ceilingAlbedo = draw(m.ceilingAlbedo);
         out.boxAlbedo = draw(m.boxAlbedo);
-        hits.width = w;
-        hits.height = h;
-        const std::size_t n = std::size_t(w) * std::size_t(h);
-        hits.point.resize(n);
-        hits.normal.resize(n);
-        hits.albedo.resize(n);
-        hits.solidAngle.resize(n);
-        hits.surface.resize(n);
-        toDepthOf.resize(n);
+        hits.allocate(w, h);
+        toDepthOf.resize(std::size_t(w) * std::size_t(h));
     }
 
     for (int v = 0; v < h; ++v)

@@ -30,14 +30,7 @@ namespace {
 SurfaceHits floorAndWall(int w, int h, double wallY, double floorAlbedo = 0.35, double wallAlbedo = 0.7)
 {
     SurfaceHits s;
-    s.width = w;
-    s.height = h;
-    const std::size_t n = std::size_t(w) * std::size_t(h);
-    s.point.resize(n);
-    s.normal.resize(n);
-    s.albedo.resize(n);
-    s.solidAngle.assign(n, 0.f);
-    s.surface.assign(n, 0);
+    s.allocate(w, h);
     const double f = (w / 2.0) / std::tan(35.0 * M_PI / 180);
     const Eigen::Matrix3d R = cameraToRoom(20, 0);
     const Eigen::Vector3d C(0, 0, 1);
