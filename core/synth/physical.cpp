@@ -214,8 +214,9 @@ PhysicalReturn simulatePhysicalReturn(const SurfaceHits& h, const Eigen::Vector3
 {
     p.validate();
     const int w = h.width, ht = h.height;
-    if (w <= 0 || ht <= 0 || h.point.size() != std::size_t(w) * std::size_t(ht))
-        throwUsageError("synth: the surface hits do not match their size");
+    if (w < 2 || ht < 2 || h.point.size() != std::size_t(w) * std::size_t(ht) || h.normal.size() != h.point.size() ||
+        h.albedo.size() != h.point.size() || h.solidAngle.size() != h.point.size() || h.surface.size() != h.point.size())
+        throwUsageError("synth: the surface hits must be at least 2 x 2 and match their size");
     const Patches P = makePatches(h, cam, p.patchStep);
     const double window = p.pulseNs > 0 ? kLightMPerNs * p.pulseNs : 0.0; // T as a path length
     const int step = p.receiverStep;

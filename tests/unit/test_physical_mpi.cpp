@@ -304,6 +304,12 @@ private Q_SLOTS:
         p.pulseNs = -1;
         QVERIFY_THROWS_EXCEPTION(Error, p.validate());
         QVERIFY_THROWS_EXCEPTION(Error, parseMpiModel("raytraced"));
+        SurfaceHits tiny;
+        tiny.allocate(1, 1);
+        QVERIFY_THROWS_EXCEPTION(Error, simulatePhysicalReturn(tiny, Eigen::Vector3d::Zero(), {}, PhysicalMpiParams{}));
+        SurfaceHits torn = floorAndWall(32, 24, 3.2);
+        torn.albedo.pop_back();
+        QVERIFY_THROWS_EXCEPTION(Error, simulatePhysicalReturn(torn, Eigen::Vector3d::Zero(), {}, PhysicalMpiParams{}));
         QCOMPARE(parseMpiModel("physical"), MpiModel::Physical);
     }
 };
