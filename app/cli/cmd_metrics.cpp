@@ -7,7 +7,6 @@
 #include "metrics/frame_curvature.h"
 #include "review/project.h"
 
-#include <QFileInfo>
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -55,13 +54,7 @@ int runMetrics(const std::vector<std::string>& argv)
     CurvatureParams mp;
     mp.thresholdRelative = a.real("metric-threshold");
     mp.seed = std::uint64_t(a.integer("metric-seed", 0, (1ll << 62)));
-    mp.region = parseMetricRegion(a.str("region"));
-    mp.definition = parseCurvatureDefinition(a.str("metric"));
-    if (mp.definition == CurvatureDefinition::Reference && a.has("region") && mp.region == MetricRegion::Floor)
-        throwUsageError("tofmpi metrics: --metric reference measures the largest plane, as point2plane.py; "
-                        "--region floor does not apply");
-    if (mp.definition == CurvatureDefinition::Reference)
-        mp.region = MetricRegion::LargestPlane;
+    setMetricOptions(mp, a.str("metric"), a.str("region"), a.has("region"), "tofmpi metrics");
     mp.validate();
     const bool floorRegion = mp.region == MetricRegion::Floor;
     const int bins = int(a.integer("bins", 1, 1000));
@@ -71,18 +64,13 @@ int runMetrics(const std::vector<std::string>& argv)
     // The frames' own parameters from the review project, unless the command line gives some.
     std::optional<ReviewProject> project;
     if (needGt && !groundTruthOptionsGiven(a)) {
-        const std::string path = reviewProjectPathFor(rec->info().path);
-        if (QFileInfo::exists(QString::fromStdString(path))) {
-            ReviewProject pr = ReviewProject::load(path);
-            if (pr.verifyRecording(rec->frameCount()).matches) {
-                std::fprintf(stderr, "ground-truth parameters of each frame from its review project %s\n", path.c_str());
-                project = std::move(pr);
-            } else {
-                std::fprintf(stderr, "warning: the review project %s does not match the recording (%s); the "
-                                     "options' parameters are used\n",
-                             path.c_str(), pr.recordingCheck().message.c_str());
-            }
-        }
+        std::string mismatch;
+        project = matchingReviewProject(*rec, &mismatch);
+        if (project)
+            std::fprintf(stderr, "ground-truth parameters of each frame from its review project %s\n",
+                         project->path().c_str());
+        else if (!mismatch.empty())
+            std::fprintf(stderr, "warning: %s; the options' parameters are used\n", mismatch.c_str());
     }
     if (needGt && !project)
         resolveRecordingAxis(gtParams, *rec);
@@ -113,7 +101,7 @@ int runMetrics(const std::vector<std::string>& argv)
                                               "largest-plane for a cloud without a floor");
                 }
             }
-            const FrameCurvature fc = frameCurvature(frame, g ? &*g : nullptr, nullptr, mp, withGt);
+            const FrameCurvature fc = frameCurvature(frame, g ? &*g : nullptr, nullptr, mp);
             const CurvatureResult& raw = fc.raw;
             const CurvatureResult& gt = fc.groundTruth;
             fo["curvature_gradient"] = raw.curvatureGradient;
@@ -123,10 +111,9 @@ int runMetrics(const std::vector<std::string>& argv)
                 fo["gt"] = curvatureToJson(gt);
                 gtValues.push_back(gt.curvatureGradient);
             }
-            for (const CurvatureResult* c : {&raw, &gt})
-                if ((c == &raw || withGt) && !c->converged)
-                    std::fprintf(stderr, "warning: frame %d: the metric's plane did not settle in %d rounds\n", i,
-                                 c->rounds);
+            if (!raw.converged || (withGt && !gt.converged))
+                std::fprintf(stderr, "warning: frame %d: the metric's plane did not settle in %d rounds\n", i,
+                             mp.maxRefineRounds);
             if (a.has("csv")) {
                 std::printf("%d,%.6f,%.6f,%.4f,%zu", i, raw.curvatureGradient, raw.robustGradient,
                             raw.planeRms * 1e3, raw.inliers);

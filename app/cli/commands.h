@@ -6,7 +6,9 @@
 #include "cli/args.h"
 #include "groundtruth/params.h"
 #include "io/recording.h"
+#include "review/project.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,9 @@ bool groundTruthOptionsGiven(const Args& args);
 /// when that holds one, else estimated from its frames, with a line on stderr); nothing for
 /// other axis sources.
 void resolveRecordingAxis(GroundTruthParams& p, const Recording& recording);
+/// The recording's review project (beside it), when there is one and it still matches the
+/// recording; `mismatch` (when given) receives why a project found does not.
+std::optional<ReviewProject> matchingReviewProject(const Recording& recording, std::string* mismatch = nullptr);
 
 /// Declares the options that choose how a recording is opened (--format, --width, --height,
 /// --type, --intrinsics, --distortion, --camera-json, --camera-preset, --depth-kind, --pcd-unit).

@@ -10,6 +10,7 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <optional>
 #include <cstdio>
 
 #include <cmath>
@@ -108,28 +109,38 @@ GroundTruthParams groundTruthParamsFrom(const Args& a)
     return p;
 }
 
+std::optional<ReviewProject> matchingReviewProject(const Recording& rec, std::string* mismatch)
+{
+    const std::string path = reviewProjectPathFor(rec.info().path);
+    if (!QFileInfo::exists(QString::fromStdString(path)))
+        return std::nullopt;
+    ReviewProject project = ReviewProject::load(path);
+    if (!project.verifyRecording(rec.frameCount()).matches) {
+        if (mismatch)
+            *mismatch = project.recordingCheck().message;
+        return std::nullopt;
+    }
+    return project;
+}
+
 void resolveRecordingAxis(GroundTruthParams& p, const Recording& rec)
 {
     if (p.axisSource != AxisSource::Recording)
         return;
-    const std::string file = rec.info().path;
-    const std::string projectPath = reviewProjectPathFor(file);
-    if (QFileInfo::exists(QString::fromStdString(projectPath))) {
-        ReviewProject project = ReviewProject::load(projectPath);
-        const bool same = project.verifyRecording(rec.frameCount()).matches;
-        if (same && project.recordingAxis()) {
-            p.axis = project.recordingAxis()->axis;
+    if (const std::optional<ReviewProject> project = matchingReviewProject(rec)) {
+        if (project->recordingAxis()) {
+            p.axis = project->recordingAxis()->axis;
             std::fprintf(stderr,
                          "floor axis of the recording (cached in its review project %s): pitch %.1f deg, roll %.1f deg\n",
-                         projectPath.c_str(), project.recordingAxis()->pitchDeg, project.recordingAxis()->rollDeg);
+                         project->path().c_str(), project->recordingAxis()->pitchDeg, project->recordingAxis()->rollDeg);
             return;
         }
-        if (same && project.defaults().axisSource == AxisSource::Recording) {
-            p.axis = project.defaults().axis;
+        if (project->defaults().axisSource == AxisSource::Recording) {
+            p.axis = project->defaults().axis;
             double pitch = 0, roll = 0;
             pitchRollOfAxis(p.axis, pitch, roll);
             std::fprintf(stderr, "floor axis of the recording (from its review project %s): pitch %.1f deg, roll %.1f deg\n",
-                         projectPath.c_str(), pitch, roll);
+                         project->path().c_str(), pitch, roll);
             return;
         }
     }

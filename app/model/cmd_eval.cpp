@@ -106,14 +106,7 @@ int runEval(const std::vector<std::string>& argv)
     parseSizeOption(a, p.width, p.height);
     p.seed = std::uint64_t(a.integer("seed", 0, (1ll << 62)));
     p.bins = int(a.integer("bins", 1, 1000));
-    p.curvature.region = parseMetricRegion(a.str("region"));
-    p.curvature.definition = parseCurvatureDefinition(a.str("metric"));
-    if (p.curvature.definition == CurvatureDefinition::Reference && a.has("region") &&
-        p.curvature.region == MetricRegion::Floor)
-        throwUsageError("tofmpi eval: --metric reference measures the largest plane, as point2plane.py; "
-                        "--region floor does not apply");
-    if (p.curvature.definition == CurvatureDefinition::Reference)
-        p.curvature.region = MetricRegion::LargestPlane;
+    setMetricOptions(p.curvature, a.str("metric"), a.str("region"), a.has("region"), "tofmpi eval");
     p.validate();
     const std::string outDir = a.has("out") ? a.str("out") : std::string();
     if (!outDir.empty())

@@ -80,10 +80,10 @@ public:
 
     std::uint64_t size() const { return size_; }
 
-    /// n bytes at byte offset at (the caller has checked them against the size). Reads a block of
-    /// at least 8 KiB and serves what follows from it: a record's header, the chunk's first record
-    /// and the next record mostly lie in one block.
-    void read(std::uint64_t at, std::uint32_t n, std::vector<std::uint8_t>& out) const
+    /// The n bytes at byte offset `at` (the caller has checked them against the size), valid
+    /// until the next call. Reads a block of at least 8 KiB and serves what follows from it: a
+    /// record's header, the chunk's first record and the next record mostly lie in one block.
+    const std::uint8_t* bytes(std::uint64_t at, std::uint32_t n) const
     {
         if (at < blockAt_ || at + n > blockAt_ + block_.size()) {
             const std::uint64_t want = std::min<std::uint64_t>(std::max<std::uint32_t>(n, kBlock), size_ - std::min(at, size_));
@@ -108,14 +108,7 @@ public:
                                            ": the file ends first");
             }
         }
-        const std::uint8_t* p = block_.data() + (at - blockAt_);
-        out.assign(p, p + n);
-    }
-
-    std::uint32_t u32(std::uint64_t at) const
-    {
-        read(at, 4, scratch_);
-        return loadU32(scratch_.data());
+        return block_.data() + (at - blockAt_);
     }
 
 private:
@@ -125,7 +118,6 @@ private:
     static constexpr std::uint32_t kBlock = 8192;
     mutable std::vector<std::uint8_t> block_;
     mutable std::uint64_t blockAt_ = 0;
-    mutable std::vector<std::uint8_t> scratch_;
 };
 
 /// Longest record header and connection record accepted: a recorder writes a few hundred bytes
@@ -140,26 +132,24 @@ void validateBag(const std::string& path)
 {
     const RecordReader file(path);
     const std::uint64_t size = file.size();
-    std::vector<std::uint8_t> header;
-    std::vector<std::uint8_t> body;
     std::function<void(std::uint64_t, std::uint64_t, bool)> walk = [&](std::uint64_t at, std::uint64_t end, bool inChunk) {
         while (at < end) {
             const auto where = [&] { return "the record at byte offset " + std::to_string(at); };
             if (end - at < 8)
                 throwInputError(path, where() + " is cut short (" + std::to_string(end - at) + " bytes)");
-            const std::uint32_t hl = file.u32(at);
+            const std::uint32_t hl = loadU32(file.bytes(at, 4));
             if (hl > end - at - 8)
                 throwInputError(path, where() + " announces a header of " + std::to_string(hl) + " bytes, more than the file holds");
             if (hl > kMaxHeaderBytes)
                 throwInputError(path, where() + " announces a header of " + std::to_string(hl) + " bytes (at most " +
                                           std::to_string(kMaxHeaderBytes) + ")");
-            file.read(at + 4, hl + 4, header);
-            const std::uint32_t dl = loadU32(header.data() + hl);
+            const std::uint8_t* header = file.bytes(at + 4, hl + 4); // the header and the data length
+            const std::uint32_t dl = loadU32(header + hl);
             if (dl > end - at - 8 - hl)
                 throwInputError(path, where() + " announces " + std::to_string(dl) + " bytes of data, more than the " +
                                           (inChunk ? "chunk" : "file") + " holds");
             std::map<std::string, std::string> f;
-            if (!headerFields(header.data(), hl, f) || !f.count("op") || f["op"].size() != 1)
+            if (!headerFields(header, hl, f) || !f.count("op") || f["op"].size() != 1)
                 throwInputError(path, where() + " has a malformed header");
             const std::uint8_t op = std::uint8_t(f["op"][0]);
             const std::uint64_t data = at + 8 + hl;
@@ -183,9 +173,8 @@ void validateBag(const std::string& path)
                 if (dl > kMaxConnectionBytes)
                     throwInputError(path, where() + ": a connection header of " + std::to_string(dl) + " bytes (at most " +
                                               std::to_string(kMaxConnectionBytes) + ")");
-                file.read(data, dl, body);
                 std::map<std::string, std::string> conn;
-                if (!headerFields(body.data(), dl, conn))
+                if (!headerFields(file.bytes(data, dl), dl, conn))
                     throwInputError(path, where() + ": a malformed connection header");
             } else if (op == 0x03 && f.count("index_pos") && f["index_pos"].size() == 8) {
                 std::uint64_t index;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace tofmpi {
 
@@ -47,8 +48,8 @@ double curvatureGradientLiteral(const std::vector<double>& z)
 
 namespace {
 
-/// Equation 5 of the points `idx` of `pts` in the coordinates of `plane` (normal towards the
-/// camera): z is the signed distance to it.
+/// Equation 5 of the points `idx` of `pts` in the coordinates of `plane`, their least-squares
+/// plane (normal towards the camera): z is the signed distance to it.
 void measure(const PointSet& pts, const std::vector<std::uint32_t>& idx, const Plane& plane, const CurvatureParams& p,
              CurvatureResult& r)
 {
@@ -64,10 +65,7 @@ void measure(const PointSet& pts, const std::vector<std::uint32_t>& idx, const P
     }
     const double n = double(z.size());
     r.zMean = sum / n;
-    // The spread is taken about the inliers' least-squares plane (in the reference mode the
-    // metric's plane may be another).
-    Plane ls;
-    r.planeRms = fitPlaneLeastSquares(pts, idx, plane, ls) ? planeRms(pts, idx, ls) : 0.0;
+    r.planeRms = planeRms(pts, idx, plane); // the plane is the points' least-squares plane
     const auto [mn, mx] = std::minmax_element(z.begin(), z.end());
     r.zMin = *mn;
     r.zMax = *mx;
@@ -89,18 +87,6 @@ void measure(const PointSet& pts, const std::vector<std::uint32_t>& idx, const P
     r.robustGradient = hi - lo > resolution ? std::clamp((hi - r.zMean) / (hi - lo), 0.0, 1.0) : 0.5;
 }
 
-std::vector<std::uint32_t> within(const PointSet& pts, const Plane& plane, double threshold)
-{
-    std::vector<std::uint32_t> out;
-    out.reserve(pts.size());
-    const float nx = float(plane.normal.x()), ny = float(plane.normal.y()), nz = float(plane.normal.z());
-    const float d = float(plane.d), t = float(threshold);
-    for (std::size_t i = 0; i < pts.size(); ++i)
-        if (std::abs(nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + d) <= t)
-            out.push_back(std::uint32_t(i));
-    return out;
-}
-
 void requirePoints(const PointSet& pts, const CurvatureParams& p, const std::string& ctx)
 {
     if (pts.size() < std::size_t(std::max(3, p.minInliers)))
@@ -108,17 +94,23 @@ void requirePoints(const PointSet& pts, const CurvatureParams& p, const std::str
                                  std::to_string(std::max(3, p.minInliers)));
 }
 
-RansacOutcome largestPlaneHypothesis(const PointSet& pts, double threshold, int iterations, double probability,
-                                     const CurvatureParams& p, const std::string& ctx)
+/// RANSAC for the largest plane, any orientation, its best hypothesis as it is.
+RansacSettings largestPlaneSettings(double threshold, int iterations, double probability, std::uint64_t seed)
 {
     RansacSettings rs;
     rs.threshold = threshold;
-    rs.maxAngleDeg = 90; // any orientation: the largest plane
+    rs.maxAngleDeg = 90;
     rs.maxIterations = iterations;
     rs.probability = probability;
-    rs.seed = p.seed;
+    rs.seed = seed;
     rs.refineRounds = 0;
-    RansacOutcome fit = ransacPlane(pts, rs);
+    return rs;
+}
+
+RansacOutcome largestPlaneHypothesis(const PointSet& pts, double threshold, int iterations, double probability,
+                                     const CurvatureParams& p, const std::string& ctx)
+{
+    RansacOutcome fit = ransacPlane(pts, largestPlaneSettings(threshold, iterations, probability, p.seed));
     if (!fit.found || fit.inliers.size() < std::size_t(p.minInliers))
         throwInputError(ctx, "no plane with " + std::to_string(p.minInliers) + " points within " +
                                  std::to_string(threshold) + " found for the curvature metric");
@@ -147,7 +139,7 @@ Settled settle(const PointSet& pts, Plane plane, std::vector<std::uint32_t> set,
         if (!fitPlaneLeastSquares(pts, set, plane, ls))
             throwInputError(ctx, "the curvature metric's plane is degenerate");
         plane = ls.towardsCamera();
-        std::vector<std::uint32_t> next = within(pts, plane, threshold);
+        std::vector<std::uint32_t> next = planeInliers(pts, plane, threshold);
         if (next.size() < std::size_t(p.minInliers))
             throwInputError(ctx, "the curvature metric's plane keeps only " + std::to_string(next.size()) +
                                      " points within " + std::to_string(threshold));
@@ -178,6 +170,12 @@ Settled settle(const PointSet& pts, Plane plane, std::vector<std::uint32_t> set,
         set = std::move(next);
     }
     out.rounds = std::min(out.rounds, p.maxRefineRounds);
+    if (!out.converged) { // the plane of the last set, as a settled one has
+        Plane ls;
+        if (!fitPlaneLeastSquares(pts, set, plane, ls))
+            throwInputError(ctx, "the curvature metric's plane is degenerate");
+        plane = ls.towardsCamera();
+    }
     out.set = std::move(set);
     out.plane = plane;
     return out;
@@ -211,6 +209,19 @@ MetricRegion parseMetricRegion(const std::string& s)
     if (s == "largest-plane")
         return MetricRegion::LargestPlane;
     throwUsageError("--region must be floor or largest-plane, not '" + s + "'");
+}
+
+void setMetricOptions(CurvatureParams& p, const std::string& metric, const std::string& region, bool regionGiven,
+                      const std::string& command)
+{
+    p.definition = parseCurvatureDefinition(metric);
+    p.region = parseMetricRegion(region);
+    if (p.definition != CurvatureDefinition::Reference)
+        return;
+    if (regionGiven && p.region == MetricRegion::Floor)
+        throwUsageError(command + ": --metric reference measures the largest plane, as point2plane.py; --region floor "
+                                  "does not apply");
+    p.region = MetricRegion::LargestPlane;
 }
 
 CurvatureResult curvatureGradient(const PointSet& pts, const CurvatureParams& p, const std::string& ctx,
@@ -266,21 +277,23 @@ CurvatureResult curvatureGradient(const PointSet& pts, const CurvatureParams& p,
                 rest.push_back(std::uint32_t(i));
         if (rest.size() < std::max(std::size_t(p.minInliers), best.set.size() / 2))
             break;
-        RansacSettings rs;
-        rs.threshold = r.threshold;
-        rs.maxAngleDeg = 90;
-        rs.maxIterations = p.maxIterations;
-        rs.probability = p.probability;
-        rs.seed = p.seed + std::uint64_t(k);
-        rs.refineRounds = 0;
-        const RansacOutcome other = ransacPlane(pts.subset(rest), rs);
+        const RansacOutcome other = ransacPlane(
+            pts.subset(rest), largestPlaneSettings(r.threshold, p.maxIterations, p.probability, p.seed + std::uint64_t(k)));
         if (!other.found || other.inliers.size() < best.set.size() / 2)
             break;
-        Settled cand = settle(pts, other.plane.towardsCamera(), within(pts, other.plane, r.threshold), r.threshold, p, ctx);
-        for (const std::uint32_t i : cand.set)
+        // Another plane that cannot be settled (degenerate, or it thins out) is no candidate.
+        std::optional<Settled> cand;
+        try {
+            cand = settle(pts, other.plane.towardsCamera(), planeInliers(pts, other.plane, r.threshold), r.threshold, p, ctx);
+        } catch (const Error& e) {
+            if (e.code() != ErrorCode::InvalidInput)
+                throw;
+            break;
+        }
+        for (const std::uint32_t i : cand->set)
             taken[i] = 1;
-        if (cand.set.size() > best.set.size() || (cand.set.size() == best.set.size() && cand.set < best.set))
-            best = std::move(cand);
+        if (cand->set.size() > best.set.size() || (cand->set.size() == best.set.size() && cand->set < best.set))
+            best = std::move(*cand);
     }
     r.rounds = best.rounds;
     r.converged = best.converged;

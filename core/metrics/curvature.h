@@ -57,6 +57,13 @@ const char* metricRegionName(MetricRegion r);               ///< "floor", "large
 CurvatureDefinition parseCurvatureDefinition(const std::string& s);
 MetricRegion parseMetricRegion(const std::string& s);
 
+struct CurvatureParams;
+/// Sets the definition and region from the commands' --metric and --region values. The
+/// reference definition measures the largest plane: asking it for the floor (`regionGiven`)
+/// is Error(Usage), naming `command`.
+void setMetricOptions(CurvatureParams& params, const std::string& metric, const std::string& region,
+                      bool regionGiven, const std::string& command);
+
 /// point2plane.py's RANSAC distance (of the normalised cloud) and iterations.
 constexpr double kReferenceThreshold = 0.175;
 constexpr int kReferenceIterations = 100;

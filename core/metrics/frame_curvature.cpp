@@ -8,7 +8,7 @@
 namespace tofmpi {
 
 FrameCurvature frameCurvature(const Frame& frame, const GroundTruthResult* gt, const cv::Mat* corrected,
-                              const CurvatureParams& p, bool reportGroundTruth)
+                              const CurvatureParams& p)
 {
     p.validate();
     const bool floorRegion = p.region == MetricRegion::Floor && p.definition == CurvatureDefinition::LeastSquares;
@@ -34,14 +34,10 @@ FrameCurvature frameCurvature(const Frame& frame, const GroundTruthResult* gt, c
         curvatureGradients(clouds, gt ? gt->floorMask : cv::Mat(), p, names);
     FrameCurvature out;
     out.raw = r[0];
-    if (gt) {
+    if (gt)
         out.groundTruth = r[1];
-        out.hasGroundTruth = reportGroundTruth;
-    }
-    if (corrected) {
+    if (corrected)
         out.corrected = r.back();
-        out.hasCorrected = true;
-    }
     return out;
 }
 

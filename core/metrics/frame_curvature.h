@@ -16,18 +16,17 @@ namespace tofmpi {
 struct Frame;
 struct GroundTruthResult;
 
+/// The images' results; those of images not given stay default.
 struct FrameCurvature {
     CurvatureResult raw, groundTruth, corrected;
-    bool hasGroundTruth = false, hasCorrected = false;
 };
 
 /// The metric of `frame` (its own points for PCD sources), of `groundTruth`'s depth when given
 /// and of `corrected` (depth in mm, the frame's size) when given. Region Floor needs the ground
-/// truth (its floorMask is the region) and throws Error(Usage) without it; `reportGroundTruth`
-/// false leaves its value out (the region is still its floor). Errors name the frame and the
-/// image (raw, ground truth, corrected).
+/// truth (its floorMask is the region) and throws Error(Usage) without it. Errors name the
+/// frame and the image (raw, ground truth, corrected).
 FrameCurvature frameCurvature(const Frame& frame, const GroundTruthResult* groundTruth, const cv::Mat* corrected,
-                              const CurvatureParams& params, bool reportGroundTruth = true);
+                              const CurvatureParams& params);
 
 /// JSON of the metric's definition for reports: {"definition", "region", "plane"} where
 /// "plane" says in words which plane the coordinates are taken in.

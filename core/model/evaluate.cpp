@@ -46,16 +46,16 @@ float at(const cv::Mat& m, int v, int u)
     return m.type() == CV_32FC1 ? m.at<float>(v, u) : float(m.at<std::uint16_t>(v, u));
 }
 
-/// The three metrics of a frame on one pixel set; a frame without one (no plane, too few
-/// pixels) gets none, left out of the histograms.
-void curvaturesOf(FrameEvaluation& e, const std::vector<const PointSet*>& clouds, const cv::Mat& floorMask,
-                  const CurvatureParams& p, const std::string& context)
+/// The three curvature gradients of a frame (on one pixel set, see frame_curvature.h); a frame
+/// without them (no plane, too few pixels) keeps none, left out of the histograms.
+template <typename Measure>
+void curvaturesOf(FrameEvaluation& e, Measure&& measure)
 {
     try {
-        const std::vector<CurvatureResult> r =
-            curvatureGradients(clouds, floorMask, p, {context + " raw", context + " ground truth", context + " corrected"});
-        e.rawCg = r[0].curvatureGradient, e.groundTruthCg = r[1].curvatureGradient, e.correctedCg = r[2].curvatureGradient;
-        e.cgPixels = r[0].inliers;
+        const FrameCurvature c = measure();
+        e.rawCg = c.raw.curvatureGradient, e.groundTruthCg = c.groundTruth.curvatureGradient,
+        e.correctedCg = c.corrected.curvatureGradient;
+        e.cgPixels = c.raw.inliers;
     } catch (const Error& err) {
         if (err.code() != ErrorCode::InvalidInput)
             throw;
@@ -97,10 +97,7 @@ FrameEvaluation evaluateSynthetic(CorrectionModel& model, const SynthParams& sce
         throwInputError(context, "has no valid floor pixel");
     e.pixels = raw.n;
     e.rawRmsMm = raw.value(), e.groundTruthRmsMm = truth.value(), e.correctedRmsMm = cor.value();
-    const auto rays = rayTableFor(frame.camera);
-    const PointSet rawPts = PointSet::fromFrame(frame), gtPts = PointSet::fromDepth(gt.depth, *rays),
-                   corPts = PointSet::fromDepth(corrected, *rays);
-    curvaturesOf(e, {&rawPts, &gtPts, &corPts}, gt.floorMask, cp, context);
+    curvaturesOf(e, [&] { return frameCurvature(frame, &gt, &corrected, cp); });
     return e;
 }
 
@@ -151,7 +148,11 @@ FrameEvaluation evaluatePair(CorrectionModel& model, const DatasetFiles& files, 
         for (const std::uint32_t i : onPlane)
             m[gtPts.pixel[i]] = 255;
     }
-    curvaturesOf(e, {&rawPts, &gtPts, &corPts}, floorMask, cp, files.input);
+    curvaturesOf(e, [&] {
+        const auto r = curvatureGradients({&rawPts, &gtPts, &corPts}, floorMask, cp,
+                                          {files.input + " raw", files.groundTruth, files.input + " corrected"});
+        return FrameCurvature{r[0], r[1], r[2]};
+    });
     return e;
 }
 

@@ -1,6 +1,7 @@
 #include "synth/physical.h"
 
 #include "common/error.h"
+#include "synth/raycast.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -71,26 +72,18 @@ Patches makePatches(const SurfaceHits& h, const Eigen::Vector3d& cam, int step)
     return P;
 }
 
-/// Whether the segment a -> a + d crosses a box (entering strictly between its ends).
-bool occluded(const Eigen::Vector3f& a, const Eigen::Vector3f& d, const std::vector<SynthBox>& boxes)
+/// A box in float, as the segments are.
+struct BoxF {
+    Eigen::Vector3f lo, hi;
+};
+
+/// Whether the segment a -> a + d enters a box strictly between its ends.
+bool occluded(const Eigen::Vector3f& a, const Eigen::Vector3f& d, const std::vector<BoxF>& boxes)
 {
-    for (const SynthBox& b : boxes) {
-        float t0 = 1e-4f, t1 = 1 - 1e-4f;
-        bool miss = false;
-        for (int k = 0; k < 3 && !miss; ++k) {
-            const float lo = float(b.lo[k]), hi = float(b.hi[k]);
-            if (std::abs(d[k]) < 1e-12f) {
-                miss = a[k] <= lo || a[k] >= hi;
-                continue;
-            }
-            float ta = (lo - a[k]) / d[k], tb = (hi - a[k]) / d[k];
-            if (ta > tb)
-                std::swap(ta, tb);
-            t0 = std::max(t0, ta);
-            t1 = std::min(t1, tb);
-            miss = t0 >= t1;
-        }
-        if (!miss)
+    int axis = -1;
+    for (const BoxF& b : boxes) {
+        const float t = rayBoxEntry(b.lo, b.hi, a, d, axis);
+        if (t > 0 && t < 1 - 1e-4f)
             return true;
     }
     return false;
@@ -124,10 +117,11 @@ inline void gates(double e, double l, double T, double& q1, double& q2)
     }
 }
 
-/// The one-bounce sums at the point of `pixel` (its range from the camera `xRange`).
-Indirect indirectAt(const SurfaceHits& h, const Patches& P, std::uint32_t pixel, const std::vector<SynthBox>& boxes,
-                    double window, double xRange, const Eigen::Vector3d& cam)
+/// The one-bounce sums at the point of `pixel`; `range` holds every pixel's distance to the camera.
+Indirect indirectAt(const SurfaceHits& h, const Patches& P, const std::vector<float>& range, std::uint32_t pixel,
+                    const std::vector<BoxF>& boxes, double window)
 {
+    const double xRange = range[pixel];
     Indirect out;
     const Eigen::Vector3f x = h.point[pixel], n = h.normal[pixel];
     const std::uint16_t own = h.surface[pixel];
@@ -167,8 +161,7 @@ Indirect indirectAt(const SurfaceHits& h, const Patches& P, std::uint32_t pixel,
             const float d2j = dj.squaredNorm();
             if (!(d2j > 0))
                 continue;
-            add(dj, d2j, cxj, cyj, double(h.albedo[i]) / M_PI * double(h.solidAngle[i]),
-                (h.point[i].cast<double>() - cam).norm());
+            add(dj, d2j, cxj, cyj, double(h.albedo[i]) / M_PI * double(h.solidAngle[i]), range[i]);
         }
     }
     return out;
@@ -230,7 +223,12 @@ PhysicalReturn simulatePhysicalReturn(const SurfaceHits& h, const Eigen::Vector3
     if (gv.back() != ht - 1)
         gv.push_back(ht - 1);
     const Eigen::Vector3f camF = cam.cast<float>();
-    auto rangeOf = [&](std::uint32_t i) { return double((h.point[i] - camF).norm()); };
+    std::vector<BoxF> boxesF;
+    for (const SynthBox& b : boxes)
+        boxesF.push_back({b.lo.cast<float>(), b.hi.cast<float>()});
+    std::vector<float> range(h.point.size());
+    for (std::size_t i = 0; i < range.size(); ++i)
+        range[i] = (h.point[i] - camF).norm();
 
     // 1. The indirect sums at the receivers.
     std::vector<Indirect> R(gu.size() * gv.size());
@@ -239,20 +237,20 @@ PhysicalReturn simulatePhysicalReturn(const SurfaceHits& h, const Eigen::Vector3
             for (std::size_t k = 0; k < gu.size(); ++k) {
                 const std::uint32_t i = std::uint32_t(gv[std::size_t(j)] * w + gu[k]);
                 if (h.solidAngle[i] > 0)
-                    R[std::size_t(j) * gu.size() + k] = indirectAt(h, P, i, boxes, window, rangeOf(i), cam);
+                    R[std::size_t(j) * gu.size() + k] = indirectAt(h, P, range, i, boxesF, window);
             }
     });
-    std::vector<int> cellU(static_cast<std::size_t>(w)), cellV(static_cast<std::size_t>(ht));
-    for (int u = 0, k = 0; u < w; ++u) {
-        while (k + 2 < int(gu.size()) && gu[std::size_t(k + 1)] <= u)
-            ++k;
-        cellU[std::size_t(u)] = k;
-    }
-    for (int v = 0, k = 0; v < ht; ++v) {
-        while (k + 2 < int(gv.size()) && gv[std::size_t(k + 1)] <= v)
-            ++k;
-        cellV[std::size_t(v)] = k;
-    }
+    // The receivers' cell of every column and row: grid[k] <= position <= grid[k + 1].
+    auto cellsOf = [](const std::vector<int>& grid, int n) {
+        std::vector<int> cell(static_cast<std::size_t>(n));
+        for (int x = 0, k = 0; x < n; ++x) {
+            while (k + 2 < int(grid.size()) && grid[std::size_t(k + 1)] <= x)
+                ++k;
+            cell[std::size_t(x)] = k;
+        }
+        return cell;
+    };
+    const std::vector<int> cellU = cellsOf(gu, w), cellV = cellsOf(gv, ht);
 
     // Pixels within two receiver steps of another surface: there (corners) the bias bends
     // faster than the receivers can follow, and they are summed exactly.
@@ -285,7 +283,7 @@ PhysicalReturn simulatePhysicalReturn(const SurfaceHits& h, const Eigen::Vector3
                 const std::uint32_t i = std::uint32_t(v * w + u);
                 if (!(h.solidAngle[i] > 0))
                     continue;
-                const double r = rangeOf(i);
+                const double r = range[i];
                 const double cosx = double(h.normal[i].dot(camF - h.point[i])) / r;
                 if (!(cosx > 0))
                     continue; // a surface seen from behind returns nothing
@@ -308,7 +306,7 @@ PhysicalReturn simulatePhysicalReturn(const SurfaceHits& h, const Eigen::Vector3
                         I.add(R[std::size_t(b) * gu.size() + std::size_t(a)], wc);
                 }
                 if (!inside) {
-                    I = indirectAt(h, P, i, boxes, window, r, cam);
+                    I = indirectAt(h, P, range, i, boxesF, window);
                 }
                 double path = 0;
                 if (window > 0) {

@@ -26,19 +26,21 @@ inline Eigen::Matrix3d cameraToRoom(double pitchDeg, double yawDeg, double rollD
 }
 
 /// Ray-box slab test of the axis-aligned box [lo, hi]: the entry distance (> 0) along `d` from
-/// `o` and the axis of the face hit, or -1 when the ray misses (or starts inside).
-inline double rayBoxEntry(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& o,
-                          const Eigen::Vector3d& d, int& axis)
+/// `o` and the axis of the face hit, or -1 when the ray misses (or starts inside). In the
+/// vectors' precision (float for the multipath simulation's many segments).
+template <typename S>
+inline S rayBoxEntry(const Eigen::Matrix<S, 3, 1>& lo, const Eigen::Matrix<S, 3, 1>& hi,
+                     const Eigen::Matrix<S, 3, 1>& o, const Eigen::Matrix<S, 3, 1>& d, int& axis)
 {
-    double tmin = -1e30, tmax = 1e30;
+    S tmin = S(-1e30), tmax = S(1e30);
     axis = -1;
     for (int a = 0; a < 3; ++a) {
-        if (std::abs(d[a]) < 1e-12) {
+        if (std::abs(d[a]) < S(1e-12)) {
             if (o[a] < lo[a] || o[a] > hi[a])
                 return -1;
             continue;
         }
-        double t1 = (lo[a] - o[a]) / d[a], t2 = (hi[a] - o[a]) / d[a];
+        S t1 = (lo[a] - o[a]) / d[a], t2 = (hi[a] - o[a]) / d[a];
         if (t1 > t2)
             std::swap(t1, t2);
         if (t1 > tmin) {
@@ -49,7 +51,7 @@ inline double rayBoxEntry(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, 
         if (tmin > tmax)
             return -1;
     }
-    return tmin > 1e-6 ? tmin : -1;
+    return tmin > S(1e-6) ? tmin : -1;
 }
 
 /// Distance in the floor plane from (x, y) to the footprint of the box [lo, hi] (0 inside).
