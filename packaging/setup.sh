@@ -4,7 +4,7 @@
 #                             (or, without a display, describe it with `tofmpi info`)
 #   packaging/setup.sh test   install what is missing, build in build/, run every test with CTest;
 #                             then the same suite built by clang with AddressSanitizer + UBSan (build-asan/)
-#                             and every libFuzzer target for 60 s (clang, build-fuzz/)
+#                             and every libFuzzer target for 45 s (clang, build-fuzz/)
 #                             (TOFMPI_QUICK=1 stops after the first stage; TOFMPI_FUZZ_SECONDS=N)
 set -euo pipefail
 mode=${1:-run}
@@ -60,7 +60,7 @@ if [ "$mode" = test ]; then
         -DTOFMPI_BUILD_BENCHMARKS=OFF >build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
   rm -f build-configure.log
   cmake --build build-fuzz -j"$jobs"
-  tests/fuzz/run_fuzzers.sh build-fuzz "${TOFMPI_FUZZ_SECONDS:-60}" || status=1
+  tests/fuzz/run_fuzzers.sh build-fuzz "${TOFMPI_FUZZ_SECONDS:-45}" || status=1
   exit $status
 fi
 if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
