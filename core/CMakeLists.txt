@@ -45,6 +45,9 @@ add_library(tofmpi_core STATIC
   groundtruth/recording_axis.cpp
   groundtruth/rectify.cpp
   groundtruth/groundtruth.cpp
+  groundtruth/physical_scene.cpp
+  groundtruth/physical_gt.cpp
+  groundtruth/physical_result.cpp
   metrics/curvature.cpp
   metrics/frame_curvature.cpp
   metrics/histogram_plot.cpp

@@ -67,6 +67,7 @@ tofmpi_test(test_ros2_bag SOURCES unit/test_ros2_bag.cpp LABELS unit)
 target_compile_definitions(test_ros1_bag PRIVATE TOFMPI_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/support")
 tofmpi_test(test_synth SOURCES unit/test_synth.cpp LABELS unit)
 tofmpi_test(test_physical_mpi SOURCES unit/test_physical_mpi.cpp LABELS unit)
+tofmpi_test(test_physical_gt SOURCES unit/test_physical_gt.cpp LABELS unit)
 tofmpi_test(test_plane_real SOURCES unit/test_plane_real.cpp LIBS ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
             LABELS unit data)
 target_include_directories(test_plane_real SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

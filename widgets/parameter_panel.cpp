@@ -176,7 +176,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent)
     preset_->setToolTip(tr("paper: the paper's numbers (cm) with the robust engine; reference: "
                            "what the public reference code runs. The camera pitch is kept."));
     mode_ = new QComboBox(fitBox);
-    for (const auto m : {tofmpi::GtMode::Robust, tofmpi::GtMode::Plain, tofmpi::GtMode::Reference})
+    for (const auto m : {tofmpi::GtMode::Robust, tofmpi::GtMode::Plain, tofmpi::GtMode::Reference, tofmpi::GtMode::Physical})
         mode_->addItem(QString::fromStdString(tofmpi::gtModeName(m)), int(m));
     mode_->setToolTip(tr("robust: MPI-aware refinement; plain: the method as the paper writes "
                          "it; reference: PCL, as the reference code"));

@@ -21,7 +21,7 @@ namespace tofmpi::cli {
 void addGroundTruthOptions(Args& a)
 {
     a.option("preset", "paper|reference", "ground-truth preset (see README)", "paper")
-        .option("mode", "robust|plain|reference", "engine (default: from the preset)")
+        .option("mode", "robust|plain|reference|physical", "engine (default: from the preset; physical: multipath removed, needs AB)")
         .option("loose-threshold", "M", "stage 1 inlier distance in metres")
         .option("loose-angle", "DEG", "stage 1: normal within this of the axis")
         .option("tight-threshold", "M", "stage 2 inlier distance in metres")

@@ -3,6 +3,7 @@
 #include "common/error.h"
 #include "groundtruth/floor_axis.h"
 #include "groundtruth/pcl_plane.h"
+#include "groundtruth/physical_gt.h"
 #include "groundtruth/ransac.h"
 #include "groundtruth/rectify.h"
 #include "groundtruth/robust.h"
@@ -222,6 +223,8 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         if (cancelled && cancelled())
             throw Cancelled();
     };
+    if (given.mode == GtMode::Physical)
+        return computePhysicalGroundTruth(frame, given, cancelled);
     const auto t0 = std::chrono::steady_clock::now();
     given.validate();
     const std::string ctx = frameContext(frame);
@@ -492,6 +495,31 @@ QJsonObject groundTruthSummary(const GroundTruthResult& r)
     o["seed"] = QString::number(r.seed);
     o["libraries"] = QString::fromStdString(r.libraries);
     o["params"] = paramsToJson(r.params);
+    if (r.mpi.used) {
+        QJsonObject mpi;
+        mpi["scale"] = r.mpi.scale;
+        mpi["scale_photometric"] = r.mpi.scalePhotometric;
+        mpi["scale_flattest"] = r.mpi.scaleFlattest;
+        mpi["iterations"] = r.mpi.iterations;
+        mpi["converged"] = r.mpi.converged;
+        mpi["last_change_mm"] = r.mpi.lastChangeMm;
+        mpi["modelled_pixels"] = double(r.mpi.modelledPixels);
+        QJsonArray surfaces;
+        for (const MpiSurface& s : r.mpi.surfaces) {
+            QJsonObject o = planeToJson(s.plane);
+            o["kind"] = QString::fromStdString(s.kind);
+            o["pixels"] = double(s.pixels);
+            o["albedo"] = s.albedo;
+            o["albedo_spread"] = s.albedoSpread;
+            o["flatness_raw_mm"] = s.flatnessRawMm;
+            o["flatness_mm"] = s.flatnessMm;
+            o["median_bias_mm"] = s.medianBiasMm;
+            o["changed"] = s.changed;
+            surfaces.append(o);
+        }
+        mpi["surfaces"] = surfaces;
+        o["physical"] = mpi;
+    }
     QJsonArray w;
     for (const auto& s : r.warnings)
         w.append(QString::fromStdString(s));

@@ -56,6 +56,32 @@ struct AxisReport {
     std::vector<double> otherPlaneHeightsM; ///< horizontal planes above the floor (desks, boxes)
 };
 
+/// A surface of the physical mode's scene (physical_gt.h).
+struct MpiSurface {
+    std::string kind;          ///< floor | wall (vertical: walls, sides of boxes) | other
+    Plane plane;               ///< fitted to its corrected points, normal towards the camera
+    std::size_t pixels = 0;    ///< pixels assigned to it
+    double albedo = 0;         ///< estimated: its relative albedo times the fitted scale
+    double albedoSpread = 0;   ///< interquartile range / median of its pixels' estimates
+    double flatnessRawMm = 0;  ///< RMS distance of its raw points to their own plane
+    double flatnessMm = 0;     ///< ... of its corrected points
+    double medianBiasMm = 0;   ///< estimated multipath along the ray, median of its pixels
+    bool changed = false;      ///< its depth was corrected in the result
+};
+
+/// What the physical mode estimated (empty in the other modes).
+struct MpiEstimate {
+    bool used = false;
+    double scale = 0;          ///< the fitted albedo of the brightest large surface
+    double scalePhotometric = 0; ///< ... as the AB image gives it (0: no surface large enough)
+    double scaleFlattest = 0;  ///< ... as the flattest corrected surfaces give it alone
+    int iterations = 0;
+    bool converged = false;
+    double lastChangeMm = 0;   ///< largest change of the bias in the last iteration
+    std::size_t modelledPixels = 0; ///< valid pixels on a found surface
+    std::vector<MpiSurface> surfaces; ///< the floor first
+};
+
 struct GroundTruthResult {
     cv::Mat depth;        ///< CV_16UC1 mm: the ground truth (raw depth where not rectified)
     cv::Mat changed;      ///< CV_8UC1, 255 where the depth differs from the raw depth
@@ -63,6 +89,8 @@ struct GroundTruthResult {
     cv::Mat looseMask;    ///< CV_8UC1, 255 at the loose inliers of stage 1
     cv::Mat tightMask;    ///< CV_8UC1, 255 at the tight inliers of stage 2
     cv::Mat floorMask;    ///< CV_8UC1, 255 at the pixels moved onto the tight plane
+    cv::Mat mpiBiasMm;    ///< CV_32FC1 physical mode: the estimated multipath (mm of depth), else empty
+    MpiEstimate mpi;      ///< physical mode: the scene, scale and convergence
     FittedPlane loose, tight;
     AxisReport axis;
     double normalsAngleDeg = 0; ///< between the loose and the tight normal

@@ -115,6 +115,7 @@ std::string gtModeName(GtMode m)
     case GtMode::Robust: return "robust";
     case GtMode::Plain: return "plain";
     case GtMode::Reference: return "reference";
+    case GtMode::Physical: return "physical";
     }
     return "robust";
 }
@@ -128,7 +129,9 @@ GtMode parseGtMode(const std::string& text)
         return GtMode::Plain;
     if (t == "reference")
         return GtMode::Reference;
-    throwUsageError("unknown ground-truth mode '" + text + "' (expected robust, plain or reference)");
+    if (t == "physical")
+        return GtMode::Physical;
+    throwUsageError("unknown ground-truth mode '" + text + "' (expected robust, plain, reference or physical)");
 }
 
 std::string projectionName(ProjectionMode m)

@@ -35,6 +35,7 @@ enum class GtMode {
     Robust,    ///< fast RANSAC, normal + connectivity filtered loose inliers, MPI-aware refinement
     Plain,     ///< the method as written: tight plane on the loose inliers, least squares
     Reference, ///< the reference code: PCL, independent fits on the full cloud (see above)
+    Physical,  ///< the robust floor, then its one-bounce multipath removed (physical_gt.h)
 };
 
 /// How loose inliers are moved onto the tight plane.

@@ -182,6 +182,38 @@ BENCHMARK(BM_FloorAxisEstimate)->Arg(640)->Arg(1024)->Unit(benchmark::kMilliseco
 BENCHMARK(BM_GroundTruthAuto)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Baseline_ReferencePclScene)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
 
+/// A physically simulated 640x480 room (floor 0.35, walls 0.7, pitch 18 deg): the physical
+/// mode against the robust mode on the same frame (BM_PhysicalRoom/0 robust, /1 physical).
+void BM_PhysicalRoom(benchmark::State& state)
+{
+    static const Frame frame = [] {
+        SynthParams p;
+        p.frames = 1;
+        p.pitchDeg = 18;
+        p.pitchSweepDeg = 0;
+        p.yawSweepDeg = 0;
+        p.mpiModel = MpiModel::Physical;
+        p.seed = 31;
+        const SynthFrame sf = renderSynthFrame(p, 0);
+        Frame f;
+        sf.depth.convertTo(f.depth, CV_32F);
+        f.ab = sf.ab.clone();
+        f.camera = p.camera();
+        f.index = 0;
+        return f;
+    }();
+    GroundTruthParams gp = groundTruthPreset("paper");
+    gp.looseThresholdM = 0.10;
+    gp.axis = axisFromPitch(18);
+    gp.axisSource = AxisSource::User;
+    gp.mode = state.range(0) == 1 ? GtMode::Physical : GtMode::Robust;
+    for (auto _ : state) {
+        const GroundTruthResult r = computeGroundTruth(frame, gp);
+        benchmark::DoNotOptimize(r.depth.data);
+    }
+}
+BENCHMARK(BM_PhysicalRoom)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+
 void BM_GroundTruthRobust(benchmark::State& state) { run(state, false); }
 void BM_Baseline_ReferencePcl(benchmark::State& state) { run(state, true); }
 

@@ -1,0 +1,437 @@
+#include "groundtruth/physical_gt.h"
+
+#include "common/error.h"
+#include "geometry/cloud.h"
+#include "groundtruth/physical_scene.h"
+#include "groundtruth/rectify.h"
+#include "groundtruth/robust.h"
+#include "synth/physical.h"
+
+#include <Eigen/Eigenvalues>
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace tofmpi {
+
+namespace {
+
+constexpr int kBinTarget = 160;     ///< bins across the frame
+constexpr int kMaxIterations = 6;
+constexpr double kMaxScale = 1.5;   ///< albedo of the brightest surface at most
+constexpr double kSettledM = 0.001; ///< bias change that ends the iteration
+
+/// The bias along the ray at scale s of a bin or pixel with sums n and m.
+inline double biasAt(double s, double n, double m)
+{
+    return s * n / (1 + s * m);
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return 0;
+    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+double quantile(std::vector<double> v, double q)
+{
+    if (v.empty())
+        return 0;
+    const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size())));
+    std::nth_element(v.begin(), v.begin() + long(k), v.end());
+    return v[k];
+}
+
+/// The plane of the located floor: within 10 deg and 0.3 m of `guess`, the most bins.
+int pickFloor(const Scene& s, const Plane& guess)
+{
+    std::vector<std::size_t> bins(s.planes.size(), 0);
+    for (const int l : s.label)
+        if (l >= 0)
+            ++bins[std::size_t(l)];
+    int best = -1;
+    for (std::size_t k = 0; k < s.planes.size(); ++k)
+        if (Plane::angleBetweenDeg(s.planes[k], guess) < 10 && std::abs(s.planes[k].d - guess.d) < 0.3 &&
+            s.planes[k].normal.dot(guess.normal) > 0 && (best < 0 || bins[k] > bins[std::size_t(best)]))
+            best = int(k);
+    return best;
+}
+
+/// Each plane's albedo up to one scale: AB r^2 / cos / (1 + s m) over its bins.
+void estimateAlbedos(const BinGrid& g, Scene& s, double scale, const std::vector<float>& m)
+{
+    std::vector<std::vector<double>> rho(s.planes.size());
+    for (std::size_t b = 0; b < g.size(); ++b) {
+        const int k = s.label[b];
+        if (k < 0 || !(g.ab[b] > 0))
+            continue;
+        const Plane& p = s.planes[std::size_t(k)];
+        const double t = rayToPlane(g.dir[b], p);
+        const double cosine = std::abs(p.normal.dot(g.dir[b].cast<double>()));
+        if (t > 0 && cosine > 0.2)
+            rho[std::size_t(k)].push_back(double(g.ab[b]) * t * t / cosine / (1 + scale * double(m[b])));
+    }
+    s.albedo.assign(s.planes.size(), 0);
+    s.spread.assign(s.planes.size(), 0);
+    double brightest = 0;
+    std::vector<double> known;
+    std::size_t labelled = 0;
+    for (const int l : s.label)
+        labelled += l >= 0 ? 1 : 0;
+    for (std::size_t k = 0; k < s.planes.size(); ++k)
+        if (rho[k].size() >= 5) {
+            s.albedo[k] = median(rho[k]);
+            s.spread[k] = s.albedo[k] > 0 ? (quantile(rho[k], 0.75) - quantile(rho[k], 0.25)) / s.albedo[k] : 0;
+            if (double(rho[k].size()) >= 0.02 * double(labelled))
+                brightest = std::max(brightest, s.albedo[k]); // small surfaces do not set the scale
+            known.push_back(s.albedo[k]);
+        }
+    const double typical = known.empty() ? 1.0 : median(known);
+    for (std::size_t k = 0; k < s.planes.size(); ++k) {
+        if (!(s.albedo[k] > 0))
+            s.albedo[k] = typical; // a surface without usable AB: the typical one
+        s.albedo[k] = brightest > 0 ? std::min(1.5, s.albedo[k] / brightest) : 1.0;
+    }
+}
+
+/// n and m of every bin at scale 1 (the simulator's transport on the scene's planes).
+void transport(const BinGrid& g, const Scene& s, std::vector<float>& n, std::vector<float>& m,
+               std::vector<std::uint8_t>& ok)
+{
+    SurfaceHits hits;
+    hits.allocate(g.width, g.height);
+    std::vector<double> t(g.size(), 0);
+    for (std::size_t b = 0; b < g.size(); ++b) {
+        const int k = s.label[b];
+        if (k < 0)
+            continue;
+        const Plane& p = s.planes[std::size_t(k)];
+        t[b] = rayToPlane(g.dir[b], p);
+        if (!(t[b] > 0))
+            continue;
+        hits.point[b] = (g.dir[b].cast<double>() * t[b]).cast<float>();
+        hits.normal[b] = p.normal.cast<float>();
+        hits.albedo[b] = float(s.albedo[std::size_t(k)]);
+        hits.solidAngle[b] = g.omega[b];
+        hits.surface[b] = std::uint16_t(k + 1);
+    }
+    PhysicalMpiParams mp;
+    mp.patchStep = 4;
+    mp.receiverStep = 2;
+    mp.pulseNs = 0;
+    const PhysicalReturn ret = simulatePhysicalReturn(hits, Eigen::Vector3d::Zero(), {}, mp);
+    n.assign(g.size(), 0.f);
+    m.assign(g.size(), 0.f);
+    ok.assign(g.size(), 0);
+    for (std::size_t b = 0; b < g.size(); ++b) {
+        const double range = ret.rangeM.at<float>(int(b));
+        if (!(hits.solidAngle[b] > 0) || !(range > 0))
+            continue;
+        const double mm = ret.indirect.at<float>(int(b));
+        m[b] = float(mm);
+        n[b] = float((range - t[b]) * (1 + mm));
+        ok[b] = 1;
+    }
+}
+
+/// The scale of a round: from the AB image (each large surface's AB r^2 / cos is its albedo
+/// times 1 + s m: a regression on m), then the flattest corrected surfaces within 30% of it.
+struct ScaleFit {
+    double scale = 0;       ///< used
+    double photometric = 0; ///< from the AB image (0: unknown)
+    double flattest = 0;    ///< the flattest over the whole range [0, kMaxScale]
+};
+
+ScaleFit fitScale(const BinGrid& g, const Scene& s, const std::vector<float>& n, const std::vector<float>& m,
+                  const std::vector<std::uint8_t>& ok)
+{
+    // The bins inside a surface (mixed bins at its edges are left out).
+    std::vector<std::uint32_t> use;
+    const int w = g.width, h = g.height;
+    for (int v = 1; v + 1 < h; ++v)
+        for (int u = 1; u + 1 < w; ++u) {
+            const std::size_t b = std::size_t(v) * std::size_t(w) + std::size_t(u);
+            const int k = s.label[b];
+            if (k < 0 || !ok[b] || !(g.range[b] > 0))
+                continue;
+            bool inside = true;
+            for (int dv = -1; dv <= 1 && inside; ++dv)
+                for (int du = -1; du <= 1; ++du)
+                    inside = inside && s.label[b + std::size_t(dv * w + du)] == k;
+            if (inside)
+                use.push_back(std::uint32_t(b));
+        }
+    ScaleFit fit;
+    // 1. Photometric: per surface with at least 5% of the bins, y = alpha (1 + s m).
+    {
+        const std::size_t K = s.planes.size();
+        std::vector<std::array<double, 5>> acc(K, {0, 0, 0, 0, 0});
+        for (const std::uint32_t b : use) {
+            const Plane& p = s.planes[std::size_t(s.label[b])];
+            const double t = rayToPlane(g.dir[b], p), c = std::abs(p.normal.dot(g.dir[b].cast<double>()));
+            if (!(g.ab[b] > 0) || c < 0.2 || !(t > 0))
+                continue;
+            const double y = double(g.ab[b]) * t * t / c, x = m[b];
+            auto& a = acc[std::size_t(s.label[b])];
+            a[0] += 1, a[1] += x, a[2] += x * x, a[3] += y, a[4] += x * y;
+        }
+        double sum = 0, weight = 0;
+        for (const auto& a : acc) {
+            const double den = a[0] * a[2] - a[1] * a[1];
+            if (a[0] < 0.05 * double(use.size()) || !(den > 1e-12 * a[0] * a[0]))
+                continue;
+            const double beta = (a[0] * a[4] - a[1] * a[3]) / den, alpha = (a[3] - beta * a[1]) / a[0];
+            if (alpha > 0 && std::isfinite(beta / alpha)) {
+                sum += a[0] * beta / alpha;
+                weight += a[0];
+            }
+        }
+        if (weight > 0)
+            fit.photometric = std::clamp(sum / weight, 0.0, kMaxScale);
+    }
+    // 2. Robust flatness: squared distances to each surface's least-squares plane, capped at
+    //    (3 x its median distance at the starting scale)^2 so that a few mislabelled bins do
+    //    not decide.
+    std::vector<double> rr(use.size()), cap(s.planes.size(), 1e9);
+    auto objective = [&](double sc, bool setCaps) {
+        std::vector<Moments> mo(s.planes.size());
+        for (std::size_t j = 0; j < use.size(); ++j) {
+            const std::uint32_t b = use[j];
+            rr[j] = double(g.range[b]) - biasAt(sc, n[b], m[b]);
+            const Eigen::Vector3f& d = g.dir[b];
+            mo[std::size_t(s.label[b])].add(d.x() * rr[j], d.y() * rr[j], d.z() * rr[j]);
+        }
+        std::vector<Plane> fitted(s.planes.size());
+        std::vector<std::uint8_t> good(s.planes.size(), 0);
+        for (std::size_t k = 0; k < s.planes.size(); ++k)
+            good[k] = mo[k].count() >= 10 && mo[k].plane(s.planes[k], fitted[k]) ? 1 : 0;
+        std::vector<std::vector<double>> dist(setCaps ? s.planes.size() : 0);
+        double sum = 0;
+        for (std::size_t j = 0; j < use.size(); ++j) {
+            const std::size_t k = std::size_t(s.label[use[j]]);
+            if (!good[k])
+                continue;
+            const double x = std::abs(fitted[k].distance(g.dir[use[j]].cast<double>() * rr[j]));
+            if (setCaps)
+                dist[k].push_back(x);
+            sum += std::min(x, cap[k]) * std::min(x, cap[k]);
+        }
+        for (std::size_t k = 0; k < dist.size(); ++k)
+            if (!dist[k].empty())
+                cap[k] = 3 * std::max(1e-4, median(dist[k]));
+        return sum;
+    };
+    auto flattest = [&](double lo, double hi, int steps, bool refine) {
+        double bestS = lo, bestF = objective(lo, false);
+        for (int i = 1; i <= steps; ++i) {
+            const double sc = lo + (hi - lo) * i / steps, fv = objective(sc, false);
+            if (fv < bestF)
+                bestF = fv, bestS = sc;
+        }
+        if (!refine)
+            return bestS;
+        // Golden section within a step of the best grid point.
+        double a = std::max(lo, bestS - (hi - lo) / steps), b = std::min(hi, bestS + (hi - lo) / steps);
+        const double phi = 0.5 * (std::sqrt(5.0) - 1);
+        double c = b - phi * (b - a), d = a + phi * (b - a), fc = objective(c, false), fd = objective(d, false);
+        for (int i = 0; i < 12; ++i) {
+            if (fc < fd)
+                b = d, d = c, fd = fc, c = b - phi * (b - a), fc = objective(c, false);
+            else
+                a = c, c = d, fc = fd, d = a + phi * (b - a), fd = objective(d, false);
+        }
+        const double mid = 0.5 * (a + b);
+        return objective(mid, false) < bestF ? mid : bestS;
+    };
+    objective(fit.photometric, true);
+    fit.flattest = flattest(0, kMaxScale, 15, false);
+    fit.scale = fit.photometric > 0
+                    ? flattest(0.7 * fit.photometric, std::min(kMaxScale, 1.3 * fit.photometric), 6, true)
+                    : flattest(0, kMaxScale, 15, true);
+    return fit;
+}
+
+/// The per-pixel sums n, m of surface k at pixel (u, v): bilinear among the four bins around
+/// it that belong to k (renormalised), else any bin of k next to the pixel's own; false if none.
+bool sumsAt(const BinGrid& g, const Scene& s, const std::vector<float>& n, const std::vector<float>& m,
+            const std::vector<std::uint8_t>& ok, int u, int v, int k, double& outN, double& outM)
+{
+    const double fu = (u + 0.5) / g.f - 0.5, fv = (v + 0.5) / g.f - 0.5;
+    const int u0 = std::clamp(int(std::floor(fu)), 0, g.width - 1), v0 = std::clamp(int(std::floor(fv)), 0, g.height - 1);
+    const int u1 = std::min(u0 + 1, g.width - 1), v1 = std::min(v0 + 1, g.height - 1);
+    const double au = std::clamp(fu - u0, 0.0, 1.0), av = std::clamp(fv - v0, 0.0, 1.0);
+    double wsum = 0, sn = 0, sm = 0;
+    const int us[2] = {u0, u1}, vs[2] = {v0, v1};
+    for (int c = 0; c < 4; ++c) {
+        const std::size_t b = std::size_t(vs[c >> 1]) * std::size_t(g.width) + std::size_t(us[c & 1]);
+        const double wc = ((c & 1) ? au : 1 - au) * ((c >> 1) ? av : 1 - av);
+        if (wc > 0 && ok[b] && s.label[b] == k) {
+            wsum += wc;
+            sn += wc * n[b];
+            sm += wc * m[b];
+        }
+    }
+    if (wsum > 1e-6) {
+        outN = sn / wsum;
+        outM = sm / wsum;
+        return true;
+    }
+    const int bu = std::min(u / g.f, g.width - 1), bv = std::min(v / g.f, g.height - 1);
+    for (int r = 0; r <= 1; ++r)
+        for (int dv = -r; dv <= r; ++dv)
+            for (int du = -r; du <= r; ++du) {
+                const int x = bu + du, y = bv + dv;
+                if (x < 0 || y < 0 || x >= g.width || y >= g.height)
+                    continue;
+                const std::size_t b = std::size_t(y) * std::size_t(g.width) + std::size_t(x);
+                if (ok[b] && s.label[b] == k) {
+                    outN = n[b];
+                    outM = m[b];
+                    return true;
+                }
+            }
+    return false;
+}
+
+} // namespace
+
+GroundTruthResult computePhysicalGroundTruth(const Frame& frame, const GroundTruthParams& given,
+                                             const CancelCheck& cancelled)
+{
+    auto checkpoint = [&cancelled] {
+        if (cancelled && cancelled())
+            throw Cancelled();
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    given.validate();
+    const std::string ctx = frameContext(frame);
+    if (frame.depth.empty())
+        throwInputError(ctx, "has no depth image");
+    if (frame.ab.empty() || frame.ab.size() != frame.depth.size() || frame.ab.type() != CV_16UC1)
+        throwInputError(ctx, "the physical ground-truth mode needs the frame's AB (active brightness) image, "
+                             "which it lacks; use --mode robust");
+    // 1. The floor located by the robust mode (its axis, checks and errors).
+    GroundTruthParams robust = given;
+    robust.mode = GtMode::Robust;
+    GroundTruthResult r = computeGroundTruth(frame, robust, cancelled);
+    r.params = given;
+    const auto rays = rayTableFor(frame.camera);
+    const PixelRays pr = pixelRays(*rays);
+    const BinGrid g = makeBins(frame, pr, kBinTarget);
+    const std::size_t nb = g.size();
+    std::size_t validBins = 0;
+    for (const float x : g.range)
+        validBins += x > 0 ? 1 : 0;
+    const std::size_t minSupport = std::max<std::size_t>(30, validBins / 250);
+
+    // 2-5. Scene, albedos, transport and scale, repeated on the corrected points.
+    std::vector<float> corrected = g.range, bias(nb, 0.f), n, m;
+    std::vector<std::uint8_t> ok, valid(nb), wasOk(nb, 0);
+    std::vector<Eigen::Vector3f> points(nb);
+    Scene sc;
+    Plane floorGuess = r.tight.plane;
+    double scale = 0, change = 0, photometric = 0, flattest = 0;
+    bool converged = false;
+    int rounds = 0;
+    while (rounds < kMaxIterations) {
+        checkpoint();
+        for (std::size_t b = 0; b < nb; ++b) {
+            points[b] = g.dir[b] * corrected[b];
+            valid[b] = corrected[b] > 0 ? 1 : 0;
+        }
+        std::vector<int> support;
+        const bool first = rounds == 0;
+        sc.planes = findPlanes(points, valid, g.width, g.height, first ? 0.03 : 0.015, minSupport, 12,
+                               given.seed + std::uint64_t(rounds), support);
+        sc.label = assignBins(g, corrected, sc.planes, support, 2, first ? 0.05 : 0.04, first ? 0.3 : 0.06);
+        sc.floor = pickFloor(sc, floorGuess);
+        if (sc.floor < 0)
+            throw NoFloorError(ctx + ": no floor: the physical mode found no surface near the located floor");
+        estimateAlbedos(g, sc, scale, m.empty() ? std::vector<float>(nb, 0.f) : m);
+        transport(g, sc, n, m, ok);
+        const ScaleFit fitted = fitScale(g, sc, n, m, ok);
+        scale = fitted.scale;
+        photometric = fitted.photometric;
+        flattest = fitted.flattest;
+        // The change: the 95th percentile over the bins modelled in both rounds (a bin that
+        // changes surface jumps by its whole bias).
+        std::vector<double> changes;
+        for (std::size_t b = 0; b < nb; ++b) {
+            const float next = ok[b] ? float(biasAt(scale, n[b], m[b])) : 0.f;
+            if (ok[b] && wasOk[b])
+                changes.push_back(std::abs(double(next) - double(bias[b])));
+            wasOk[b] = ok[b];
+            bias[b] = next;
+            corrected[b] = g.range[b] > 0 ? g.range[b] - next : 0.f;
+        }
+        change = changes.empty() ? 0.0 : quantile(changes, 0.95);
+        floorGuess = sc.planes[std::size_t(sc.floor)];
+        ++rounds;
+        if (rounds > 1 && change < kSettledM) {
+            converged = true;
+            break;
+        }
+    }
+    checkpoint();
+
+    // 6. Every pixel: its surface (the nearest, along its ray, of those of its bin and the bins
+    //    around, after each one's bias), its bias and its corrected range.
+    const int W = frame.width(), H = frame.height();
+    const std::size_t np = std::size_t(W) * std::size_t(H);
+    const std::vector<std::uint32_t> near = planesNear(sc.label, g.width, g.height, 1);
+    std::vector<int> label(np, -1);
+    std::vector<float> rangeRaw(np, 0.f), biasPx(np, 0.f);
+    for (int v = 0; v < H; ++v)
+        for (int u = 0; u < W; ++u) {
+            const std::size_t i = std::size_t(v) * std::size_t(W) + std::size_t(u);
+            const float depth = frame.depth.at<float>(v, u);
+            if (!(depth > 0))
+                continue;
+            const double rm = depth * 1e-3 * pr.rangePerDepth[i];
+            rangeRaw[i] = float(rm);
+            const std::uint32_t bits = near[std::size_t(std::min(v / g.f, g.height - 1)) * std::size_t(g.width) +
+                                            std::size_t(std::min(u / g.f, g.width - 1))];
+            double best = 0.06;
+            for (std::size_t k = 0; k < sc.planes.size() && k < 32; ++k) {
+                double sn = 0, sm = 0;
+                if (!(bits & (1u << k)) || !sumsAt(g, sc, n, m, ok, u, v, int(k), sn, sm))
+                    continue;
+                const double t = rayToPlane(pr.dir[i], sc.planes[k]);
+                const double bk = biasAt(scale, sn, sm), e = std::abs(rm - bk - t);
+                if (t > 0 && e <= best) {
+                    best = e;
+                    label[i] = int(k);
+                    biasPx[i] = float(bk);
+                }
+            }
+        }
+    checkpoint();
+    GroundTruthResult out = finishPhysical(frame, *rays, pr, sc, label, rangeRaw, biasPx, scale, rounds, converged,
+                                           change, std::move(r), t0);
+    out.mpi.scalePhotometric = photometric;
+    out.mpi.scaleFlattest = flattest;
+    std::ostringstream os;
+    os.setf(std::ios::fixed);
+    os.precision(2);
+    if (!(photometric > 0)) {
+        os << "no surface is large enough to measure the multipath's scale in the AB image: the scale (" << scale
+           << ") is the flattest alone";
+        out.warnings.push_back(os.str());
+    } else if (std::max(flattest, photometric) > 0.05 && std::abs(flattest - photometric) > 0.3 * photometric) {
+        os << "the AB image (scale " << photometric << ") and the flatness of the corrected surfaces (" << flattest
+           << ") disagree about the multipath's scale by more than 30%: the scene may not be what the model assumes "
+              "(one bounce, Lambertian surfaces, a uniform source)";
+        out.warnings.push_back(os.str());
+    }
+    out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+} // namespace tofmpi
