@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <array>
@@ -21,10 +22,10 @@ namespace tofmpi {
 
 namespace {
 
-constexpr int kBinTarget = 160;     ///< bins across the frame
-constexpr int kMaxIterations = 6;
+constexpr int kBinTarget = 107;     ///< bins across the frame (f = 3 at 320, 6 at 640)
+constexpr int kMaxIterations = 8;
 constexpr double kMaxScale = 1.5;   ///< albedo of the brightest surface at most
-constexpr double kSettledM = 0.001; ///< bias change that ends the iteration
+constexpr double kSettledM = 0.003; ///< floor bias change (75th percentile) that ends the iteration
 
 /// The bias along the ray at scale s of a bin or pixel with sums n and m.
 inline double biasAt(double s, double n, double m)
@@ -102,9 +103,112 @@ void estimateAlbedos(const BinGrid& g, Scene& s, double scale, const std::vector
 }
 
 /// n and m of every bin at scale 1 (the simulator's transport on the scene's planes).
+/// A frame of the room: z the floor's normal (up), x along the largest wall's normal.
+Eigen::Matrix3d roomFrame(const Scene& s, const std::vector<std::size_t>& bins)
+{
+    const Eigen::Vector3d z = s.planes[std::size_t(s.floor)].normal;
+    Eigen::Vector3d x = z.unitOrthogonal();
+    std::size_t most = 0;
+    for (std::size_t k = 0; k < s.planes.size(); ++k) {
+        const Eigen::Vector3d n = s.planes[k].normal;
+        if (int(k) != s.floor && std::abs(n.dot(z)) < std::sin(20 * M_PI / 180) && bins[k] > most) {
+            most = bins[k];
+            x = (n - n.dot(z) * z).normalized();
+        }
+    }
+    Eigen::Matrix3d R;
+    R.row(0) = x.transpose();
+    R.row(1) = z.cross(x).transpose();
+    R.row(2) = z.transpose();
+    return R;
+}
+
+/// Occluders in the room frame: behind each smaller surface facing along an axis of the room
+/// (the faces of boxes and furniture), a slab 10 cm deep over its extent. A one-bounce path
+/// between two lit points that crosses it goes through the object behind the face. (Behind a
+/// room's wall nothing is lit, so walls need none; the floor has none.)
+std::vector<SynthBox> occluders(const BinGrid& g, const Scene& s, const Eigen::Matrix3d& R,
+                                const std::vector<std::size_t>& bins, std::size_t labelled)
+{
+    std::vector<SynthBox> out;
+    const double floorZ = -s.planes[std::size_t(s.floor)].d; // the floor in the room frame (camera at 0)
+    for (std::size_t k = 0; k < s.planes.size(); ++k) {
+        if (int(k) == s.floor || bins[k] < 4 || double(bins[k]) > 0.15 * double(labelled))
+            continue;
+        const Eigen::Vector3d n = R * s.planes[k].normal;
+        int axis = 0;
+        n.cwiseAbs().maxCoeff(&axis);
+        if (std::abs(n[axis]) < std::cos(10 * M_PI / 180))
+            continue; // not along an axis of the room: not an axis-aligned slab
+        // The face's largest connected piece, its extent between the 5th and 95th percentiles.
+        cv::Mat mask(g.height, g.width, CV_8UC1);
+        for (std::size_t b = 0; b < g.size(); ++b)
+            mask.at<std::uint8_t>(int(b)) = s.label[b] == int(k) ? 255 : 0;
+        cv::Mat comp, stats, centroids;
+        const int pieces = cv::connectedComponentsWithStats(mask, comp, stats, centroids, 4, CV_32S);
+        int largest = 0;
+        for (int c = 1; c < pieces; ++c)
+            if (largest == 0 || stats.at<int>(c, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA))
+                largest = c;
+        std::vector<double> coords[3];
+        double face = 0;
+        std::size_t count = 0;
+        for (std::size_t b = 0; b < g.size(); ++b) {
+            if (largest == 0 || comp.at<int>(int(b)) != largest)
+                continue;
+            const double t = rayToPlane(g.dir[b], s.planes[k]);
+            if (!(t > 0))
+                continue;
+            const Eigen::Vector3d q = R * (g.dir[b].cast<double>() * t);
+            for (int a = 0; a < 3; ++a)
+                coords[a].push_back(q[a]);
+            face += q[axis];
+            ++count;
+        }
+        if (count < 4)
+            continue;
+        Eigen::Vector3d lo, hi;
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = quantile(coords[a], 0.05);
+            hi[a] = quantile(coords[a], 0.95);
+        }
+        face /= double(count);
+        // Behind the face: away from the camera, against its normal (which faces the camera).
+        const double sign = n[axis] > 0 ? -1.0 : 1.0;
+        lo[axis] = std::min(face + sign * 0.003, face + sign * 0.10);
+        hi[axis] = std::max(face + sign * 0.003, face + sign * 0.10);
+        if (hi.z() < floorZ + 0.02)
+            continue; // at the floor (a piece of it): nothing lit below
+        lo.z() = std::max(lo.z(), floorZ);
+        out.push_back({lo, hi});
+    }
+    // The slabs of one object's faces (they touch) are one box.
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (std::size_t a = 0; a < out.size() && !merged; ++a)
+            for (std::size_t b = a + 1; b < out.size() && !merged; ++b)
+                if (((out[a].lo.array() - 0.05) <= out[b].hi.array()).all() &&
+                    ((out[b].lo.array() - 0.05) <= out[a].hi.array()).all()) {
+                    out[a].lo = out[a].lo.cwiseMin(out[b].lo);
+                    out[a].hi = out[a].hi.cwiseMax(out[b].hi);
+                    out.erase(out.begin() + long(b));
+                    merged = true;
+                }
+    }
+    return out;
+}
+
 void transport(const BinGrid& g, const Scene& s, std::vector<float>& n, std::vector<float>& m,
                std::vector<std::uint8_t>& ok)
 {
+    std::vector<std::size_t> bins(s.planes.size(), 0);
+    std::size_t labelled = 0;
+    for (const int l : s.label)
+        if (l >= 0) {
+            ++bins[std::size_t(l)];
+            ++labelled;
+        }
+    const Eigen::Matrix3d R = roomFrame(s, bins);
     SurfaceHits hits;
     hits.allocate(g.width, g.height);
     std::vector<double> t(g.size(), 0);
@@ -116,8 +220,8 @@ void transport(const BinGrid& g, const Scene& s, std::vector<float>& n, std::vec
         t[b] = rayToPlane(g.dir[b], p);
         if (!(t[b] > 0))
             continue;
-        hits.point[b] = (g.dir[b].cast<double>() * t[b]).cast<float>();
-        hits.normal[b] = p.normal.cast<float>();
+        hits.point[b] = (R * (g.dir[b].cast<double>() * t[b])).cast<float>();
+        hits.normal[b] = (R * p.normal).cast<float>();
         hits.albedo[b] = float(s.albedo[std::size_t(k)]);
         hits.solidAngle[b] = g.omega[b];
         hits.surface[b] = std::uint16_t(k + 1);
@@ -126,7 +230,8 @@ void transport(const BinGrid& g, const Scene& s, std::vector<float>& n, std::vec
     mp.patchStep = 4;
     mp.receiverStep = 2;
     mp.pulseNs = 0;
-    const PhysicalReturn ret = simulatePhysicalReturn(hits, Eigen::Vector3d::Zero(), {}, mp);
+    const std::vector<SynthBox> occ = occluders(g, s, R, bins, labelled);
+    const PhysicalReturn ret = simulatePhysicalReturn(hits, Eigen::Vector3d::Zero(), occ, mp);
     n.assign(g.size(), 0.f);
     m.assign(g.size(), 0.f);
     ok.assign(g.size(), 0);
@@ -142,7 +247,7 @@ void transport(const BinGrid& g, const Scene& s, std::vector<float>& n, std::vec
 }
 
 /// The scale of a round: from the AB image (each large surface's AB r^2 / cos is its albedo
-/// times 1 + s m: a regression on m), then the flattest corrected surfaces within 30% of it.
+/// times 1 + s m: a regression on m), and, as a check, the one of the flattest corrected surfaces.
 struct ScaleFit {
     double scale = 0;       ///< used
     double photometric = 0; ///< from the AB image (0: unknown)
@@ -169,10 +274,12 @@ ScaleFit fitScale(const BinGrid& g, const Scene& s, const std::vector<float>& n,
                 use.push_back(std::uint32_t(b));
         }
     ScaleFit fit;
-    // 1. Photometric: per surface with at least 5% of the bins, y = alpha (1 + s m).
+    // 1. Photometric: per surface with at least 5% of the bins, y = alpha (1 + s m) by least
+    //    squares; the surfaces' estimates weighted by their precision (1 / standard error^2:
+    //    a surface whose indirect share barely varies says little).
     {
         const std::size_t K = s.planes.size();
-        std::vector<std::array<double, 5>> acc(K, {0, 0, 0, 0, 0});
+        std::vector<std::array<double, 6>> acc(K, {0, 0, 0, 0, 0, 0});
         for (const std::uint32_t b : use) {
             const Plane& p = s.planes[std::size_t(s.label[b])];
             const double t = rayToPlane(g.dir[b], p), c = std::abs(p.normal.dot(g.dir[b].cast<double>()));
@@ -180,17 +287,21 @@ ScaleFit fitScale(const BinGrid& g, const Scene& s, const std::vector<float>& n,
                 continue;
             const double y = double(g.ab[b]) * t * t / c, x = m[b];
             auto& a = acc[std::size_t(s.label[b])];
-            a[0] += 1, a[1] += x, a[2] += x * x, a[3] += y, a[4] += x * y;
+            a[0] += 1, a[1] += x, a[2] += x * x, a[3] += y, a[4] += x * y, a[5] += y * y;
         }
         double sum = 0, weight = 0;
         for (const auto& a : acc) {
-            const double den = a[0] * a[2] - a[1] * a[1];
-            if (a[0] < 0.05 * double(use.size()) || !(den > 1e-12 * a[0] * a[0]))
+            const double n0 = a[0];
+            if (n0 < std::max(10.0, 0.05 * double(use.size())))
                 continue;
-            const double beta = (a[0] * a[4] - a[1] * a[3]) / den, alpha = (a[3] - beta * a[1]) / a[0];
-            if (alpha > 0 && std::isfinite(beta / alpha)) {
-                sum += a[0] * beta / alpha;
-                weight += a[0];
+            const double sxx = a[2] - a[1] * a[1] / n0, sxy = a[4] - a[1] * a[3] / n0, syy = a[5] - a[3] * a[3] / n0;
+            if (!(sxx > 1e-12 * n0))
+                continue;
+            const double beta = sxy / sxx, alpha = (a[3] - beta * a[1]) / n0;
+            const double rss = std::max(0.0, syy - beta * sxy), se = std::sqrt(rss / (n0 - 2) / sxx) / alpha;
+            if (alpha > 0 && std::isfinite(beta / alpha) && se > 0 && std::isfinite(se)) {
+                sum += beta / alpha / (se * se);
+                weight += 1 / (se * se);
             }
         }
         if (weight > 0)
@@ -252,9 +363,11 @@ ScaleFit fitScale(const BinGrid& g, const Scene& s, const std::vector<float>& n,
     };
     objective(fit.photometric, true);
     fit.flattest = flattest(0, kMaxScale, 15, false);
-    fit.scale = fit.photometric > 0
-                    ? flattest(0.7 * fit.photometric, std::min(kMaxScale, 1.3 * fit.photometric), 6, true)
-                    : flattest(0, kMaxScale, 15, true);
+    // The AB image's scale is used: on the simulator's rooms it is within 3% of the truth,
+    // where the flattest is off by -25% to +8% (the flatness of planes barely changes with the
+    // scale: most of the bias is a tilt and an offset). The flattest is the fallback, and the
+    // check (physical_gt.cpp warns when the two disagree).
+    fit.scale = fit.photometric > 0 ? fit.photometric : flattest(0, kMaxScale, 15, true);
     return fit;
 }
 
@@ -337,7 +450,7 @@ GroundTruthResult computePhysicalGroundTruth(const Frame& frame, const GroundTru
     std::vector<Eigen::Vector3f> points(nb);
     Scene sc;
     Plane floorGuess = r.tight.plane;
-    double scale = 0, change = 0, photometric = 0, flattest = 0;
+    double scale = 0, change = 0, photometric = 0, flattest = 0, previousScale = -1;
     bool converged = false;
     int rounds = 0;
     while (rounds < kMaxIterations) {
@@ -349,7 +462,7 @@ GroundTruthResult computePhysicalGroundTruth(const Frame& frame, const GroundTru
         std::vector<int> support;
         const bool first = rounds == 0;
         sc.planes = findPlanes(points, valid, g.width, g.height, first ? 0.03 : 0.015, minSupport, 12,
-                               given.seed + std::uint64_t(rounds), support);
+                               given.seed, support);
         sc.label = assignBins(g, corrected, sc.planes, support, 2, first ? 0.05 : 0.04, first ? 0.3 : 0.06);
         sc.floor = pickFloor(sc, floorGuess);
         if (sc.floor < 0)
@@ -357,24 +470,28 @@ GroundTruthResult computePhysicalGroundTruth(const Frame& frame, const GroundTru
         estimateAlbedos(g, sc, scale, m.empty() ? std::vector<float>(nb, 0.f) : m);
         transport(g, sc, n, m, ok);
         const ScaleFit fitted = fitScale(g, sc, n, m, ok);
-        scale = fitted.scale;
+        // From the third round on the scale is averaged with the last one: it moves by a few
+        // percent as the surfaces' edges do, and would keep the bias from settling.
+        scale = rounds >= 2 ? 0.5 * (fitted.scale + previousScale) : fitted.scale;
         photometric = fitted.photometric;
         flattest = fitted.flattest;
-        // The change: the 95th percentile over the bins modelled in both rounds (a bin that
-        // changes surface jumps by its whole bias).
+        // The change: on the floor's bins modelled in both rounds, the 75th percentile of the
+        // bias' change (a bin that changes surface jumps by its whole bias), with the scale's.
         std::vector<double> changes;
         for (std::size_t b = 0; b < nb; ++b) {
             const float next = ok[b] ? float(biasAt(scale, n[b], m[b])) : 0.f;
-            if (ok[b] && wasOk[b])
+            if (ok[b] && wasOk[b] && sc.label[b] == sc.floor)
                 changes.push_back(std::abs(double(next) - double(bias[b])));
             wasOk[b] = ok[b];
             bias[b] = next;
             corrected[b] = g.range[b] > 0 ? g.range[b] - next : 0.f;
         }
-        change = changes.empty() ? 0.0 : quantile(changes, 0.95);
+        change = changes.empty() ? 0.0 : quantile(changes, 0.75);
+        const bool scaleSettled = std::abs(scale - previousScale) <= 0.02 * std::max(scale, 0.01);
+        previousScale = scale;
         floorGuess = sc.planes[std::size_t(sc.floor)];
         ++rounds;
-        if (rounds > 1 && change < kSettledM) {
+        if (rounds > 1 && change < kSettledM && scaleSettled) {
             converged = true;
             break;
         }

@@ -11,10 +11,17 @@
 /// 3. The one-bounce bias of every bin with the simulator's transport (synth/physical.h) at
 ///    scale 1: as the multipath of a pulse inside its window is linear in the albedos of the
 ///    lit patches, the bias at scale s is s n / (1 + s m) with n and m of that one run.
-/// 4. The scale (the albedo of the brightest surface, 0..1.5) that makes the corrected surfaces
-///    flattest: the least total squared distance to their own least-squares planes.
+/// 4. The scale (the albedo of the brightest large surface, 0..1.5) from the AB image: on each
+///    large surface AB r^2 / cos = albedo (1 + s m), a regression on m, the surfaces weighted by
+///    their precision. The scale that makes the corrected surfaces flattest (the least capped
+///    squared distance to their own least-squares planes) is the check, and the fallback when
+///    no surface is large enough (it was measured to be much less precise: planes' flatness
+///    barely changes with the scale, as most of the bias is a tilt and an offset).
 /// 5. The bias removed, the planes found again on the corrected points, and 2-4 repeated until
-///    the bias changes by less than 1 mm.
+///    the floor's bias changes by less than 3 mm (75th percentile) and the scale by 2%. From
+///    the third round the scale is averaged with the last round's. Boxes occlude: behind each
+///    smaller face along an axis of the room a slab 10 cm deep, the faces of one object merged
+///    into one box (without them the transport overestimated the floor's bias by 16-24%).
 /// The floor pixels (corrected range within 4 sigma of the corrected floor plane, sigma from
 /// the AB image's shot noise) are rectified onto that plane; the other surfaces' pixels keep
 /// their depth minus the estimated bias where that flattened them. What the model cannot

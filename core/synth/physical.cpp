@@ -81,7 +81,11 @@ struct BoxF {
 bool occluded(const Eigen::Vector3f& a, const Eigen::Vector3f& d, const std::vector<BoxF>& boxes)
 {
     int axis = -1;
+    const Eigen::Vector3f e = a + d, lo = a.cwiseMin(e), hi = a.cwiseMax(e);
     for (const BoxF& b : boxes) {
+        if ((hi.array() < b.lo.array()).any() || (lo.array() > b.hi.array()).any())
+            continue; // the segment's bounds miss the box
+
         const float t = rayBoxEntry(b.lo, b.hi, a, d, axis);
         if (t > 0 && t < 1 - 1e-4f)
             return true;

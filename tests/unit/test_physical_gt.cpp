@@ -123,6 +123,8 @@ Compared compare(const SynthParams& sp)
           (unsigned long long)sp.seed, sf.floorAlbedo, sf.wallAlbedo, sp.cameraHeightM, sp.pitchDeg, sp.wallDistanceM,
           c.robust.rawRms, c.robust.gtRms, 100 * c.robust.coverage, c.physical.gtRms, 100 * c.physical.coverage,
           c.result.mpi.scale, c.result.mpi.iterations, c.result.ms, c.physical.wallRaw, c.physical.wallGt);
+    qInfo("  scale from the AB image %.3f, of the flattest surfaces %.3f", c.result.mpi.scalePhotometric,
+          c.result.mpi.scaleFlattest);
     for (const auto& w : c.result.warnings)
         qInfo("  warning: %s", w.c_str());
     return c;
@@ -136,10 +138,10 @@ private Q_SLOTS:
     void removesPhysicalMultipath()
     {
         // Rooms drawn from seeds never used while the mode was built.
-        for (const std::uint64_t seed : {7101ull, 7202ull, 7303ull}) {
+        for (const std::uint64_t seed : {9401ull, 9502ull, 9603ull}) {
             const Compared c = compare(issueRoom(seed, 320, 240));
             QVERIFY(c.result.mpi.used);
-            QVERIFY2(c.physical.gtRms <= 20, "physical floor more than 20 mm RMS from the true floor");
+            QVERIFY2(c.physical.gtRms <= 15, "physical floor more than 15 mm RMS from the true floor");
             QVERIFY2(c.physical.gtRms <= 0.25 * c.physical.rawRms, "physical floor error not at most a quarter of raw");
             QVERIFY2(c.physical.gtRms < c.robust.gtRms, "physical floor not better than the robust one");
             QVERIFY2(c.physical.coverage >= 0.80, "less than 80% of the floor covered");
