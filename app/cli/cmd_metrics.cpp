@@ -4,8 +4,14 @@
 #include "common/frame_range.h"
 #include "groundtruth/groundtruth.h"
 #include "metrics/curvature.h"
+#include "common/files.h"
 #include "metrics/frame_curvature.h"
+#include "metrics/histogram_plot.h"
 #include "review/project.h"
+
+#include <QDir>
+
+#include <opencv2/core.hpp>
 
 
 #include <QJsonArray>
@@ -37,6 +43,10 @@ int runMetrics(const std::vector<std::string>& argv)
         .option("metric-threshold", "FRACTION", "largest-plane inlier distance / median depth", "0.02")
         .option("metric-seed", "S", "seed of the largest-plane RANSAC (the least-squares plane does not depend on it)", "1")
         .flag("no-gt", "do not report the ground truth's metric (its floor is still the floor region)")
+        .option("compare-mode", "robust|plain|reference|physical",
+                "also the ground truth of this mode (the other parameters the same); the floor region is then the "
+                "floor both rectified")
+        .option("out", "DIR", "write cg_histogram.csv, .svg and .png of the series there")
         .flag("json", "print JSON")
         .flag("csv", "print CSV (one line per frame)");
     addGroundTruthOptions(a);
@@ -61,6 +71,15 @@ int runMetrics(const std::vector<std::string>& argv)
     const auto rec = openForCli(a.positionalValue("FILE"), a);
     const bool withGt = !a.has("no-gt");
     const bool needGt = withGt || floorRegion;
+    std::optional<GtMode> compareMode;
+    if (a.has("compare-mode")) {
+        if (!withGt)
+            throwUsageError("tofmpi metrics: --compare-mode compares ground truths; it cannot go with --no-gt");
+        compareMode = parseGtMode(a.str("compare-mode"));
+    }
+    const std::string outDir = a.has("out") ? a.str("out") : std::string();
+    if (!outDir.empty())
+        ensureDirectory(outDir);
     // The frames' own parameters from the review project, unless the command line gives some.
     std::optional<ReviewProject> project;
     if (needGt && !groundTruthOptionsGiven(a)) {
@@ -77,11 +96,12 @@ int runMetrics(const std::vector<std::string>& argv)
     const FrameRange range = parseFrameRange(a.str("frames"), rec->frameCount());
 
     QJsonArray frames;
-    std::vector<double> rawValues, gtValues;
+    std::vector<double> rawValues, gtValues, compareValues;
     int failures = 0;
     if (a.has("csv"))
-        std::printf("frame,raw_cg,raw_robust_cg,raw_plane_rms_mm,raw_inliers%s\n",
-                    withGt ? ",gt_cg,gt_robust_cg,gt_plane_rms_mm,gt_inliers" : "");
+        std::printf("frame,raw_cg,raw_robust_cg,raw_plane_rms_mm,raw_inliers%s%s\n",
+                    withGt ? ",gt_cg,gt_robust_cg,gt_plane_rms_mm,gt_inliers" : "",
+                    compareMode ? ",compare_cg,compare_robust_cg,compare_plane_rms_mm,compare_inliers" : "");
     for (int i = range.first; i <= range.last; ++i) {
         QJsonObject fo;
         fo["index"] = i;
@@ -101,7 +121,20 @@ int runMetrics(const std::vector<std::string>& argv)
                                               "largest-plane for a cloud without a floor");
                 }
             }
-            const FrameCurvature fc = frameCurvature(frame, g ? &*g : nullptr, nullptr, mp);
+            // The compared mode's ground truth is measured as a third image on the same pixels.
+            cv::Mat compared;
+            if (compareMode) {
+                GroundTruthParams cp = project ? project->paramsFor(i) : gtParams;
+                cp.mode = *compareMode;
+                cp.tightOnLooseInliers = cp.mode != GtMode::Reference;
+                cp.projection = cp.mode == GtMode::Reference ? ProjectionMode::OrthogonalTruncating : ProjectionMode::Ray;
+                const GroundTruthResult other = computeGroundTruth(frame, cp);
+                other.depth.convertTo(compared, CV_32F);
+                // One pixel set: the floor both ground truths rectified.
+                if (g)
+                    cv::bitwise_and(g->floorMask, other.floorMask, g->floorMask);
+            }
+            const FrameCurvature fc = frameCurvature(frame, g ? &*g : nullptr, compareMode ? &compared : nullptr, mp);
             const CurvatureResult& raw = fc.raw;
             const CurvatureResult& gt = fc.groundTruth;
             fo["curvature_gradient"] = raw.curvatureGradient;
@@ -110,6 +143,10 @@ int runMetrics(const std::vector<std::string>& argv)
             if (withGt) {
                 fo["gt"] = curvatureToJson(gt);
                 gtValues.push_back(gt.curvatureGradient);
+            }
+            if (compareMode) {
+                fo["compare"] = curvatureToJson(fc.corrected);
+                compareValues.push_back(fc.corrected.curvatureGradient);
             }
             if (!raw.converged || (withGt && !gt.converged))
                 std::fprintf(stderr, "warning: frame %d: the metric's plane did not settle in %d rounds\n", i,
@@ -120,6 +157,9 @@ int runMetrics(const std::vector<std::string>& argv)
                 if (withGt)
                     std::printf(",%.6f,%.6f,%.4f,%zu", gt.curvatureGradient, gt.robustGradient,
                                 gt.planeRms * 1e3, gt.inliers);
+                if (compareMode)
+                    std::printf(",%.6f,%.6f,%.4f,%zu", fc.corrected.curvatureGradient, fc.corrected.robustGradient,
+                                fc.corrected.planeRms * 1e3, fc.corrected.inliers);
                 std::printf("\n");
             } else if (!a.has("json")) {
                 std::printf("frame %5d  raw cg %.4f (robust %.4f, rms %.2f mm)", i, raw.curvatureGradient,
@@ -127,6 +167,8 @@ int runMetrics(const std::vector<std::string>& argv)
                 if (withGt)
                     std::printf("   gt cg %.4f (robust %.4f, rms %.2f mm)", gt.curvatureGradient,
                                 gt.robustGradient, gt.planeRms * 1e3);
+                if (compareMode)
+                    std::printf("   %s cg %.4f", gtModeName(*compareMode).c_str(), fc.corrected.curvatureGradient);
                 std::printf("\n");
             }
         } catch (const Error& e) {
@@ -140,6 +182,22 @@ int runMetrics(const std::vector<std::string>& argv)
     }
     const Histogram hr = histogram(rawValues, bins);
     const Histogram hg = histogram(gtValues, bins);
+    const Histogram hc = histogram(compareValues, bins);
+    const std::string gtName = "ground truth (" + gtModeName(gtParams.mode) + ")";
+    const std::string compareName = compareMode ? "ground truth (" + gtModeName(*compareMode) + ")" : std::string();
+    if (!outDir.empty()) {
+        std::vector<HistogramSeries> series = {{"raw", hr, seriesColor(0)}};
+        if (withGt)
+            series.push_back({project ? std::string("ground truth") : gtName, hg, seriesColor(1)});
+        if (compareMode)
+            series.push_back({compareName, hc, seriesColor(2)});
+        const QDir dir(QString::fromStdString(outDir));
+        const auto file = [&dir](const char* name) { return dir.filePath(QString::fromLatin1(name)).toStdString(); };
+        const std::string title = "Curvature gradient: " + rec->info().path;
+        writeHistogramCsv(file("cg_histogram.csv"), series);
+        writeHistogramSvg(file("cg_histogram.svg"), title, series);
+        writeHistogramPng(file("cg_histogram.png"), title, series);
+    }
     if (a.has("json")) {
         QJsonObject o;
         o["file"] = QString::fromStdString(rec->info().path);
@@ -149,6 +207,10 @@ int runMetrics(const std::vector<std::string>& argv)
         h["raw"] = histogramToJson(hr);
         if (withGt)
             h["gt"] = histogramToJson(hg);
+        if (compareMode) {
+            h["compare"] = histogramToJson(hc);
+            o["compare_mode"] = QString::fromStdString(gtModeName(*compareMode));
+        }
         o["histograms"] = h;
         o["metric_threshold_relative"] = mp.thresholdRelative;
         o["metric"] = curvatureDefinitionToJson(mp);
@@ -166,6 +228,8 @@ int runMetrics(const std::vector<std::string>& argv)
         show("raw", hr);
         if (withGt)
             show("gt ", hg);
+        if (compareMode)
+            show(gtModeName(*compareMode).c_str(), hc);
     }
     return failures ? int(ErrorCode::InvalidInput) : 0;
 }
