@@ -308,6 +308,18 @@
         <translation>Korrigiert − GT</translation>
     </message>
     <message>
+        <source>Multipath estimate</source>
+        <translation>Mehrwegschätzung</translation>
+    </message>
+    <message>
+        <source>Multipath estimate (physical mode, mm)</source>
+        <translation>Mehrwegschätzung (physikalischer Modus, mm)</translation>
+    </message>
+    <message>
+        <source>%1: the physical mode estimates it (Parameters: Mode)</source>
+        <translation>%1: nur der physikalische Modus schätzt sie (Parameter: Modus)</translation>
+    </message>
+    <message>
         <source>What the second view shows</source>
         <translation>Was die zweite Ansicht zeigt</translation>
     </message>

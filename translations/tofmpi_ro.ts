@@ -308,6 +308,18 @@
         <translation>Corectat − GT</translation>
     </message>
     <message>
+        <source>Multipath estimate</source>
+        <translation>Estimare multipath</translation>
+    </message>
+    <message>
+        <source>Multipath estimate (physical mode, mm)</source>
+        <translation>Estimare multipath (mod fizic, mm)</translation>
+    </message>
+    <message>
+        <source>%1: the physical mode estimates it (Parameters: Mode)</source>
+        <translation>%1: o estimează doar modul fizic (Parametri: Mod)</translation>
+    </message>
+    <message>
         <source>What the second view shows</source>
         <translation>Ce afișează a doua vedere</translation>
     </message>

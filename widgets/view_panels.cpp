@@ -8,6 +8,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <opencv2/core.hpp>
+
 namespace tofmpi::gui {
 
 QColor DepthPanel::overlayColor(Overlay overlay)
@@ -36,6 +38,7 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
     rightCombo_->addItem(tr("Corrected (model)"));
     rightCombo_->addItem(tr("Corrected \u2212 raw"));
     rightCombo_->addItem(tr("Corrected \u2212 GT"));
+    rightCombo_->addItem(tr("Multipath estimate"));
     rightCombo_->setToolTip(tr("What the second view shows"));
     sideBySideBox_ = new QCheckBox(tr("Side by side"), this);
     sideBySideBox_->setChecked(true);
@@ -124,6 +127,9 @@ void DepthPanel::setResult(const tofmpi::GroundTruthResult& r)
     r.depth.convertTo(gtDepth_, CV_32FC1);
     correction_ = r.correctionMm;
     valid_ = r.changed;
+    mpiBias_ = r.mpiBiasMm;
+    if (!mpiBias_.empty())
+        cv::compare(mpiBias_, 0, mpiValid_, cv::CMP_NE);
     hasResult_ = true;
     for (DepthView* v : {raw_, rightView_}) {
         v->setOverlay(LooseOverlay, r.looseMask, overlayColor(LooseOverlay));
@@ -139,6 +145,8 @@ void DepthPanel::clearResult()
     gtDepth_ = cv::Mat();
     correction_ = cv::Mat();
     valid_ = cv::Mat();
+    mpiBias_ = cv::Mat();
+    mpiValid_ = cv::Mat();
     for (DepthView* v : {raw_, rightView_})
         for (int i = 0; i < 3; ++i)
             v->setOverlay(i, cv::Mat(), overlayColor(Overlay(i)));
@@ -194,16 +202,23 @@ bool DepthPanel::thirdVisible() const { return thirdBox_->isChecked(); }
 void DepthPanel::showRight()
 {
     showThird();
-    const bool needsGt = right_ == Right::GroundTruth || right_ == Right::Difference || right_ == Right::CorrectedMinusGt;
+    const bool needsGt = right_ == Right::GroundTruth || right_ == Right::Difference ||
+                         right_ == Right::CorrectedMinusGt || right_ == Right::MpiBias;
     const bool needsModel = right_ == Right::Corrected || right_ == Right::CorrectedMinusRaw || right_ == Right::CorrectedMinusGt;
     static const char* const titles[] = {QT_TR_NOOP("Ground truth"), QT_TR_NOOP("Difference GT \u2212 raw (changed pixels)"),
                                          QT_TR_NOOP("Corrected (model)"), QT_TR_NOOP("Corrected \u2212 raw"),
-                                         QT_TR_NOOP("Corrected \u2212 GT")};
+                                         QT_TR_NOOP("Corrected \u2212 GT"),
+                                         QT_TR_NOOP("Multipath estimate (physical mode, mm)")};
     const QString title = tr(titles[int(right_)]);
     if ((needsGt && !hasResult_) || (needsModel && corrected_.empty())) {
         rightView_->clear();
         rightView_->setTitle(needsModel && corrected_.empty() ? tr("%1: no model result (Model > Load model)").arg(title)
                                                               : title);
+        return;
+    }
+    if (right_ == Right::MpiBias && mpiBias_.empty()) {
+        rightView_->clear();
+        rightView_->setTitle(tr("%1: the physical mode estimates it (Parameters: Mode)").arg(title));
         return;
     }
     rightView_->setTitle(title);
@@ -220,6 +235,7 @@ void DepthPanel::showRight()
         signedDifference(corrected_, gtDepth_, diff, valid);
         rightView_->setSigned(diff, 0, valid);
         break;
+    case Right::MpiBias: rightView_->setSigned(mpiBias_, 0, mpiValid_); break;
     }
     if (raw_->zoom() > 1.0)
         rightView_->setView(raw_->zoom(), raw_->viewCenter());

@@ -22,7 +22,7 @@ class DepthPanel : public QWidget {
     Q_OBJECT
 public:
     enum Overlay { LooseOverlay = 0, TightOverlay = 1, ChangedOverlay = 2 };
-    enum class Right { GroundTruth, Difference, Corrected, CorrectedMinusRaw, CorrectedMinusGt };
+    enum class Right { GroundTruth, Difference, Corrected, CorrectedMinusRaw, CorrectedMinusGt, MpiBias };
 
     explicit DepthPanel(QWidget* parent = nullptr);
 
@@ -84,6 +84,7 @@ private:
     QCheckBox* sideBySideBox_ = nullptr;
     QCheckBox* overlayBoxes_[3] = {};
     cv::Mat gtDepth_, correction_, valid_, corrected_;
+    cv::Mat mpiBias_, mpiValid_; ///< the physical mode's estimated multipath (mm) and where it is set
     Right right_ = Right::GroundTruth;
     bool sideBySide_ = true;
     bool showingRight_ = false;

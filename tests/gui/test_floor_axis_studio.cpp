@@ -7,6 +7,8 @@
 #include "gt_worker.h"
 #include "main_window.h"
 #include "parameter_panel.h"
+#include "view_panels.h"
+#include "vtk_view_widget.h"
 #include "support/gui_test_support.h"
 
 #include "groundtruth/floor_axis.h"
@@ -16,6 +18,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGuiApplication>
+#include <QSet>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -152,6 +155,38 @@ private Q_SLOTS:
                                 20000));
         QVERIFY(again.result()->axis.vector.isApprox(cached, 1e-9));
         QCOMPARE(estimates(*again.project()), 1);
+    }
+
+    void physicalModeShowsItsEstimate()
+    {
+        // A physically simulated frame in the physical mode: the result carries the estimated
+        // multipath, and the second 2D view shows it (a screenshot is saved).
+        tofmpi::SynthParams sp;
+        sp.frames = 1;
+        sp.seed = 41;
+        sp.width = 320;
+        sp.height = 240;
+        sp.pitchSweepDeg = 0;
+        sp.mpiModel = tofmpi::MpiModel::Physical;
+        const QString rec = tmp_.filePath("physical.bin");
+        tofmpi::synthesizeRecording(rec.toStdString(), sp);
+        MainWindow w;
+        QVERIFY(openShown(w, rec));
+        QComboBox* right = w.depthPanel()->rightCombo();
+        right->setCurrentIndex(int(tofmpi::gui::DepthPanel::Right::MpiBias));
+        QVERIFY(w.depthPanel()->rightView()->title().contains("physical mode estimates"));
+        QComboBox* mode = w.parameterPanel()->modeCombo();
+        mode->setCurrentIndex(mode->findData(int(tofmpi::GtMode::Physical)));
+        QVERIFY(QTest::qWaitFor([&] { return w.result() && w.result()->mpi.used && !w.worker()->busy(); }, 30000));
+        QVERIFY(w.result()->mpi.surfaces.front().medianBiasMm > 5);
+        QVERIFY(QTest::qWaitFor([&] { return !w.depthPanel()->rightView()->title().contains("estimates it"); }, 5000));
+        const QImage view = w.depthPanel()->rightView()->grab().toImage();
+        QSet<QRgb> colours;
+        for (int y = 0; y < view.height(); y += 4)
+            for (int x = 0; x < view.width(); x += 4)
+                colours.insert(view.pixel(x, y));
+        QVERIFY2(colours.size() > 20, "the multipath view is blank");
+        tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), QStringLiteral("physical-mode.png"));
     }
 };
 
