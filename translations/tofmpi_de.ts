@@ -249,6 +249,10 @@
         <translation>Nach Inlier-Klasse einfärben</translation>
     </message>
     <message>
+        <source>Colour by multipath estimate</source>
+        <translation>Nach Mehrwegschätzung färben</translation>
+    </message>
+    <message>
         <source>Inlier classes: green tight, cyan rectified floor, orange loose only</source>
         <translation>Inlier-Klassen: grün streng, cyan rektifizierter Boden, orange nur locker</translation>
     </message>

@@ -249,6 +249,10 @@
         <translation>Colorare după clasa inlierilor</translation>
     </message>
     <message>
+        <source>Colour by multipath estimate</source>
+        <translation>Colorare după estimarea multipath</translation>
+    </message>
+    <message>
         <source>Inlier classes: green tight, cyan rectified floor, orange loose only</source>
         <translation>Clase de inlieri: verde strict, cyan podea rectificată, portocaliu doar larg</translation>
     </message>

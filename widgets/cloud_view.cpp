@@ -306,13 +306,19 @@ void CloudView::colorLayer(Layer& layer, bool groundTruth)
 {
     unsigned char* rgba = layer.count ? layer.colors->GetPointer(0) : nullptr;
     const bool byClass = colorBy_ == ColorBy::Class && !labels_.empty();
-    const bool floorTint = groundTruth && show_ == Show::Both && !byClass;
+    const bool byMultipath = colorBy_ == ColorBy::Multipath && !multipath_.empty();
+    const bool floorTint = groundTruth && show_ == Show::Both && !byClass && !byMultipath;
     for (std::size_t k = 0; k < layer.count; ++k) {
         QRgb c;
+        const std::size_t px = std::size_t(layer.pixelOf[k]);
+        const float bias = byMultipath && px < multipath_.total() ? multipath_.at<float>(int(px)) : 0.f;
         const PointClass cls = byClass && std::size_t(layer.pixelOf[k]) < labels_.total()
                                    ? PointClass(labels_.data[layer.pixelOf[k]])
                                    : kClassOther;
-        if (floorTint) {
+        if (byMultipath) {
+            // Turbo from no multipath to the frame's 99th percentile; grey: not modelled.
+            c = bias > 0 ? mapColor(ColorMap::Turbo, std::min(1.f, bias / multipathTop_)) : qRgb(90, 90, 90);
+        } else if (floorTint) {
             c = qRgb(235, 235, 245); // the rectified floor over the raw cloud
         } else if (byClass && cls != kClassOther) {
             c = pointClassColor(cls);
@@ -338,6 +344,7 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
     depthKind_ = colourBy;
     gtCloud_ = {};
     labels_ = cv::Mat();
+    multipath_ = cv::Mat();
     rawCloud_ = cloud;
     rawValid_ = 0;
     for (const auto& p : cloud.points)
@@ -465,6 +472,14 @@ void CloudView::setShowMode(Show show)
         return;
     show_ = show;
     recolorLayers();
+}
+
+void CloudView::setMultipath(const cv::Mat& biasMm)
+{
+    multipath_ = biasMm.type() == CV_32FC1 ? biasMm : cv::Mat();
+    multipathTop_ = std::max(1.f, positiveQuantile(multipath_, 0.99, 1.f));
+    if (colorBy_ == ColorBy::Multipath)
+        recolorLayers();
 }
 
 void CloudView::setColorBy(ColorBy by)

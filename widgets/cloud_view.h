@@ -78,7 +78,7 @@ class CloudView : public VtkViewWidget {
     Q_OBJECT
 public:
     enum class Show { Raw, GroundTruth, Both };
-    enum class ColorBy { Depth, Class };
+    enum class ColorBy { Depth, Class, Multipath };
 
     explicit CloudView(QWidget* parent = nullptr);
     ~CloudView() override;
@@ -96,6 +96,9 @@ public:
     void setGroundTruth(const tofmpi::PointCloud& cloud, const cv::Mat& labels,
                         const std::vector<PlanePatch>& planes, const AxisArrow& axis = {});
     void clearGroundTruth();
+    /// The physical mode's estimated multipath of the frame (CV_32FC1 mm per pixel, 0 where
+    /// none; empty: none), drawn on both clouds in ColorBy::Multipath (0 to its 99th percentile).
+    void setMultipath(const cv::Mat& biasMm);
     /// Removes everything.
     void clear();
 
@@ -187,6 +190,8 @@ private:
     tofmpi::PointCloud rawCloud_, gtCloud_; ///< the full clouds (the layers hold the drawn points)
     std::size_t rawValid_ = 0;
     cv::Mat labels_;
+    cv::Mat multipath_;       ///< CV_32FC1 mm, the physical mode's estimate (or empty)
+    float multipathTop_ = 1;  ///< its 99th percentile: the colour map's top
     std::vector<vtkSmartPointer<vtkPlaneSource>> planeSources_;
     std::vector<vtkSmartPointer<vtkActor>> planeActors_;
     std::vector<bool> planeValid_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 namespace tofmpi::gui {
 
@@ -102,6 +103,20 @@ QRgb mapColor(ColorMap map, float t)
 {
     const float x = std::isfinite(t) ? std::clamp(t, 0.f, 1.f) : 0.f;
     return colorTable(map)[int(x * 255.f + 0.5f)];
+}
+
+float positiveQuantile(const cv::Mat& values, double q, float otherwise)
+{
+    std::vector<float> v;
+    if (values.type() == CV_32FC1)
+        for (int i = 0; i < int(values.total()); ++i)
+            if (values.at<float>(i) > 0)
+                v.push_back(values.at<float>(i));
+    if (v.empty())
+        return otherwise;
+    const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size())));
+    std::nth_element(v.begin(), v.begin() + long(k), v.end());
+    return v[k];
 }
 
 } // namespace tofmpi::gui

@@ -9,6 +9,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <opencv2/core/mat.hpp>
+
 namespace tofmpi::gui {
 
 enum class ColorMap { Turbo, Viridis, Grey, Diverging };
@@ -26,6 +28,8 @@ const QRgb* colorTable(ColorMap map);
 inline const QRgb* turboTable() { return colorTable(ColorMap::Turbo); }
 /// Colour at t in [0, 1] (clamped; NaN gives t = 0).
 QRgb mapColor(ColorMap map, float t);
+/// The q-th quantile (0..1) of the positive values of a CV_32FC1 image; `otherwise` when none.
+float positiveQuantile(const cv::Mat& values, double q, float otherwise);
 /// Colour of invalid pixels (no measurement).
 inline QRgb invalidDepthColor() { return qRgb(64, 64, 64); }
 

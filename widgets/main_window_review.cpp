@@ -179,6 +179,7 @@ void MainWindow::showResult(std::shared_ptr<const tofmpi::GroundTruthResult> res
     shownResult_ = std::move(result);
     const tofmpi::GroundTruthResult& r = *shownResult_;
     depthPanel_->setResult(r);
+    cloudView()->setMultipath(r.mpiBiasMm);
     try {
         if (display)
             cloudView()->setGroundTruth(display->cloud, display->labels, display->planes, display->axis);

@@ -321,6 +321,7 @@ CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
     colorCombo_ = new QComboBox(this);
     colorCombo_->addItem(tr("Colour by depth"));
     colorCombo_->addItem(tr("Colour by inlier class"));
+    colorCombo_->addItem(tr("Colour by multipath estimate"));
     colorCombo_->setToolTip(tr("Inlier classes: green tight, cyan rectified floor, orange loose only"));
     planesBox_ = new QCheckBox(tr("Planes"), this);
     planesBox_->setChecked(true);

@@ -12,6 +12,7 @@
 #include "io/png_encode.h"
 #include "io/recording.h"
 #include "review/project.h"
+#include "support/cli_run.h"
 #include "support/test_support.h"
 
 #include <QDir>
@@ -33,19 +34,11 @@ using namespace tofmpi;
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QString out, err;
-};
+using Run = tofmpi::test::CliRun;
 
 Run runCli(const QStringList& args)
 {
-    QProcess p;
-    p.start(TOFMPI_CLI, args);
-    if (!p.waitForFinished(300000))
-        return {};
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+    return tofmpi::test::runTofmpi(args);
 }
 
 QJsonObject readJson(const QString& file)

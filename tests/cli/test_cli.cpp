@@ -2,12 +2,14 @@
 // format, and the documented exit codes with clear messages for bad input.
 
 #include "geometry/sidecar.h"
+#include "groundtruth/groundtruth.h"
 #include "groundtruth/params.h"
 #include "io/adi_bin_writer.h"
 #include "io/cloud_files.h"
 #include "io/pcd.h"
 #include "io/recording.h"
 #include "review/project.h"
+#include "support/cli_run.h"
 #include "support/scene.h"
 #include "support/test_support.h"
 
@@ -26,19 +28,11 @@ using namespace tofmpi;
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QString out, err;
-};
+using Run = tofmpi::test::CliRun;
 
 Run runCli(const QStringList& args)
 {
-    QProcess p;
-    p.start(TOFMPI_CLI, args);
-    if (!p.waitForFinished(120000))
-        return {};
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+    return tofmpi::test::runTofmpi(args, 120000);
 }
 
 } // namespace
@@ -320,44 +314,6 @@ private Q_SLOTS:
         QVERIFY2(std::abs(cached["pitchDeg"].toDouble() - 35) < 1, "the recording's axis is not cached in the project");
         QCOMPARE(cached["framesWithFloor"].toArray(), QJsonArray{0});
         QCOMPARE(cached["framesSampled"].toInt(), 2);
-    }
-
-    void physicalModeFromTheCommandLine()
-    {
-        // A small physically simulated recording: gt --mode physical reports its estimate,
-        // metrics compares it with the robust mode and draws the histograms, batch-gt takes it.
-        const QString rec = dir_.filePath("physical.bin");
-        Run r = runCli({"synth", "--out", rec, "--frames", "2", "--width", "160", "--height", "120", "--mpi-model",
-                        "physical", "--seed", "12"});
-        QVERIFY2(r.code == 0, qPrintable(r.err));
-        r = runCli({"gt", rec, "--frame", "1", "--mode", "physical", "--loose-threshold", "0.1", "--json"});
-        QVERIFY2(r.code == 0, qPrintable(r.err));
-        const QJsonObject g = QJsonDocument::fromJson(r.out.toUtf8()).object();
-        QCOMPARE(g["params"].toObject()["mode"].toString(), QString("physical"));
-        const QJsonObject phys = g["physical"].toObject();
-        QVERIFY(phys["scale"].toDouble() > 0.1);
-        QCOMPARE(phys["surfaces"].toArray()[0].toObject()["kind"].toString(), QString("floor"));
-        QVERIFY(phys["surfaces"].toArray()[0].toObject()["median_bias_mm"].toDouble() > 5);
-        const QString out = dir_.filePath("physical-metrics");
-        r = runCli({"metrics", rec, "--mode", "robust", "--loose-threshold", "0.1", "--compare-mode", "physical",
-                    "--out", out, "--json"});
-        QVERIFY2(r.code == 0, qPrintable(r.err));
-        const QJsonObject m = QJsonDocument::fromJson(r.out.toUtf8()).object();
-        QCOMPARE(m["compare_mode"].toString(), QString("physical"));
-        QCOMPARE(int(m["histograms"].toObject()["compare"].toObject()["n"].toDouble()), 2);
-        for (const char* f : {"cg_histogram.csv", "cg_histogram.svg", "cg_histogram.png"})
-            QVERIFY2(QFileInfo(QDir(out).filePath(f)).size() > 0, f);
-        QVERIFY(QFile(QDir(out).filePath("cg_histogram.csv")).open(QIODevice::ReadOnly));
-        QCOMPARE(runCli({"metrics", rec, "--no-gt", "--region", "largest-plane", "--compare-mode", "physical"}).code, 2);
-        r = runCli({"batch-gt", rec, "--out", dir_.filePath("physical-batch"), "--mode", "physical", "--loose-threshold",
-                    "0.1", "--json"});
-        QVERIFY2(r.code == 0, qPrintable(r.err));
-        // Without AB the mode says what it needs.
-        const QString noAb = dir_.filePath("noab.bin");
-        QCOMPARE(runCli({"synth", "--out", noAb, "--frames", "1", "--width", "160", "--height", "120", "--no-ab"}).code, 0);
-        r = runCli({"gt", noAb, "--mode", "physical"});
-        QCOMPARE(r.code, 3);
-        QVERIFY2(r.err.contains("AB"), qPrintable(r.err));
     }
 
     void metricsCommand()

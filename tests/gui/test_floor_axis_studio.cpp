@@ -186,6 +186,18 @@ private Q_SLOTS:
             for (int x = 0; x < view.width(); x += 4)
                 colours.insert(view.pixel(x, y));
         QVERIFY2(colours.size() > 20, "the multipath view is blank");
+        // In 3D: the clouds coloured by the estimate (blue where little, red where most).
+        w.cloudView()->setColorBy(tofmpi::gui::CloudView::ColorBy::Multipath);
+        QTest::qWait(200);
+        const QImage cloud = w.cloudView()->grabFramebuffer();
+        int reddish = 0, bluish = 0;
+        for (int y = 0; y < cloud.height(); y += 4)
+            for (int x = 0; x < cloud.width(); x += 4) {
+                const QColor c = cloud.pixelColor(x, y);
+                reddish += c.red() > 150 && c.blue() < 100 ? 1 : 0;
+                bluish += c.blue() > 150 && c.red() < 100 ? 1 : 0;
+            }
+        QVERIFY2(reddish > 50 && bluish > 50, "the 3D view is not coloured by the multipath estimate");
         tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), QStringLiteral("physical-mode.png"));
     }
 };
