@@ -417,13 +417,9 @@ tofmpi::GroundTruthParams ParameterPanel::params() const
     p.maxIterations = int(std::lround(iterations_->value()));
     if (std::uint64_t(seed_->value()) != std::min<std::uint64_t>(shown_.seed, std::uint64_t(std::numeric_limits<int>::max())))
         p.seed = std::uint64_t(seed_->value());
-    p.mode = tofmpi::GtMode(mode_->currentData().toInt());
-    if (p.mode != shown_.mode) {
-        // The reference mode runs both stages on the full cloud and projects orthogonally.
-        p.tightOnLooseInliers = p.mode != tofmpi::GtMode::Reference;
-        p.projection = p.mode == tofmpi::GtMode::Reference ? tofmpi::ProjectionMode::OrthogonalTruncating
-                                                           : tofmpi::ProjectionMode::Ray;
-    }
+    const auto mode = tofmpi::GtMode(mode_->currentData().toInt());
+    if (mode != shown_.mode)
+        tofmpi::setGtMode(p, mode);
     return p;
 }
 

@@ -125,9 +125,7 @@ int runMetrics(const std::vector<std::string>& argv)
             cv::Mat compared;
             if (compareMode) {
                 GroundTruthParams cp = project ? project->paramsFor(i) : gtParams;
-                cp.mode = *compareMode;
-                cp.tightOnLooseInliers = cp.mode != GtMode::Reference;
-                cp.projection = cp.mode == GtMode::Reference ? ProjectionMode::OrthogonalTruncating : ProjectionMode::Ray;
+                setGtMode(cp, *compareMode);
                 const GroundTruthResult other = computeGroundTruth(frame, cp);
                 other.depth.convertTo(compared, CV_32F);
                 // One pixel set: the floor both ground truths rectified.

@@ -53,12 +53,8 @@ bool groundTruthOptionsGiven(const Args& a)
 GroundTruthParams groundTruthParamsFrom(const Args& a)
 {
     GroundTruthParams p = groundTruthPreset(a.str("preset"));
-    if (a.has("mode")) {
-        p.mode = parseGtMode(a.str("mode"));
-        // A mode brings its own stage-2 input and projection unless given explicitly.
-        p.tightOnLooseInliers = p.mode != GtMode::Reference;
-        p.projection = p.mode == GtMode::Reference ? ProjectionMode::OrthogonalTruncating : ProjectionMode::Ray;
-    }
+    if (a.has("mode"))
+        setGtMode(p, parseGtMode(a.str("mode"))); // its stage-2 input and projection, unless given below
     if (a.has("loose-threshold"))
         p.looseThresholdM = a.real("loose-threshold");
     if (a.has("loose-angle"))

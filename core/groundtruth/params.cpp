@@ -109,6 +109,13 @@ AxisSource parseAxisSource(const std::string& text)
     throwUsageError("unknown floor axis source '" + text + "' (expected auto, camera, user or recording)");
 }
 
+void setGtMode(GroundTruthParams& p, GtMode mode)
+{
+    p.mode = mode;
+    p.tightOnLooseInliers = mode != GtMode::Reference;
+    p.projection = mode == GtMode::Reference ? ProjectionMode::OrthogonalTruncating : ProjectionMode::Ray;
+}
+
 std::string gtModeName(GtMode m)
 {
     switch (m) {

@@ -84,6 +84,11 @@ Eigen::Vector3d axisFromPitch(double pitchDeg);
 std::string axisSourceName(AxisSource s);
 AxisSource parseAxisSource(const std::string& text);
 
+/// Sets the mode with the stage-2 input and projection it brings: the reference mode runs both
+/// stages on the full cloud and projects orthogonally, the others fit stage 2 on the loose
+/// inliers and project along the rays.
+void setGtMode(GroundTruthParams& p, GtMode mode);
+
 std::string gtModeName(GtMode m);
 GtMode parseGtMode(const std::string& text);
 std::string projectionName(ProjectionMode m);

@@ -33,23 +33,6 @@ inline double biasAt(double s, double n, double m)
     return s * n / (1 + s * m);
 }
 
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return 0;
-    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
-
-double quantile(std::vector<double> v, double q)
-{
-    if (v.empty())
-        return 0;
-    const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size())));
-    std::nth_element(v.begin(), v.begin() + long(k), v.end());
-    return v[k];
-}
-
 /// The plane of the located floor: within 10 deg and 0.3 m of `guess`, the most bins.
 int pickFloor(const Scene& s, const Plane& guess)
 {
@@ -88,13 +71,13 @@ void estimateAlbedos(const BinGrid& g, Scene& s, double scale, const std::vector
         labelled += l >= 0 ? 1 : 0;
     for (std::size_t k = 0; k < s.planes.size(); ++k)
         if (rho[k].size() >= 5) {
-            s.albedo[k] = median(rho[k]);
-            s.spread[k] = s.albedo[k] > 0 ? (quantile(rho[k], 0.75) - quantile(rho[k], 0.25)) / s.albedo[k] : 0;
+            s.albedo[k] = medianOf(rho[k]);
+            s.spread[k] = s.albedo[k] > 0 ? (quantileOf(rho[k], 0.75) - quantileOf(rho[k], 0.25)) / s.albedo[k] : 0;
             if (double(rho[k].size()) >= 0.02 * double(labelled))
                 brightest = std::max(brightest, s.albedo[k]); // small surfaces do not set the scale
             known.push_back(s.albedo[k]);
         }
-    const double typical = known.empty() ? 1.0 : median(known);
+    const double typical = known.empty() ? 1.0 : medianOf(known);
     for (std::size_t k = 0; k < s.planes.size(); ++k) {
         if (!(s.albedo[k] > 0))
             s.albedo[k] = typical; // a surface without usable AB: the typical one
@@ -169,8 +152,8 @@ std::vector<SynthBox> occluders(const BinGrid& g, const Scene& s, const Eigen::M
             continue;
         Eigen::Vector3d lo, hi;
         for (int a = 0; a < 3; ++a) {
-            lo[a] = quantile(coords[a], 0.05);
-            hi[a] = quantile(coords[a], 0.95);
+            lo[a] = quantileOf(coords[a], 0.05);
+            hi[a] = quantileOf(coords[a], 0.95);
         }
         face /= double(count);
         // Behind the face: away from the camera, against its normal (which faces the camera).
@@ -251,11 +234,12 @@ void transport(const BinGrid& g, const Scene& s, std::vector<float>& n, std::vec
 struct ScaleFit {
     double scale = 0;       ///< used
     double photometric = 0; ///< from the AB image (0: unknown)
-    double flattest = 0;    ///< the flattest over the whole range [0, kMaxScale]
+    double flattest = 0;    ///< the flattest over the whole range [0, kMaxScale] (when asked)
 };
 
+/// `check`: also the flattest scale over the whole range (the last round's check).
 ScaleFit fitScale(const BinGrid& g, const Scene& s, const std::vector<float>& n, const std::vector<float>& m,
-                  const std::vector<std::uint8_t>& ok)
+                  const std::vector<std::uint8_t>& ok, bool check)
 {
     // The bins inside a surface (mixed bins at its edges are left out).
     std::vector<std::uint32_t> use;
@@ -336,7 +320,7 @@ ScaleFit fitScale(const BinGrid& g, const Scene& s, const std::vector<float>& n,
         }
         for (std::size_t k = 0; k < dist.size(); ++k)
             if (!dist[k].empty())
-                cap[k] = 3 * std::max(1e-4, median(dist[k]));
+                cap[k] = 3 * std::max(1e-4, medianOf(dist[k]));
         return sum;
     };
     auto flattest = [&](double lo, double hi, int steps, bool refine) {
@@ -362,7 +346,8 @@ ScaleFit fitScale(const BinGrid& g, const Scene& s, const std::vector<float>& n,
         return objective(mid, false) < bestF ? mid : bestS;
     };
     objective(fit.photometric, true);
-    fit.flattest = flattest(0, kMaxScale, 15, false);
+    if (check)
+        fit.flattest = flattest(0, kMaxScale, 15, false);
     // The AB image's scale is used: on the simulator's rooms it is within 3% of the truth,
     // where the flattest is off by -25% to +8% (the flatness of planes barely changes with the
     // scale: most of the bias is a tilt and an offset). The flattest is the fallback, and the
@@ -450,7 +435,7 @@ GroundTruthResult computePhysicalGroundTruth(const Frame& frame, const GroundTru
     std::vector<Eigen::Vector3f> points(nb);
     Scene sc;
     Plane floorGuess = r.tight.plane;
-    double scale = 0, change = 0, photometric = 0, flattest = 0, previousScale = -1;
+    double scale = 0, change = 0, photometric = 0, previousScale = -1;
     bool converged = false;
     int rounds = 0;
     while (rounds < kMaxIterations) {
@@ -469,12 +454,11 @@ GroundTruthResult computePhysicalGroundTruth(const Frame& frame, const GroundTru
             throw NoFloorError(ctx + ": no floor: the physical mode found no surface near the located floor");
         estimateAlbedos(g, sc, scale, m.empty() ? std::vector<float>(nb, 0.f) : m);
         transport(g, sc, n, m, ok);
-        const ScaleFit fitted = fitScale(g, sc, n, m, ok);
+        const ScaleFit fitted = fitScale(g, sc, n, m, ok, false);
         // From the third round on the scale is averaged with the last one: it moves by a few
         // percent as the surfaces' edges do, and would keep the bias from settling.
         scale = rounds >= 2 ? 0.5 * (fitted.scale + previousScale) : fitted.scale;
         photometric = fitted.photometric;
-        flattest = fitted.flattest;
         // The change: on the floor's bins modelled in both rounds, the 75th percentile of the
         // bias' change (a bin that changes surface jumps by its whole bias), with the scale's.
         std::vector<double> changes;
@@ -486,7 +470,7 @@ GroundTruthResult computePhysicalGroundTruth(const Frame& frame, const GroundTru
             bias[b] = next;
             corrected[b] = g.range[b] > 0 ? g.range[b] - next : 0.f;
         }
-        change = changes.empty() ? 0.0 : quantile(changes, 0.75);
+        change = changes.empty() ? 0.0 : quantileOf(changes, 0.75);
         const bool scaleSettled = std::abs(scale - previousScale) <= 0.02 * std::max(scale, 0.01);
         previousScale = scale;
         floorGuess = sc.planes[std::size_t(sc.floor)];
@@ -497,6 +481,8 @@ GroundTruthResult computePhysicalGroundTruth(const Frame& frame, const GroundTru
         }
     }
     checkpoint();
+    // The check: the scale of the flattest surfaces, on the last round's scene and transport.
+    const double flattest = fitScale(g, sc, n, m, ok, true).flattest;
 
     // 6. Every pixel: its surface (the nearest, along its ray, of those of its bin and the bins
     //    around, after each one's bias), its bias and its corrected range.

@@ -8,6 +8,7 @@
 #include "groundtruth/rectify.h"
 #include "groundtruth/robust.h"
 
+#include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
 
 #include <algorithm>
@@ -19,28 +20,14 @@ namespace tofmpi {
 
 namespace {
 
-double medianOf(std::vector<double> v)
-{
-    if (v.empty())
-        return 0;
-    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
-
-/// RMS distance of the points of `m` to their own least-squares plane (metres).
+/// RMS distance of the points of `m` to their own least-squares plane (metres): the root of the
+/// covariance's smallest eigenvalue.
 double flatness(const Moments& m)
 {
-    Plane p;
-    if (!m.plane(Plane{}, p))
+    if (m.count() < 3)
         return 0;
-    const double n = m.count();
-    const Eigen::Vector3d c = m.centroid();
-    // Sum of (n . (x - c))^2 from the moments.
-    Eigen::Matrix3d C;
-    C << m.s[4] / n - c.x() * c.x(), m.s[5] / n - c.x() * c.y(), m.s[6] / n - c.x() * c.z(),
-        m.s[5] / n - c.x() * c.y(), m.s[7] / n - c.y() * c.y(), m.s[8] / n - c.y() * c.z(),
-        m.s[6] / n - c.x() * c.z(), m.s[8] / n - c.y() * c.z(), m.s[9] / n - c.z() * c.z();
-    return std::sqrt(std::max(0.0, double(p.normal.transpose() * C * p.normal)));
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m.covariance(), Eigen::EigenvaluesOnly);
+    return std::sqrt(std::max(0.0, es.eigenvalues()(0)));
 }
 
 std::string pct(double share)
@@ -93,19 +80,19 @@ GroundTruthResult finishPhysical(const Frame& frame, const RayTable& rays, const
     }
 
     // Shot noise: sigma = c / sqrt(AB), c from the floor's residuals along the rays.
-    std::vector<double> e(np, 0), scaled, abs;
+    std::vector<double> scaled, floorAb;
     for (std::size_t i = 0; i < np; ++i) {
-        if (label[i] < 0)
+        if (label[i] != int(floorK))
             continue;
-        const double t = rayToPlane(px.dir[i], planes[std::size_t(label[i])]);
-        e[i] = t > 0 ? corrected(i) - t : 1e9;
+        const double t = rayToPlane(px.dir[i], planes[floorK]);
+        const double e = t > 0 ? std::abs(corrected(i) - t) : 1e9;
         const double a = frame.ab.at<std::uint16_t>(int(i));
-        if (std::size_t(label[i]) == floorK && a > 0 && std::abs(e[i]) < 0.06) {
-            scaled.push_back(std::abs(e[i]) * std::sqrt(a));
-            abs.push_back(a);
+        if (a > 0 && e < 0.06) {
+            scaled.push_back(e * std::sqrt(a));
+            floorAb.push_back(a);
         }
     }
-    const double c = 1.4826 * medianOf(scaled), typicalAb = std::max(1.0, medianOf(abs));
+    const double c = 1.4826 * medianOf(scaled), typicalAb = std::max(1.0, medianOf(floorAb));
     auto sigmaAt = [&](std::size_t i) {
         const double a = frame.ab.at<std::uint16_t>(int(i));
         return c / std::sqrt(a > 0 ? a : typicalAb);

@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <algorithm>
+#include <utility>
 #include <vector>
 
 namespace tofmpi {
@@ -48,6 +50,17 @@ BinGrid makeBins(const Frame& frame, const PixelRays& rays, int targetWidth);
 std::vector<Plane> findPlanes(const std::vector<Eigen::Vector3f>& points, const std::vector<std::uint8_t>& valid,
                               int width, int height, double tau, std::size_t minSupport, int maxPlanes,
                               std::uint64_t seed, std::vector<int>& support);
+
+/// The q-th quantile (0..1) of `v` (0 when empty); its median at q = 0.5.
+inline double quantileOf(std::vector<double> v, double q)
+{
+    if (v.empty())
+        return 0;
+    const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size())));
+    std::nth_element(v.begin(), v.begin() + long(k), v.end());
+    return v[k];
+}
+inline double medianOf(std::vector<double> v) { return quantileOf(std::move(v), 0.5); }
 
 /// Range along `dir` to the plane, or 0 when the ray does not meet it in front of the camera.
 inline double rayToPlane(const Eigen::Vector3f& dir, const Plane& p)

@@ -57,10 +57,8 @@ void Moments::add(const Moments& o)
         s[i] += o.s[i];
 }
 
-bool Moments::plane(const Plane& orientLike, Plane& out) const
+Eigen::Matrix3d Moments::covariance() const
 {
-    if (s[0] < 3)
-        return false;
     const Eigen::Vector3d c = centroid();
     const double n = s[0];
     Eigen::Matrix3d C;
@@ -70,7 +68,15 @@ bool Moments::plane(const Plane& orientLike, Plane& out) const
     C(1, 1) = s[7] / n - c.y() * c.y();
     C(1, 2) = C(2, 1) = s[8] / n - c.y() * c.z();
     C(2, 2) = s[9] / n - c.z() * c.z();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    return C;
+}
+
+bool Moments::plane(const Plane& orientLike, Plane& out) const
+{
+    if (s[0] < 3)
+        return false;
+    const Eigen::Vector3d c = centroid();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(covariance());
     if (es.info() != Eigen::Success || !(es.eigenvalues()(1) > 1e-14))
         return false;
     Eigen::Vector3d normal = es.eigenvectors().col(0).normalized();

@@ -50,6 +50,8 @@ struct Moments {
     void add(const Moments& o);
     double count() const { return s[0]; }
     Eigen::Vector3d centroid() const { return Eigen::Vector3d(s[1], s[2], s[3]) / s[0]; }
+    /// Covariance of the points about their centroid (needs count() >= 1).
+    Eigen::Matrix3d covariance() const;
     /// Least-squares plane (normal oriented like `orientLike`); false if degenerate.
     bool plane(const Plane& orientLike, Plane& out) const;
 };
