@@ -60,7 +60,7 @@ ModelRunner::ModelRunner(QObject* parent) : QObject(parent), d_(std::make_unique
             const auto t0 = std::chrono::steady_clock::now();
             try {
                 std::lock_guard<std::mutex> run(d_->runMutex);
-                o.corrected = tofmpi::correctDepth(*job.model, job.frame->depth, tofmpi::frameContext(*job.frame));
+                o.corrected = tofmpi::correctFrame(*job.model, *job.frame);
                 if (d_->latest.load() == job.id)
                     o.cloud = std::make_shared<const tofmpi::PointCloud>(
                         tofmpi::depthToCloud(o.corrected, job.frame->camera));
@@ -173,7 +173,7 @@ std::function<cv::Mat(const tofmpi::Frame&)> ModelRunner::activeCorrector() cons
     Impl* impl = d_.get();
     return [model, impl](const tofmpi::Frame& frame) {
         std::lock_guard<std::mutex> run(impl->runMutex);
-        return tofmpi::correctDepth(*model, frame.depth, tofmpi::frameContext(frame));
+        return tofmpi::correctFrame(*model, frame);
     };
 }
 

@@ -46,11 +46,14 @@ std::string csvText(const std::string& s)
 void writeFramesCsv(const std::string& path, const EvaluationReport& r)
 {
     std::ostringstream out;
-    out << "index,name,pixels,raw_rms_mm,ground_truth_rms_mm,corrected_rms_mm,raw_all_rms_mm,corrected_all_rms_mm,"
+    out << "index,name,pixels,raw_rms_mm,ground_truth_rms_mm,corrected_rms_mm,physical_ground_truth_rms_mm,"
+           "raw_wall_rms_mm,corrected_wall_rms_mm,raw_all_rms_mm,corrected_all_rms_mm,"
            "raw_cg,ground_truth_cg,corrected_cg,inference_ms,error\n";
     for (const FrameEvaluation& e : r.frames)
         out << e.index << ',' << csvText(e.name) << ',' << e.pixels << ',' << csvNumber(e.rawRmsMm) << ','
-            << csvNumber(e.groundTruthRmsMm) << ',' << csvNumber(e.correctedRmsMm) << ',' << csvNumber(e.rawAllRmsMm)
+            << csvNumber(e.groundTruthRmsMm) << ',' << csvNumber(e.correctedRmsMm) << ','
+            << csvNumber(e.physicalGroundTruthRmsMm) << ',' << csvNumber(e.rawWallRmsMm) << ','
+            << csvNumber(e.correctedWallRmsMm) << ',' << csvNumber(e.rawAllRmsMm)
             << ',' << csvNumber(e.correctedAllRmsMm) << ',' << csvNumber(e.rawCg) << ','
             << csvNumber(e.groundTruthCg) << ',' << csvNumber(e.correctedCg) << ',' << csvNumber(e.inferenceMs)
             << ',' << (e.error.empty() ? std::string() : csvText(e.error)) << '\n';
@@ -64,7 +67,8 @@ bool overlapsTraining(const CorrectionModel& m, const EvalParams& p)
     const QJsonObject data = m.info().training.value("dataset").toObject();
     return p.synthetic > 0 && data.value("source").toString() == "synthetic" &&
            data.value("seed").toString() == QString::number(p.seed) && data.value("width").toInt() == p.width &&
-           data.value("height").toInt() == p.height;
+           data.value("height").toInt() == p.height &&
+           data.value("mpi_model").toString("heuristic") == QLatin1String(mpiModelName(p.mpiModel));
 }
 
 } // namespace
@@ -84,6 +88,7 @@ int runEval(const std::vector<std::string>& argv)
     a.option("synthetic", "N", "evaluate on N synthetic frames")
         .option("size", "WxH", "size of the synthetic frames", "320x240")
         .option("seed", "S", "seed of the synthetic scenes (the training's default is 1)", "1000")
+        .option("mpi-model", "heuristic|physical", "multipath of the synthetic frames (see tofmpi train)", "heuristic")
         .option("dataset", "DIR", "evaluate on DIR/combined_ddd/test against DIR/depth_gt/test")
         .option("bins", "N", "histogram bins over [0, 1]", "10")
         .option("region", "floor|largest-plane", "pixels of the curvature gradient: the ground truth's floor, or "
@@ -105,6 +110,7 @@ int runEval(const std::vector<std::string>& argv)
         p.dataset = a.str("dataset");
     parseSizeOption(a, p.width, p.height);
     p.seed = std::uint64_t(a.integer("seed", 0, (1ll << 62)));
+    p.mpiModel = parseMpiModel(a.str("mpi-model"));
     p.bins = int(a.integer("bins", 1, 1000));
     setMetricOptions(p.curvature, a.str("metric"), a.str("region"), a.has("region"), "tofmpi eval");
     p.validate();
@@ -150,8 +156,12 @@ int runEval(const std::vector<std::string>& argv)
                     int(r.frames.size()) - r.failed);
         std::printf("  raw          %8.3f mm\n", r.meanRawRmsMm);
         if (std::isfinite(r.meanGroundTruthRmsMm))
-            std::printf("  ground truth %8.3f mm\n", r.meanGroundTruthRmsMm);
+            std::printf("  ground truth %8.3f mm (robust mode)\n", r.meanGroundTruthRmsMm);
+        if (std::isfinite(r.meanPhysicalGroundTruthRmsMm))
+            std::printf("  ground truth %8.3f mm (physical mode)\n", r.meanPhysicalGroundTruthRmsMm);
         std::printf("  corrected    %8.3f mm  (%+.1f %% vs raw)\n", r.meanCorrectedRmsMm, -100.0 * r.reduction);
+        if (std::isfinite(r.meanRawWallRmsMm))
+            std::printf("walls: raw %.3f mm, corrected %.3f mm\n", r.meanRawWallRmsMm, r.meanCorrectedWallRmsMm);
         std::printf("curvature gradient mean (std): raw %.4f (%.4f), ground truth %.4f (%.4f), corrected %.4f (%.4f)\n",
                     r.rawCg.mean, r.rawCg.stddev, r.groundTruthCg.mean, r.groundTruthCg.stddev, r.correctedCg.mean,
                     r.correctedCg.stddev);

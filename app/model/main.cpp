@@ -57,6 +57,15 @@ int runTrain(const std::vector<std::string>& argv)
     a.option("dataset", "DIR", "a dataset in the reference layout (combined_ddd/, depth_gt/, camera.json)")
         .option("synthetic", "N", "train on N synthetic frames made on the fly (tofmpi synth + ground truth)")
         .option("size", "WxH", "size of the synthetic frames", "320x240")
+        .option("mpi-model", "heuristic|physical",
+                "multipath of the synthetic frames: tofmpi synth's bending near corners, or the one-bounce\n"
+                "light transport of a pulsed camera (biases the whole floor, by the albedos)", "heuristic")
+        .option("target", "truth|gt",
+                "what the synthetic frames teach: the exact geometry (every surface), or the engine's\n"
+                "ground truth (the floor rectified, as in a curated dataset)", "truth")
+        .option("input", "depth|depth+ab",
+                "what the model sees: the depth (in three channels, the paper's), or the depth with the\n"
+                "active brightness as an albedo proxy (a dataset needs ab/ beside combined_ddd/)", "depth")
         .option("validation-every", "K", "every K-th frame is held out for validation (the reference: 3)", "3")
         .option("backbone", "resnet18|34|50|101", "ResNet depth of the bottom-up path", "resnet18")
         .option("head", "reference|residual",
@@ -108,7 +117,10 @@ int runTrain(const std::vector<std::string>& argv)
     p.threads = int(a.integer("threads", 1, 256));
     p.device = a.str("device");
     p.checkpointEvery = int(a.integer("checkpoint-every", 0, 100000));
+    p.input = parseModelInput(a.str("input"));
     p.validate();
+    if (a.has("dataset") && (a.has("mpi-model") || a.has("target")))
+        throwUsageError("tofmpi train: --mpi-model and --target describe --synthetic frames, not a --dataset");
     int w = 0, h = 0;
     parseSizeOption(a, w, h);
     const std::string out = a.str("out");
@@ -119,13 +131,21 @@ int runTrain(const std::vector<std::string>& argv)
     const auto show = [&](int done, int total) {
         reading.update(done, total, 0, 0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     };
-    const Dataset data = a.has("dataset")
-                             ? loadReferenceDataset(a.str("dataset"), show)
-                             : makeSyntheticDataset(int(a.integer("synthetic", 2, 1000000)), w, h, p.seed,
-                                                    int(a.integer("validation-every", 2, 1000)), show);
+    SyntheticSetParams set;
+    if (a.has("synthetic")) {
+        set.count = int(a.integer("synthetic", 2, 1000000));
+        set.width = w;
+        set.height = h;
+        set.seed = p.seed;
+        set.mpiModel = parseMpiModel(a.str("mpi-model"));
+        set.target = parseSyntheticTarget(a.str("target"));
+        set.validationEvery = int(a.integer("validation-every", 2, 1000));
+    }
+    const Dataset data = a.has("dataset") ? loadReferenceDataset(a.str("dataset"), p.input, show)
+                                          : makeSyntheticDataset(set, p.input, show);
     reading.finish();
     if (!quiet)
-        std::fprintf(stderr, "%d training and %d validation frames (%d skipped without a floor) in %.1f s\n",
+        std::fprintf(stderr, "%d training and %d validation frames (%d skipped) in %.1f s\n",
                      int(data.train.size()), int(data.validation.size()), data.summary["skipped"].toInt(),
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 
@@ -185,7 +205,7 @@ int runPredict(const std::vector<std::string>& argv)
         try {
             const Frame frame = rec->readFrame(i);
             const auto t = std::chrono::steady_clock::now();
-            const cv::Mat corrected = correctDepth(m, frame.depth, frameContext(frame));
+            const cv::Mat corrected = correctFrame(m, frame);
             fo["ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
             char name[64];
             std::snprintf(name, sizeof name, "frame_%06d_corrected.png", i);

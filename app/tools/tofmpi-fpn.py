@@ -8,10 +8,12 @@ tools around it for tofmpi:
       and the studio load. The module names are the reference's (layer0..4, toplayer,
       latlayer1-3, smooth1-3, agg1-4, up1-3, predict1-2), so its state dict loads as it is.
 
-  tofmpi-fpn.py parity DIR [--backbone 18] [--seed 1] [--width 96 --height 64]
+  tofmpi-fpn.py parity DIR [--backbone 18] [--seed 1] [--width 96 --height 64] [--input depth+ab]
       writes a randomly initialized model as TorchScript (DIR/model.pt) and as a state dict
       (DIR/state_dict.pth), an input (DIR/input.f32) and the model's output (DIR/output.f32,
-      eval mode), for tofmpi's C++ parity test.
+      eval mode), for tofmpi's C++ parity test. With --input depth or depth+ab the input is
+      made by make_input from a random depth (DIR/depth.f32, mm) and AB (DIR/ab.f32), as
+      tofmpi makes a model's input from a frame.
 
 Needs Debian's python3-torch (no torchvision: the ResNet is built here with torchvision's
 parameter names). The output is the reference's: Sigmoid, then bilinear x4 (align_corners
@@ -145,6 +147,23 @@ class I2D(nn.Module):
         return F.interpolate(out, scale_factor=4, mode="bilinear", align_corners=False)
 
 
+def make_input(depth, ab=None):
+    """A model's input from a depth image (H x W tensor, mm, 0 = invalid), as tofmpi builds it
+    (core/model/inference.h): depth / its maximum in three channels; with `ab` (a depth+ab
+    model) channel 2 is min(1, AB d^2 / q99), d the normalized depth and q99 the 99th
+    percentile of AB d^2 over the pixels with valid depth and AB > 0, 0 elsewhere."""
+    depth = torch.where(torch.isfinite(depth) & (depth > 0), depth, torch.zeros_like(depth)).float()
+    d = depth / depth.max()
+    channels = [d, d, d]
+    if ab is not None:
+        ab = ab.float()
+        q = torch.where((d > 0) & (ab > 0), ab * d * d, torch.zeros_like(d))
+        values = torch.sort(q[q > 0]).values
+        q99 = values[min(values.numel() - 1, int(0.99 * values.numel()))]
+        channels[2] = torch.clamp(q / q99, max=1.0)
+    return torch.stack(channels).unsqueeze(0)
+
+
 def state_dict_of(checkpoint):
     if isinstance(checkpoint, dict):
         for key in ("model", "state_dict", "model_state_dict"):
@@ -180,7 +199,15 @@ def parity(args):
                 m.running_var.uniform_(0.5, 1.5)
     model.eval()
     os.makedirs(args.dir, exist_ok=True)
-    x = torch.rand(1, 3, args.height, args.width)
+    if args.input == "random":
+        x = torch.rand(1, 3, args.height, args.width)
+    else:  # a frame-like depth (mm, a few holes) and AB, made into the input as tofmpi does
+        depth = 500 + 4500 * torch.rand(args.height, args.width)
+        depth[torch.rand(args.height, args.width) < 0.02] = 0
+        ab = torch.floor(3000 * torch.rand(args.height, args.width))
+        depth.numpy().astype("float32").tofile(os.path.join(args.dir, "depth.f32"))
+        ab.numpy().astype("float32").tofile(os.path.join(args.dir, "ab.f32"))
+        x = make_input(depth, ab if args.input == "depth+ab" else None)
     with torch.no_grad():
         y = model(x)
         traced = torch.jit.trace(model, x)
@@ -192,7 +219,7 @@ def parity(args):
     y.numpy().astype("float32").tofile(os.path.join(args.dir, "output.f32"))
     with open(os.path.join(args.dir, "shape.json"), "w") as f:
         json.dump({"backbone": args.backbone, "height": args.height, "width": args.width,
-                   "torch": torch.__version__}, f)
+                   "input": args.input, "torch": torch.__version__}, f)
     print(f"wrote {args.dir}: resnet{args.backbone} {args.width}x{args.height}, output mean {float(y.mean()):.6f}")
 
 
@@ -232,6 +259,8 @@ def main():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--width", type=int, default=96)
     p.add_argument("--height", type=int, default=64)
+    p.add_argument("--input", default="random", choices=["random", "depth", "depth+ab"],
+                   help="random values, or a model input made from a random depth (and AB)")
     b = sub.add_parser("bench", help="eager PyTorch inference time (the baseline of bench_model)")
     b.add_argument("--backbone", type=int, default=18, choices=sorted(LAYOUTS))
     b.add_argument("--weights", help="a state dict (parity folder's state_dict.pth)")

@@ -258,6 +258,10 @@ BatchSummary exportDataset(const ExportDatasetParams& p, const std::function<voi
         };
         put(rel("combined_ddd", ".png"), encodePng16(raw3, abs(rel("combined_ddd", ".png"))));
         put(rel("depth_gt", ".png"), gtPng);
+        if (!frame.ab.empty() && frame.ab.type() == CV_16UC1) { // the input of depth+ab models
+            ensureDirectory(out.filePath(QString::fromStdString("ab/" + split)).toStdString());
+            put(rel("ab", ".png"), encodePng16(frame.ab, abs(rel("ab", ".png"))));
+        }
         if (p.clouds != DatasetClouds::None) {
             const char* ext = p.clouds == DatasetClouds::Pcd ? ".pcd" : ".ply";
             cv::Mat gtMm;

@@ -4,6 +4,8 @@
 /// dataset layout, for training (paper-code.md 3; `tofmpi train --dataset` reads it back):
 ///   DIR/combined_ddd/{train,test}/NNNNN.png  3-channel 16-bit depth (mm in every channel)
 ///   DIR/depth_gt/{train,test}/NNNNN.png      1-channel 16-bit ground truth (mm)
+///   DIR/ab/{train,test}/NNNNN.png            1-channel 16-bit active brightness, for frames
+///                                            that have it (the input of depth+ab models)
 ///   DIR/camera.json                          the camera (the loss needs the intrinsics)
 ///   DIR/manifest.json, DIR/manifest.csv      per frame: source recording and frame, project,
 ///                                            parameters, seed, result summary, tool version

@@ -82,21 +82,50 @@ FrameEvaluation evaluateSynthetic(CorrectionModel& model, const SynthParams& sce
     const Frame& frame = s.frame;
     const std::string context = "synthetic frame " + std::to_string(index);
     const GroundTruthResult gt = computeGroundTruth(frame, s.groundTruth);
+    GroundTruthResult physical;
+    bool withPhysical = scene.mpiModel == MpiModel::Physical;
+    if (withPhysical) {
+        GroundTruthParams pp = s.groundTruth;
+        setGtMode(pp, GtMode::Physical);
+        try {
+            physical = computeGroundTruth(frame, pp);
+        } catch (const Error& err) { // the frame is still measured, without the physical mode
+            if (err.code() != ErrorCode::InvalidInput)
+                throw;
+            withPhysical = false;
+            e.physicalError = err.what();
+        }
+    }
     cv::Mat corrected;
-    e.inferenceMs = timed([&] { corrected = correctDepth(model, frame.depth, context); });
-    Rms raw, truth, cor;
+    e.inferenceMs = timed([&] { corrected = correctFrame(model, frame); });
+    Rms raw, truth, phys, cor, wallRaw, wallCor;
     for (int v = 0; v < frame.depth.rows; ++v)
         for (int u = 0; u < frame.depth.cols; ++u) {
             const double t = sf.trueDepthF.at<float>(v, u), r = at(frame.depth, v, u);
             const double g = at(gt.depth, v, u), c = corrected.at<float>(v, u);
-            if (sf.labels.at<std::uint16_t>(v, u) != LabelFloor || !(t > 0) || !(r > 0) || !(g > 0) || !(c > 0))
+            const std::uint16_t label = sf.labels.at<std::uint16_t>(v, u);
+            if (!(t > 0) || !(r > 0) || !(c > 0))
+                continue;
+            const bool wall = label == LabelBackWall || label == LabelLeftWall || label == LabelRightWall ||
+                              label == LabelRearWall;
+            if (wall)
+                wallRaw.add(r - t), wallCor.add(c - t);
+            if (label != LabelFloor || !(g > 0))
+                continue;
+            const double ph = withPhysical ? at(physical.depth, v, u) : 0.0;
+            if (withPhysical && !(ph > 0))
                 continue;
             raw.add(r - t), truth.add(g - t), cor.add(c - t);
+            if (withPhysical)
+                phys.add(ph - t);
         }
     if (raw.n == 0)
         throwInputError(context, "has no valid floor pixel");
     e.pixels = raw.n;
     e.rawRmsMm = raw.value(), e.groundTruthRmsMm = truth.value(), e.correctedRmsMm = cor.value();
+    e.physicalGroundTruthRmsMm = phys.value();
+    e.rawWallRmsMm = wallRaw.value(), e.correctedWallRmsMm = wallCor.value();
+    e.wallPixels = wallRaw.n;
     curvaturesOf(e, [&] { return frameCurvature(frame, &gt, &corrected, cp); });
     return e;
 }
@@ -107,9 +136,9 @@ FrameEvaluation evaluatePair(CorrectionModel& model, const DatasetFiles& files, 
     FrameEvaluation e;
     e.index = index;
     e.name = files.name;
-    cv::Mat depth, gt, corrected;
-    readDatasetPair(files, camera, depth, gt);
-    e.inferenceMs = timed([&] { corrected = correctDepth(model, depth, files.input); });
+    cv::Mat depth, gt, ab, corrected;
+    readDatasetPair(files, camera, depth, gt, model.input() == ModelInput::DepthAb ? &ab : nullptr);
+    e.inferenceMs = timed([&] { corrected = correctDepth(model, depth, ab, files.input); });
     Rms changedRaw, changedCor, allRaw, allCor;
     for (int v = 0; v < depth.rows; ++v)
         for (int u = 0; u < depth.cols; ++u) {
@@ -174,9 +203,16 @@ EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& p,
     std::vector<DatasetFiles> files;
     CameraModel camera;
     if (p.synthetic > 0) {
-        scenes = syntheticScenes(p.synthetic, p.width, p.height, p.seed);
+        SyntheticSetParams set;
+        set.count = p.synthetic;
+        set.width = p.width;
+        set.height = p.height;
+        set.seed = p.seed;
+        set.mpiModel = p.mpiModel;
+        scenes = syntheticScenes(set);
         r.source = std::to_string(p.synthetic) + " synthetic " + std::to_string(p.width) + "x" +
-                   std::to_string(p.height) + " frames, seed " + std::to_string(p.seed);
+                   std::to_string(p.height) + " frames (" + mpiModelName(p.mpiModel) + " multipath), seed " +
+                   std::to_string(p.seed);
         r.reference = "synthetic truth (floor pixels)";
     } else {
         camera = readDatasetCamera(p.dataset);
@@ -188,8 +224,8 @@ EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& p,
     }
     const int total = p.synthetic > 0 ? p.synthetic : int(files.size());
     std::vector<double> rawCg, gtCg, corCg;
-    double rawSum = 0, gtSum = 0, corSum = 0, msSum = 0;
-    int ok = 0, withGt = 0;
+    double rawSum = 0, gtSum = 0, corSum = 0, msSum = 0, physSum = 0, wallRawSum = 0, wallCorSum = 0;
+    int ok = 0, withGt = 0, withPhys = 0, withWalls = 0;
     for (int i = 0; i < total; ++i) {
         FrameEvaluation e;
         try {
@@ -209,6 +245,10 @@ EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& p,
                 rawSum += e.rawRmsMm, corSum += e.correctedRmsMm, ++ok;
                 if (std::isfinite(e.groundTruthRmsMm))
                     gtSum += e.groundTruthRmsMm, ++withGt;
+                if (std::isfinite(e.physicalGroundTruthRmsMm))
+                    physSum += e.physicalGroundTruthRmsMm, ++withPhys;
+                if (std::isfinite(e.rawWallRmsMm) && std::isfinite(e.correctedWallRmsMm))
+                    wallRawSum += e.rawWallRmsMm, wallCorSum += e.correctedWallRmsMm, ++withWalls;
             }
         }
         r.frames.push_back(std::move(e));
@@ -220,6 +260,9 @@ EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& p,
         r.reduction = r.meanRawRmsMm > 0 ? 1.0 - r.meanCorrectedRmsMm / r.meanRawRmsMm : 0.0;
     }
     r.meanGroundTruthRmsMm = withGt ? gtSum / withGt : FrameEvaluation::kNone;
+    r.meanPhysicalGroundTruthRmsMm = withPhys ? physSum / withPhys : FrameEvaluation::kNone;
+    r.meanRawWallRmsMm = withWalls ? wallRawSum / withWalls : FrameEvaluation::kNone;
+    r.meanCorrectedWallRmsMm = withWalls ? wallCorSum / withWalls : FrameEvaluation::kNone;
     const int done = total - r.failed;
     r.meanInferenceMs = done ? msSum / done : 0;
     r.rawCg = histogram(rawCg, p.bins), r.groundTruthCg = histogram(gtCg, p.bins);
@@ -238,6 +281,9 @@ QJsonObject EvaluationReport::toJson() const
     o["mean_raw_rms_mm"] = number(meanRawRmsMm);
     o["mean_ground_truth_rms_mm"] = number(meanGroundTruthRmsMm);
     o["mean_corrected_rms_mm"] = number(meanCorrectedRmsMm);
+    o["mean_physical_ground_truth_rms_mm"] = number(meanPhysicalGroundTruthRmsMm);
+    o["mean_raw_wall_rms_mm"] = number(meanRawWallRmsMm);
+    o["mean_corrected_wall_rms_mm"] = number(meanCorrectedWallRmsMm);
     o["rms_reduction"] = number(reduction);
     o["mean_inference_ms"] = number(meanInferenceMs);
     o["raw_curvature_gradient"] = histogramToJson(rawCg);
@@ -256,6 +302,15 @@ QJsonObject EvaluationReport::toJson() const
             f["raw_rms_mm"] = number(e.rawRmsMm);
             f["ground_truth_rms_mm"] = number(e.groundTruthRmsMm);
             f["corrected_rms_mm"] = number(e.correctedRmsMm);
+            if (std::isfinite(e.physicalGroundTruthRmsMm))
+                f["physical_ground_truth_rms_mm"] = number(e.physicalGroundTruthRmsMm);
+            if (!e.physicalError.empty())
+                f["physical_error"] = QString::fromStdString(e.physicalError);
+            if (std::isfinite(e.rawWallRmsMm)) {
+                f["raw_wall_rms_mm"] = number(e.rawWallRmsMm);
+                f["corrected_wall_rms_mm"] = number(e.correctedWallRmsMm);
+                f["wall_pixels"] = double(e.wallPixels);
+            }
             if (std::isfinite(e.rawAllRmsMm)) {
                 f["raw_all_rms_mm"] = number(e.rawAllRmsMm);
                 f["corrected_all_rms_mm"] = number(e.correctedAllRmsMm);

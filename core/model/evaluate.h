@@ -1,10 +1,12 @@
 #pragma once
 /// @file evaluate.h
 /// `tofmpi eval`: how a correction model does on frames it was not trained on.
-/// - On synthetic frames (`--synthetic N`, scenes drawn from a seed other than the training's),
-///   the exact geometry is known: the floor's RMS error against the truth (mm, along the ray,
-///   over the floor pixels valid in the measured depth) is reported for the raw depth, the
-///   engine's ground truth and the model's correction.
+/// - On synthetic frames (`--synthetic N`, scenes drawn from a seed other than the training's,
+///   training.h's SyntheticSetParams), the exact geometry is known: the floor's RMS error
+///   against the truth (mm, along the ray, over the floor pixels valid in the measured depth)
+///   is reported for the raw depth, the engine's ground truth (robust mode, told the pitch;
+///   with physical multipath also the physical mode's) and the model's correction, and the
+///   walls' RMS raw and corrected (the walls' pixels valid in both).
 /// - On a reference-layout dataset (`--dataset DIR`, its test split), the ground truth is the
 ///   reference: the RMS of raw and corrected against it, over all valid pixels and over the
 ///   pixels the ground truth rectified.
@@ -15,6 +17,7 @@
 /// plane (dataset), valid in all three images.
 
 #include "metrics/curvature.h"
+#include "synth/synth.h"
 
 #include <QJsonObject>
 
@@ -33,6 +36,7 @@ struct EvalParams {
     std::string dataset;             ///< a reference-layout folder (its test split)
     int width = 320, height = 240;   ///< synthetic frame size
     std::uint64_t seed = 1000;       ///< synthetic scenes (use another than the training's)
+    MpiModel mpiModel = MpiModel::Heuristic; ///< synthetic frames' multipath
     int bins = 10;                   ///< histogram bins over [0, 1]
     CurvatureParams curvature;
     /// Throws Error(Usage) naming the bad value.
@@ -46,7 +50,11 @@ struct FrameEvaluation {
     std::string error;               ///< non-empty: the frame failed (and the rest is unset)
     std::size_t pixels = 0;          ///< pixels the RMS values are taken over (floor or changed)
     double rawRmsMm = kNone, groundTruthRmsMm = kNone, correctedRmsMm = kNone; ///< against the reference
+    double physicalGroundTruthRmsMm = kNone; ///< synthetic, physical MPI: the physical mode's floor
+    std::string physicalError;       ///< non-empty: the physical mode gave no ground truth (why)
     double rawAllRmsMm = kNone, correctedAllRmsMm = kNone; ///< dataset: over all valid pixels
+    double rawWallRmsMm = kNone, correctedWallRmsMm = kNone; ///< synthetic: the walls against the truth
+    std::size_t wallPixels = 0;
     double rawCg = kNone, groundTruthCg = kNone, correctedCg = kNone;
     std::size_t cgPixels = 0;        ///< pixels the three curvature gradients are measured on (floor region)
     std::string cgError;             ///< non-empty: no curvature gradient (the reason)
@@ -60,6 +68,8 @@ struct EvaluationReport {
     std::vector<FrameEvaluation> frames;
     int failed = 0;
     double meanRawRmsMm = 0, meanGroundTruthRmsMm = 0, meanCorrectedRmsMm = 0;
+    double meanPhysicalGroundTruthRmsMm = 0;        ///< NaN without physical frames
+    double meanRawWallRmsMm = 0, meanCorrectedWallRmsMm = 0; ///< NaN without walls (datasets)
     double reduction = 0;            ///< 1 - corrected / raw (of the mean RMS): 0.3 = 30 % lower
     double meanInferenceMs = 0;
     Histogram rawCg, groundTruthCg, correctedCg;

@@ -1,10 +1,12 @@
 #include "model/inference.h"
 
 #include "common/error.h"
+#include "io/frame.h"
 #include "model/model_file.h"
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -56,6 +58,44 @@ NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& contex
     return n;
 }
 
+NormalizedDepth normalizeInput(const cv::Mat& depthMm, const cv::Mat& ab, ModelInput input,
+                               const std::string& context)
+{
+    NormalizedDepth n = normalizeDepth(depthMm, context);
+    if (input == ModelInput::Depth)
+        return n;
+    if (ab.empty())
+        throwInputError(context, "has no AB image, and the model takes depth+ab (trained with --input depth+ab)");
+    if (ab.size() != depthMm.size() || (ab.type() != CV_16UC1 && ab.type() != CV_32FC1))
+        throwInputError(context, "its AB image is not a one-channel image of the depth's size");
+    const cv::Mat depth = asFloat(depthMm);
+    cv::Mat a(depth.size(), CV_32FC1);
+    std::vector<float> valid;
+    valid.reserve(depth.total());
+    for (int v = 0; v < depth.rows; ++v) {
+        const float* d = depth.ptr<float>(v);
+        float* out = a.ptr<float>(v);
+        for (int u = 0; u < depth.cols; ++u) {
+            const double b = ab.type() == CV_16UC1 ? double(ab.at<std::uint16_t>(v, u)) : double(ab.at<float>(v, u));
+            const double r = d[u] / n.scaleMm; // normalized: the percentile removes the units
+            out[u] = d[u] > 0 && b > 0 && std::isfinite(b) ? float(b * r * r) : 0.0f;
+            if (out[u] > 0)
+                valid.push_back(out[u]);
+        }
+    }
+    if (valid.empty())
+        throwInputError(context, "its AB image is 0 wherever the depth is valid: the depth+ab model has no AB to see");
+    const std::size_t k = std::min(valid.size() - 1, std::size_t(0.99 * double(valid.size())));
+    std::nth_element(valid.begin(), valid.begin() + long(k), valid.end());
+    const float q99 = valid[k];
+    a /= q99;
+    cv::min(a, 1.0, a);
+    const auto channel =
+        torch::from_blob(a.ptr<float>(), {1, 1, a.rows, a.cols}, torch::kFloat32).clone();
+    n.input = torch::cat({n.input.slice(1, 0, 2), channel}, 1).contiguous();
+    return n;
+}
+
 void flushDenormals() { at::globalContext().setFlushDenormal(true); }
 
 torch::Tensor forwardSingle(const std::function<torch::Tensor(const torch::Tensor&)>& forward, const torch::Tensor& x)
@@ -68,9 +108,10 @@ torch::Tensor forwardSingle(const std::function<torch::Tensor(const torch::Tenso
 
 namespace {
 template <typename Forward>
-cv::Mat correctWith(Forward&& forward, const cv::Mat& depthMm, const std::string& context)
+cv::Mat correctWith(Forward&& forward, const cv::Mat& depthMm, const cv::Mat& ab, ModelInput input,
+                    const std::string& context)
 {
-    const NormalizedDepth n = normalizeDepth(depthMm, context);
+    const NormalizedDepth n = normalizeInput(depthMm, ab, input, context);
     flushDenormals(); // see inference.h
     torch::InferenceMode guard;
     const torch::Tensor y = forwardSingle(forward, n.input);
@@ -86,12 +127,17 @@ cv::Mat correctDepth(Fpn& model, const cv::Mat& depthMm, const std::string& cont
     model->eval();
     const torch::Device device = deviceOf(*model);
     return correctWith([&](const torch::Tensor& x) { return model->forward(x.to(device)).to(torch::kCPU); }, depthMm,
-                       context);
+                       cv::Mat(), ModelInput::Depth, context);
 }
 
-cv::Mat correctDepth(CorrectionModel& model, const cv::Mat& depthMm, const std::string& context)
+cv::Mat correctDepth(CorrectionModel& model, const cv::Mat& depthMm, const cv::Mat& ab, const std::string& context)
 {
-    return correctWith([&](const torch::Tensor& x) { return model.forward(x); }, depthMm, context);
+    return correctWith([&](const torch::Tensor& x) { return model.forward(x); }, depthMm, ab, model.input(), context);
+}
+
+cv::Mat correctFrame(CorrectionModel& model, const Frame& frame)
+{
+    return correctDepth(model, frame.depth, frame.ab, frameContext(frame));
 }
 
 } // namespace tofmpi

@@ -4,8 +4,16 @@
 /// input's maximum (the reference code divides by the ground truth's maximum, which is not
 /// known at inference; see paper-code.md 9.5), invalid pixels are 0 and stay 0 in the output
 /// (the mask is applied per sample), and the output is scaled back to millimetres.
+///
+/// A depth+ab model (ModelInput::DepthAb) takes [d, d, a]: channel 2 is the active brightness
+/// as an albedo proxy, a = min(1, AB d^2 / q99), q99 the 99th percentile of AB d^2 over the
+/// valid pixels, 0 where the depth is invalid. Multipath depends on the albedos of the surfaces
+/// (the physical MPI model), which AB d^2 shows up to the light's falloff with incidence; the
+/// percentile makes it independent of exposure and of the camera's AB units.
+/// app/tools/tofmpi-fpn.py's make_input builds the same tensor in PyTorch.
 
 #include "model/fpn.h"
+#include "model/model_metadata.h"
 #include "model/process.h" // flushDenormals
 
 #include <opencv2/core/mat.hpp>
@@ -25,6 +33,12 @@ struct NormalizedDepth {
 /// `context` when it has no valid pixel.
 NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& context);
 
+/// The input of a model that takes `input`: normalizeDepth, and for DepthAb the AB channel
+/// above from `ab` (CV_16UC1 or CV_32FC1, the depth's size). Throws Error(InvalidInput) naming
+/// `context` when a depth+ab input has no AB image, one of another size, or no valid AB.
+NormalizedDepth normalizeInput(const cv::Mat& depthMm, const cv::Mat& ab, ModelInput input,
+                               const std::string& context);
+
 /// The same normalization applied to another image (a ground truth): depth / scaleMm.
 torch::Tensor normalizeLike(const cv::Mat& depthMm, float scaleMm);
 
@@ -40,7 +54,11 @@ torch::Tensor forwardSingle(const std::function<torch::Tensor(const torch::Tenso
 /// CV_32FC1 mm, 0 where the input was invalid.
 cv::Mat correctDepth(Fpn& model, const cv::Mat& depthMm, const std::string& context);
 class CorrectionModel;
-/// The same with a model of any kind (tofmpi or TorchScript).
-cv::Mat correctDepth(CorrectionModel& model, const cv::Mat& depthMm, const std::string& context);
+/// The same with a model of any kind (tofmpi or TorchScript); `ab` is the frame's active
+/// brightness, needed by a depth+ab model (an error naming `context` without it).
+cv::Mat correctDepth(CorrectionModel& model, const cv::Mat& depthMm, const cv::Mat& ab, const std::string& context);
+struct Frame;
+/// correctDepth on a frame's depth and AB (frameContext names it in errors).
+cv::Mat correctFrame(CorrectionModel& model, const Frame& frame);
 
 } // namespace tofmpi

@@ -24,13 +24,14 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
     info.toolVersion = TOFMPI_VERSION;
     QJsonObject meta;
     meta["format"] = kFormat;
-    // Version 1 files are the reference head's; a residual head needs a tofmpi that knows it,
-    // and a version-1 reader refuses version 2 ("written by a newer tofmpi").
-    meta["version"] = info.fpn.head == OutputHead::Reference ? 1 : ModelInfo::kFormatVersion;
+    // Version 1 files are the reference head's on depth, 2 the residual head's, 3 a depth+ab
+    // model's: a reader refuses a version it does not know ("written by a newer tofmpi").
+    meta["version"] = info.input == ModelInput::DepthAb ? 3 : info.fpn.head == OutputHead::Reference ? 1 : 2;
     meta["architecture"] = "fpn-resnet";
     meta["backbone"] = info.fpn.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(info.fpn.head));
     meta["normalization"] = QString::fromStdString(info.normalization);
+    meta["input"] = QString::fromStdString(modelInputName(info.input));
     meta["training"] = info.training;
     meta["tool_version"] = QString::fromStdString(info.toolVersion);
     meta["parameters"] = double(parameterCount(*model));
@@ -57,6 +58,7 @@ LoadedModel loadCheckpointModel(const std::string& path, torch::serialize::Input
     LoadedModel m;
     m.info.fpn.backbone = meta.backbone;
     m.info.fpn.head = parseOutputHead(meta.head);
+    m.info.input = meta.input;
     m.info.training = meta.training;
     m.model = Fpn(m.info.fpn);
     try {
@@ -95,6 +97,7 @@ std::optional<LoadedModel> loadIfTofmpiModel(const std::string& path, std::strin
     m.info.fpn.backbone = meta.backbone;
     m.info.fpn.head = parseOutputHead(meta.head);
     m.info.normalization = meta.normalization;
+    m.info.input = meta.input;
     m.info.training = meta.training;
     m.info.toolVersion = meta.toolVersion;
     m.model = Fpn(m.info.fpn);
@@ -220,7 +223,8 @@ std::string CorrectionModel::description() const
                                  ? "tofmpi checkpoint, epoch " + std::to_string(info_.training["checkpoint_epoch"].toInt())
                                  : std::string("tofmpi model");
     const std::string head = info_.fpn.head == OutputHead::Residual ? ", residual head" : "";
-    return "resnet" + std::to_string(info_.fpn.backbone) + " FPN (" + kind + head + ")";
+    const std::string input = info_.input == ModelInput::DepthAb ? ", depth+ab input" : "";
+    return "resnet" + std::to_string(info_.fpn.backbone) + " FPN (" + kind + head + input + ")";
 }
 
 } // namespace tofmpi

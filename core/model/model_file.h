@@ -7,6 +7,7 @@
 /// of another shape).
 
 #include "model/fpn.h"
+#include "model/model_metadata.h"
 
 #include <torch/script.h>
 
@@ -17,9 +18,12 @@
 namespace tofmpi {
 
 struct ModelInfo {
-    static constexpr int kFormatVersion = 2; ///< 2: the residual head (reference-head files are still written as 1)
+    /// 2: the residual head, 3: the depth+ab input (older files are still written as 1 or 2, so
+    /// a tofmpi that knows their features reads them, and an older one refuses what it does not know).
+    static constexpr int kFormatVersion = 3;
     FpnConfig fpn;
-    std::string normalization = "input-max"; ///< depth / the input's maximum, all 3 channels
+    ModelInput input = ModelInput::Depth;    ///< what the model sees (inference.h)
+    std::string normalization = "input-max"; ///< depth / the input's maximum
     QJsonObject training;                    ///< data, epochs, losses... (free form)
     std::string toolVersion;                 ///< filled by saveModel
 };
@@ -49,7 +53,9 @@ public:
     /// throws Error(InvalidInput) naming the file.
     static CorrectionModel load(const std::string& path, const torch::Device& device = modelDevice());
     const torch::Device& device() const { return device_; }
-    /// [B, 3, H, W] normalized depth -> [B, 1, H, W] in (0, 1), on the CPU whatever the model's
+    /// What the model takes (TorchScript files: depth).
+    ModelInput input() const { return info_.input; }
+    /// [B, 3, H, W] normalized input -> [B, 1, H, W] in (0, 1), on the CPU whatever the model's
     /// device; any H, W (padded to a multiple of 32 and cropped back for TorchScript models too).
     torch::Tensor forward(const torch::Tensor& x);
     /// "resnet18 FPN (tofmpi model)", "resnet18 FPN (tofmpi checkpoint, epoch 5)" or "TorchScript".

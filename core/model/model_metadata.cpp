@@ -6,6 +6,17 @@
 
 namespace tofmpi {
 
+std::string modelInputName(ModelInput input) { return input == ModelInput::DepthAb ? "depth+ab" : "depth"; }
+
+ModelInput parseModelInput(const std::string& text)
+{
+    if (text == "depth")
+        return ModelInput::Depth;
+    if (text == "depth+ab")
+        return ModelInput::DepthAb;
+    throwUsageError("unknown model input '" + text + "' (depth or depth+ab)");
+}
+
 namespace {
 QJsonObject parseObject(const std::string& text, const std::string& path, const char* what)
 {
@@ -38,6 +49,18 @@ std::string checkedHead(const QJsonObject& meta, const std::string& path, const 
                                   "'; reference or residual)");
     return h;
 }
+
+ModelInput checkedInput(const QJsonObject& meta, const std::string& path, const char* what)
+{
+    const QJsonValue v = meta.value("input");
+    if (v.isUndefined())
+        return ModelInput::Depth; // files written before the AB input existed
+    const std::string text = v.toString().toStdString();
+    if (text != "depth" && text != "depth+ab")
+        throwInputError(path, std::string("the ") + what + " names an unknown input ('" + text +
+                                  "'; depth or depth+ab)");
+    return parseModelInput(text);
+}
 } // namespace
 
 ModelMetadata parseModelMetadata(const std::string& text, const std::string& path, int maxVersion)
@@ -57,6 +80,7 @@ ModelMetadata parseModelMetadata(const std::string& text, const std::string& pat
                                   "' is not the FPN this tofmpi builds (fpn-resnet)");
     m.backbone = checkedBackbone(meta, path, "metadata");
     m.head = checkedHead(meta, path, "metadata");
+    m.input = checkedInput(meta, path, "metadata");
     m.normalization = meta.value("normalization").toString().toStdString();
     if (m.normalization != "input-max")
         throwInputError(path, "normalization '" + m.normalization + "' is not supported (input-max)");
@@ -74,6 +98,7 @@ ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string
     m.checkpoint = true;
     m.backbone = checkedBackbone(meta, path, "checkpoint");
     m.head = checkedHead(meta, path, "checkpoint");
+    m.input = checkedInput(meta, path, "checkpoint");
     m.epochsDone = meta.value("epochs_done").toInt(-1);
     if (m.epochsDone < 0)
         throwInputError(path, "the checkpoint has no valid epoch count");

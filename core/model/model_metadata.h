@@ -10,12 +10,21 @@
 
 namespace tofmpi {
 
+/// What a model sees. `Depth`: the depth in all three channels (the paper's). `DepthAb`: depth,
+/// depth and the frame's active brightness as an albedo proxy (inference.h). Stored in model
+/// files and checkpoints ("input"; absent = depth) and checked when a frame is corrected.
+enum class ModelInput { Depth, DepthAb };
+std::string modelInputName(ModelInput input); ///< "depth" or "depth+ab"
+/// "depth" or "depth+ab"; throws Error(Usage) naming the value otherwise.
+ModelInput parseModelInput(const std::string& text);
+
 struct ModelMetadata {
     bool checkpoint = false;   ///< a training checkpoint's ("tofmpi-checkpoint") metadata
     int version = 1;           ///< model format version (model files)
     int backbone = 18;         ///< 18, 34, 50 or 101
     std::string head = "reference"; ///< output head: reference or residual (absent = reference)
     std::string normalization = "input-max";
+    ModelInput input = ModelInput::Depth;
     QJsonObject training;      ///< model files: free form; checkpoints: dataset and epoch
     std::string toolVersion;
     int epochsDone = 0;        ///< checkpoints

@@ -50,26 +50,58 @@ double learningRateAt(const TrainParams& p, int epoch)
     return p.lrStep > 0 ? p.lr * std::pow(0.1, epoch / p.lrStep) : p.lr;
 }
 
-std::vector<SynthParams> syntheticScenes(int count, int width, int height, std::uint64_t seed)
+const char* syntheticTargetName(SyntheticTarget t) { return t == SyntheticTarget::Truth ? "truth" : "gt"; }
+
+SyntheticTarget parseSyntheticTarget(const std::string& text)
+{
+    if (text == "truth")
+        return SyntheticTarget::Truth;
+    if (text == "gt")
+        return SyntheticTarget::GroundTruth;
+    throwUsageError("unknown synthetic target '" + text + "' (truth or gt)");
+}
+
+void SyntheticSetParams::validate() const
 {
     if (count < 1 || count > 10000000)
         throwUsageError("the number of synthetic frames must be 1..10000000");
     if (width < 32 || height < 32 || width > 4096 || height > 4096)
         throwUsageError("synthetic frames must be 32..4096 pixels wide and high");
+    if (validationEvery < 0 || validationEvery > 100000)
+        throwUsageError("validation-every must be 0..100000");
+}
+
+std::vector<SynthParams> syntheticScenes(const SyntheticSetParams& set)
+{
+    set.validate();
     std::vector<SynthParams> scenes;
-    std::mt19937_64 rng(seed);
+    std::mt19937_64 rng(set.seed);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
-    for (int i = 0; i < count; ++i) {
-        // A scene per frame: pitch 8-22 deg, MPI 20-70 mm, 0-3 boxes.
+    auto in = [&](double lo, double hi) { return lo + (hi - lo) * uni(rng); };
+    for (int i = 0; i < set.count; ++i) {
         SynthParams sp;
-        sp.width = width;
-        sp.height = height;
-        sp.frames = 1;
-        sp.seed = seed * 7919 + std::uint64_t(i);
-        sp.pitchDeg = 8 + 14 * uni(rng);
+        sp.width = set.width;
+        sp.height = set.height;
+        sp.seed = set.seed * 7919 + std::uint64_t(i);
+        sp.mpiModel = set.mpiModel;
+        // Every draw is made whatever the model, so that a seed gives the same rooms to both.
+        sp.pitchDeg = in(0, 45);
+        sp.cameraHeightM = in(0.5, 1.4);
+        const double yaw = in(-10, 10);
+        sp.roomWidthM = in(3, 6);
+        sp.wallDistanceM = in(2.5, 5);
+        sp.boxes = int(in(0, 4)) % 4;
+        sp.mpiAmplitudeMm = in(20, 70);
+        sp.physical.floorAlbedo = in(0.15, 0.6);
+        sp.physical.wallAlbedo = in(0.4, 0.9);
+        sp.physical.ceilingAlbedo = in(0.5, 0.9);
+        sp.physical.boxAlbedo = in(0.2, 0.8);
+        // One frame of a two-frame sequence: frame 0 is at the start of the sweeps, so the yaw
+        // sweep sets its yaw; no pitch sweep, no walk.
+        sp.frames = 2;
         sp.pitchSweepDeg = 0;
-        sp.mpiAmplitudeMm = 20 + 50 * uni(rng);
-        sp.boxes = int(uni(rng) * 4) % 4;
+        sp.yawSweepDeg = -2 * yaw;
+        sp.walkM = 0;
         scenes.push_back(sp);
     }
     return scenes;
@@ -80,7 +112,8 @@ SyntheticFrame syntheticFrame(const SynthParams& scene, int index)
     SyntheticFrame s;
     s.rendered = renderSynthFrame(scene, 0);
     s.frame.index = index;
-    s.frame.depth = s.rendered.depth;
+    s.rendered.depth.convertTo(s.frame.depth, CV_32FC1); // a Frame's depth is float mm (io/frame.h)
+    s.frame.ab = s.rendered.ab;
     s.frame.camera = scene.camera();
     s.groundTruth.looseThresholdM = 0.10;
     s.groundTruth.axis = axisFromPitch(s.rendered.pitchDeg); // the rig's pitch, as a curator sets it
@@ -89,41 +122,46 @@ SyntheticFrame syntheticFrame(const SynthParams& scene, int index)
     return s;
 }
 
-Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t seed, int validationEvery,
-                             const std::function<void(int, int)>& progress)
+Dataset makeSyntheticDataset(const SyntheticSetParams& set, ModelInput input, const std::function<void(int, int)>& progress)
 {
-    if (count < 2)
+    if (set.count < 2)
         throwUsageError("--synthetic needs at least 2 frames (one to train on, one to validate)");
-    const std::vector<SynthParams> scenes = syntheticScenes(count, width, height, seed);
+    const std::vector<SynthParams> scenes = syntheticScenes(set);
     Dataset d;
+    d.input = input;
     int skipped = 0;
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < set.count; ++i) {
         const SyntheticFrame sf = syntheticFrame(scenes[std::size_t(i)], i);
         const Frame& frame = sf.frame;
         d.camera = frame.camera;
         try {
-            const GroundTruthResult gt = computeGroundTruth(frame, sf.groundTruth);
-            const NormalizedDepth n = normalizeDepth(frame.depth, frameContext(frame));
-            Sample s{n.input, n.mask, normalizeLike(gt.depth, n.scaleMm), n.scaleMm, i};
-            ((validationEvery > 0 && i % validationEvery == validationEvery - 1) ? d.validation : d.train)
+            const NormalizedDepth n = normalizeInput(frame.depth, frame.ab, input, frameContext(frame));
+            const cv::Mat target = set.target == SyntheticTarget::Truth
+                                       ? sf.rendered.trueDepthF
+                                       : cv::Mat(computeGroundTruth(frame, sf.groundTruth).depth);
+            Sample s{n.input, n.mask, normalizeLike(target, n.scaleMm), n.scaleMm, i};
+            ((set.validationEvery > 0 && i % set.validationEvery == set.validationEvery - 1) ? d.validation : d.train)
                 .push_back(std::move(s));
         } catch (const Error&) {
             ++skipped;
         }
         if (progress)
-            progress(i + 1, count);
+            progress(i + 1, set.count);
     }
     if (d.train.empty() || d.validation.empty())
-        throwInputError("synthetic dataset", "too few frames with a ground truth to train and validate");
+        throwInputError("synthetic dataset", "too few frames with a target to train and validate");
     d.rays = RayTensors::from(*rayTableFor(d.camera));
     d.summary["source"] = "synthetic";
-    d.summary["frames"] = count;
+    d.summary["frames"] = set.count;
     d.summary["skipped"] = skipped;
     d.summary["train"] = int(d.train.size());
     d.summary["validation"] = int(d.validation.size());
-    d.summary["width"] = width;
-    d.summary["height"] = height;
-    d.summary["seed"] = QString::number(seed);
+    d.summary["width"] = set.width;
+    d.summary["height"] = set.height;
+    d.summary["seed"] = QString::number(set.seed);
+    d.summary["mpi_model"] = mpiModelName(set.mpiModel);
+    d.summary["target"] = syntheticTargetName(set.target);
+    d.summary["input"] = QString::fromStdString(modelInputName(input));
     return d;
 }
 
@@ -143,9 +181,11 @@ std::vector<DatasetFiles> listReferenceSplit(const std::string& dirPath, const s
         throwInputError(gt.absolutePath().toStdString(),
                         "does not hold the same PNG names as " + in.absolutePath().toStdString() + " (" +
                             std::to_string(gtNames.size()) + " vs " + std::to_string(names.size()) + " files)");
+    const QDir ab(dir.filePath(QStringLiteral("ab/%1").arg(part)));
     std::vector<DatasetFiles> files;
     for (const QString& name : names)
-        files.push_back({in.filePath(name).toStdString(), gt.filePath(name).toStdString(), name.toStdString()});
+        files.push_back({in.filePath(name).toStdString(), gt.filePath(name).toStdString(), name.toStdString(),
+                         ab.exists(name) ? ab.filePath(name).toStdString() : std::string()});
     return files;
 }
 
@@ -158,7 +198,8 @@ CameraModel readDatasetCamera(const std::string& dirPath)
     return readCameraJson(cameraFile);
 }
 
-void readDatasetPair(const DatasetFiles& f, const CameraModel& camera, cv::Mat& depth, cv::Mat& groundTruth)
+void readDatasetPair(const DatasetFiles& f, const CameraModel& camera, cv::Mat& depth, cv::Mat& groundTruth,
+                     cv::Mat* ab)
 {
     const cv::Mat in = cv::imread(f.input, cv::IMREAD_UNCHANGED);
     groundTruth = cv::imread(f.groundTruth, cv::IMREAD_UNCHANGED);
@@ -173,20 +214,30 @@ void readDatasetPair(const DatasetFiles& f, const CameraModel& camera, cv::Mat& 
         depth = in;
     else
         cv::extractChannel(in, depth, 0);
+    if (!ab)
+        return;
+    if (f.ab.empty())
+        throwInputError(f.input, "has no AB image beside it (ab/<split>/" + f.name +
+                                     "): a depth+ab model needs one per frame (export-dataset writes them "
+                                     "from recordings with AB)");
+    *ab = cv::imread(f.ab, cv::IMREAD_UNCHANGED);
+    if (ab->empty() || ab->type() != CV_16UC1 || ab->size() != depth.size())
+        throwInputError(f.ab, "not a 1-channel 16-bit PNG of the depth's size");
 }
 
-Dataset loadReferenceDataset(const std::string& dirPath, const std::function<void(int, int)>& progress)
+Dataset loadReferenceDataset(const std::string& dirPath, ModelInput input, const std::function<void(int, int)>& progress)
 {
     Dataset d;
+    d.input = input;
     d.camera = readDatasetCamera(dirPath);
     const std::vector<DatasetFiles> splits[2] = {listReferenceSplit(dirPath, "train"), listReferenceSplit(dirPath, "test")};
     const int total = int(splits[0].size() + splits[1].size());
     int done = 0;
     for (int k = 0; k < 2; ++k) {
         for (const DatasetFiles& f : splits[k]) {
-            cv::Mat depth, gt;
-            readDatasetPair(f, d.camera, depth, gt);
-            const NormalizedDepth n = normalizeDepth(depth, f.input);
+            cv::Mat depth, gt, ab;
+            readDatasetPair(f, d.camera, depth, gt, input == ModelInput::DepthAb ? &ab : nullptr);
+            const NormalizedDepth n = normalizeInput(depth, ab, input, f.input);
             Sample s{n.input, n.mask, normalizeLike(gt, n.scaleMm), n.scaleMm, done};
             (k == 0 ? d.train : d.validation).push_back(std::move(s));
             if (progress)
@@ -201,6 +252,7 @@ Dataset loadReferenceDataset(const std::string& dirPath, const std::function<voi
     d.summary["validation"] = int(d.validation.size());
     d.summary["width"] = d.camera.width;
     d.summary["height"] = d.camera.height;
+    d.summary["input"] = QString::fromStdString(modelInputName(input));
     return d;
 }
 
@@ -242,6 +294,7 @@ void writeCheckpoint(const std::string& path, Fpn& model, torch::optim::Adam& ad
     meta["format"] = "tofmpi-checkpoint";
     meta["backbone"] = p.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(p.head));
+    meta["input"] = QString::fromStdString(modelInputName(p.input));
     meta["epochs_done"] = epochsDone;
     meta["dataset"] = summary;
     QJsonArray h;
@@ -270,6 +323,9 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     p.validate();
     if (data.train.empty())
         throwInputError("dataset", "has no training samples");
+    if (data.input != p.input)
+        throwUsageError("the dataset's inputs are " + modelInputName(data.input) + ", the model asked for takes " +
+                        modelInputName(p.input));
     // Weight decay drives unused weights towards zero, into denormal floats, which the CPU
     // computes ~100x slower: epochs of the residual head went from 47 s to 216 s in 13 epochs.
     // Flushed to zero they cost nothing (inference.h).
@@ -306,6 +362,9 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         if (checked.head != outputHeadName(p.head))
             throwUsageError(resume + ": the checkpoint has the " + checked.head + " output head, not the " +
                             outputHeadName(p.head) + " head asked for (--head)");
+        if (checked.input != p.input)
+            throwUsageError(resume + ": the checkpoint's model takes " + modelInputName(checked.input) + ", not the " +
+                            modelInputName(p.input) + " asked for (--input)");
         try {
             archive.read("model", modelArchive);
             archive.read("optimizer", optimArchive);
@@ -380,11 +439,13 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     ModelInfo info;
     info.fpn.backbone = p.backbone;
     info.fpn.head = p.head;
+    info.input = p.input;
     QJsonObject training;
     training["dataset"] = data.summary;
     training["epochs"] = p.epochs;
     training["batch"] = p.batch;
     training["head"] = QString::fromStdString(outputHeadName(p.head));
+    training["input"] = QString::fromStdString(modelInputName(p.input));
     training["lr"] = p.lr;
     training["lr_step"] = p.lrStep;
     training["weight_decay"] = p.weightDecay;

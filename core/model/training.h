@@ -10,6 +10,7 @@
 #include "io/frame.h"
 #include "model/fpn.h"
 #include "model/loss.h"
+#include "model/model_metadata.h"
 #include "synth/synth.h"
 
 #include <QJsonObject>
@@ -34,6 +35,7 @@ struct TrainParams {
     int checkpointEvery = 4;   ///< epochs (0 = only the final model)
     int threads = 2;
     std::string device = "auto"; ///< auto (CUDA when available), cpu or cuda
+    ModelInput input = ModelInput::Depth; ///< what the model sees (the dataset must hold it)
     LossParams loss;
     /// Throws Error(Usage) naming the bad value.
     void validate() const;
@@ -52,13 +54,36 @@ struct Dataset {
     std::vector<Sample> train, validation;
     RayTensors rays;      ///< one camera for the whole set
     CameraModel camera;
+    ModelInput input = ModelInput::Depth; ///< what the samples' inputs hold
     QJsonObject summary;  ///< source, frame counts, size... (stored with the model)
 };
 
-/// The scenes of `count` synthetic frames (one single-frame tofmpi synth recording each, pitch
-/// 8-22 deg, MPI 20-70 mm and 0-3 boxes drawn from `seed`). Another seed gives other scenes:
-/// that is how `tofmpi eval --synthetic` holds frames out of a training set.
-std::vector<SynthParams> syntheticScenes(int count, int width, int height, std::uint64_t seed);
+/// What a synthetic frame's training target is: the exact geometry the renderer knows (the
+/// default: walls and boxes are corrected too), or the engine's ground truth (the floor
+/// rectified, everything else raw), as a curated dataset's.
+enum class SyntheticTarget { Truth, GroundTruth };
+const char* syntheticTargetName(SyntheticTarget t); ///< "truth" or "gt"
+/// "truth" or "gt"; throws Error(Usage) naming the value.
+SyntheticTarget parseSyntheticTarget(const std::string& text);
+
+/// A set of synthetic frames for training or evaluation. Each frame is its own room, drawn from
+/// `seed`: pitch 0-45 deg, camera 0.5-1.4 m high and yawed -10..10 deg, room 3-6 m wide with the
+/// back wall 2.5-5 m ahead, 0-3 boxes; heuristic MPI of 20-70 mm, or the physical model with the
+/// floor's albedo 0.15-0.6, the walls' 0.4-0.9, the ceiling's 0.5-0.9 and the boxes' 0.2-0.8.
+/// Another seed gives other rooms: that is how `tofmpi eval --synthetic` holds frames out.
+struct SyntheticSetParams {
+    int count = 0;
+    int width = 320, height = 240;
+    std::uint64_t seed = 1;
+    MpiModel mpiModel = MpiModel::Heuristic;
+    SyntheticTarget target = SyntheticTarget::Truth;
+    int validationEvery = 3; ///< every K-th frame is held out for validation (0: none)
+    /// Throws Error(Usage) naming the bad value.
+    void validate() const;
+};
+
+/// The scenes of a synthetic set (single-frame tofmpi synth recordings).
+std::vector<SynthParams> syntheticScenes(const SyntheticSetParams& set);
 /// One of those scenes rendered, as the frame (number `index`) the engine and the model take,
 /// with the engine parameters used on it: the rig's pitch as the floor axis (as a curator sets
 /// it), a 100 mm loose threshold and a minimum inlier count scaled to the frame size.
@@ -69,22 +94,26 @@ struct SyntheticFrame {
 };
 SyntheticFrame syntheticFrame(const SynthParams& scene, int index);
 
-/// `count` synthetic frames (tofmpi synth scenes, varied pitch, MPI and layout per frame) with
-/// their ground truth from the engine, every `validationEvery`-th frame held out (the
-/// reference splits 2:1: every 3rd). Frames whose ground truth fails are skipped.
-Dataset makeSyntheticDataset(int count, int width, int height, std::uint64_t seed, int validationEvery = 3,
+/// The frames of a synthetic set with their targets (the exact geometry, or the engine's ground
+/// truth, in which case frames whose ground truth fails are skipped), the inputs made for
+/// `input`, every `validationEvery`-th frame held out (the reference splits 2:1: every 3rd).
+Dataset makeSyntheticDataset(const SyntheticSetParams& set, ModelInput input = ModelInput::Depth,
                              const std::function<void(int done, int total)>& progress = {});
 
 /// A dataset on disk in the reference code's layout (paper-code.md 3): `DIR/combined_ddd/train`
 /// and `DIR/combined_ddd/test` with 3-channel 16-bit depth PNGs (mm in every channel),
 /// `DIR/depth_gt/train` and `DIR/depth_gt/test` with the 1-channel 16-bit ground truth of the same
 /// names, and `DIR/camera.json` (tofmpi's camera sidecar: the loss needs the intrinsics). "test"
-/// is the validation set. Throws Error(InvalidInput) naming the file or folder at fault.
-Dataset loadReferenceDataset(const std::string& dir, const std::function<void(int done, int total)>& progress = {});
+/// is the validation set. A depth+ab `input` needs `DIR/ab/{train,test}` (1-channel 16-bit AB
+/// of the same names, which export-dataset writes from recordings with AB). Throws
+/// Error(InvalidInput) naming the file or folder at fault.
+Dataset loadReferenceDataset(const std::string& dir, ModelInput input = ModelInput::Depth,
+                             const std::function<void(int done, int total)>& progress = {});
 
-/// One input / ground-truth pair of a reference-layout dataset (`name` is the PNG's name).
+/// One input / ground-truth pair of a reference-layout dataset (`name` is the PNG's name) and
+/// its AB image (empty when the dataset has none for it).
 struct DatasetFiles {
-    std::string input, groundTruth, name;
+    std::string input, groundTruth, name, ab;
 };
 /// The pairs of one split ("train" or "test"), sorted by name; throws Error(InvalidInput) when
 /// a folder is missing or the two folders do not hold the same names.
@@ -92,8 +121,10 @@ std::vector<DatasetFiles> listReferenceSplit(const std::string& dir, const std::
 /// DIR/camera.json; throws Error(InvalidInput) naming it when missing or invalid.
 CameraModel readDatasetCamera(const std::string& dir);
 /// Reads a pair: the depth (channel 0 of the input, CV_16UC1 mm) and the ground truth, checked
-/// against each other and the camera's size; throws Error(InvalidInput) naming the file.
-void readDatasetPair(const DatasetFiles& files, const CameraModel& camera, cv::Mat& depth, cv::Mat& groundTruth);
+/// against each other and the camera's size, and the AB image when `ab` is given (an error when
+/// the dataset has none for the pair); throws Error(InvalidInput) naming the file.
+void readDatasetPair(const DatasetFiles& files, const CameraModel& camera, cv::Mat& depth, cv::Mat& groundTruth,
+                     cv::Mat* ab = nullptr);
 
 struct EpochStats {
     int epoch = 0;

@@ -348,6 +348,9 @@ private Q_SLOTS:
             const cv::Mat raw = depthToU16(frame.depth);
             for (const cv::Mat& c : channels)
                 QVERIFY(sameMat(c, raw));
+            // The recordings have AB: it goes beside the depth for depth+ab models.
+            QVERIFY(!frame.ab.empty());
+            QVERIFY(sameMat(readPng(out + "/ab/" + split + "/" + name + ".png"), frame.ab));
             const GroundTruthResult gt = computeGroundTruth(frame, groundTruthPreset("paper"));
             QVERIFY(sameMat(readPng(out + "/depth_gt/" + split + "/" + name + ".png"), gt.depth));
             QCOMPARE(e.value("ground_truth").toString(), QString("batch-gt cache"));

@@ -34,6 +34,13 @@ using tofmpi::test::errorOf;
 
 namespace {
 
+SyntheticSetParams setOf(int count, int width, int height, std::uint64_t seed)
+{
+    SyntheticSetParams set;
+    set.count = count, set.width = width, set.height = height, set.seed = seed;
+    return set;
+}
+
 /// A small synthetic frame (96x64, pitch 10 deg, 60 mm MPI) normalized for the model, with the
 /// engine's ground truth as the target.
 struct EngineSample {
@@ -325,9 +332,9 @@ private Q_SLOTS:
         QCOMPARE(int(r.frames.size()), 3);
         QCOMPARE(r.failed, 0);
         // Frame 1 recomputed here: the floor's RMS against the exact geometry, raw and corrected.
-        const SynthParams scene = syntheticScenes(3, 96, 72, 77)[1];
+        const SynthParams scene = syntheticScenes(setOf(3, 96, 72, 77))[1];
         const SynthFrame sf = renderSynthFrame(scene, 0);
-        const cv::Mat corrected = correctDepth(model, sf.depth, "frame 1");
+        const cv::Mat corrected = correctDepth(model, sf.depth, sf.ab, "frame 1");
         cv::Mat raw, truth = sf.trueDepthF;
         sf.depth.convertTo(raw, CV_32FC1);
         const cv::Mat floor = (sf.labels == LabelFloor) & (raw > 0) & (truth > 0);
@@ -361,7 +368,7 @@ private Q_SLOTS:
 
     void checkpointsLoadAsModels()
     {
-        Dataset d = makeSyntheticDataset(3, 64, 48, 5);
+        Dataset d = makeSyntheticDataset(setOf(3, 64, 48, 5));
         TrainParams tp;
         tp.epochs = 1;
         tp.batch = 2;
@@ -372,7 +379,7 @@ private Q_SLOTS:
         QVERIFY2(c.description().find("checkpoint, epoch 1") != std::string::npos, c.description().c_str());
         QCOMPARE(c.info().fpn.backbone, 18);
         cv::Mat depth(48, 64, CV_32FC1, cv::Scalar(2000));
-        QCOMPARE(cv::norm(correctDepth(m, depth, "t"), correctDepth(c, depth, "t"), cv::NORM_INF), 0.0);
+        QCOMPARE(cv::norm(correctDepth(m, depth, {}, "t"), correctDepth(c, depth, {}, "t"), cv::NORM_INF), 0.0);
         // A checkpoint whose metadata is not a checkpoint's is reported, naming the file.
         torch::serialize::OutputArchive bad;
         bad.write("tofmpi_checkpoint", c10::IValue(std::string(R"({"format":"other"})")));

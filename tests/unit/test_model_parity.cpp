@@ -5,6 +5,7 @@
 // python3-torch is missing.
 
 #include "model/fpn.h"
+#include "model/inference.h"
 #include "model/model_file.h"
 
 #include "support/test_support.h"
@@ -42,8 +43,11 @@ private Q_SLOTS:
         QTest::addColumn<int>("backbone");
         QTest::addColumn<int>("width");
         QTest::addColumn<int>("height");
-        QTest::newRow("resnet18 96x64") << 18 << 96 << 64;
-        QTest::newRow("resnet50 128x64") << 50 << 128 << 64; // multiples of 32: no padding on either side
+        QTest::addColumn<QString>("input");
+        QTest::newRow("resnet18 96x64") << 18 << 96 << 64 << "random";
+        QTest::newRow("resnet50 128x64") << 50 << 128 << 64 << "random"; // multiples of 32: no padding
+        QTest::newRow("resnet18 96x64 depth") << 18 << 96 << 64 << "depth";
+        QTest::newRow("resnet18 96x64 depth+ab") << 18 << 96 << 64 << "depth+ab";
     }
 
     void againstPyTorch()
@@ -51,20 +55,36 @@ private Q_SLOTS:
         QFETCH(int, backbone);
         QFETCH(int, width);
         QFETCH(int, height);
+        QFETCH(QString, input);
         QProcess probe;
         probe.start(TOFMPI_PYTHON, {"-c", "import torch"});
         if (!probe.waitForFinished(60000) || probe.exitCode() != 0)
             QSKIP("python3-torch is not installed (apt-get install python3-torch): no PyTorch to compare with");
-        const QString dir = tmp_.filePath(QString("r%1").arg(backbone));
+        const QString dir = tmp_.filePath(QString("r%1-%2").arg(backbone).arg(input == "depth+ab" ? "ab" : input));
         QProcess py;
         py.start(TOFMPI_PYTHON, {TOFMPI_FPN_SCRIPT, "parity", dir, "--backbone", QString::number(backbone),
-                                 "--width", QString::number(width), "--height", QString::number(height)});
+                                 "--width", QString::number(width), "--height", QString::number(height),
+                                 "--input", input});
         QVERIFY(py.waitForFinished(300000));
         QVERIFY2(py.exitCode() == 0, py.readAllStandardError().constData());
         torch::set_num_threads(2);
         const auto x = readFloats(dir + "/input.f32", {1, 3, height, width});
         const auto y = readFloats(dir + "/output.f32", {1, 1, height, width});
         QVERIFY(x.defined() && y.defined());
+        if (input != "random") {
+            // tofmpi's input from the same depth and AB is the script's.
+            const auto depth = readFloats(dir + "/depth.f32", {height, width});
+            const auto ab = readFloats(dir + "/ab.f32", {height, width});
+            QVERIFY(depth.defined() && ab.defined());
+            const cv::Mat d(height, width, CV_32FC1, depth.data_ptr<float>()), a(height, width, CV_32FC1, ab.data_ptr<float>());
+            const NormalizedDepth n = normalizeInput(d, a, input == "depth+ab" ? ModelInput::DepthAb : ModelInput::Depth,
+                                                     "parity input");
+            const double dx = (n.input - x).abs().max().item<double>();
+            qInfo("%s input: tofmpi vs make_input: max |diff| %.2e", qPrintable(input), dx);
+            QVERIFY(dx < 1e-5);
+            if (input == "depth+ab")
+                QVERIFY((x.select(1, 2) - x.select(1, 0)).abs().max().item<double>() > 0.1); // AB is there
+        }
 
         // TorchScript from C++.
         CorrectionModel script = CorrectionModel::load((dir + "/model.pt").toStdString());
