@@ -107,7 +107,8 @@ if(TOFMPI_WITH_MODEL)
     model/inference.cpp
     model/model_file.cpp
     model/training.cpp
-    model/evaluate.cpp)
+    model/evaluate.cpp
+    model/compare.cpp)
   target_link_libraries(tofmpi_model PUBLIC tofmpi_core ${TORCH_LIBRARIES})
   set_target_properties(tofmpi_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()

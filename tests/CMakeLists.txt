@@ -82,6 +82,7 @@ tofmpi_test(test_bad_input SOURCES cli/test_bad_input.cpp LABELS cli TIMEOUT 300
 if(TOFMPI_WITH_MODEL)
   target_compile_definitions(test_batch PRIVATE TOFMPI_MODEL_CLI)
   target_compile_definitions(test_bad_input PRIVATE TOFMPI_MODEL_CLI)
+  target_compile_definitions(test_physical_cli PRIVATE TOFMPI_MODEL_CLI)
 endif()
 if(TOFMPI_WITH_MODEL)
   tofmpi_test(test_model SOURCES unit/test_model.cpp LIBS tofmpi_model LABELS unit TIMEOUT 600)

@@ -101,6 +101,7 @@ bool Args::parse(const std::vector<std::string>& argv)
                 value = argv[++i];
             }
             values_[name] = value;
+            repeated_[name].push_back(value);
             continue;
         }
         if (!onlyPositionals && a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1])))
@@ -151,6 +152,12 @@ std::string Args::helpText() const
 }
 
 bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
+
+std::vector<std::string> Args::all(const std::string& name) const
+{
+    const auto it = repeated_.find(name);
+    return it == repeated_.end() ? std::vector<std::string>{} : it->second;
+}
 
 std::string Args::str(const std::string& name) const
 {

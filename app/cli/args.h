@@ -35,7 +35,9 @@ public:
     std::string helpText() const;
 
     bool has(const std::string& name) const;          ///< given on the command line
-    std::string str(const std::string& name) const;   ///< value or default
+    std::string str(const std::string& name) const;   ///< value or default (the last one given)
+    /// Every value an option was given, in order (an option may be repeated; str() is the last).
+    std::vector<std::string> all(const std::string& name) const;
     std::string positionalValue(const std::string& name) const;
     /// The values of a repeating positional, in order.
     std::vector<std::string> positionalValues(const std::string& name) const;
@@ -61,6 +63,7 @@ private:
     std::vector<Opt> opts_;
     std::vector<Pos> pos_;
     std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> repeated_;
     std::map<std::string, std::string> posValues_;
     std::vector<std::string> listValues_; ///< of the repeating positional
 };

@@ -10,10 +10,12 @@
 #include "common/error.h"
 #include "common/files.h"
 #include "metrics/histogram_plot.h"
+#include "model/compare.h"
 #include "model/evaluate.h"
 #include "model/model_file.h"
 
 #include <QDir>
+#include <QJsonArray>
 #include <QJsonDocument>
 
 #include <cmath>
@@ -43,20 +45,39 @@ std::string csvText(const std::string& s)
     return out + "\"";
 }
 
-void writeFramesCsv(const std::string& path, const EvaluationReport& r)
+/// The frames of every model: with several models each row starts with the model's file.
+void writeFramesCsv(const std::string& path, const std::vector<EvaluationReport>& reports,
+                    const std::vector<std::string>& names)
 {
     std::ostringstream out;
+    const bool several = reports.size() > 1;
+    if (several)
+        out << "model,";
     out << "index,name,pixels,raw_rms_mm,ground_truth_rms_mm,corrected_rms_mm,physical_ground_truth_rms_mm,"
            "raw_wall_rms_mm,corrected_wall_rms_mm,raw_all_rms_mm,corrected_all_rms_mm,"
            "raw_cg,ground_truth_cg,corrected_cg,inference_ms,error\n";
-    for (const FrameEvaluation& e : r.frames)
-        out << e.index << ',' << csvText(e.name) << ',' << e.pixels << ',' << csvNumber(e.rawRmsMm) << ','
+    for (std::size_t k = 0; k < reports.size(); ++k)
+    for (const FrameEvaluation& e : reports[k].frames)
+        out << (several ? csvText(names[k]) + "," : std::string()) << e.index << ',' << csvText(e.name) << ',' << e.pixels << ',' << csvNumber(e.rawRmsMm) << ','
             << csvNumber(e.groundTruthRmsMm) << ',' << csvNumber(e.correctedRmsMm) << ','
             << csvNumber(e.physicalGroundTruthRmsMm) << ',' << csvNumber(e.rawWallRmsMm) << ','
             << csvNumber(e.correctedWallRmsMm) << ',' << csvNumber(e.rawAllRmsMm)
             << ',' << csvNumber(e.correctedAllRmsMm) << ',' << csvNumber(e.rawCg) << ','
             << csvNumber(e.groundTruthCg) << ',' << csvNumber(e.correctedCg) << ',' << csvNumber(e.inferenceMs)
             << ',' << (e.error.empty() ? std::string() : csvText(e.error)) << '\n';
+    const std::string s = out.str();
+    writeFileAtomically(path, QByteArray(s.data(), qsizetype(s.size())));
+}
+
+void writeComparisonCsv(const std::string& path, const std::vector<PairedComparison>& pairs)
+{
+    std::ostringstream out;
+    out << "model_a,model_b,frames,wins_a,wins_b,ties,mean_corrected_rms_a_mm,mean_corrected_rms_b_mm,"
+           "mean_difference_mm,ci95_low_mm,ci95_high_mm\n";
+    for (const PairedComparison& c : pairs)
+        out << csvText(c.a) << ',' << csvText(c.b) << ',' << c.frames << ',' << c.winsA << ',' << c.winsB << ','
+            << c.ties << ',' << csvNumber(c.meanA) << ',' << csvNumber(c.meanB) << ',' << csvNumber(c.meanDifferenceMm)
+            << ',' << csvNumber(c.ciLowMm) << ',' << csvNumber(c.ciHighMm) << '\n';
     const std::string s = out.str();
     writeFileAtomically(path, QByteArray(s.data(), qsizetype(s.size())));
 }
@@ -83,7 +104,11 @@ int runEval(const std::vector<std::string>& argv)
            "measures raw and corrected against the ground truth. Both report the curvature gradient\n"
            "of raw, ground truth and corrected, with histograms, measured on one pixel set: the\n"
            "ground truth's floor (the engine's floor pixels, or the dataset ground truth's rectified\n"
-           "plane), each in its least-squares plane.");
+           "plane), each in its least-squares plane. Given --model more than once, every model runs on\n"
+           "the same frames and each pair is compared frame by frame: the wins of each (a tie within\n"
+           "0.01 mm) and the mean difference of their corrected floor RMS with a bootstrap 95 %\n"
+           "interval (10000 resamples of the frames); the JSON then holds \"models\" and \"comparisons\",\n"
+           "eval.csv a model column, and --out adds comparison.csv.");
     addModelOptions(a);
     a.option("synthetic", "N", "evaluate on N synthetic frames")
         .option("size", "WxH", "size of the synthetic frames", "320x240")
@@ -117,57 +142,99 @@ int runEval(const std::vector<std::string>& argv)
     const std::string outDir = a.has("out") ? a.str("out") : std::string();
     if (!outDir.empty())
         ensureDirectory(outDir);
-    CorrectionModel model = loadModelOption(a);
-    const bool overlap = overlapsTraining(model, p);
-    if (overlap)
-        std::cerr << "warning: seed " << p.seed << " and this size are the model's training frames; pass another "
-                  << "--seed to hold frames out\n";
+    std::vector<CorrectionModel> models = loadModelOptions(a);
+    const std::vector<std::string> names = a.all("model");
     const bool quiet = a.has("quiet");
-    ProgressMeter meter("eval", quiet);
-    const auto t0 = std::chrono::steady_clock::now();
-    const EvaluationReport r = evaluateModel(model, p, [&](int done, int total) {
-        meter.update(done, total, 0, 0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    });
-    meter.finish();
-    for (const FrameEvaluation& e : r.frames)
-        if (!e.error.empty())
-            std::cerr << "error: frame " << e.index << ": " << e.error << "\n";
-    QJsonObject json = r.toJson();
-    json["overlaps_training"] = overlap;
-    json["device"] = QString::fromStdString(model.device().str());
-    const std::vector<HistogramSeries> series = {{"raw", r.rawCg, seriesColor(0)},
-                                                 {"ground truth", r.groundTruthCg, seriesColor(1)},
-                                                 {"corrected", r.correctedCg, seriesColor(2)}};
+    std::vector<EvaluationReport> reports;
+    std::vector<QJsonObject> jsons;
+    int failed = 0;
+    for (std::size_t k = 0; k < models.size(); ++k) {
+        CorrectionModel& model = models[k];
+        const bool overlap = overlapsTraining(model, p);
+        if (overlap)
+            std::cerr << "warning: " << names[k] << ": seed " << p.seed
+                      << " and this size are the model's training frames; pass another --seed to hold frames out\n";
+        ProgressMeter meter(models.size() > 1 ? "eval " + names[k] : std::string("eval"), quiet);
+        const auto t0 = std::chrono::steady_clock::now();
+        reports.push_back(evaluateModel(model, p, [&](int done, int total) {
+            meter.update(done, total, 0, 0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }));
+        meter.finish();
+        const EvaluationReport& r = reports.back();
+        for (const FrameEvaluation& e : r.frames)
+            if (!e.error.empty())
+                std::cerr << "error: " << (models.size() > 1 ? names[k] + ": " : std::string()) << "frame " << e.index
+                          << ": " << e.error << "\n";
+        QJsonObject json = r.toJson();
+        json["model_file"] = QString::fromStdString(names[k]);
+        json["overlaps_training"] = overlap;
+        json["device"] = QString::fromStdString(model.device().str());
+        jsons.push_back(json);
+        failed = std::max(failed, r.failed);
+    }
+    // Every pair, compared on the frames both measured.
+    std::vector<PairedComparison> pairs;
+    for (std::size_t i = 0; i < reports.size(); ++i)
+        for (std::size_t j = i + 1; j < reports.size(); ++j)
+            pairs.push_back(comparePaired(reports[i], reports[j], names[i], names[j], 10000, p.seed));
+    QJsonObject json;
+    if (reports.size() == 1) {
+        json = jsons[0];
+    } else {
+        QJsonArray list, cmp;
+        for (const QJsonObject& o : jsons)
+            list.append(o);
+        for (const PairedComparison& c : pairs)
+            cmp.append(c.toJson());
+        json["models"] = list;
+        json["comparisons"] = cmp;
+    }
+    std::vector<HistogramSeries> series = {{"raw", reports[0].rawCg, seriesColor(0)},
+                                           {"ground truth", reports[0].groundTruthCg, seriesColor(1)}};
+    for (std::size_t k = 0; k < reports.size(); ++k)
+        series.push_back({reports.size() == 1 ? std::string("corrected") : "corrected: " + names[k],
+                          reports[k].correctedCg, seriesColor(int(k) + 2)});
     if (!outDir.empty()) {
         const QDir dir(QString::fromStdString(outDir));
         const auto file = [&dir](const char* name) { return dir.filePath(QString::fromLatin1(name)).toStdString(); };
-        writeFramesCsv(file("eval.csv"), r);
+        writeFramesCsv(file("eval.csv"), reports, names);
+        if (!pairs.empty())
+            writeComparisonCsv(file("comparison.csv"), pairs);
         writeFileAtomically(file("eval.json"), QJsonDocument(json).toJson(QJsonDocument::Indented));
         writeHistogramCsv(file("cg_histogram.csv"), series);
-        const std::string title = "Curvature gradient: " + r.source;
+        const std::string title = "Curvature gradient: " + reports[0].source;
         writeHistogramSvg(file("cg_histogram.svg"), title, series);
         writeHistogramPng(file("cg_histogram.png"), title, series);
     }
     if (a.has("json")) {
         std::cout << QJsonDocument(json).toJson(QJsonDocument::Indented).constData();
     } else {
-        std::printf("%s, model %s\n", r.source.c_str(), r.model.c_str());
-        std::printf("RMS against the %s, mean over %d frames:\n", r.reference.c_str(),
-                    int(r.frames.size()) - r.failed);
-        std::printf("  raw          %8.3f mm\n", r.meanRawRmsMm);
-        if (std::isfinite(r.meanGroundTruthRmsMm))
-            std::printf("  ground truth %8.3f mm (robust mode)\n", r.meanGroundTruthRmsMm);
-        if (std::isfinite(r.meanPhysicalGroundTruthRmsMm))
-            std::printf("  ground truth %8.3f mm (physical mode)\n", r.meanPhysicalGroundTruthRmsMm);
-        std::printf("  corrected    %8.3f mm  (%+.1f %% vs raw)\n", r.meanCorrectedRmsMm, -100.0 * r.reduction);
-        if (std::isfinite(r.meanRawWallRmsMm))
-            std::printf("walls: raw %.3f mm, corrected %.3f mm\n", r.meanRawWallRmsMm, r.meanCorrectedWallRmsMm);
-        std::printf("curvature gradient mean (std): raw %.4f (%.4f), ground truth %.4f (%.4f), corrected %.4f (%.4f)\n",
-                    r.rawCg.mean, r.rawCg.stddev, r.groundTruthCg.mean, r.groundTruthCg.stddev, r.correctedCg.mean,
-                    r.correctedCg.stddev);
-        std::printf("inference %.1f ms a frame; %d frame(s) failed\n", r.meanInferenceMs, r.failed);
+        for (std::size_t k = 0; k < reports.size(); ++k) {
+            const EvaluationReport& r = reports[k];
+            std::printf("%s, model %s%s\n", r.source.c_str(), r.model.c_str(),
+                        reports.size() > 1 ? (" (" + names[k] + ")").c_str() : "");
+            std::printf("RMS against the %s, mean over %d frames:\n", r.reference.c_str(),
+                        int(r.frames.size()) - r.failed);
+            std::printf("  raw          %8.3f mm\n", r.meanRawRmsMm);
+            if (std::isfinite(r.meanGroundTruthRmsMm))
+                std::printf("  ground truth %8.3f mm (robust mode)\n", r.meanGroundTruthRmsMm);
+            if (std::isfinite(r.meanPhysicalGroundTruthRmsMm))
+                std::printf("  ground truth %8.3f mm (physical mode)\n", r.meanPhysicalGroundTruthRmsMm);
+            std::printf("  corrected    %8.3f mm  (%+.1f %% vs raw)\n", r.meanCorrectedRmsMm, -100.0 * r.reduction);
+            if (std::isfinite(r.meanRawWallRmsMm))
+                std::printf("walls: raw %.3f mm, corrected %.3f mm\n", r.meanRawWallRmsMm, r.meanCorrectedWallRmsMm);
+            std::printf("curvature gradient mean (std): raw %.4f (%.4f), ground truth %.4f (%.4f), corrected %.4f (%.4f)\n",
+                        r.rawCg.mean, r.rawCg.stddev, r.groundTruthCg.mean, r.groundTruthCg.stddev, r.correctedCg.mean,
+                        r.correctedCg.stddev);
+            std::printf("inference %.1f ms a frame; %d frame(s) failed\n", r.meanInferenceMs, r.failed);
+        }
+        for (const PairedComparison& c : pairs)
+            std::printf("%s vs %s on %d frames: wins %d : %d (%d ties within %.2f mm); corrected RMS %.3f vs %.3f mm, "
+                        "mean difference %+.3f mm, bootstrap 95%% interval [%+.3f, %+.3f]\n",
+                        c.a.c_str(), c.b.c_str(), c.frames, c.winsA, c.winsB, c.ties, PairedComparison::kTieMm, c.meanA,
+                        c.meanB, c.meanDifferenceMm, c.ciLowMm, c.ciHighMm);
     }
-    return r.failed ? kExitSomeItemsFailed : 0;
+    return failed ? kExitSomeItemsFailed : 0;
 }
 
 } // namespace tofmpi::cli

@@ -21,6 +21,17 @@ CorrectionModel loadModelOption(const Args& args)
     return CorrectionModel::load(args.str("model"), modelDevice(args.str("device")));
 }
 
+std::vector<CorrectionModel> loadModelOptions(const Args& args)
+{
+    if (!args.has("model"))
+        throwUsageError("--model MODEL is required");
+    torch::set_num_threads(int(args.integer("threads", 1, 256)));
+    std::vector<CorrectionModel> models;
+    for (const std::string& path : args.all("model"))
+        models.push_back(CorrectionModel::load(path, modelDevice(args.str("device"))));
+    return models;
+}
+
 void parseSizeOption(const Args& args, int& width, int& height)
 {
     if (std::sscanf(args.str("size").c_str(), "%dx%d", &width, &height) != 2)

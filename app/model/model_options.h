@@ -11,6 +11,8 @@ namespace tofmpi::cli {
 void addModelOptions(Args& args);
 /// Sets libtorch's threads and loads --model onto --device; throws Error naming the problem.
 CorrectionModel loadModelOption(const Args& args);
+/// The same for every --model given (eval compares several), in order.
+std::vector<CorrectionModel> loadModelOptions(const Args& args);
 /// --size WxH; throws Error(Usage) when it is not two numbers.
 void parseSizeOption(const Args& args, int& width, int& height);
 

@@ -83,6 +83,35 @@ private Q_SLOTS:
         QCOMPARE(r.code, 3);
         QVERIFY2(r.err.contains("AB"), qPrintable(r.err));
     }
+
+#ifdef TOFMPI_MODEL_CLI
+    void depthAbModelOnPhysicalFrames()
+    {
+        // A model trained on physical multipath that sees the AB, evaluated on held-out physical
+        // frames, and refused on a recording without AB, naming the frame.
+        const QString model = dir_.filePath("phys-ab.model");
+        tofmpi::test::CliRun r = tofmpi::test::runTofmpi(
+            {"train", "--synthetic", "3", "--size", "64x48", "--mpi-model", "physical", "--input", "depth+ab",
+             "--head", "residual", "--epochs", "1", "--checkpoint-every", "0", "--out", model, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = tofmpi::test::runTofmpi({"eval", "--model", model, "--synthetic", "2", "--size", "96x72", "--seed", "77",
+                                     "--mpi-model", "physical", "--json", "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject e = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QVERIFY2(QString(e["model"].toString()).contains("depth+ab"), qPrintable(e["model"].toString()));
+        QVERIFY(e["mean_raw_wall_rms_mm"].toDouble() > 0);
+        QVERIFY(e.contains("mean_physical_ground_truth_rms_mm"));
+        const QString noAb = dir_.filePath("noab-model.bin");
+        QCOMPARE(tofmpi::test::runTofmpi({"synth", "--out", noAb, "--frames", "1", "--width", "64", "--height", "48",
+                                          "--no-ab", "--quiet"}).code, 0);
+        r = tofmpi::test::runTofmpi({"predict", noAb, "--model", model, "--out", dir_.filePath("pred-noab")});
+        QCOMPARE(r.code, 5); // the frame failed
+        QVERIFY2(r.err.contains("frame 0") && r.err.contains("depth+ab"), qPrintable(r.err));
+        // --mpi-model describes synthetic frames, not a dataset.
+        r = tofmpi::test::runTofmpi({"train", "--dataset", dir_.path(), "--mpi-model", "physical", "--out", model + ".x"});
+        QCOMPARE(r.code, 2);
+    }
+#endif
 };
 
 QTEST_GUILESS_MAIN(TestPhysicalCli)

@@ -3,6 +3,7 @@
 // input (the AB channel as an albedo proxy, stored in the model and checked when a frame is
 // corrected), in training, in reference-layout datasets (ab/ beside combined_ddd/) and in eval.
 
+#include "model/compare.h"
 #include "model/evaluate.h"
 #include "model/inference.h"
 #include "model/model_file.h"
@@ -317,6 +318,54 @@ private Q_SLOTS:
         QVERIFY2(r.meanPhysicalGroundTruthRmsMm < 0.5 * r.meanRawRmsMm,
                  qPrintable(QString("physical GT %1 vs raw %2 mm").arg(r.meanPhysicalGroundTruthRmsMm).arg(r.meanRawRmsMm)));
         QVERIFY(r.toJson().contains("mean_physical_ground_truth_rms_mm"));
+    }
+
+    void pairedComparisonOfTwoModels()
+    {
+        // Two reports of the same 10 frames: B is 1 mm worse on 7, 1 mm better on 2, equal on 1.
+        EvaluationReport a, b;
+        a.source = b.source = "10 frames";
+        for (int i = 0; i < 10; ++i) {
+            FrameEvaluation fa, fb;
+            fa.index = fb.index = i;
+            fa.correctedRmsMm = 5 + i;
+            fb.correctedRmsMm = fa.correctedRmsMm + (i < 7 ? 1.0 : i < 9 ? -1.0 : 0.0);
+            a.frames.push_back(fa), b.frames.push_back(fb);
+        }
+        FrameEvaluation failed;
+        failed.index = 10;
+        failed.error = "no floor";
+        a.frames.push_back(failed);
+        FrameEvaluation other = failed;
+        other.error.clear();
+        other.correctedRmsMm = 1;
+        b.frames.push_back(other); // measured by B only: left out
+        const PairedComparison c = comparePaired(a, b, "a.model", "b.model", 20000, 3);
+        QCOMPARE(c.frames, 10);
+        QCOMPARE(c.winsA, 7);
+        QCOMPARE(c.winsB, 2);
+        QCOMPARE(c.ties, 1);
+        QVERIFY(std::abs(c.meanDifferenceMm - (-0.5)) < 1e-12);
+        QVERIFY(std::abs(c.meanA - 9.5) < 1e-12 && std::abs(c.meanB - 10.0) < 1e-12);
+        // The bootstrap interval of a mean of ten +-1 values: about the mean +- 1.96 sd / sqrt(n).
+        const double sd = std::sqrt((7 * 0.25 + 2 * 2.25 + 1 * 0.25) / 10.0);
+        const double half = 1.96 * sd / std::sqrt(10.0);
+        QVERIFY2(c.ciLowMm < -0.5 && c.ciHighMm > -0.5, qPrintable(QString("[%1, %2]").arg(c.ciLowMm).arg(c.ciHighMm)));
+        QVERIFY2(std::abs((c.ciHighMm - c.ciLowMm) / 2 - half) < 0.25 * half,
+                 qPrintable(QString("half width %1 vs %2").arg((c.ciHighMm - c.ciLowMm) / 2).arg(half)));
+        QVERIFY(c.ciLowMm >= -1.0 && c.ciHighMm <= 1.0);
+        QCOMPARE(comparePaired(a, b, "a", "b", 20000, 3).ciLowMm, c.ciLowMm); // reproducible
+        // A constant difference has no spread; the JSON carries it all.
+        EvaluationReport shifted = a;
+        for (FrameEvaluation& f : shifted.frames)
+            f.correctedRmsMm += 2;
+        const PairedComparison k = comparePaired(shifted, a, "s", "a");
+        QVERIFY(std::abs(k.ciLowMm - 2) < 1e-12 && std::abs(k.ciHighMm - 2) < 1e-12 && k.winsB == 10);
+        QCOMPARE(k.toJson()["wins_b"].toInt(), 10);
+        // Reports of other frames cannot be compared.
+        EvaluationReport elsewhere = b;
+        elsewhere.source = "other frames";
+        QVERIFY(errorOf([&] { comparePaired(a, elsewhere, "a", "b"); }).find("same frames") != std::string::npos);
     }
 };
 
