@@ -153,6 +153,14 @@ std::string Args::helpText() const
 
 bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
 
+void Args::preset(const std::string& name, const std::string& value)
+{
+    if (!find(name))
+        throwUsageError(command_ + ": a preset names the unknown option --" + name);
+    if (!values_.count(name))
+        values_[name] = value;
+}
+
 std::vector<std::string> Args::all(const std::string& name) const
 {
     const auto it = repeated_.find(name);

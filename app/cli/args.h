@@ -34,7 +34,10 @@ public:
 
     std::string helpText() const;
 
-    bool has(const std::string& name) const;          ///< given on the command line
+    /// Sets an option's value unless the command line gave one (presets: explicit options win).
+    void preset(const std::string& name, const std::string& value);
+
+    bool has(const std::string& name) const;          ///< given on the command line (or preset)
     std::string str(const std::string& name) const;   ///< value or default (the last one given)
     /// Every value an option was given, in order (an option may be repeated; str() is the last).
     std::vector<std::string> all(const std::string& name) const;

@@ -84,6 +84,14 @@ int runTrain(const std::vector<std::string>& argv)
         .option("threads", "N", "CPU threads", "2")
         .option("device", "auto|cpu|cuda", "where to train (auto: CUDA when this libtorch has it)", "auto")
         .option("checkpoint-every", "K", "write OUT.epochK.ckpt every K epochs (0: none)", "4")
+        .option("crop", "WxH", "train each batch on a random WxH crop of its frames (the rays cropped with it;\n"
+                               "validation on whole frames); 0: whole frames", "0")
+        .option("max-minutes", "M", "stop after the epoch past which the next would end later than M minutes\n"
+                                    "after the start of training (0: no limit)", "0")
+        .option("preset", "quick",
+                "quick: a useful model in at most 10 minutes on 2 cores (--head residual --crop 320x256\n"
+                "--epochs 90 --lr 1e-4 --lr-step 60 --clip-grad 1 --checkpoint-every 30 --max-minutes 10);\n"
+                "options given explicitly override it")
         .option("resume", "CKPT", "go on from a checkpoint (OUT.ckpt or OUT.epochK.ckpt)")
         .option("log", "CSV", "write the losses per epoch (default OUT.log.csv)")
         .option("out", "MODEL", "the model file to write")
@@ -91,6 +99,15 @@ int runTrain(const std::vector<std::string>& argv)
     a.epilog(exitCodesHelp());
     if (!a.parse(argv))
         return 0;
+    if (a.has("preset")) {
+        if (a.str("preset") != "quick")
+            throwUsageError("tofmpi train: unknown --preset '" + a.str("preset") + "' (quick)");
+        // Measured on the bundled sample (README "A quick model of your own frames").
+        for (const auto& [name, value] :
+             {std::pair<const char*, const char*>{"head", "residual"}, {"crop", "320x256"}, {"epochs", "90"},
+              {"lr", "1e-4"}, {"lr-step", "60"}, {"clip-grad", "1"}, {"checkpoint-every", "30"}, {"max-minutes", "10"}})
+            a.preset(name, value);
+    }
     if (!a.has("out"))
         throwUsageError("tofmpi train: --out MODEL is required");
     if (a.has("synthetic") == a.has("dataset"))
@@ -117,6 +134,9 @@ int runTrain(const std::vector<std::string>& argv)
     p.threads = int(a.integer("threads", 1, 256));
     p.device = a.str("device");
     p.checkpointEvery = int(a.integer("checkpoint-every", 0, 100000));
+    p.maxMinutes = a.real("max-minutes");
+    if (a.str("crop") != "0" && std::sscanf(a.str("crop").c_str(), "%dx%d", &p.cropWidth, &p.cropHeight) != 2)
+        throwUsageError("--crop must be WxH (e.g. 320x256) or 0");
     p.input = parseModelInput(a.str("input"));
     p.validate();
     if (a.has("dataset") && (a.has("mpi-model") || a.has("target")))
@@ -170,6 +190,9 @@ int runTrain(const std::vector<std::string>& argv)
                 std::fprintf(stderr, "\repoch %d: train loss %.5g, validation loss %.5g, lr %.0e, %.1f s%30s\n",
                              e.epoch, e.trainLoss, e.validationLoss, e.lr, e.seconds, "");
         });
+    if (!history.empty() && history.back().epoch < p.epochs)
+        std::fprintf(stderr, "stopped after epoch %d of %d: the next would have ended past --max-minutes %g\n",
+                     history.back().epoch, p.epochs, p.maxMinutes);
     std::fprintf(stderr, "wrote %s (and %s.ckpt, log %s)\n", out.c_str(), out.c_str(), logPath.c_str());
     return history.empty() ? 1 : 0;
 }

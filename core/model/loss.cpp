@@ -57,12 +57,16 @@ torch::Tensor planarLoss(const torch::Tensor& pred, const torch::Tensor& gt, con
         auto lx = ((xs * zg - xs * zp).pow(2)).mean();
         auto ly = ((ys * zg - ys * zp).pow(2)).mean();
         auto lz = ((zg - zp).pow(2)).mean();
-        const auto rmseLog = (torch::log(zg.clamp_min(1e-7)) - torch::log(zp.clamp_min(1e-7))).pow(2).mean().sqrt();
+        // Square roots of means that can be exactly 0 (a window the correction leaves exactly
+        // right, as a residual head's first step on a crop without floor) are taken of the mean
+        // plus 1e-20, whose gradient is finite; the values change by at most 1e-10.
+        const auto safeSqrt = [](const torch::Tensor& t) { return (t + 1e-20).sqrt(); };
+        const auto rmseLog = safeSqrt((torch::log(zg.clamp_min(1e-7)) - torch::log(zp.clamp_min(1e-7))).pow(2).mean());
         torch::Tensor bracket;
         if (params.variant == LossVariant::Reference) {
-            lx = lx.sqrt();
-            ly = ly.sqrt();
-            lz = lz.sqrt();
+            lx = safeSqrt(lx);
+            ly = safeSqrt(ly);
+            lz = safeSqrt(lz);
             bracket = (10.0 * (3.0 - lx.exp() - ly.exp() - lz.exp())).abs();
         } else {
             bracket = (3.0 - lx.exp() - ly.exp() - lz.exp()).abs();

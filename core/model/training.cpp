@@ -41,6 +41,10 @@ void TrainParams::validate() const
     check(std::isfinite(clipGradNorm) && clipGradNorm >= 0 && clipGradNorm <= 1e6, "clip-grad must be in [0, 1e6]");
     check(checkpointEvery >= 0, "checkpoint-every must be >= 0");
     check(threads >= 1 && threads <= 256, "threads must be 1..256");
+    check(std::isfinite(maxMinutes) && maxMinutes >= 0 && maxMinutes <= 1e6, "max-minutes must be 0..1e6");
+    check((cropWidth == 0) == (cropHeight == 0) && cropWidth >= 0 && cropHeight >= 0 &&
+              (cropWidth == 0 || (cropWidth >= 32 && cropHeight >= 32)),
+          "crop must be 0 (whole frames) or at least 32x32");
     modelDevice(device); // throws for an unknown name or a missing CUDA
     loss.validate();
 }
@@ -321,6 +325,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
                                    const std::function<void(const EpochStats&)>& log)
 {
     p.validate();
+    const auto started = std::chrono::steady_clock::now();
     if (data.train.empty())
         throwInputError("dataset", "has no training samples");
     if (data.input != p.input)
@@ -387,6 +392,11 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     std::vector<std::size_t> order(data.train.size());
     const auto t0 = std::chrono::steady_clock::now();
     const int steps = int((data.train.size() + std::size_t(p.batch) - 1) / std::size_t(p.batch));
+    const std::int64_t fullH = data.rays.s.size(0), fullW = data.rays.s.size(1);
+    const bool crop = p.cropWidth > 0 && (p.cropWidth < fullW || p.cropHeight < fullH);
+    const std::int64_t cropW = std::min<std::int64_t>(p.cropWidth, fullW), cropH = std::min<std::int64_t>(p.cropHeight, fullH);
+    int epochsDone = p.epochs;
+    std::string stopped;
     for (int epoch = start; epoch < p.epochs; ++epoch) {
         const double lr = learningRateAt(p, epoch);
         for (auto& group : adam.param_groups())
@@ -403,9 +413,17 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
                  k < std::min(order.size(), std::size_t(step + 1) * std::size_t(p.batch)); ++k)
                 batch.push_back(&data.train[order[k]]);
             adam.zero_grad();
-            const auto x = stackOf(batch, &Sample::input).to(device), m = stackOf(batch, &Sample::mask).to(device),
-                       y = stackOf(batch, &Sample::target).to(device);
-            const auto loss = planarLoss(model->forward(x) * m, y, rays, p.loss);
+            auto x = stackOf(batch, &Sample::input).to(device), m = stackOf(batch, &Sample::mask).to(device),
+                 y = stackOf(batch, &Sample::target).to(device);
+            RayTensors stepRays = rays;
+            if (crop) {
+                const std::int64_t oy = std::int64_t(rng() % std::uint64_t(fullH - cropH + 1));
+                const std::int64_t ox = std::int64_t(rng() % std::uint64_t(fullW - cropW + 1));
+                auto cut = [&](const torch::Tensor& t) { return t.narrow(-2, oy, cropH).narrow(-1, ox, cropW).contiguous(); };
+                x = cut(x), m = cut(m), y = cut(y);
+                stepRays = {cut(rays.x), cut(rays.y), cut(rays.s)};
+            }
+            const auto loss = planarLoss(model->forward(x) * m, y, stepRays, p.loss);
             const double value = loss.item<double>();
             if (!std::isfinite(value))
                 throwInputError("training", "the loss became " + std::to_string(value) + " at epoch " +
@@ -435,6 +453,19 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         if (p.checkpointEvery > 0 && (epoch + 1) % p.checkpointEvery == 0 && epoch + 1 < p.epochs)
             writeCheckpoint(out + ".epoch" + std::to_string(epoch + 1) + ".ckpt", model, adam, epoch + 1, p,
                             data.summary, history);
+        if (p.maxMinutes > 0 && epoch + 1 < p.epochs) {
+            // The next epoch takes about as long as the slowest of the last three.
+            double next = 0;
+            for (std::size_t k = history.size() >= 3 ? history.size() - 3 : 0; k < history.size(); ++k)
+                next = std::max(next, history[k].seconds);
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            if (elapsed + next > 60.0 * p.maxMinutes) {
+                epochsDone = epoch + 1;
+                stopped = "the time limit (" + std::to_string(int(std::lround(p.maxMinutes * 60))) + " s) after epoch " +
+                          std::to_string(epochsDone) + " of " + std::to_string(p.epochs);
+                break;
+            }
+        }
     }
     ModelInfo info;
     info.fpn.backbone = p.backbone;
@@ -442,8 +473,16 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     info.input = p.input;
     QJsonObject training;
     training["dataset"] = data.summary;
-    training["epochs"] = p.epochs;
+    training["epochs"] = epochsDone;
+    if (!stopped.empty()) {
+        training["epochs_planned"] = p.epochs;
+        training["stopped_by"] = QString::fromStdString(stopped);
+    }
+    training["max_minutes"] = p.maxMinutes;
+    training["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     training["batch"] = p.batch;
+    if (crop)
+        training["crop"] = QString::number(cropW) + "x" + QString::number(cropH);
     training["head"] = QString::fromStdString(outputHeadName(p.head));
     training["input"] = QString::fromStdString(modelInputName(p.input));
     training["lr"] = p.lr;
@@ -461,7 +500,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     model->to(torch::kCPU); // model files load on any machine
     saveModel(out, model, info);
     // The last checkpoint is kept too, so that training can go on from the final epoch.
-    writeCheckpoint(out + ".ckpt", model, adam, p.epochs, p, data.summary, history);
+    writeCheckpoint(out + ".ckpt", model, adam, epochsDone, p, data.summary, history);
     return history;
 }
 

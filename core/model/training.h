@@ -33,6 +33,13 @@ struct TrainParams {
     double clipGradNorm = 0;   ///< clip the gradients' total L2 norm to this (0 = off, as the reference)
     std::uint64_t seed = 1;
     int checkpointEvery = 4;   ///< epochs (0 = only the final model)
+    /// > 0: stop after the epoch past which the next one would not end within this many minutes
+    /// of the start of training (the model is written as after the last epoch; 0 = no limit).
+    double maxMinutes = 0;
+    /// > 0: every batch trains on a random crop of this size (one for the batch, the camera's
+    /// rays cropped with it), so that a step costs a fraction of a whole frame and the frames
+    /// are seen in varied windows; validation uses whole frames. 0: whole frames.
+    int cropWidth = 0, cropHeight = 0;
     int threads = 2;
     std::string device = "auto"; ///< auto (CUDA when available), cpu or cuda
     ModelInput input = ModelInput::Depth; ///< what the model sees (the dataset must hold it)

@@ -7,6 +7,7 @@
 #include "io/recording.h"
 #include "review/project.h"
 #include "support/cli_run.h"
+#include "support/test_support.h"
 
 #include <QDir>
 #include <QFile>
@@ -92,8 +93,13 @@ private Q_SLOTS:
         const QString model = dir_.filePath("phys-ab.model");
         tofmpi::test::CliRun r = tofmpi::test::runTofmpi(
             {"train", "--synthetic", "3", "--size", "64x48", "--mpi-model", "physical", "--input", "depth+ab",
-             "--head", "residual", "--epochs", "1", "--checkpoint-every", "0", "--out", model, "--quiet"});
+             "--preset", "quick", "--epochs", "1", "--out", model, "--quiet"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
+        // The preset's learning rate, and the epochs given explicitly over the preset's 90.
+        const QString log = QString::fromUtf8(tofmpi::test::readBytes((model + ".log.csv").toStdString()));
+        QVERIFY2(log.count('\n') == 2 && log.section('\n', 1, 1).section(',', 3, 3).toDouble() == 1e-4, qPrintable(log));
+        r = tofmpi::test::runTofmpi({"train", "--synthetic", "3", "--preset", "slow", "--out", model + ".x"});
+        QVERIFY2(r.code == 2 && r.err.contains("'slow'"), qPrintable(r.err));
         r = tofmpi::test::runTofmpi({"eval", "--model", model, "--synthetic", "2", "--size", "96x72", "--seed", "77",
                                      "--mpi-model", "physical", "--json", "--quiet"});
         QVERIFY2(r.code == 0, qPrintable(r.err));

@@ -152,6 +152,15 @@ private Q_SLOTS:
         planarLoss(p, gt, rays, {}).backward();
         QVERIFY(p.grad().abs().sum().item<double>() > 0);
         QCOMPARE(p.grad()[0][0][0][2].item<double>(), 0.0); // masked pixel
+        // A prediction exactly right (a residual head's start on a window without floor) has
+        // a finite gradient, in both variants: the square roots of zero means do not give NaN.
+        for (const LossVariant v : {LossVariant::Paper, LossVariant::Reference}) {
+            auto exact = gt.clone().requires_grad_(true);
+            LossParams lp;
+            lp.variant = v;
+            planarLoss(exact, gt, rays, lp).backward();
+            QVERIFY(torch::isfinite(exact.grad()).all().item<bool>());
+        }
         QVERIFY(!errorOf([&] { LossParams bad; bad.scale = -1; planarLoss(pred, gt, rays, bad); }).empty());
     }
 

@@ -226,6 +226,23 @@ private Q_SLOTS:
         QCOMPARE(m.info.training["input"].toString(), QString("depth+ab"));
         QCOMPARE(m.info.training["dataset"].toObject()["mpi_model"].toString(), QString("physical"));
         QVERIFY(CorrectionModel::load(out + ".ckpt").input() == ModelInput::DepthAb);
+        // A time limit stops training after the epoch past which the next would not fit.
+        TrainParams limited = tp;
+        limited.epochs = 5;
+        limited.maxMinutes = 1e-4; // 6 ms: the first epoch already takes longer
+        limited.cropWidth = 32, limited.cropHeight = 40; // and on random crops of the 64x48 frames
+        const std::string cut = tmp_.filePath("cut.tofmpi-model").toStdString();
+        const auto history = trainModel(d, limited, cut);
+        QCOMPARE(int(history.size()), 1);
+        const LoadedModel stopped = loadModel(cut);
+        QCOMPARE(stopped.info.training["epochs"].toInt(), 1);
+        QCOMPARE(stopped.info.training["epochs_planned"].toInt(), 5);
+        QVERIFY(stopped.info.training["stopped_by"].toString().contains("time limit"));
+        QCOMPARE(stopped.info.training["crop"].toString(), QString("32x40"));
+        TrainParams badCrop = tp;
+        badCrop.cropWidth = 16;
+        QVERIFY(errorOf([&] { trainModel(d, badCrop, cut); }).find("crop") != std::string::npos);
+        QCOMPARE(CorrectionModel::load(cut + ".ckpt").info().training["checkpoint_epoch"].toInt(), 1);
         // A model asked for depth cannot train on depth+ab samples, nor resume a depth+ab checkpoint.
         TrainParams depthOnly = tp;
         depthOnly.input = ModelInput::Depth;
