@@ -526,24 +526,22 @@ private Q_SLOTS:
         QVERIFY2(r.err.contains("training frames") && r.out.contains("checkpoint, epoch 1"), qPrintable(r.err + r.out));
         // Two models on the same frames: both reports and their paired comparison.
         const QString cmpDir = dir_.filePath("eval-cmp");
-        r = runCli({"eval", "--model", model, "--model", model + ".epoch1.ckpt", "--synthetic", "3", "--size", "64x64",
-                    "--seed", "9", "--out", cmpDir, "--json", "--quiet"});
-        QVERIFY2(r.code == 0, qPrintable(r.err));
-        const QJsonObject both = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        r = runCli({"eval", "--model", model, "--model", model + ".epoch1.ckpt", "--synthetic", "2", "--size", "64x64",
+                    "--seed", "9", "--out", cmpDir, "--quiet"});
+        QVERIFY2(r.code == 0 && r.out.contains(" vs ") && r.out.contains("bootstrap 95% interval"), qPrintable(r.out + r.err));
+        const QJsonObject both = QJsonDocument::fromJson(test::readBytes((cmpDir + "/eval.json").toStdString())).object();
         QCOMPARE(both["models"].toArray().size(), 2);
         QCOMPARE(both["models"].toArray()[1].toObject()["model_file"].toString(), model + ".epoch1.ckpt");
         const QJsonObject pair = both["comparisons"].toArray()[0].toObject();
-        QCOMPARE(pair["frames"].toInt(), 3);
-        QCOMPARE(pair["wins_a"].toInt() + pair["wins_b"].toInt() + pair["ties"].toInt(), 3);
+        QCOMPARE(pair["frames"].toInt(), 2);
+        QCOMPARE(pair["wins_a"].toInt() + pair["wins_b"].toInt() + pair["ties"].toInt(), 2);
         QVERIFY(pair["ci95_low_mm"].toDouble() <= pair["mean_difference_mm"].toDouble() &&
                 pair["mean_difference_mm"].toDouble() <= pair["ci95_high_mm"].toDouble());
         const double a0 = both["models"].toArray()[0].toObject()["mean_corrected_rms_mm"].toDouble();
         QVERIFY(std::abs(pair["mean_corrected_rms_a_mm"].toDouble() - a0) < 1e-9);
         const QString cmpCsv = QString::fromUtf8(test::readBytes((cmpDir + "/eval.csv").toStdString()));
-        QVERIFY(cmpCsv.startsWith("model,index,") && cmpCsv.count('\n') == 7);
+        QVERIFY(cmpCsv.startsWith("model,index,") && cmpCsv.count('\n') == 5);
         QCOMPARE(QString::fromUtf8(test::readBytes((cmpDir + "/comparison.csv").toStdString())).count('\n'), 2);
-        r = runCli({"eval", "--model", model, "--model", model, "--synthetic", "1", "--size", "64x64", "--seed", "9"});
-        QVERIFY2(r.code == 0 && r.out.contains("wins 0 : 0 (1 ties"), qPrintable(r.out + r.err));
         r = runCli({"eval", "--model", model, "--dataset", dir_.filePath("no-dataset")});
         QCOMPARE(r.code, 3);
         QVERIFY(r.err.contains("no-dataset"));

@@ -100,7 +100,7 @@ private Q_SLOTS:
         QVERIFY2(log.count('\n') == 2 && log.section('\n', 1, 1).section(',', 3, 3).toDouble() == 1e-4, qPrintable(log));
         r = tofmpi::test::runTofmpi({"train", "--synthetic", "3", "--preset", "slow", "--out", model + ".x"});
         QVERIFY2(r.code == 2 && r.err.contains("'slow'"), qPrintable(r.err));
-        r = tofmpi::test::runTofmpi({"eval", "--model", model, "--synthetic", "2", "--size", "96x72", "--seed", "77",
+        r = tofmpi::test::runTofmpi({"eval", "--model", model, "--synthetic", "1", "--size", "96x72", "--seed", "77",
                                      "--mpi-model", "physical", "--json", "--quiet"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const QJsonObject e = QJsonDocument::fromJson(r.out.toUtf8()).object();

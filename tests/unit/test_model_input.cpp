@@ -46,6 +46,17 @@ cv::Mat channelOf(const torch::Tensor& input, int c)
     return cv::Mat(int(t.size(0)), int(t.size(1)), CV_32FC1, t.data_ptr<float>()).clone();
 }
 
+/// An untrained residual-head model taking `input`, written to `path` (it returns the raw depth).
+CorrectionModel untrainedModel(const std::string& path, ModelInput input)
+{
+    Fpn fpn(FpnConfig{18, OutputHead::Residual});
+    ModelInfo info;
+    info.fpn = fpn->config();
+    info.input = input;
+    saveModel(path, fpn, info);
+    return CorrectionModel::load(path);
+}
+
 } // namespace
 
 class TestModelInput : public QObject {
@@ -146,6 +157,12 @@ private Q_SLOTS:
         info.fpn = fpn->config();
         info.input = ModelInput::DepthAb;
         const std::string path = tmp_.filePath("ab.tofmpi-model").toStdString();
+        torch::manual_seed(1);
+        {
+            torch::NoGradGuard ng; // an untrained residual head outputs the input: give it weights
+            for (auto& t : fpn->parameters())
+                t.normal_(0, 0.05);
+        }
         saveModel(path, fpn, info);
         const LoadedModel back = loadModel(path);
         QVERIFY(back.info.input == ModelInput::DepthAb);
@@ -158,14 +175,6 @@ private Q_SLOTS:
         rng.fill(depth, cv::RNG::UNIFORM, 1500, 2500);
         rng.fill(ab1, cv::RNG::UNIFORM, 100, 2000);
         ab2 = cv::Mat(48, 64, CV_16UC1, cv::Scalar(800));
-        torch::manual_seed(1);
-        {
-            torch::NoGradGuard ng; // an untrained residual head outputs the input: give it weights
-            for (auto& t : fpn->parameters())
-                t.normal_(0, 0.05);
-        }
-        saveModel(path, fpn, info);
-        m = CorrectionModel::load(path);
         const cv::Mat c1 = correctDepth(m, depth, ab1, "frame 7"), c2 = correctDepth(m, depth, ab2, "frame 7");
         QVERIFY(cv::norm(c1, c2, cv::NORM_INF) > 1e-3);
         // Without AB the frame is named and the model's input said.
@@ -214,35 +223,33 @@ private Q_SLOTS:
         const Dataset g = makeSyntheticDataset(set, ModelInput::Depth);
         QVERIFY((g.train[0].target - s.target).abs().max().item<double>() > 1e-4);
 
+        // One training (model files are 45 MB, checkpoints three times that: one is enough): on
+        // random crops of the 64x48 frames, and with a time limit that stops it after the first of
+        // its 5 epochs (6 ms: the first epoch already takes longer).
         TrainParams tp;
-        tp.epochs = 1;
+        tp.epochs = 5;
         tp.checkpointEvery = 0;
         tp.head = OutputHead::Residual;
         tp.input = ModelInput::DepthAb;
+        tp.maxMinutes = 1e-4;
+        tp.cropWidth = 32, tp.cropHeight = 40;
         const std::string out = tmp_.filePath("phys.tofmpi-model").toStdString();
-        trainModel(d, tp, out);
+        const auto history = trainModel(d, tp, out);
+        QCOMPARE(int(history.size()), 1);
         const LoadedModel m = loadModel(out);
         QVERIFY(m.info.input == ModelInput::DepthAb);
         QCOMPARE(m.info.training["input"].toString(), QString("depth+ab"));
         QCOMPARE(m.info.training["dataset"].toObject()["mpi_model"].toString(), QString("physical"));
-        QVERIFY(CorrectionModel::load(out + ".ckpt").input() == ModelInput::DepthAb);
-        // A time limit stops training after the epoch past which the next would not fit.
-        TrainParams limited = tp;
-        limited.epochs = 5;
-        limited.maxMinutes = 1e-4; // 6 ms: the first epoch already takes longer
-        limited.cropWidth = 32, limited.cropHeight = 40; // and on random crops of the 64x48 frames
-        const std::string cut = tmp_.filePath("cut.tofmpi-model").toStdString();
-        const auto history = trainModel(d, limited, cut);
-        QCOMPARE(int(history.size()), 1);
-        const LoadedModel stopped = loadModel(cut);
-        QCOMPARE(stopped.info.training["epochs"].toInt(), 1);
-        QCOMPARE(stopped.info.training["epochs_planned"].toInt(), 5);
-        QVERIFY(stopped.info.training["stopped_by"].toString().contains("time limit"));
-        QCOMPARE(stopped.info.training["crop"].toString(), QString("32x40"));
+        QCOMPARE(m.info.training["epochs"].toInt(), 1);
+        QCOMPARE(m.info.training["epochs_planned"].toInt(), 5);
+        QVERIFY(m.info.training["stopped_by"].toString().contains("time limit"));
+        QCOMPARE(m.info.training["crop"].toString(), QString("32x40"));
+        const CorrectionModel ckpt = CorrectionModel::load(out + ".ckpt");
+        QVERIFY(ckpt.input() == ModelInput::DepthAb);
+        QCOMPARE(ckpt.info().training["checkpoint_epoch"].toInt(), 1);
         TrainParams badCrop = tp;
         badCrop.cropWidth = 16;
-        QVERIFY(errorOf([&] { trainModel(d, badCrop, cut); }).find("crop") != std::string::npos);
-        QCOMPARE(CorrectionModel::load(cut + ".ckpt").info().training["checkpoint_epoch"].toInt(), 1);
+        QVERIFY(errorOf([&] { trainModel(d, badCrop, out + ".z"); }).find("crop") != std::string::npos);
         // A model asked for depth cannot train on depth+ab samples, nor resume a depth+ab checkpoint.
         TrainParams depthOnly = tp;
         depthOnly.input = ModelInput::Depth;
@@ -274,13 +281,7 @@ private Q_SLOTS:
         QVERIFY(d.input == ModelInput::DepthAb);
         QVERIFY(channelOf(d.train[0].input, 2).at<float>(24, 32) > 0);
         // Evaluated by a depth+ab model, the AB is read too.
-        Fpn fpn(FpnConfig{18, OutputHead::Residual});
-        ModelInfo info;
-        info.fpn = fpn->config();
-        info.input = ModelInput::DepthAb;
-        const std::string path = tmp_.filePath("ds.tofmpi-model").toStdString();
-        saveModel(path, fpn, info);
-        CorrectionModel model = CorrectionModel::load(path);
+        CorrectionModel model = untrainedModel(tmp_.filePath("ds.tofmpi-model").toStdString(), ModelInput::DepthAb);
         EvalParams ep;
         ep.dataset = dir.path().toStdString();
         const EvaluationReport r = evaluateModel(model, ep);
@@ -299,12 +300,7 @@ private Q_SLOTS:
 
     void evaluationMeasuresPhysicalFramesAndWalls()
     {
-        Fpn fpn(FpnConfig{18, OutputHead::Residual});
-        ModelInfo info;
-        info.fpn = fpn->config();
-        const std::string path = tmp_.filePath("ev.tofmpi-model").toStdString();
-        saveModel(path, fpn, info);
-        CorrectionModel model = CorrectionModel::load(path);
+        CorrectionModel model = untrainedModel(tmp_.filePath("ev.tofmpi-model").toStdString(), ModelInput::Depth);
         EvalParams p;
         p.synthetic = 2;
         p.width = 128;
