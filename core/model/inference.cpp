@@ -39,11 +39,10 @@ torch::Tensor normalizeLike(const cv::Mat& depthMm, float scaleMm)
            scaleMm;
 }
 
-NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& context)
+namespace {
+/// normalizeDepth of a depth already made float with invalid pixels 0 (asFloat).
+NormalizedDepth normalizeFloat(const cv::Mat& f, const std::string& context)
 {
-    if (depthMm.empty() || (depthMm.type() != CV_32FC1 && depthMm.type() != CV_16UC1))
-        throwInputError(context, "the model needs a one-channel depth image");
-    const cv::Mat f = asFloat(depthMm);
     double maxValue = 0;
     cv::minMaxLoc(f, nullptr, &maxValue);
     if (!(maxValue > 0))
@@ -58,17 +57,31 @@ NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& contex
     return n;
 }
 
+void checkDepthType(const cv::Mat& depthMm, const std::string& context)
+{
+    if (depthMm.empty() || (depthMm.type() != CV_32FC1 && depthMm.type() != CV_16UC1))
+        throwInputError(context, "the model needs a one-channel depth image");
+}
+} // namespace
+
+NormalizedDepth normalizeDepth(const cv::Mat& depthMm, const std::string& context)
+{
+    checkDepthType(depthMm, context);
+    return normalizeFloat(asFloat(depthMm), context);
+}
+
 NormalizedDepth normalizeInput(const cv::Mat& depthMm, const cv::Mat& ab, ModelInput input,
                                const std::string& context)
 {
-    NormalizedDepth n = normalizeDepth(depthMm, context);
+    checkDepthType(depthMm, context);
+    const cv::Mat depth = asFloat(depthMm); // once, for the depth channels and the AB's d^2
+    NormalizedDepth n = normalizeFloat(depth, context);
     if (input == ModelInput::Depth)
         return n;
     if (ab.empty())
         throwInputError(context, "has no AB image, and the model takes depth+ab (trained with --input depth+ab)");
     if (ab.size() != depthMm.size() || (ab.type() != CV_16UC1 && ab.type() != CV_32FC1))
         throwInputError(context, "its AB image is not a one-channel image of the depth's size");
-    const cv::Mat depth = asFloat(depthMm);
     cv::Mat a(depth.size(), CV_32FC1);
     std::vector<float> valid;
     valid.reserve(depth.total());
