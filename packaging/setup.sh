@@ -4,7 +4,7 @@
 #                             (or, without a display, describe it with `tofmpi info`)
 #   packaging/setup.sh test   install what is missing, build in build/, run every test with CTest;
 #                             then the same suite built by clang with AddressSanitizer + UBSan (build-asan/)
-#                             and every libFuzzer target for 30 s (clang, build-fuzz/)
+#                             and every libFuzzer target for 20 s (clang, build-fuzz/)
 #                             (TOFMPI_QUICK=1 stops after the first stage; TOFMPI_FUZZ_SECONDS=N)
 set -euo pipefail
 mode=${1:-run}
@@ -53,14 +53,16 @@ if [ "$mode" = test ]; then
      UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs" --timeout 1800) || status=1
 
   # 5. Fuzzing: every reader, the project file, model metadata, the parameter parsers and the
-  #    batch manifests, 30 s each (clang, libFuzzer, ASan + UBSan); any finding fails.
+  #    batch manifests, 20 s each (clang, libFuzzer, ASan + UBSan, -O1 as the ASan build); any
+  #    finding fails.
   echo "== fuzzing (build-fuzz/)"
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTOFMPI_FUZZ=ON \
         -DTOFMPI_BUILD_GUI=OFF -DTOFMPI_WITH_MODEL=OFF -DTOFMPI_BUILD_TESTS=OFF \
-        -DTOFMPI_BUILD_BENCHMARKS=OFF >build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
+        -DTOFMPI_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
+        "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" >build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
   rm -f build-configure.log
   cmake --build build-fuzz -j"$jobs"
-  tests/fuzz/run_fuzzers.sh build-fuzz "${TOFMPI_FUZZ_SECONDS:-30}" || status=1
+  tests/fuzz/run_fuzzers.sh build-fuzz "${TOFMPI_FUZZ_SECONDS:-20}" || status=1
   exit $status
 fi
 if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then

@@ -41,7 +41,10 @@ function(tofmpi_test name)
   if(TOFMPI_SANITIZE)
     target_compile_definitions(${name} PRIVATE TOFMPI_SANITIZED=1)
   endif()
-  set(env "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime")
+  # libtorch's OpenMP threads sleep instead of spinning when they wait: CTest runs two tests at
+  # once on two cores, and spinning threads of one test took the CPU from the other (two model
+  # tests side by side under ASan: 114 s spinning, 63 s passive).
+  set(env "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime" "OMP_WAIT_POLICY=PASSIVE")
   if(T_GUI AND TOFMPI_SANITIZE)
     # Mesa's llvmpipe (the OpenGL of Xvfb) leaks at exit from a module it has unloaded, which
     # LeakSanitizer cannot name for a suppression: the GUI tests (and the studio they start)
@@ -87,6 +90,7 @@ endif()
 if(TOFMPI_WITH_MODEL)
   tofmpi_test(test_model SOURCES unit/test_model.cpp LIBS tofmpi_model LABELS unit TIMEOUT 600)
   tofmpi_test(test_model_input SOURCES unit/test_model_input.cpp LIBS tofmpi_model LABELS unit TIMEOUT 600)
+  tofmpi_test(test_train_control SOURCES cli/test_train_control.cpp LABELS cli TIMEOUT 600)
   # Debian's python3-torch (the system interpreter: a pyenv python3 would not see it).
   find_program(TOFMPI_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(NOT TOFMPI_PYTHON)
@@ -124,6 +128,9 @@ if(TOFMPI_BUILD_GUI)
   vtk_module_autoinit(TARGETS test_floor_axis_studio MODULES ${VTK_LIBRARIES})
   tofmpi_test(test_recordings_studio GUI SOURCES gui/test_recordings_studio.cpp LIBS tofmpi_widgets LABELS gui data)
   vtk_module_autoinit(TARGETS test_recordings_studio MODULES ${VTK_LIBRARIES})
+  tofmpi_test(test_train_studio GUI SOURCES gui/test_train_studio.cpp LIBS tofmpi_widgets LABELS gui TIMEOUT 900)
+  vtk_module_autoinit(TARGETS test_train_studio MODULES ${VTK_LIBRARIES})
+  add_dependencies(test_train_studio tofmpi-model)
   tofmpi_test(test_i18n GUI SOURCES gui/test_i18n.cpp LIBS tofmpi_widgets LABELS gui)
   vtk_module_autoinit(TARGETS test_i18n MODULES ${VTK_LIBRARIES})
   # The files lupdate reads for the catalogues (widgets/CMakeLists.txt), one per line.

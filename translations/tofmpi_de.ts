@@ -578,6 +578,10 @@
         <source>%1 frames left out (no plane or no ground truth)</source>
         <translation>%1 Bilder ausgelassen (keine Ebene oder keine Ground Truth)</translation>
     </message>
+    <message>
+        <source>corrected by %1</source>
+        <translation>korrigiert durch %1</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::MainWindow</name>
@@ -1073,6 +1077,18 @@ Prüfprojekt: %1</translation>
         <source>The review position was not saved: %1</source>
         <translation>Die Prüfposition wurde nicht gespeichert: %1</translation>
     </message>
+    <message>
+        <source>Quit</source>
+        <translation>Beenden</translation>
+    </message>
+    <message>
+        <source>A model is training (Model &gt; Train on accepted frames...). Quit anyway? The run is cancelled; its weights so far stay in its checkpoint.</source>
+        <translation>Ein Modell wird trainiert (Modell &gt; Mit angenommenen Bildern trainieren...). Trotzdem beenden? Der Lauf wird abgebrochen; seine bisherigen Gewichte bleiben in seinem Checkpoint.</translation>
+    </message>
+    <message>
+        <source>&amp;Train on accepted frames...</source>
+        <translation>Mit angenommenen Bildern &amp;trainieren...</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>
@@ -1382,6 +1398,250 @@ Prüfprojekt: %1</translation>
     <message>
         <source>up to date</source>
         <translation>aktuell</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::TrainDialog</name>
+    <message>
+        <source>Train on accepted frames</source>
+        <translation>Mit angenommenen Bildern trainieren</translation>
+    </message>
+    <message>
+        <source>Quick: a useful model in about 10 minutes on 2 cores</source>
+        <translation>Schnell: ein brauchbares Modell in etwa 10 Minuten auf 2 Kernen</translation>
+    </message>
+    <message>
+        <source>Custom: train&apos;s defaults with the epochs below</source>
+        <translation>Eigene: die Vorgaben von train mit den Epochen unten</translation>
+    </message>
+    <message>
+        <source>Quick stands for --preset quick: residual head, 320x256 random crops, lr 1e-4 then 1e-5 after epoch 60, 90 epochs, gradients clipped at 1</source>
+        <translation>Schnell steht für --preset quick: Residual-Kopf, zufällige Ausschnitte 320x256, lr 1e-4, ab Epoche 60 1e-5, 90 Epochen, Gradienten bei 1 begrenzt</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>Voreinstellung</translation>
+    </message>
+    <message>
+        <source>Epochs</source>
+        <translation>Epochen</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <source>Training ends after the epoch past which the next would not fit in this time</source>
+        <translation>Das Training endet nach der Epoche, nach der die nächste nicht mehr in diese Zeit passen würde</translation>
+    </message>
+    <message>
+        <source>Time limit</source>
+        <translation>Zeitlimit</translation>
+    </message>
+    <message>
+        <source>Depth</source>
+        <translation>Tiefe</translation>
+    </message>
+    <message>
+        <source>Depth and active brightness (AB)</source>
+        <translation>Tiefe und aktive Helligkeit (AB)</translation>
+    </message>
+    <message>
+        <source>What the model sees; multipath depends on the albedo, which the AB image shows</source>
+        <translation>Was das Modell sieht; Mehrwege-Interferenz hängt von der Albedo ab, die das AB-Bild zeigt</translation>
+    </message>
+    <message>
+        <source>Input</source>
+        <translation>Eingabe</translation>
+    </message>
+    <message>
+        <source>Synthetic rooms rendered through this recording&apos;s camera, added to the training frames (their exact geometry is the target)</source>
+        <translation>Synthetische Räume, durch die Kamera dieser Aufnahme gerendert, zu den Trainingsbildern hinzugefügt (Ziel ist ihre exakte Geometrie)</translation>
+    </message>
+    <message>
+        <source>physical multipath</source>
+        <translation>physikalische Mehrwege-Interferenz</translation>
+    </message>
+    <message>
+        <source>heuristic multipath</source>
+        <translation>heuristische Mehrwege-Interferenz</translation>
+    </message>
+    <message>
+        <source>Synthetic frames</source>
+        <translation>Synthetische Bilder</translation>
+    </message>
+    <message>
+        <source>CPU threads</source>
+        <translation>CPU-Threads</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>Model file</source>
+        <translation>Modelldatei</translation>
+    </message>
+    <message>
+        <source>The same run from a shell (after tofmpi export-dataset PROJECT --out MODEL.dataset)</source>
+        <translation>Derselbe Lauf in einer Shell (nach tofmpi export-dataset PROJECT --out MODEL.dataset)</translation>
+    </message>
+    <message>
+        <source>Not started.</source>
+        <translation>Nicht gestartet.</translation>
+    </message>
+    <message>
+        <source>Loss per epoch</source>
+        <translation>Verlust pro Epoche</translation>
+    </message>
+    <message>
+        <source>training</source>
+        <translation>Training</translation>
+    </message>
+    <message>
+        <source>validation (held-out accepted frames)</source>
+        <translation>Validierung (zurückgehaltene angenommene Bilder)</translation>
+    </message>
+    <message>
+        <source>epoch</source>
+        <translation>Epoche</translation>
+    </message>
+    <message>
+        <source>loss</source>
+        <translation>Verlust</translation>
+    </message>
+    <message>
+        <source>&amp;Train</source>
+        <translation>&amp;Trainieren</translation>
+    </message>
+    <message>
+        <source>&amp;Stop and keep</source>
+        <translation>&amp;Stoppen und behalten</translation>
+    </message>
+    <message>
+        <source>End after the current epoch and write the model as it is then</source>
+        <translation>Nach der laufenden Epoche enden und das Modell in diesem Stand schreiben</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel run</source>
+        <translation>Lauf a&amp;bbrechen</translation>
+    </message>
+    <message>
+        <source>Abandon the run: no model is written (the weights so far stay in MODEL.ckpt)</source>
+        <translation>Den Lauf aufgeben: kein Modell wird geschrieben (die bisherigen Gewichte bleiben in MODEL.ckpt)</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Stopping after this epoch...</source>
+        <translation>Stoppt nach dieser Epoche...</translation>
+    </message>
+    <message>
+        <source>Cancelling...</source>
+        <translation>Wird abgebrochen...</translation>
+    </message>
+    <message>
+        <source>Models (*.model);;All files (*)</source>
+        <translation>Modelle (*.model);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Done: %1 written after %2 epochs, and loaded into the model list.</source>
+        <translation>Fertig: %1 nach %2 Epochen geschrieben und in die Modellliste geladen.</translation>
+    </message>
+    <message>
+        <source>This recording has no review project (it could not be opened), so there are no accepted frames to train on.</source>
+        <translation>Diese Aufnahme hat kein Prüfprojekt (es konnte nicht geöffnet werden), daher gibt es keine angenommenen Bilder zum Trainieren.</translation>
+    </message>
+    <message>
+        <source>No frame of this project is accepted yet. Accept the frames whose ground truth is right (A), then train on them here.</source>
+        <translation>In diesem Projekt ist noch kein Bild angenommen. Nehmen Sie die Bilder, deren Ground Truth stimmt, an (A), und trainieren Sie dann hier damit.</translation>
+    </message>
+    <message>
+        <source>Trains a correction model on the accepted frames of this project (%1), with their ground truth as the target; one frame in three is held out for validation. It runs as its own process: go on reviewing meanwhile.</source>
+        <translation>Trainiert ein Korrekturmodell mit den angenommenen Bildern dieses Projekts (%1), mit ihrer Ground Truth als Ziel; jedes dritte Bild wird zur Validierung zurückgehalten. Es läuft als eigener Prozess: prüfen Sie währenddessen weiter.</translation>
+    </message>
+    <message>
+        <source>%1 exists. Replace it?</source>
+        <translation>%1 existiert. Ersetzen?</translation>
+    </message>
+    <message>
+        <source>Exporting the accepted frames to %1...</source>
+        <translation>Die angenommenen Bilder werden nach %1 exportiert...</translation>
+    </message>
+    <message>
+        <source>Exporting the accepted frames: %1 of %2</source>
+        <translation>Export der angenommenen Bilder: %1 von %2</translation>
+    </message>
+    <message>
+        <source>Reading the training frames: %1 of %2</source>
+        <translation>Trainingsbilder werden gelesen: %1 von %2</translation>
+    </message>
+    <message>
+        <source>Epoch %1 of %2, step %3 of %4: loss %5, %6 elapsed, about %7 left</source>
+        <translation>Epoche %1 von %2, Schritt %3 von %4: Verlust %5, %6 vergangen, noch etwa %7</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::TrainJob</name>
+    <message>
+        <source>A training run is in progress.</source>
+        <translation>Ein Trainingslauf ist im Gange.</translation>
+    </message>
+    <message>
+        <source>The review project %1 does not exist (review some frames first).</source>
+        <translation>Das Prüfprojekt %1 existiert nicht (prüfen Sie zuerst einige Bilder).</translation>
+    </message>
+    <message>
+        <source>No model file was given.</source>
+        <translation>Es wurde keine Modelldatei angegeben.</translation>
+    </message>
+    <message>
+        <source>%1 exists: choose another model name, or remove it.</source>
+        <translation>%1 existiert: wählen Sie einen anderen Modellnamen oder entfernen Sie es.</translation>
+    </message>
+    <message>
+        <source>Cancelled while exporting the accepted frames: nothing was trained.</source>
+        <translation>Beim Export der angenommenen Bilder abgebrochen: nichts wurde trainiert.</translation>
+    </message>
+    <message>
+        <source>No accepted frame could be exported (%1 failed).</source>
+        <translation>Kein angenommenes Bild konnte exportiert werden (%1 fehlgeschlagen).</translation>
+    </message>
+    <message>
+        <source>Exporting the accepted frames failed: %1</source>
+        <translation>Der Export der angenommenen Bilder ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>%1 accepted frames could not be exported and are left out (see %2/manifest.json).
+</source>
+        <translation>%1 angenommene Bilder konnten nicht exportiert werden und fehlen (siehe %2/manifest.json).
+</translation>
+    </message>
+    <message>
+        <source>%1 could not be started: %2</source>
+        <translation>%1 konnte nicht gestartet werden: %2</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 epochs: no model was written; the weights so far are in %2.ckpt (tofmpi train --resume goes on from them).</source>
+        <translation>Nach %1 Epochen abgebrochen: kein Modell geschrieben; die bisherigen Gewichte sind in %2.ckpt (tofmpi train --resume setzt dort fort).</translation>
+    </message>
+    <message>
+        <source>Cancelled: no model was written.</source>
+        <translation>Abgebrochen: kein Modell geschrieben.</translation>
+    </message>
+    <message>
+        <source>Training crashed: %1</source>
+        <translation>Das Training ist abgestürzt: %1</translation>
+    </message>
+    <message>
+        <source>Training failed (exit %1): %2</source>
+        <translation>Das Training ist fehlgeschlagen (Exit %1): %2</translation>
     </message>
 </context>
 </TS>

@@ -578,6 +578,10 @@
         <source>%1 frames left out (no plane or no ground truth)</source>
         <translation>%1 cadre omise (fără plan sau fără adevăr de referință)</translation>
     </message>
+    <message>
+        <source>corrected by %1</source>
+        <translation>corectat de %1</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::MainWindow</name>
@@ -1073,6 +1077,18 @@ proiect de verificare: %1</translation>
         <source>The review position was not saved: %1</source>
         <translation>Poziția de verificare nu a fost salvată: %1</translation>
     </message>
+    <message>
+        <source>Quit</source>
+        <translation>Ieșire</translation>
+    </message>
+    <message>
+        <source>A model is training (Model &gt; Train on accepted frames...). Quit anyway? The run is cancelled; its weights so far stay in its checkpoint.</source>
+        <translation>Un model se antrenează (Model &gt; Antrenare pe cadrele acceptate...). Ieșiți totuși? Rularea este anulată; ponderile de până acum rămân în punctul său de control.</translation>
+    </message>
+    <message>
+        <source>&amp;Train on accepted frames...</source>
+        <translation>&amp;Antrenare pe cadrele acceptate...</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>
@@ -1382,6 +1398,250 @@ proiect de verificare: %1</translation>
     <message>
         <source>up to date</source>
         <translation>actualizat</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::TrainDialog</name>
+    <message>
+        <source>Train on accepted frames</source>
+        <translation>Antrenare pe cadrele acceptate</translation>
+    </message>
+    <message>
+        <source>Quick: a useful model in about 10 minutes on 2 cores</source>
+        <translation>Rapid: un model util în circa 10 minute pe 2 nuclee</translation>
+    </message>
+    <message>
+        <source>Custom: train&apos;s defaults with the epochs below</source>
+        <translation>Personalizat: valorile implicite ale train cu epocile de mai jos</translation>
+    </message>
+    <message>
+        <source>Quick stands for --preset quick: residual head, 320x256 random crops, lr 1e-4 then 1e-5 after epoch 60, 90 epochs, gradients clipped at 1</source>
+        <translation>Rapid înseamnă --preset quick: cap rezidual, decupaje aleatoare 320x256, lr 1e-4 apoi 1e-5 după epoca 60, 90 de epoci, gradienți limitați la 1</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>Presetare</translation>
+    </message>
+    <message>
+        <source>Epochs</source>
+        <translation>Epoci</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>niciuna</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <source>Training ends after the epoch past which the next would not fit in this time</source>
+        <translation>Antrenarea se încheie după epoca după care următoarea nu ar mai încăpea în acest timp</translation>
+    </message>
+    <message>
+        <source>Time limit</source>
+        <translation>Limită de timp</translation>
+    </message>
+    <message>
+        <source>Depth</source>
+        <translation>Adâncime</translation>
+    </message>
+    <message>
+        <source>Depth and active brightness (AB)</source>
+        <translation>Adâncime și luminozitate activă (AB)</translation>
+    </message>
+    <message>
+        <source>What the model sees; multipath depends on the albedo, which the AB image shows</source>
+        <translation>Ce vede modelul; interferența multi-cale depinde de albedo, pe care imaginea AB îl arată</translation>
+    </message>
+    <message>
+        <source>Input</source>
+        <translation>Intrare</translation>
+    </message>
+    <message>
+        <source>Synthetic rooms rendered through this recording&apos;s camera, added to the training frames (their exact geometry is the target)</source>
+        <translation>Camere sintetice randate prin camera acestei înregistrări, adăugate la cadrele de antrenare (ținta este geometria lor exactă)</translation>
+    </message>
+    <message>
+        <source>physical multipath</source>
+        <translation>multi-cale fizică</translation>
+    </message>
+    <message>
+        <source>heuristic multipath</source>
+        <translation>multi-cale euristică</translation>
+    </message>
+    <message>
+        <source>Synthetic frames</source>
+        <translation>Cadre sintetice</translation>
+    </message>
+    <message>
+        <source>CPU threads</source>
+        <translation>Fire de execuție CPU</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Răsfoire...</translation>
+    </message>
+    <message>
+        <source>Model file</source>
+        <translation>Fișier model</translation>
+    </message>
+    <message>
+        <source>The same run from a shell (after tofmpi export-dataset PROJECT --out MODEL.dataset)</source>
+        <translation>Aceeași rulare dintr-un shell (după tofmpi export-dataset PROJECT --out MODEL.dataset)</translation>
+    </message>
+    <message>
+        <source>Not started.</source>
+        <translation>Nepornit.</translation>
+    </message>
+    <message>
+        <source>Loss per epoch</source>
+        <translation>Pierdere pe epocă</translation>
+    </message>
+    <message>
+        <source>training</source>
+        <translation>antrenare</translation>
+    </message>
+    <message>
+        <source>validation (held-out accepted frames)</source>
+        <translation>validare (cadre acceptate păstrate deoparte)</translation>
+    </message>
+    <message>
+        <source>epoch</source>
+        <translation>epocă</translation>
+    </message>
+    <message>
+        <source>loss</source>
+        <translation>pierdere</translation>
+    </message>
+    <message>
+        <source>&amp;Train</source>
+        <translation>&amp;Antrenare</translation>
+    </message>
+    <message>
+        <source>&amp;Stop and keep</source>
+        <translation>&amp;Oprire și păstrare</translation>
+    </message>
+    <message>
+        <source>End after the current epoch and write the model as it is then</source>
+        <translation>Încheie după epoca curentă și scrie modelul așa cum este atunci</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel run</source>
+        <translation>&amp;Anulare rulare</translation>
+    </message>
+    <message>
+        <source>Abandon the run: no model is written (the weights so far stay in MODEL.ckpt)</source>
+        <translation>Abandonează rularea: nu se scrie niciun model (ponderile de până acum rămân în MODEL.ckpt)</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Închidere</translation>
+    </message>
+    <message>
+        <source>Stopping after this epoch...</source>
+        <translation>Oprire după această epocă...</translation>
+    </message>
+    <message>
+        <source>Cancelling...</source>
+        <translation>Se anulează...</translation>
+    </message>
+    <message>
+        <source>Models (*.model);;All files (*)</source>
+        <translation>Modele (*.model);;Toate fișierele (*)</translation>
+    </message>
+    <message>
+        <source>Done: %1 written after %2 epochs, and loaded into the model list.</source>
+        <translation>Gata: %1 scris după %2 epoci și încărcat în lista de modele.</translation>
+    </message>
+    <message>
+        <source>This recording has no review project (it could not be opened), so there are no accepted frames to train on.</source>
+        <translation>Această înregistrare nu are proiect de revizuire (nu a putut fi deschis), deci nu există cadre acceptate pe care să se antreneze.</translation>
+    </message>
+    <message>
+        <source>No frame of this project is accepted yet. Accept the frames whose ground truth is right (A), then train on them here.</source>
+        <translation>Niciun cadru al acestui proiect nu este încă acceptat. Acceptați cadrele al căror adevăr de referință este corect (A), apoi antrenați pe ele aici.</translation>
+    </message>
+    <message>
+        <source>Trains a correction model on the accepted frames of this project (%1), with their ground truth as the target; one frame in three is held out for validation. It runs as its own process: go on reviewing meanwhile.</source>
+        <translation>Antrenează un model de corecție pe cadrele acceptate ale acestui proiect (%1), cu adevărul lor de referință ca țintă; un cadru din trei este păstrat pentru validare. Rulează ca proces separat: continuați revizuirea între timp.</translation>
+    </message>
+    <message>
+        <source>%1 exists. Replace it?</source>
+        <translation>%1 există. Îl înlocuiți?</translation>
+    </message>
+    <message>
+        <source>Exporting the accepted frames to %1...</source>
+        <translation>Se exportă cadrele acceptate în %1...</translation>
+    </message>
+    <message>
+        <source>Exporting the accepted frames: %1 of %2</source>
+        <translation>Export cadre acceptate: %1 din %2</translation>
+    </message>
+    <message>
+        <source>Reading the training frames: %1 of %2</source>
+        <translation>Citire cadre de antrenare: %1 din %2</translation>
+    </message>
+    <message>
+        <source>Epoch %1 of %2, step %3 of %4: loss %5, %6 elapsed, about %7 left</source>
+        <translation>Epoca %1 din %2, pasul %3 din %4: pierdere %5, %6 scurs, mai rămân circa %7</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::TrainJob</name>
+    <message>
+        <source>A training run is in progress.</source>
+        <translation>O rulare de antrenare este în curs.</translation>
+    </message>
+    <message>
+        <source>The review project %1 does not exist (review some frames first).</source>
+        <translation>Proiectul de revizuire %1 nu există (revizuiți mai întâi câteva cadre).</translation>
+    </message>
+    <message>
+        <source>No model file was given.</source>
+        <translation>Nu a fost dat niciun fișier model.</translation>
+    </message>
+    <message>
+        <source>%1 exists: choose another model name, or remove it.</source>
+        <translation>%1 există: alegeți alt nume de model sau ștergeți-l.</translation>
+    </message>
+    <message>
+        <source>Cancelled while exporting the accepted frames: nothing was trained.</source>
+        <translation>Anulat în timpul exportului cadrelor acceptate: nu s-a antrenat nimic.</translation>
+    </message>
+    <message>
+        <source>No accepted frame could be exported (%1 failed).</source>
+        <translation>Niciun cadru acceptat nu a putut fi exportat (%1 eșuate).</translation>
+    </message>
+    <message>
+        <source>Exporting the accepted frames failed: %1</source>
+        <translation>Exportul cadrelor acceptate a eșuat: %1</translation>
+    </message>
+    <message>
+        <source>%1 accepted frames could not be exported and are left out (see %2/manifest.json).
+</source>
+        <translation>%1 cadre acceptate nu au putut fi exportate și sunt omise (vezi %2/manifest.json).
+</translation>
+    </message>
+    <message>
+        <source>%1 could not be started: %2</source>
+        <translation>%1 nu a putut fi pornit: %2</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 epochs: no model was written; the weights so far are in %2.ckpt (tofmpi train --resume goes on from them).</source>
+        <translation>Anulat după %1 epoci: nu s-a scris niciun model; ponderile de până acum sunt în %2.ckpt (tofmpi train --resume continuă de la ele).</translation>
+    </message>
+    <message>
+        <source>Cancelled: no model was written.</source>
+        <translation>Anulat: nu s-a scris niciun model.</translation>
+    </message>
+    <message>
+        <source>Training crashed: %1</source>
+        <translation>Antrenarea s-a prăbușit: %1</translation>
+    </message>
+    <message>
+        <source>Training failed (exit %1): %2</source>
+        <translation>Antrenarea a eșuat (ieșire %1): %2</translation>
     </message>
 </context>
 </TS>

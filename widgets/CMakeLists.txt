@@ -19,6 +19,10 @@ add_library(tofmpi_widgets STATIC
   model_runner.cpp
   model_bar.h
   model_bar.cpp
+  train_job.h
+  train_job.cpp
+  train_dialog.h
+  train_dialog.cpp
   histogram_dialog.h
   histogram_dialog.cpp
   view_panels.h
@@ -33,6 +37,7 @@ add_library(tofmpi_widgets STATIC
   main_window.cpp
   main_window_menus.cpp
   main_window_review.cpp
+  main_window_train.cpp
   about_dialog.h
   about_dialog.cpp
   translations.h

@@ -21,6 +21,7 @@
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
@@ -166,8 +167,6 @@ void HistogramDialog::start()
     if (running())
         return;
     frames_ = chosenFrames();
-    for (auto& v : values_)
-        v.clear();
     failures_ = 0;
     // Everything the worker needs is taken here, on the GUI thread: the frames, their
     // parameters, and the active model (held by the corrector while it runs).
@@ -178,9 +177,14 @@ void HistogramDialog::start()
     std::vector<Job> jobs;
     for (int i : frames_)
         jobs.push_back({i, project_ && i < project_->frameCount() ? project_->paramsFor(i) : tofmpi::GroundTruthParams{}});
-    std::function<cv::Mat(const tofmpi::Frame&)> correct;
-    if (model_ && model_->hasModel())
-        correct = model_->activeCorrector();
+    std::vector<std::function<cv::Mat(const tofmpi::Frame&)>> correct;
+    modelNames_.clear();
+    if (model_)
+        for (auto& [path, f] : model_->allCorrectors()) {
+            modelNames_ << QFileInfo(path).fileName();
+            correct.push_back(std::move(f));
+        }
+    values_.assign(2 + correct.size(), {});
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     progress_->setRange(0, int(jobs.size()));
     progress_->setValue(0);
@@ -190,7 +194,7 @@ void HistogramDialog::start()
     const tofmpi::Recording* recording = &recording_;
     worker_ = std::thread([this, jobs = std::move(jobs), correct = std::move(correct), recording, cancel = cancel_] {
         const tofmpi::CurvatureParams cp;
-        std::array<std::vector<double>, 3> values;
+        std::vector<std::vector<double>> values(2 + correct.size());
         int failures = 0;
         bool complete = true;
         for (std::size_t k = 0; k < jobs.size(); ++k) {
@@ -203,15 +207,20 @@ void HistogramDialog::start()
                 // as `tofmpi metrics` and `tofmpi eval` measure them.
                 const tofmpi::Frame frame = recording->readFrame(jobs[k].index);
                 const auto gt = tofmpi::computeGroundTruth(frame, jobs[k].params);
-                cv::Mat corrected;
-                if (correct)
-                    corrected = correct(frame);
-                const tofmpi::FrameCurvature fc =
-                    tofmpi::frameCurvature(frame, &gt, correct ? &corrected : nullptr, cp);
-                values[0].push_back(fc.raw.curvatureGradient);
-                values[1].push_back(fc.groundTruth.curvatureGradient);
-                if (correct)
-                    values[2].push_back(fc.corrected.curvatureGradient);
+                std::vector<double> row;
+                if (correct.empty()) {
+                    const tofmpi::FrameCurvature fc = tofmpi::frameCurvature(frame, &gt, nullptr, cp);
+                    row = {fc.raw.curvatureGradient, fc.groundTruth.curvatureGradient};
+                }
+                for (std::size_t m = 0; m < correct.size(); ++m) { // every model on the same pixels
+                    const cv::Mat corrected = correct[m](frame);
+                    const tofmpi::FrameCurvature fc = tofmpi::frameCurvature(frame, &gt, &corrected, cp);
+                    if (m == 0)
+                        row = {fc.raw.curvatureGradient, fc.groundTruth.curvatureGradient};
+                    row.push_back(fc.corrected.curvatureGradient);
+                }
+                for (std::size_t s = 0; s < row.size(); ++s) // a frame counts in every series or none
+                    values[s].push_back(row[s]);
             } catch (const std::exception&) {
                 ++failures; // reported in the summary
             }
@@ -232,12 +241,11 @@ void HistogramDialog::cancel()
         cancel_->store(true);
 }
 
-void HistogramDialog::finish(std::array<std::vector<double>, 3> values, int failures, bool complete)
+void HistogramDialog::finish(std::vector<std::vector<double>> values, int failures, bool complete)
 {
     if (worker_.joinable())
         worker_.join();
-    for (int s = 0; s < 3; ++s)
-        values_[s] = std::move(values[std::size_t(s)]);
+    values_ = std::move(values);
     failures_ = failures;
     lastComplete_ = complete;
     progress_->hide();
@@ -245,6 +253,15 @@ void HistogramDialog::finish(std::array<std::vector<double>, 3> values, int fail
     computeButton_->setEnabled(true);
     rebuildChart();
     Q_EMIT computed(complete);
+}
+
+QString HistogramDialog::seriesName(int series) const
+{
+    if (series < 2)
+        return QCoreApplication::translate("HistogramDialog", kSeriesNames[series]);
+    if (modelNames_.size() <= 1)
+        return QCoreApplication::translate("HistogramDialog", kSeriesNames[2]);
+    return tr("corrected by %1").arg(modelNames_.value(series - 2));
 }
 
 tofmpi::Histogram HistogramDialog::histogramOf(int series) const
@@ -260,20 +277,20 @@ void HistogramDialog::rebuildChart()
     auto* series = new QBarSeries;
     QStringList lines;
     std::size_t maxCount = 1;
-    for (int s = 0; s < 3; ++s) {
-        if (values_[s].empty())
+    for (int s = 0; s < seriesCount(); ++s) {
+        if (values_[std::size_t(s)].empty())
             continue;
         const tofmpi::Histogram h = histogramOf(s);
         for (const auto c : h.counts)
             maxCount = std::max(maxCount, c);
-        auto* set = new QBarSet(QCoreApplication::translate("HistogramDialog", kSeriesNames[s]));
+        auto* set = new QBarSet(seriesName(s));
         const auto rgb = tofmpi::seriesColor(s); // the colours of `tofmpi eval`'s plots
         set->setColor(QColor(rgb[0], rgb[1], rgb[2]));
         for (const auto c : h.counts)
             *set << double(c);
         series->append(set);
         lines << tr("%1: mean %2, std %3 (%4 frames)")
-                     .arg(QCoreApplication::translate("HistogramDialog", kSeriesNames[s]))
+                     .arg(seriesName(s))
                      .arg(h.mean, 0, 'f', 3)
                      .arg(h.stddev, 0, 'f', 3)
                      .arg(h.n);
@@ -326,9 +343,11 @@ bool HistogramDialog::exportSvg(const QString& path) const
 bool HistogramDialog::exportCsv(const QString& path) const
 {
     std::vector<tofmpi::HistogramSeries> series;
-    for (int s = 0; s < 3; ++s)
-        if (!values_[s].empty())
-            series.push_back({kCsvNames[s], histogramOf(s), tofmpi::seriesColor(s)});
+    for (int s = 0; s < seriesCount(); ++s)
+        if (!values_[std::size_t(s)].empty())
+            series.push_back({s < 2 || modelNames_.size() <= 1 ? std::string(kCsvNames[std::min(s, 2)])
+                                                                : "corrected_" + modelNames_.value(s - 2).toStdString(),
+                              histogramOf(s), tofmpi::seriesColor(s)});
     try {
         tofmpi::writeHistogramCsv(path.toStdString(), series);
         return true;

@@ -1,13 +1,15 @@
 #pragma once
 /// @file histogram_dialog.h
 /// Curvature-gradient histograms (the paper's equation 5 on the largest plane, Qt Charts) of
-/// the raw depth, its ground truth and the correction model's output over the accepted frames,
+/// the raw depth, its ground truth and the output of every loaded correction model (the active
+/// one first, the others overlaid for comparison) over the accepted frames,
 /// all frames or a range, with mean and standard deviation per series; exportable as PNG, SVG
 /// and CSV. The values come from the same functions as `tofmpi metrics` and `tofmpi predict`.
 
 #include "metrics/curvature.h"
 
 #include <QDialog>
+#include <QStringList>
 
 #include <array>
 #include <atomic>
@@ -52,8 +54,12 @@ public:
     void cancel();
     bool running() const { return worker_.joinable(); } ///< until finish() joins the worker
 
-    /// Values per series: raw, ground truth, corrected (empty when not computed).
+    /// Values per series: raw, ground truth, then each model's corrected depth (the active model
+    /// first; empty when not computed).
     const std::vector<double>& values(int series) const { return values_[std::size_t(series)]; }
+    int seriesCount() const { return int(values_.size()); }
+    /// "raw", "ground truth", "corrected" (one model) or "corrected by FILE" (several).
+    QString seriesName(int series) const;
     tofmpi::Histogram histogramOf(int series) const;
     int failures() const { return failures_; }
     QString summaryText() const;
@@ -69,7 +75,7 @@ protected:
     void reject() override;
 
 private:
-    void finish(std::array<std::vector<double>, 3> values, int failures, bool complete);
+    void finish(std::vector<std::vector<double>> values, int failures, bool complete);
     void rebuildChart();
     std::vector<int> chosenFrames() const;
 
@@ -81,7 +87,8 @@ private:
     QSpinBox* last_ = nullptr;
     QChartView* chart_ = nullptr;
     QLabel* summary_ = nullptr;
-    std::vector<double> values_[3];
+    std::vector<std::vector<double>> values_{3};
+    QStringList modelNames_; ///< of the corrected series (file names)
     std::vector<int> frames_;
     int failures_ = 0;
     QPushButton* computeButton_ = nullptr;

@@ -659,6 +659,13 @@ void MainWindow::dropEvent(QDropEvent* event)
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (trainingRunning() &&
+        QMessageBox::question(this, tr("Quit"),
+                              tr("A model is training (Model > Train on accepted frames...). Quit anyway? The run is "
+                                 "cancelled; its weights so far stay in its checkpoint.")) != QMessageBox::Yes) {
+        event->ignore();
+        return;
+    }
     worker_->cancelAll();
     saveProjectNow();
     saveLayout();

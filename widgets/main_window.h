@@ -55,6 +55,7 @@ class ModelRunner;
 struct ModelOutcome;
 class ParameterPanel;
 class HintsDialog;
+class TrainDialog;
 struct GtOutcome;
 struct GtDisplay;
 
@@ -118,6 +119,10 @@ public:
     bool loadModel(const QString& path, QString* error = nullptr);
     ModelRunner* modelRunner() const { return model_; }
     ModelBar* modelBar() const { return modelBar_; }
+    /// The training dialog, once shown (nullptr before).
+    TrainDialog* trainDialog() const { return trainDialog_; }
+    /// A training run of the dialog is in progress.
+    bool trainingRunning() const;
     /// The model's output for the shown frame (CV_32FC1 mm), empty until it arrived.
     const cv::Mat& corrected() const { return corrected_; }
 
@@ -179,6 +184,9 @@ public Q_SLOTS:
     void chooseModel();
     /// Model > Run on this frame (M).
     void runModel();
+    /// Model > Train on accepted frames...: shows the training dialog for the review project
+    /// (a run in progress goes on; the model it writes is loaded into the model list).
+    void showTrainDialog();
     void showNotice(const QString& text);
     void hideNotice();
 
@@ -300,6 +308,7 @@ private:
 
     QMenu* recentMenu_ = nullptr;
     QList<QAction*> recordingActions_; ///< enabled with a recording
+    TrainDialog* trainDialog_ = nullptr;
     QList<QAction*> reviewActions_;    ///< enabled with a project
     QAction* advanceAction_ = nullptr;
 };

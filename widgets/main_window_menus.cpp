@@ -130,6 +130,8 @@ void MainWindow::createActions()
     QMenu* modelMenu = menuBar()->addMenu(tr("&Model"));
     add(modelMenu, tr("&Load model..."), QKeySequence(Qt::CTRL | Qt::Key_M), &MainWindow::chooseModel);
     add(modelMenu, tr("&Run on this frame"), QKeySequence(Qt::Key_M), &MainWindow::runModel, &recordingActions_);
+    add(modelMenu, tr("&Train on accepted frames..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T),
+        &MainWindow::showTrainDialog, &recordingActions_);
     autoModelAction_ = modelMenu->addAction(tr("Run on every frame &shown"));
     autoModelAction_->setCheckable(true);
     autoModelAction_->setChecked(true);

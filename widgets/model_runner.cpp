@@ -177,6 +177,20 @@ std::function<cv::Mat(const tofmpi::Frame&)> ModelRunner::activeCorrector() cons
     };
 }
 
+std::vector<std::pair<QString, std::function<cv::Mat(const tofmpi::Frame&)>>> ModelRunner::allCorrectors() const
+{
+    std::vector<std::pair<QString, std::function<cv::Mat(const tofmpi::Frame&)>>> out;
+    Impl* impl = d_.get();
+    for (auto it = d_->models.rbegin(); it != d_->models.rend(); ++it) { // the active one is last
+        std::shared_ptr<tofmpi::CorrectionModel> model = it->model;
+        out.emplace_back(it->path, [model, impl](const tofmpi::Frame& frame) {
+            std::lock_guard<std::mutex> run(impl->runMutex);
+            return tofmpi::correctFrame(*model, frame);
+        });
+    }
+    return out;
+}
+
 void ModelRunner::cancelAll()
 {
     {

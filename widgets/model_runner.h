@@ -19,6 +19,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace tofmpi::gui {
 
@@ -60,6 +62,8 @@ public:
     /// A function that runs the active model (held by the function) on a frame, from any
     /// thread, one forward pass at a time with the worker. For batch work on a thread of its own.
     std::function<cv::Mat(const tofmpi::Frame&)> activeCorrector() const;
+    /// The same for every loaded model, the active one first: (path, corrector).
+    std::vector<std::pair<QString, std::function<cv::Mat(const tofmpi::Frame&)>>> allCorrectors() const;
     /// Drops the waiting request and the outcome of the run in progress.
     void cancelAll();
     bool busy() const { return busy_; }

@@ -15,7 +15,8 @@ std::string exitCodesHelp()
 {
     return "Exit codes: 0 success, 1 internal error, 2 bad command line or parameter,\n"
            "            3 input missing, unreadable or corrupt, 4 output cannot be written,\n"
-           "            5 finished, but some frames failed (commands over many frames).";
+           "            5 finished, but some frames failed (commands over many frames),\n"
+           "            6 cancelled (train: by SIGINT or SIGTERM; its checkpoint is kept).";
 }
 
 void addOpenOptions(Args& a)

@@ -7,6 +7,7 @@
 #include "batch/batch_run.h"
 #include "model_options.h"
 
+#include "common/cancel.h"
 #include "common/error.h"
 #include "common/files.h"
 #include "common/frame_range.h"
@@ -25,6 +26,7 @@
 #include <QJsonObject>
 
 #include <chrono>
+#include <csignal>
 #include <unistd.h>
 #include <cstdio>
 #include <fstream>
@@ -35,6 +37,24 @@ namespace tofmpi::cli {
 int runEval(const std::vector<std::string>& argv); // cmd_eval.cpp
 
 namespace {
+
+// Set by the signal handlers: SIGINT and SIGTERM cancel the training after its current step,
+// SIGUSR1 stops it after its current epoch (the studio's Cancel and Stop and keep).
+volatile std::sig_atomic_t gCancel = 0, gStop = 0;
+
+extern "C" void onCancelSignal(int sig)
+{
+    gCancel = 1;
+    std::signal(sig, SIG_DFL); // a second Ctrl+C ends the process at once
+}
+
+extern "C" void onStopSignal(int) { gStop = 1; }
+
+/// One line of JSON on stdout (--progress-json): what the studio's training dialog reads.
+void emitJson(const QJsonObject& o)
+{
+    std::cout << QJsonDocument(o).toJson(QJsonDocument::Compact).constData() << std::endl;
+}
 
 void printBar(const TrainProgress& p)
 {
@@ -55,8 +75,9 @@ int runTrain(const std::vector<std::string>& argv)
            "ground truth made by the tool, as the reference code does (Adam, L2 weight decay, lr / 10\n"
            "every --lr-step epochs), and writes the model with its metadata.");
     a.option("dataset", "DIR", "a dataset in the reference layout (combined_ddd/, depth_gt/, camera.json)")
-        .option("synthetic", "N", "train on N synthetic frames made on the fly (tofmpi synth + ground truth)")
-        .option("size", "WxH", "size of the synthetic frames", "320x240")
+        .option("synthetic", "N", "train on N synthetic frames made on the fly (tofmpi synth + ground truth); with\n"
+                                  "--dataset, N more training frames rendered through the dataset's camera")
+        .option("size", "WxH", "size of the synthetic frames (without --dataset)", "320x240")
         .option("mpi-model", "heuristic|physical",
                 "multipath of the synthetic frames: tofmpi synth's bending near corners, or the one-bounce\n"
                 "light transport of a pulsed camera (biases the whole floor, by the albedos)", "heuristic")
@@ -95,8 +116,11 @@ int runTrain(const std::vector<std::string>& argv)
         .option("resume", "CKPT", "go on from a checkpoint (OUT.ckpt or OUT.epochK.ckpt)")
         .option("log", "CSV", "write the losses per epoch (default OUT.log.csv)")
         .option("out", "MODEL", "the model file to write")
+        .flag("progress-json", "print the progress as JSON lines on stdout (events data, step, epoch, done)")
         .flag("quiet", "no progress bar");
-    a.epilog(exitCodesHelp());
+    a.epilog("SIGINT or SIGTERM cancels after the current step: the weights go to MODEL.ckpt (resumable) and\n"
+             "no model is written; SIGUSR1 stops after the current epoch and writes the model.\n" +
+             exitCodesHelp());
     if (!a.parse(argv))
         return 0;
     if (a.has("preset")) {
@@ -110,8 +134,8 @@ int runTrain(const std::vector<std::string>& argv)
     }
     if (!a.has("out"))
         throwUsageError("tofmpi train: --out MODEL is required");
-    if (a.has("synthetic") == a.has("dataset"))
-        throwUsageError("tofmpi train: give --dataset DIR or --synthetic N");
+    if (!a.has("synthetic") && !a.has("dataset"))
+        throwUsageError("tofmpi train: give --dataset DIR, --synthetic N or both");
     TrainParams p;
     std::string backbone = a.str("backbone");
     if (backbone.rfind("resnet", 0) == 0)
@@ -139,17 +163,28 @@ int runTrain(const std::vector<std::string>& argv)
         throwUsageError("--crop must be WxH (e.g. 320x256) or 0");
     p.input = parseModelInput(a.str("input"));
     p.validate();
-    if (a.has("dataset") && (a.has("mpi-model") || a.has("target")))
+    if (!a.has("synthetic") && (a.has("mpi-model") || a.has("target")))
         throwUsageError("tofmpi train: --mpi-model and --target describe --synthetic frames, not a --dataset");
+    if (a.has("dataset") && a.has("synthetic") && a.has("size"))
+        throwUsageError("tofmpi train: with --dataset the synthetic frames take the dataset's camera, not --size");
     int w = 0, h = 0;
     parseSizeOption(a, w, h);
     const std::string out = a.str("out");
-    const bool quiet = a.has("quiet");
+    const bool json = a.has("progress-json");
+    const bool quiet = a.has("quiet") || json;
+    std::signal(SIGINT, onCancelSignal);
+    std::signal(SIGTERM, onCancelSignal);
+    std::signal(SIGUSR1, onStopSignal);
 
     const auto t0 = std::chrono::steady_clock::now();
     ProgressMeter reading("reading frames", quiet);
     const auto show = [&](int done, int total) {
-        reading.update(done, total, 0, 0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        reading.update(done, total, 0, 0, s);
+        if (json)
+            emitJson({{"event", "data"}, {"done", done}, {"total", total}, {"elapsed_s", s}});
+        if (gCancel)
+            throw Cancelled();
     };
     SyntheticSetParams set;
     if (a.has("synthetic")) {
@@ -161,8 +196,24 @@ int runTrain(const std::vector<std::string>& argv)
         set.target = parseSyntheticTarget(a.str("target"));
         set.validationEvery = int(a.integer("validation-every", 2, 1000));
     }
-    const Dataset data = a.has("dataset") ? loadReferenceDataset(a.str("dataset"), p.input, show)
-                                          : makeSyntheticDataset(set, p.input, show);
+    Dataset data;
+    try {
+        if (a.has("dataset")) {
+            data = loadReferenceDataset(a.str("dataset"), p.input, show);
+            if (a.has("synthetic")) {
+                set.camera = data.camera; // rendered through the dataset's camera, for training only
+                set.validationEvery = 0;
+                appendDataset(data, makeSyntheticDataset(set, p.input, show));
+            }
+        } else {
+            data = makeSyntheticDataset(set, p.input, show);
+        }
+    } catch (const Cancelled&) {
+        std::fprintf(stderr, "\ncancelled while reading the frames: nothing was written\n");
+        if (json)
+            emitJson({{"event", "cancelled"}, {"epochs_done", 0}});
+        return kExitCancelled;
+    }
     reading.finish();
     if (!quiet)
         std::fprintf(stderr, "%d training and %d validation frames (%d skipped) in %.1f s\n",
@@ -177,23 +228,58 @@ int runTrain(const std::vector<std::string>& argv)
         throwOutputError(logPath, "cannot write the training log");
     csv << "epoch,train_loss,validation_loss,lr,seconds\n";
     const bool terminal = ::isatty(STDERR_FILENO) == 1; // else only the epoch lines (logs of batch jobs)
-    const auto history = trainModel(
-        data, p, out, a.str("resume"),
-        [quiet, terminal](const TrainProgress& pr) {
-            if (!quiet && terminal)
-                printBar(pr);
-        },
-        [&csv, quiet](const EpochStats& e) {
-            csv << e.epoch << ',' << e.trainLoss << ',' << e.validationLoss << ',' << e.lr << ',' << e.seconds << '\n';
-            csv.flush();
-            if (!quiet)
-                std::fprintf(stderr, "\repoch %d: train loss %.5g, validation loss %.5g, lr %.0e, %.1f s%30s\n",
-                             e.epoch, e.trainLoss, e.validationLoss, e.lr, e.seconds, "");
-        });
+    if (json)
+        emitJson({{"event", "start"}, {"train", int(data.train.size())}, {"validation", int(data.validation.size())},
+                  {"epochs", p.epochs}, {"max_minutes", p.maxMinutes}});
+    int lastEpoch = 0;
+    TrainControl control;
+    control.cancel = [] { return gCancel != 0; };
+    control.stop = [] { return gStop != 0; };
+    std::vector<EpochStats> history;
+    try {
+        history = trainModel(
+            data, p, out, a.str("resume"),
+            [quiet, terminal, json](const TrainProgress& pr) {
+                if (!quiet && terminal)
+                    printBar(pr);
+                if (json)
+                    emitJson({{"event", "step"}, {"epoch", pr.epoch}, {"epochs", pr.epochs}, {"step", pr.step},
+                              {"steps", pr.steps}, {"loss", pr.loss}, {"elapsed_s", pr.elapsedS},
+                              {"remaining_s", pr.remainingS}});
+            },
+            [&csv, &lastEpoch, quiet, json](const EpochStats& e) {
+                lastEpoch = e.epoch;
+                csv << e.epoch << ',' << e.trainLoss << ',' << e.validationLoss << ',' << e.lr << ',' << e.seconds << '\n';
+                csv.flush();
+                if (!quiet)
+                    std::fprintf(stderr, "\repoch %d: train loss %.5g, validation loss %.5g, lr %.0e, %.1f s%30s\n",
+                                 e.epoch, e.trainLoss, e.validationLoss, e.lr, e.seconds, "");
+                if (json)
+                    emitJson({{"event", "epoch"}, {"epoch", e.epoch}, {"train_loss", e.trainLoss},
+                              {"validation_loss", e.validationLoss}, {"lr", e.lr}, {"seconds", e.seconds}});
+            },
+            control);
+    } catch (const Cancelled&) {
+        std::fprintf(stderr, "\ncancelled during epoch %d: no model written; the weights as they stood are in %s.ckpt "
+                             "(tofmpi train --resume %s.ckpt ... goes on, repeating that epoch)\n",
+                     lastEpoch + 1, out.c_str(), out.c_str());
+        if (json)
+            emitJson({{"event", "cancelled"}, {"epochs_done", lastEpoch},
+                      {"checkpoint", QString::fromStdString(out + ".ckpt")}});
+        return kExitCancelled;
+    }
     if (!history.empty() && history.back().epoch < p.epochs)
-        std::fprintf(stderr, "stopped after epoch %d of %d: the next would have ended past --max-minutes %g\n",
+        std::fprintf(stderr, gStop ? "stopped after epoch %d of %d, as asked (SIGUSR1)\n"
+                                   : "stopped after epoch %d of %d: the next would have ended past --max-minutes %g\n",
                      history.back().epoch, p.epochs, p.maxMinutes);
     std::fprintf(stderr, "wrote %s (and %s.ckpt, log %s)\n", out.c_str(), out.c_str(), logPath.c_str());
+    if (json) {
+        QJsonObject done{{"event", "done"}, {"model", QString::fromStdString(out)},
+                         {"epochs_done", history.empty() ? 0 : history.back().epoch}, {"epochs", p.epochs}};
+        if (!history.empty())
+            done["validation_loss"] = history.back().validationLoss;
+        emitJson(done);
+    }
     return history.empty() ? 1 : 0;
 }
 

@@ -1,5 +1,6 @@
 #include "batch/batch_run.h"
 
+#include "common/cancel.h"
 #include "common/error.h"
 #include "common/files.h"
 
@@ -170,7 +171,8 @@ void RunJournal::finish()
 std::map<int, QJsonObject> runBatchItems(const std::vector<int>& ids, int jobs, RunJournal& journal,
                                          const std::function<QJsonObject(int)>& work,
                                          const std::function<void(const BatchProgress&)>& progress,
-                                         const std::function<void(const BatchFailure&)>& failed)
+                                         const std::function<void(const BatchFailure&)>& failed,
+                                         const std::function<bool()>& cancel)
 {
     std::map<int, QJsonObject> results;
     std::vector<int> todo;
@@ -192,11 +194,16 @@ std::map<int, QJsonObject> runBatchItems(const std::vector<int>& ids, int jobs, 
         progress(state);
     std::atomic<std::size_t> next{0};
     std::exception_ptr fatal; // journal write failures stop the run
+    std::atomic<bool> cancelled{false};
     auto worker = [&] {
         for (;;) {
             {
                 std::lock_guard<std::mutex> lock(mutex);
                 if (fatal)
+                    return;
+                if (cancel && !cancelled && cancel())
+                    cancelled = true;
+                if (cancelled)
                     return;
             }
             const std::size_t k = next.fetch_add(1);
@@ -251,6 +258,8 @@ std::map<int, QJsonObject> runBatchItems(const std::vector<int>& ids, int jobs, 
         t.join();
     if (fatal)
         std::rethrow_exception(fatal);
+    if (cancelled)
+        throw Cancelled();
     return results;
 }
 

@@ -79,11 +79,14 @@ struct BatchFailure {
 /// `jobs` threads. `work` returns the item's entry (it adds "status": "ok" and "id"); an
 /// exception becomes an entry {"id", "status": "failed", "error": message} and `failed(...)`
 /// is called. Every entry goes to the journal. Returns all entries by id: the earlier ones and
-/// the new ones. `progress` and `failed` are called from the workers, one at a time.
+/// the new ones. `progress` and `failed` are called from the workers, one at a time. When
+/// `cancel` returns true (polled before each item) no further item starts; the items running
+/// finish and are journaled, and Cancelled is thrown (a resumed run goes on from the journal).
 std::map<int, QJsonObject> runBatchItems(const std::vector<int>& ids, int jobs, RunJournal& journal,
                                          const std::function<QJsonObject(int id)>& work,
                                          const std::function<void(const BatchProgress&)>& progress = {},
-                                         const std::function<void(const BatchFailure&)>& failed = {});
+                                         const std::function<void(const BatchFailure&)>& failed = {},
+                                         const std::function<bool()>& cancel = {});
 
 /// What a batch command reports at its end (CLI --json).
 struct BatchSummary {

@@ -102,7 +102,8 @@ std::string cameraText(const std::string& project, const CameraModel& c)
 } // namespace
 
 BatchSummary exportDataset(const ExportDatasetParams& p, const std::function<void(const BatchProgress&)>& progress,
-                           const std::function<void(const BatchFailure&)>& failed)
+                           const std::function<void(const BatchFailure&)>& failed,
+                           const std::function<bool()>& cancel)
 {
     p.validate();
     const auto t0 = std::chrono::steady_clock::now();
@@ -305,7 +306,7 @@ BatchSummary exportDataset(const ExportDatasetParams& p, const std::function<voi
             failed({f.id, f.message.find(where) == std::string::npos ? where + ": " + f.message : f.message});
         }
     };
-    std::map<int, QJsonObject> entries = runBatchItems(ids, p.jobs, journal, work, progress, failedWithSource);
+    std::map<int, QJsonObject> entries = runBatchItems(ids, p.jobs, journal, work, progress, failedWithSource, cancel);
     for (auto& [id, e] : entries)
         if (e.value("status").toString() != QLatin1String("ok")) {
             const Item& it = items[std::size_t(id)];

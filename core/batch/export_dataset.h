@@ -47,9 +47,12 @@ DatasetClouds parseDatasetClouds(const std::string& text);
 
 /// Runs the export (or resumes it). Throws Error for problems with the run as a whole (a
 /// project that does not load, recordings with different cameras, an unwritable folder); a
-/// frame that fails is reported through `failed`, left out and counted in the summary.
+/// frame that fails is reported through `failed`, left out and counted in the summary. When
+/// `cancel` returns true no further frame starts and Cancelled is thrown: no manifest is
+/// written, and the journal lets `resume` finish the run.
 BatchSummary exportDataset(const ExportDatasetParams& params,
                            const std::function<void(const BatchProgress&)>& progress = {},
-                           const std::function<void(const BatchFailure&)>& failed = {});
+                           const std::function<void(const BatchFailure&)>& failed = {},
+                           const std::function<bool()>& cancel = {});
 
 } // namespace tofmpi

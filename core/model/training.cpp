@@ -1,5 +1,6 @@
 #include "model/training.h"
 
+#include "common/cancel.h"
 #include "common/error.h"
 #include "common/files.h"
 #include "groundtruth/groundtruth.h"
@@ -19,6 +20,7 @@
 #include <QJsonDocument>
 
 #include <algorithm>
+#include <iterator>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -69,7 +71,10 @@ void SyntheticSetParams::validate() const
 {
     if (count < 1 || count > 10000000)
         throwUsageError("the number of synthetic frames must be 1..10000000");
-    if (width < 32 || height < 32 || width > 4096 || height > 4096)
+    if (camera.valid())
+        validateCamera(camera, "the synthetic frames' camera");
+    const int w = camera.valid() ? camera.width : width, h = camera.valid() ? camera.height : height;
+    if (w < 32 || h < 32 || w > 4096 || h > 4096)
         throwUsageError("synthetic frames must be 32..4096 pixels wide and high");
     if (validationEvery < 0 || validationEvery > 100000)
         throwUsageError("validation-every must be 0..100000");
@@ -86,6 +91,12 @@ std::vector<SynthParams> syntheticScenes(const SyntheticSetParams& set)
         SynthParams sp;
         sp.width = set.width;
         sp.height = set.height;
+        if (set.camera.valid()) {
+            sp.sensor = set.camera;
+            sp.width = set.camera.width;
+            sp.height = set.camera.height;
+            sp.depthKind = set.camera.depthKind;
+        }
         sp.seed = set.seed * 7919 + std::uint64_t(i);
         sp.mpiModel = set.mpiModel;
         // Every draw is made whatever the model, so that a seed gives the same rooms to both.
@@ -152,7 +163,7 @@ Dataset makeSyntheticDataset(const SyntheticSetParams& set, ModelInput input, co
         if (progress)
             progress(i + 1, set.count);
     }
-    if (d.train.empty() || d.validation.empty())
+    if (d.train.empty() || (set.validationEvery > 0 && d.validation.empty()))
         throwInputError("synthetic dataset", "too few frames with a target to train and validate");
     d.rays = RayTensors::from(*rayTableFor(d.camera));
     d.summary["source"] = "synthetic";
@@ -160,13 +171,35 @@ Dataset makeSyntheticDataset(const SyntheticSetParams& set, ModelInput input, co
     d.summary["skipped"] = skipped;
     d.summary["train"] = int(d.train.size());
     d.summary["validation"] = int(d.validation.size());
-    d.summary["width"] = set.width;
-    d.summary["height"] = set.height;
+    d.summary["width"] = d.camera.width;
+    d.summary["height"] = d.camera.height;
+    if (set.camera.valid())
+        d.summary["camera"] = QString::fromStdString(set.camera.sourceDetail.empty() ? "given" : set.camera.sourceDetail);
     d.summary["seed"] = QString::number(set.seed);
     d.summary["mpi_model"] = mpiModelName(set.mpiModel);
     d.summary["target"] = syntheticTargetName(set.target);
     d.summary["input"] = QString::fromStdString(modelInputName(input));
     return d;
+}
+
+void appendDataset(Dataset& into, Dataset&& extra)
+{
+    if (!into.camera.sameGeometry(extra.camera))
+        throwUsageError("the datasets to train on together have different cameras (" + std::to_string(into.camera.width) +
+                        "x" + std::to_string(into.camera.height) + " vs " + std::to_string(extra.camera.width) + "x" +
+                        std::to_string(extra.camera.height) + " or other intrinsics)");
+    if (into.input != extra.input)
+        throwUsageError("the datasets to train on together have different inputs (" + modelInputName(into.input) +
+                        " vs " + modelInputName(extra.input) + ")");
+    const int base = int(into.train.size() + into.validation.size());
+    for (auto* part : {&extra.train, &extra.validation})
+        for (Sample& s : *part)
+            s.index += base;
+    std::move(extra.train.begin(), extra.train.end(), std::back_inserter(into.train));
+    std::move(extra.validation.begin(), extra.validation.end(), std::back_inserter(into.validation));
+    into.summary["added"] = extra.summary;
+    into.summary["train"] = int(into.train.size());
+    into.summary["validation"] = int(into.validation.size());
 }
 
 std::vector<DatasetFiles> listReferenceSplit(const std::string& dirPath, const std::string& split)
@@ -322,7 +355,7 @@ void writeCheckpoint(const std::string& path, Fpn& model, torch::optim::Adam& ad
 std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, const std::string& out,
                                    const std::string& resume,
                                    const std::function<void(const TrainProgress&)>& progress,
-                                   const std::function<void(const EpochStats&)>& log)
+                                   const std::function<void(const EpochStats&)>& log, const TrainControl& control)
 {
     p.validate();
     const auto started = std::chrono::steady_clock::now();
@@ -440,6 +473,10 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
                 progress({epoch + 1, p.epochs, step + 1, steps, sum / (step + 1), elapsed,
                           elapsed / done * (total - done)});
             }
+            if (control.cancel && control.cancel()) {
+                writeCheckpoint(out + ".ckpt", model, adam, epoch, p, data.summary, history);
+                throw Cancelled();
+            }
         }
         EpochStats e;
         e.epoch = epoch + 1;
@@ -453,6 +490,11 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         if (p.checkpointEvery > 0 && (epoch + 1) % p.checkpointEvery == 0 && epoch + 1 < p.epochs)
             writeCheckpoint(out + ".epoch" + std::to_string(epoch + 1) + ".ckpt", model, adam, epoch + 1, p,
                             data.summary, history);
+        if (control.stop && control.stop() && epoch + 1 < p.epochs) {
+            epochsDone = epoch + 1;
+            stopped = "the user after epoch " + std::to_string(epochsDone) + " of " + std::to_string(p.epochs);
+            break;
+        }
         if (p.maxMinutes > 0 && epoch + 1 < p.epochs) {
             // The next epoch takes about as long as the slowest of the last three.
             double next = 0;

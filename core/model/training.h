@@ -85,6 +85,10 @@ struct SyntheticSetParams {
     MpiModel mpiModel = MpiModel::Heuristic;
     SyntheticTarget target = SyntheticTarget::Truth;
     int validationEvery = 3; ///< every K-th frame is held out for validation (0: none)
+    /// When valid: the frames are rendered through this camera (a real sensor's intrinsics,
+    /// distortion, depth kind and size; width and height are then ignored), so that they can
+    /// be trained on beside a dataset of that camera (appendDataset).
+    CameraModel camera;
     /// Throws Error(Usage) naming the bad value.
     void validate() const;
 };
@@ -106,6 +110,11 @@ SyntheticFrame syntheticFrame(const SynthParams& scene, int index);
 /// `input`, every `validationEvery`-th frame held out (the reference splits 2:1: every 3rd).
 Dataset makeSyntheticDataset(const SyntheticSetParams& set, ModelInput input = ModelInput::Depth,
                              const std::function<void(int done, int total)>& progress = {});
+
+/// Adds `extra`'s samples (training and validation) to `into`, e.g. synthetic frames to a curated
+/// dataset; its summary goes to into.summary["added"]. Throws Error(Usage) when the two differ
+/// in camera (the loss has one set of rays) or in input.
+void appendDataset(Dataset& into, Dataset&& extra);
 
 /// A dataset on disk in the reference code's layout (paper-code.md 3): `DIR/combined_ddd/train`
 /// and `DIR/combined_ddd/test` with 3-channel 16-bit depth PNGs (mm in every channel),
@@ -145,13 +154,26 @@ struct TrainProgress {
     double elapsedS = 0, remainingS = 0;
 };
 
+/// Ends a training run early; both are polled after every step (they may read flags set by
+/// another thread or a signal handler).
+struct TrainControl {
+    /// True: abandon the run after the current step. The weights as they stand and the
+    /// optimizer go to OUT.ckpt, which counts the epochs finished before (resuming it repeats
+    /// the interrupted epoch); no model is written, and trainModel throws Cancelled.
+    std::function<bool()> cancel;
+    /// True: finish the current epoch, then end as the time limit does (the model is written,
+    /// and its metadata says who stopped it after which epoch).
+    std::function<bool()> stop;
+};
+
 /// Trains (or resumes from `resume`, a checkpoint written by this function) and writes the
 /// model to `out`; checkpoints go to `out` + ".epochN.ckpt". `log` receives each epoch's stats
 /// (when resuming, first those of the checkpoint's epochs, so a log written from it is complete).
 std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& params, const std::string& out,
                                    const std::string& resume = {},
                                    const std::function<void(const TrainProgress&)>& progress = {},
-                                   const std::function<void(const EpochStats&)>& log = {});
+                                   const std::function<void(const EpochStats&)>& log = {},
+                                   const TrainControl& control = {});
 
 /// The learning rate of an epoch (0-based): lr * 0.1^(epoch / lrStep).
 double learningRateAt(const TrainParams& params, int epoch);

@@ -4,6 +4,7 @@
 #include "synth/synth.h"
 
 #include "synth/raycast.h"
+#include "geometry/cloud.h"
 
 #include <Eigen/Geometry>
 
@@ -78,6 +79,8 @@ SynthFrame renderSynthFrame(const SynthParams& p, int index)
 {
     p.validate();
     const CameraModel cam = p.camera();
+    // A given sensor's rays (undistorted), else the pinhole's.
+    const std::shared_ptr<const RayTable> sensorRays = p.sensor.valid() ? rayTableFor(cam) : nullptr;
     const int w = p.width, h = p.height;
     const double t = p.frames > 1 ? double(index) / (p.frames - 1) : 0.5;
     SynthFrame out;
@@ -118,6 +121,10 @@ SynthFrame renderSynthFrame(const SynthParams& p, int index)
     for (int v = 0; v < h; ++v)
         for (int u = 0; u < w; ++u) {
             Eigen::Vector3d dc((u - cam.K.cx) / cam.K.fx, (v - cam.K.cy) / cam.K.fy, 1.0);
+            if (sensorRays) {
+                const std::size_t r = std::size_t(v) * std::size_t(w) + std::size_t(u);
+                dc = Eigen::Vector3d(sensorRays->x()[r], sensorRays->y()[r], 1.0);
+            }
             dc.normalize();
             const Eigen::Vector3d dw = R * dc;
             // Inside the convex room the first wall hit is the nearest positive crossing.

@@ -58,6 +58,12 @@ void SynthParams::validate() const
     require(width >= 16 && width <= 4096 && height >= 16 && height <= 4096,
             "width and height must be 16..4096");
     require(hfovDeg > 5 && hfovDeg < 170, "field of view must be 5..170 deg");
+    if (sensor.valid()) {
+        validateCamera(sensor, "the synthetic sensor's camera");
+        require(sensor.width == width && sensor.height == height, "the sensor camera's size must be the frames' size");
+        require(sensor.depthKind == depthKind, "the sensor camera's depth kind must be the frames' depth kind");
+        require(!(writeXyz && sensor.usesDistortion()), "the XYZ plane is written for pinhole cameras only");
+    }
     require(cameraHeightM > 0.05 && cameraHeightM < roomHeightM - 0.05,
             "camera height must be inside the room (0.05 m .. room height - 0.05 m)");
     require(std::abs(pitchDeg) + std::abs(pitchSweepDeg) / 2 < 89, "pitch must stay within +-89 deg");
@@ -80,6 +86,8 @@ void SynthParams::validate() const
 
 CameraModel SynthParams::camera() const
 {
+    if (sensor.valid())
+        return sensor;
     CameraModel c;
     c.width = width;
     c.height = height;

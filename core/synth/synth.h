@@ -30,6 +30,10 @@ struct SynthParams {
     std::uint64_t seed = 1;
     int width = 640, height = 480;
     double hfovDeg = 70.0;          ///< horizontal field of view of the pinhole camera
+    /// When valid: the frames are rendered through this camera instead (its intrinsics,
+    /// distortion and depth kind; width, height and depthKind must match it), e.g. a real
+    /// sensor's, so that synthetic frames can be trained on beside its recordings.
+    CameraModel sensor;
     DepthKind depthKind = DepthKind::Radial; ///< what the depth plane stores
     double cameraHeightM = 1.0;     ///< above the floor
     double pitchDeg = 20.0;         ///< downwards
@@ -54,7 +58,7 @@ struct SynthParams {
 
     /// Throws Error(Usage) naming the first bad value.
     void validate() const;
-    /// The pinhole camera of the synthetic sensor.
+    /// The camera of the synthetic sensor: `sensor` when valid, else the pinhole of hfovDeg.
     CameraModel camera() const;
 };
 

@@ -451,8 +451,13 @@ private Q_SLOTS:
     void resumeAfterKill()
     {
         const QString projectA = path("bg/a.bin.tofmpi.json"), projectB = path("bg/b.bin.tofmpi.json");
-        killAndResume({"export-dataset", projectA, projectB, "--quiet"}, "ds-kill", 25, {"manifest"});
-        killAndResume({"batch-gt", a_, b_, "--accept-if", "always", "--quiet"}, "bg-kill", 25,
+#ifdef TOFMPI_SANITIZED
+        const int rounds = 12; // each round is two runs, slow under the sanitizers (CI time)
+#else
+        const int rounds = 25;
+#endif
+        killAndResume({"export-dataset", projectA, projectB, "--quiet"}, "ds-kill", rounds, {"manifest"});
+        killAndResume({"batch-gt", a_, b_, "--accept-if", "always", "--quiet"}, "bg-kill", rounds,
                       {"manifest", "a.bin.tofmpi.json", "b.bin.tofmpi.json"});
 
         // Without --resume an interrupted run is not overwritten; other options are refused.

@@ -744,10 +744,14 @@ void TestReviewStudio::correctionModelInTheStudio()
     hist.setFrames(tofmpi::gui::HistogramDialog::Frames::All);
     hist.show();
     QVERIFY(hist.compute());
-    for (int s = 0; s < 3; ++s)
+    // Both loaded models, overlaid, the active one first.
+    QCOMPARE(hist.seriesCount(), 4);
+    for (int s = 0; s < 4; ++s)
         QCOMPARE(int(hist.values(s).size()) + hist.failures(), 2);
     QVERIFY(hist.histogramOf(0).n >= 1);
-    QVERIFY2(hist.summaryText().contains(QStringLiteral("raw: mean")) && hist.summaryText().contains(QStringLiteral("corrected: mean")),
+    QVERIFY2(hist.summaryText().contains(QStringLiteral("raw: mean")) &&
+                 hist.summaryText().contains(QStringLiteral("corrected by r18-other.model: mean")) &&
+                 hist.summaryText().contains(QStringLiteral("corrected by r18.model: mean")),
              qPrintable(hist.summaryText()));
     const QString png = tmp_.filePath(QStringLiteral("h.png")), svg = tmp_.filePath(QStringLiteral("h.svg")),
                   csv = tmp_.filePath(QStringLiteral("h.csv"));
@@ -755,7 +759,7 @@ void TestReviewStudio::correctionModelInTheStudio()
     QVERIFY(QImage(png).width() > 300);
     QVERIFY(tofmpi::test::readBytes(svg.toStdString()).contains("<svg"));
     const QString table = QString::fromUtf8(tofmpi::test::readBytes(csv.toStdString()));
-    QVERIFY2(table.startsWith(QStringLiteral("bin_lo,bin_hi,raw,ground_truth,corrected\n")) && table.contains(QStringLiteral("\nmean,")),
+    QVERIFY2(table.startsWith(QStringLiteral("bin_lo,bin_hi,raw,ground_truth,corrected_r18-other.model,corrected_r18.model\n")) && table.contains(QStringLiteral("\nmean,")),
              qPrintable(table));
     QCOMPARE(table.count(QLatin1Char('\n')), 1 + 10 + 4); // bins, n, outside, mean, std
     tofmpi::test::saveScreenshot(hist.grab().toImage(), QStringLiteral("studio_histograms.png"));

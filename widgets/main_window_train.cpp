@@ -1,0 +1,52 @@
+// MainWindow: Model > Train on accepted frames... (train_dialog.h).
+#include "main_window.h"
+
+#include "train_dialog.h"
+
+#include <QDateTime>
+#include <algorithm>
+#include <QDir>
+#include <QFileInfo>
+
+namespace tofmpi::gui {
+
+namespace {
+
+/// RECORDING_DIR/RECORDING_BASE.YYYYMMDD-HHMM.model, numbered when taken (its dataset too).
+QString proposedModelPath(const QString& recording)
+{
+    const QFileInfo info(recording);
+    const QString stem = QDir(info.absolutePath())
+                             .filePath(info.completeBaseName() + QLatin1Char('.') +
+                                       QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmm")));
+    QString path = stem + QStringLiteral(".model");
+    for (int n = 2; QFileInfo::exists(path) || QFileInfo::exists(path + QStringLiteral(".dataset")); ++n)
+        path = stem + QStringLiteral("-%1.model").arg(n);
+    return path;
+}
+
+} // namespace
+
+bool MainWindow::trainingRunning() const { return trainDialog_ && trainDialog_->job()->running(); }
+
+void MainWindow::showTrainDialog()
+{
+    if (!recording_)
+        return;
+    if (!trainDialog_) {
+        trainDialog_ = new TrainDialog(this);
+        connect(trainDialog_, &TrainDialog::aboutToTrain, this, &MainWindow::saveProjectNow);
+        connect(trainDialog_, &TrainDialog::modelReady, this, [this](const QString& path) { loadModel(path); });
+    }
+    if (!trainDialog_->job()->running()) {
+        const bool hasAb = std::find(recording_->info().planes.begin(), recording_->info().planes.end(), "ab") !=
+                           recording_->info().planes.end();
+        trainDialog_->setProject(project_ ? QString::fromStdString(project_->path()) : QString(),
+                                 project_ ? project_->counts().accepted : 0, hasAb, options_, proposedModelPath(path_));
+    }
+    trainDialog_->show();
+    trainDialog_->raise();
+    trainDialog_->activateWindow();
+}
+
+} // namespace tofmpi::gui
