@@ -207,18 +207,13 @@ void HistogramDialog::start()
                 // as `tofmpi metrics` and `tofmpi eval` measure them.
                 const tofmpi::Frame frame = recording->readFrame(jobs[k].index);
                 const auto gt = tofmpi::computeGroundTruth(frame, jobs[k].params);
-                std::vector<double> row;
-                if (correct.empty()) {
-                    const tofmpi::FrameCurvature fc = tofmpi::frameCurvature(frame, &gt, nullptr, cp);
-                    row = {fc.raw.curvatureGradient, fc.groundTruth.curvatureGradient};
-                }
-                for (std::size_t m = 0; m < correct.size(); ++m) { // every model on the same pixels
-                    const cv::Mat corrected = correct[m](frame);
-                    const tofmpi::FrameCurvature fc = tofmpi::frameCurvature(frame, &gt, &corrected, cp);
-                    if (m == 0)
-                        row = {fc.raw.curvatureGradient, fc.groundTruth.curvatureGradient};
-                    row.push_back(fc.corrected.curvatureGradient);
-                }
+                std::vector<cv::Mat> corrected; // every model measured on one pixel set
+                for (const auto& c : correct)
+                    corrected.push_back(c(frame));
+                const tofmpi::FrameCurvatures fc = tofmpi::frameCurvatures(frame, &gt, corrected, cp);
+                std::vector<double> row = {fc.raw.curvatureGradient, fc.groundTruth.curvatureGradient};
+                for (const tofmpi::CurvatureResult& c : fc.correctedAll)
+                    row.push_back(c.curvatureGradient);
                 for (std::size_t s = 0; s < row.size(); ++s) // a frame counts in every series or none
                     values[s].push_back(row[s]);
             } catch (const std::exception&) {

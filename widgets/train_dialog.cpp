@@ -27,6 +27,9 @@ namespace tofmpi::gui {
 
 namespace {
 
+/// The epochs of `tofmpi train --preset quick` (app/model/main.cpp).
+constexpr int kQuickEpochs = 90;
+
 QString minutesSeconds(double s)
 {
     const int t = int(std::lround(std::max(0.0, s)));
@@ -64,7 +67,7 @@ TrainDialog::TrainDialog(QWidget* parent) : QDialog(parent), job_(new TrainJob(t
     form->addRow(tr("Preset"), preset_);
     epochs_ = new QSpinBox(this);
     epochs_->setRange(1, 100000);
-    epochs_->setValue(90);
+    epochs_->setValue(kQuickEpochs);
     form->addRow(tr("Epochs"), epochs_);
     minutes_ = new QDoubleSpinBox(this);
     minutes_->setRange(0, 100000);
@@ -178,7 +181,7 @@ TrainDialog::TrainDialog(QWidget* parent) : QDialog(parent), job_(new TrainJob(t
     });
     connect(preset_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
         if (preset_->currentData().toBool()) {
-            epochs_->setValue(90);
+            epochs_->setValue(kQuickEpochs);
             minutes_->setValue(10);
         }
         updateCommand();
@@ -250,7 +253,8 @@ TrainJobParams TrainDialog::params() const
     p.open = open_;
     p.model = model_->text().trimmed();
     p.quick = preset_->currentData().toBool();
-    p.epochs = p.quick && epochs_->value() == 90 ? 0 : epochs_->value();
+    // --epochs only when it differs from the preset's (the command line shown stays the preset).
+    p.epochs = p.quick && epochs_->value() == kQuickEpochs ? 0 : epochs_->value();
     p.maxMinutes = minutes_->value();
     p.input = input_->currentData().toString();
     p.synthetic = synthetic_->value();

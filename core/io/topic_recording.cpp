@@ -262,6 +262,13 @@ private:
         if (cameraInfo_.empty())
             return;
         const std::vector<MessageRef> idx = source_->index(cameraInfo_);
+        if (idx.empty()) {
+            // The summary (a bag's metadata) counted messages the storage does not hold.
+            info_.warnings.push_back(info_.path + ": " + cameraInfo_ +
+                                     " is listed with messages but none can be read; the camera is not taken from it");
+            cameraInfo_.clear();
+            return;
+        }
         const std::vector<std::uint8_t> bytes = source_->read(cameraInfo_, idx.front());
         const RosCameraInfo ci =
             decodeRosCameraInfo(bytes.data(), bytes.size(), source_->encoding(), topicContext(info_.path, cameraInfo_, 0));

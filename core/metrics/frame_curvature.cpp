@@ -7,38 +7,46 @@
 
 namespace tofmpi {
 
-FrameCurvature frameCurvature(const Frame& frame, const GroundTruthResult* gt, const cv::Mat* corrected,
-                              const CurvatureParams& p)
+FrameCurvatures frameCurvatures(const Frame& frame, const GroundTruthResult* gt, const std::vector<cv::Mat>& corrected,
+                                const CurvatureParams& p)
 {
     p.validate();
     const bool floorRegion = p.region == MetricRegion::Floor && p.definition == CurvatureDefinition::LeastSquares;
     if (floorRegion && !gt)
         throwUsageError("the curvature metric's floor region needs the frame's ground truth");
     const std::string ctx = frameContext(frame);
-    const PointSet raw = PointSet::fromFrame(frame);
     const auto rays = rayTableFor(frame.camera);
-    PointSet truth, fixed;
-    std::vector<const PointSet*> clouds{&raw};
-    std::vector<std::string> names{ctx + ", raw depth"};
+    std::vector<PointSet> sets;
+    sets.reserve(2 + corrected.size());
+    std::vector<std::string> names;
+    sets.push_back(PointSet::fromFrame(frame));
+    names.push_back(ctx + ", raw depth");
     if (gt) {
-        truth = PointSet::fromDepth(gt->depth, *rays);
-        clouds.push_back(&truth);
+        sets.push_back(PointSet::fromDepth(gt->depth, *rays));
         names.push_back(ctx + ", ground truth");
     }
-    if (corrected) {
-        fixed = PointSet::fromDepth(*corrected, *rays);
-        clouds.push_back(&fixed);
-        names.push_back(ctx + ", corrected depth");
+    for (std::size_t i = 0; i < corrected.size(); ++i) {
+        sets.push_back(PointSet::fromDepth(corrected[i], *rays));
+        names.push_back(ctx + ", corrected depth" + (corrected.size() > 1 ? " " + std::to_string(i + 1) : ""));
     }
-    const std::vector<CurvatureResult> r =
-        curvatureGradients(clouds, gt ? gt->floorMask : cv::Mat(), p, names);
-    FrameCurvature out;
+    std::vector<const PointSet*> clouds;
+    for (const PointSet& s : sets)
+        clouds.push_back(&s);
+    const std::vector<CurvatureResult> r = curvatureGradients(clouds, gt ? gt->floorMask : cv::Mat(), p, names);
+    FrameCurvatures out;
     out.raw = r[0];
     if (gt)
         out.groundTruth = r[1];
-    if (corrected)
+    out.correctedAll.assign(r.begin() + (gt ? 2 : 1), r.end());
+    if (!corrected.empty())
         out.corrected = r.back();
     return out;
+}
+
+FrameCurvature frameCurvature(const Frame& frame, const GroundTruthResult* gt, const cv::Mat* corrected,
+                              const CurvatureParams& p)
+{
+    return frameCurvatures(frame, gt, corrected ? std::vector<cv::Mat>{*corrected} : std::vector<cv::Mat>{}, p);
 }
 
 QJsonObject curvatureDefinitionToJson(const CurvatureParams& p)

@@ -10,6 +10,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <string>
+#include <vector>
 
 namespace tofmpi {
 
@@ -27,6 +28,15 @@ struct FrameCurvature {
 /// frame and the image (raw, ground truth, corrected).
 FrameCurvature frameCurvature(const Frame& frame, const GroundTruthResult* groundTruth, const cv::Mat* corrected,
                               const CurvatureParams& params);
+
+/// The same with several corrections (one per model) measured together: one pixel set, valid in
+/// the raw depth, the ground truth and every correction; `corrected` of the result holds the
+/// last one, `correctedAll` each in order.
+struct FrameCurvatures : FrameCurvature {
+    std::vector<CurvatureResult> correctedAll;
+};
+FrameCurvatures frameCurvatures(const Frame& frame, const GroundTruthResult* groundTruth,
+                                const std::vector<cv::Mat>& corrected, const CurvatureParams& params);
 
 /// JSON of the metric's definition for reports: {"definition", "region", "plane"} where
 /// "plane" says in words which plane the coordinates are taken in.

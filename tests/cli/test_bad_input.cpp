@@ -12,7 +12,6 @@
 #include "support/test_support.h"
 
 #include <QDir>
-#include <QDirIterator>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -25,6 +24,8 @@
 #include <unistd.h>
 
 using namespace tofmpi;
+
+using tofmpi::test::filesUnder;
 
 namespace {
 
@@ -66,16 +67,6 @@ QByteArray a1aHeader(std::uint32_t width, std::uint32_t height)
     for (float v : {0.0056f, 0.0056f, 500.f, 500.f, 320.f, 240.f, 0.f, 0.f, 0.f, 0.f, 0.f})
         put<float>(h, v);
     return h;
-}
-
-/// Files under `dir` (recursively), for "no partial output".
-QStringList filesUnder(const QString& dir)
-{
-    QStringList out;
-    QDirIterator it(dir, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
-    while (it.hasNext())
-        out << it.next();
-    return out;
 }
 
 } // namespace

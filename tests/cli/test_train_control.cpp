@@ -10,7 +10,6 @@
 #include "support/test_support.h"
 
 #include <QDir>
-#include <QDirIterator>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -23,6 +22,8 @@
 #include <signal.h>
 
 using namespace tofmpi;
+
+using tofmpi::test::filesUnder;
 
 namespace {
 
@@ -59,18 +60,6 @@ int runAndSignal(const QStringList& args, const QString& event, int sig, QList<Q
             lines << QJsonDocument::fromJson(l).object();
     err = QString::fromUtf8(p.readAllStandardError());
     return p.exitStatus() == QProcess::NormalExit && sent ? p.exitCode() : -1;
-}
-
-QStringList filesUnder(const QString& dir)
-{
-    QStringList out;
-    QDirIterator it(dir, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        const QString f = it.next();
-        out << QDir(dir).relativeFilePath(f);
-    }
-    out.sort();
-    return out;
 }
 
 } // namespace

@@ -59,9 +59,7 @@ public:
 private Q_SLOTS:
     void initTestCase()
     {
-        const QString platform = QGuiApplication::platformName();
-        if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
-            QSKIP("QOpenGLWidget needs a real display (run under xvfb-run)");
+        TOFMPI_SKIP_WITHOUT_DISPLAY();
         QSettings().clear();
     }
 

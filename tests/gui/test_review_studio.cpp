@@ -122,9 +122,7 @@ private:
 
 void TestReviewStudio::initTestCase()
 {
-    const QString platform = QGuiApplication::platformName();
-    if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
-        QSKIP("QOpenGLWidget needs a real display (run under xvfb-run)");
+    TOFMPI_SKIP_WITHOUT_DISPLAY();
     QVERIFY(tmp_.isValid());
     QSettings().clear(); // the studio's remembered view choices and recent files (test mode)
 }

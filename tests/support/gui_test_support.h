@@ -10,6 +10,7 @@
 #include "common/memory.h"
 
 #include <QDir>
+#include <QGuiApplication>
 #include <QImage>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
@@ -34,4 +35,18 @@ inline void saveScreenshot(const QImage& image, const QString& name)
         qWarning("could not save %s", qPrintable(name));
 }
 
+/// Whether the platform is one QOpenGLWidget cannot run on (Qt 6.4's offscreen crashes in it).
+inline bool lacksRealDisplay()
+{
+    const QString platform = QGuiApplication::platformName();
+    return platform == QLatin1String("offscreen") || platform == QLatin1String("minimal");
+}
+
 } // namespace tofmpi::test
+
+/// In a GUI test's initTestCase(): skips the whole test without a real display.
+#define TOFMPI_SKIP_WITHOUT_DISPLAY()                                                                              \
+    do {                                                                                                           \
+        if (tofmpi::test::lacksRealDisplay())                                                                      \
+            QSKIP("QOpenGLWidget needs a real display (run under xvfb-run)");                                      \
+    } while (false)

@@ -1,6 +1,7 @@
 #include "support/test_support.h"
 
 #include <QDir>
+#include <QDirIterator>
 #include <QFile>
 #include <QFileInfo>
 
@@ -38,6 +39,16 @@ void writeBytes(const std::string& path, const QByteArray& bytes)
 }
 
 QString buildDir() { return QString::fromLatin1(TOFMPI_BUILD_DIR); }
+
+QStringList filesUnder(const QString& dir)
+{
+    QStringList out;
+    QDirIterator it(dir, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
+    while (it.hasNext())
+        out << QDir(dir).relativeFilePath(it.next());
+    out.sort();
+    return out;
+}
 
 std::string errorOf(const std::function<void()>& f, ErrorCode* code)
 {

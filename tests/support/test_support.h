@@ -5,6 +5,7 @@
 
 #include <QByteArray>
 #include <QString>
+#include <QStringList>
 #include <QtTest>
 
 #include "common/error.h"
@@ -31,6 +32,9 @@ QString buildDir();
 double maxDiff(const cv::Mat& a, const cv::Mat& b);
 /// Whether one of `texts` (warnings, messages) contains every one of `parts`.
 bool anyContainsAll(const std::vector<std::string>& texts, const std::vector<std::string>& parts);
+/// The files under `dir`, recursively and hidden ones included, as paths relative to it, sorted
+/// (for "no partial output" and "the same files as").
+QStringList filesUnder(const QString& dir);
 /// Runs f; returns the message of the tofmpi::Error it throws (and its code), or "" if none.
 std::string errorOf(const std::function<void()>& f, ErrorCode* code = nullptr);
 

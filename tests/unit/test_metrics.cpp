@@ -5,6 +5,10 @@
 #include "geometry/cloud.h"
 #include "io/recording.h"
 #include "metrics/curvature.h"
+#include "metrics/frame_curvature.h"
+#include "groundtruth/groundtruth.h"
+#include "io/frame.h"
+#include "synth/synth.h"
 #include "metrics/histogram_plot.h"
 #include "support/test_support.h"
 
@@ -417,6 +421,40 @@ private Q_SLOTS:
         mm.pcdUnitMetres = 1000;
         const CurvatureResult cm = curvatureGradient(openRecording(test::sharedPath("data/real/paper_fpn_output_640x360.pcd"), mm)->readFrame(0), CurvatureParams{});
         QVERIFY(std::abs(cm.curvatureGradient - c.curvatureGradient) < 1e-3);
+    }
+
+    void severalCorrectionsOnOnePixelSet()
+    {
+        // Two models' corrections of a synthetic frame: one is the ground truth itself, the
+        // other the raw depth with a hole. Measured together, all four share the hole-free
+        // pixel set; the raw depth measures what it measures beside the second correction alone.
+        SynthParams sp;
+        sp.frames = 1;
+        sp.width = 160;
+        sp.height = 120;
+        sp.mpiAmplitudeMm = 30;
+        const SynthFrame sf = renderSynthFrame(sp, 0);
+        Frame f;
+        sf.depth.convertTo(f.depth, CV_32F);
+        f.camera = sp.camera();
+        GroundTruthParams gp = groundTruthPreset("paper");
+        gp.axis = axisFromPitch(sp.pitchDeg);
+        gp.axisSource = AxisSource::User;
+        const GroundTruthResult gt = computeGroundTruth(f, gp);
+        cv::Mat asTruth = gt.depth.clone(), holed = f.depth.clone();
+        holed(cv::Rect(40, 80, 60, 30)).setTo(0);
+        const CurvatureParams cp;
+        const FrameCurvatures both = frameCurvatures(f, &gt, {asTruth, holed}, cp);
+        QCOMPARE(int(both.correctedAll.size()), 2);
+        QCOMPARE(both.corrected.curvatureGradient, both.correctedAll[1].curvatureGradient);
+        for (const CurvatureResult& c : {both.groundTruth, both.correctedAll[0], both.correctedAll[1]})
+            QCOMPARE(c.inliers, both.raw.inliers);
+        QCOMPARE(both.correctedAll[0].curvatureGradient, both.groundTruth.curvatureGradient);
+        QCOMPARE(both.correctedAll[1].curvatureGradient, both.raw.curvatureGradient);
+        const FrameCurvature alone = frameCurvature(f, &gt, &holed, cp);
+        QCOMPARE(alone.raw.curvatureGradient, both.raw.curvatureGradient);
+        const FrameCurvature first = frameCurvature(f, &gt, &asTruth, cp);
+        QVERIFY(first.raw.inliers > both.raw.inliers); // without the hole: more pixels
     }
 
     void degenerateInputIsAnError()

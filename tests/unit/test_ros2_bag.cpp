@@ -7,6 +7,7 @@
 #include "io/mcap.h"
 #include "io/recording.h"
 #include "io/ros_messages.h"
+#include "io/topic_recording.h"
 #include "support/ros1_bag_writer.h"
 #include "support/ros2_db3_writer.h"
 #include "support/test_support.h"
@@ -110,6 +111,35 @@ void checkCamera(const Recording& rec, int n)
         QVERIFY(std::abs(f.meta.timestampS - double(kT0 + k * 100000000LL) * 1e-9) < 1e-6);
     }
 }
+
+/// Messages held in memory, with topic counts that may claim more than the index holds (as a
+/// damaged summary or metadata does).
+class MemorySource : public MessageSource {
+public:
+    std::map<std::string, std::vector<Msg>> held;
+    std::map<std::string, std::uint64_t> claimed;
+    std::vector<TopicSummary> topics() const override
+    {
+        std::vector<TopicSummary> out;
+        for (const auto& [name, n] : claimed)
+            out.push_back({name, tofmpi::test::imageOrCameraInfoType(name), n});
+        return out;
+    }
+    std::vector<MessageRef> index(const std::string& topic) const override
+    {
+        std::vector<MessageRef> out;
+        const auto it = held.find(topic);
+        for (std::size_t i = 0; it != held.end() && i < it->second.size(); ++i)
+            out.push_back({it->second[i].timeNs, i, 0, 0});
+        return out;
+    }
+    std::vector<std::uint8_t> read(const std::string& topic, const MessageRef& ref) const override
+    {
+        return held.at(topic).at(std::size_t(ref.a)).data;
+    }
+    RosEncoding encoding() const override { return RosEncoding::Cdr; }
+    std::string describe() const override { return "memory"; }
+};
 
 } // namespace
 
@@ -234,6 +264,32 @@ private Q_SLOTS:
         QVERIFY2(code == ErrorCode::InvalidInput && e.find("bad.mcap") != std::string::npos &&
                      e.find("chunk at byte offset") != std::string::npos,
                  e.c_str());
+    }
+    void countsTheIndexLacks()
+    {
+        // A summary that counts CameraInfo and AB messages the storage does not hold (the fuzzer
+        // found one): the depth opens, without that camera and AB, and the warning says why.
+        auto src = std::make_shared<MemorySource>();
+        for (const Msg& m : cameraMessages(3))
+            if (m.topic == "/cam1/depth_image")
+                src->held[m.topic].push_back(m);
+        src->claimed = {{"/cam1/camera_info", 1}, {"/cam1/depth_image", 3}, {"/cam1/ab_image", 3}};
+        const auto rec = openTopicRecording(src, "fake.mcap", Format::Mcap, OpenOptions{});
+        QCOMPARE(rec->frameCount(), 3);
+        QVERIFY(rec->info().camera.source != IntrinsicsSource::Header);
+        QCOMPARE(rec->info().header.at("camera_info_topic"), std::string("none"));
+        bool warned = false;
+        for (const std::string& w : rec->info().warnings)
+            warned = warned || (w.find("/cam1/camera_info") != std::string::npos && w.find("none can be read") != std::string::npos);
+        QVERIFY(warned);
+        const Frame f = rec->readFrame(2);
+        QCOMPARE(maxDiff(f.depth, depthMm(2)), 0.0);
+        QVERIFY(f.ab.empty());
+        // The depth topic itself counted but empty: an error naming the file.
+        src->held.clear();
+        ErrorCode code{};
+        const std::string e = errorOf([&] { openTopicRecording(src, "fake.mcap", Format::Mcap, OpenOptions{}); }, &code);
+        QVERIFY2(code == ErrorCode::InvalidInput && e.find("fake.mcap") != std::string::npos, e.c_str());
     }
 };
 
