@@ -1089,6 +1089,26 @@ Prüfprojekt: %1</translation>
         <source>&amp;Train on accepted frames...</source>
         <translation>Mit angenommenen Bildern &amp;trainieren...</translation>
     </message>
+    <message>
+        <source>&amp;Fast inference (bf16)</source>
+        <translation>&amp;Schnelle Inferenz (bf16)</translation>
+    </message>
+    <message>
+        <source>Runs the network in bfloat16: about twice as fast, the correction within about 0.1 mm of float&apos;s (residual-head models)</source>
+        <translation>Rechnet das Netz in bfloat16: etwa doppelt so schnell, die Korrektur auf etwa 0,1 mm wie in float (Modelle mit Residual-Kopf)</translation>
+    </message>
+    <message>
+        <source>This CPU has no native bfloat16 (avx512_bf16): the models run in float</source>
+        <translation>Diese CPU rechnet bfloat16 nicht nativ (avx512_bf16): die Modelle rechnen in float</translation>
+    </message>
+    <message>
+        <source>Models run in bfloat16</source>
+        <translation>Modelle rechnen in bfloat16</translation>
+    </message>
+    <message>
+        <source>Models run in float</source>
+        <translation>Modelle rechnen in float</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>
@@ -1139,6 +1159,13 @@ Prüfprojekt: %1</translation>
     <message>
         <source>(no model: Load...)</source>
         <translation>(kein Modell: Laden...)</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::ModelRunner</name>
+    <message>
+        <source>%1 runs in float: %2</source>
+        <translation>%1 rechnet in float: %2</translation>
     </message>
 </context>
 <context>

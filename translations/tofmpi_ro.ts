@@ -1089,6 +1089,26 @@ proiect de verificare: %1</translation>
         <source>&amp;Train on accepted frames...</source>
         <translation>&amp;Antrenare pe cadrele acceptate...</translation>
     </message>
+    <message>
+        <source>&amp;Fast inference (bf16)</source>
+        <translation>Inferență &amp;rapidă (bf16)</translation>
+    </message>
+    <message>
+        <source>Runs the network in bfloat16: about twice as fast, the correction within about 0.1 mm of float&apos;s (residual-head models)</source>
+        <translation>Rulează rețeaua în bfloat16: de circa două ori mai repede, corecția la circa 0,1 mm de cea în float (modele cu cap rezidual)</translation>
+    </message>
+    <message>
+        <source>This CPU has no native bfloat16 (avx512_bf16): the models run in float</source>
+        <translation>Acest procesor nu calculează nativ bfloat16 (avx512_bf16): modelele rulează în float</translation>
+    </message>
+    <message>
+        <source>Models run in bfloat16</source>
+        <translation>Modelele rulează în bfloat16</translation>
+    </message>
+    <message>
+        <source>Models run in float</source>
+        <translation>Modelele rulează în float</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>
@@ -1139,6 +1159,13 @@ proiect de verificare: %1</translation>
     <message>
         <source>(no model: Load...)</source>
         <translation>(niciun model: Încarcă...)</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::ModelRunner</name>
+    <message>
+        <source>%1 runs in float: %2</source>
+        <translation>%1 rulează în float: %2</translation>
     </message>
 </context>
 <context>

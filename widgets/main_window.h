@@ -118,6 +118,9 @@ public:
     /// false with the message in *error (or a notice) when it cannot be loaded.
     bool loadModel(const QString& path, QString* error = nullptr);
     ModelRunner* modelRunner() const { return model_; }
+    /// Model > Fast inference (bf16): every model that can runs in bfloat16 (remembered); the
+    /// corrections shown are computed again; a notice names the models that stay in float.
+    void setFastInference(bool bf16);
     ModelBar* modelBar() const { return modelBar_; }
     /// The training dialog, once shown (nullptr before).
     TrainDialog* trainDialog() const { return trainDialog_; }
@@ -265,6 +268,7 @@ private:
     void showCorrected(const cv::Mat& corrected, const std::shared_ptr<const tofmpi::PointCloud>& cloud);
     void clearCorrected();
     QAction* autoModelAction_ = nullptr;
+    QAction* fastModelAction_ = nullptr;
     void onModelFinished(const ModelOutcome& outcome);
     void requestModel();
     tofmpi::GroundTruthParams previewParams_;

@@ -135,6 +135,20 @@ void MainWindow::createActions()
     autoModelAction_ = modelMenu->addAction(tr("Run on every frame &shown"));
     autoModelAction_->setCheckable(true);
     autoModelAction_->setChecked(true);
+    fastModelAction_ = modelMenu->addAction(tr("&Fast inference (bf16)"));
+    fastModelAction_->setObjectName(QStringLiteral("fastInference"));
+    fastModelAction_->setCheckable(true);
+    if (ModelRunner::fastInferenceAvailable()) {
+        fastModelAction_->setToolTip(tr("Runs the network in bfloat16: about twice as fast, the correction within about "
+                                        "0.1 mm of float's (residual-head models)"));
+        fastModelAction_->setChecked(QSettings().value(QStringLiteral("model/fastInference"), false).toBool());
+        if (fastModelAction_->isChecked())
+            model_->setFastInference(true);
+    } else {
+        fastModelAction_->setEnabled(false);
+        fastModelAction_->setToolTip(tr("This CPU has no native bfloat16 (avx512_bf16): the models run in float"));
+    }
+    connect(fastModelAction_, &QAction::toggled, this, &MainWindow::setFastInference);
     add(modelMenu, tr("Curvature-gradient &histograms..."), QKeySequence(Qt::CTRL | Qt::Key_H), [this] {
         if (!recording_)
             return;

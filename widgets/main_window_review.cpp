@@ -265,6 +265,8 @@ bool MainWindow::loadModel(const QString& path, QString* error)
                                      [&](const ModelCacheEntry& e) { return e.key.startsWith(prefix); }),
                       modelCache_.end());
     statusBar()->showMessage(tr("Model %1 loaded (%2)").arg(QFileInfo(path).fileName(), model_->description()), 5000);
+    if (!message.isEmpty()) // loaded, but in float although fast inference is on
+        showNotice(message);
     if (depthPanel_->right() == DepthPanel::Right::GroundTruth || depthPanel_->right() == DepthPanel::Right::Difference)
         depthPanel_->setRight(DepthPanel::Right::Corrected);
     clearCorrected();

@@ -1,12 +1,16 @@
-// MainWindow: Model > Train on accepted frames... (train_dialog.h).
+// MainWindow: Model > Train on accepted frames... (train_dialog.h) and Model > Fast inference.
 #include "main_window.h"
 
+#include "model_runner.h"
 #include "train_dialog.h"
 
+#include <QAction>
 #include <QDateTime>
 #include <algorithm>
 #include <QDir>
 #include <QFileInfo>
+#include <QSettings>
+#include <QStatusBar>
 
 namespace tofmpi::gui {
 
@@ -47,6 +51,25 @@ void MainWindow::showTrainDialog()
     trainDialog_->show();
     trainDialog_->raise();
     trainDialog_->activateWindow();
+}
+
+void MainWindow::setFastInference(bool bf16)
+{
+    QSettings().setValue(QStringLiteral("model/fastInference"), bf16);
+    if (fastModelAction_ && fastModelAction_->isChecked() != bf16) {
+        const QSignalBlocker block(fastModelAction_);
+        fastModelAction_->setChecked(bf16);
+    }
+    const QString kept = model_->setFastInference(bf16);
+    modelCache_.clear(); // computed in the other precision
+    if (!model_->hasModel())
+        return;
+    clearCorrected();
+    requestModel();
+    if (!kept.isEmpty())
+        showNotice(kept);
+    else
+        statusBar()->showMessage(bf16 ? tr("Models run in bfloat16") : tr("Models run in float"), 4000);
 }
 
 } // namespace tofmpi::gui

@@ -1,9 +1,11 @@
 #include "model_runner.h"
 
 #include "common/error.h"
+#include "model/fpn.h"
 #include "model/inference.h"
 #include "model/model_file.h"
 
+#include <QFileInfo>
 #include <QMetaObject>
 
 #include <algorithm>
@@ -92,6 +94,9 @@ bool ModelRunner::load(const QString& path, QString* error, int threads)
     try {
         torch::set_num_threads(threads);
         auto model = std::make_shared<tofmpi::CorrectionModel>(tofmpi::CorrectionModel::load(path.toStdString()));
+        const QString kept = applyPrecision(*model, path);
+        if (!kept.isEmpty() && error)
+            *error = kept; // loaded, in float: said, not an error
         cancelAll();
         d_->models.erase(std::remove_if(d_->models.begin(), d_->models.end(),
                                         [&](const Impl::Loaded& m) { return m.path == path; }),
@@ -104,6 +109,35 @@ bool ModelRunner::load(const QString& path, QString* error, int threads)
             *error = QString::fromStdString(e.what());
         return false;
     }
+}
+
+QString ModelRunner::applyPrecision(tofmpi::CorrectionModel& model, const QString& path) const
+{
+    try {
+        model.setPrecision(bf16_ ? tofmpi::InferencePrecision::BFloat16 : tofmpi::InferencePrecision::Float32);
+    } catch (const std::exception& e) {
+        model.setPrecision(tofmpi::InferencePrecision::Float32);
+        return tr("%1 runs in float: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(e.what()));
+    }
+    return {};
+}
+
+bool ModelRunner::fastInferenceAvailable() { return tofmpi::cpuHasNativeBFloat16(); }
+
+QString ModelRunner::setFastInference(bool bf16)
+{
+    bf16_ = bf16;
+    cancelAll();
+    QStringList kept;
+    std::lock_guard<std::mutex> run(d_->runMutex); // not while a forward pass runs
+    for (Impl::Loaded& m : d_->models) {
+        const QString k = applyPrecision(*m.model, m.path);
+        if (!k.isEmpty())
+            kept << k;
+        m.description = QString::fromStdString(m.model->description());
+    }
+    Q_EMIT modelsChanged();
+    return kept.join(QLatin1Char('\n'));
 }
 
 void ModelRunner::unload()

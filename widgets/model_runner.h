@@ -22,6 +22,10 @@
 #include <utility>
 #include <vector>
 
+namespace tofmpi {
+class CorrectionModel;
+}
+
 namespace tofmpi::gui {
 
 struct ModelOutcome {
@@ -64,6 +68,13 @@ public:
     std::function<cv::Mat(const tofmpi::Frame&)> activeCorrector() const;
     /// The same for every loaded model, the active one first: (path, corrector).
     std::vector<std::pair<QString, std::function<cv::Mat(const tofmpi::Frame&)>>> allCorrectors() const;
+    /// Runs every loaded model, and those loaded later, in bfloat16 (true) or float. Models
+    /// that cannot run in bfloat16 (CorrectionModel::setPrecision) stay in float: the returned
+    /// text names them and says why ("" when every model took it).
+    QString setFastInference(bool bf16);
+    bool fastInference() const { return bf16_; }
+    /// Whether this CPU computes bfloat16 natively (else setFastInference(true) keeps float).
+    static bool fastInferenceAvailable();
     /// Drops the waiting request and the outcome of the run in progress.
     void cancelAll();
     bool busy() const { return busy_; }
@@ -78,8 +89,10 @@ private:
     struct Impl;
     void deliver(ModelOutcome outcome);
     void setBusy(bool busy);
+    QString applyPrecision(tofmpi::CorrectionModel& model, const QString& path) const;
     std::unique_ptr<Impl> d_;
     bool busy_ = false;
+    bool bf16_ = false;
 };
 
 } // namespace tofmpi::gui

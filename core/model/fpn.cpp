@@ -197,8 +197,13 @@ FpnImpl::FpnImpl(const FpnConfig& config) : config_(config)
                                                       nn::ReLU(), lastRefine));
 }
 
-torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& x)
+torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
 {
+    // A bfloat16 copy (toBFloat16) runs the network in its weights' type; the input depth, its
+    // local detail and the residual sum stay in the input's (float), so that the depth passed
+    // through is not rounded to bfloat16's 8 bits.
+    const torch::Dtype net = layer0->parameters().front().scalar_type();
+    const torch::Tensor x = input.to(net);
     const auto c1 = layer0->forward(x);
     const auto c2 = layer1->forward(c1);
     const auto c3 = layer2->forward(c2);
@@ -224,8 +229,8 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& x)
                                             .mode(torch::kBilinear)
                                             .align_corners(false));
     if (config_.head == OutputHead::Reference)
-        return up;
-    const auto depth = x.slice(1, 0, 1);
+        return up.to(input.scalar_type());
+    const auto depth = input.slice(1, 0, 1);
     const auto valid = (depth > 0).to(depth.dtype());
     // The local detail the refinement sees: depth minus its 3x3 and 5x5 means over valid
     // pixels, in units of kDetailScale (about the sensor noise), so that it can learn to smooth
@@ -236,10 +241,10 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& x)
         const auto mean = F::conv2d(depth * valid, w, opts) / F::conv2d(valid, w, opts).clamp_min(1e-6);
         return (mean - depth) * valid / FpnConfig::kDetailScale;
     };
-    const auto fine = refine->forward(torch::cat({detail(3), detail(5), up, valid}, 1));
+    const auto fine = refine->forward(torch::cat({detail(3).to(net), detail(5).to(net), up, valid.to(net)}, 1));
     // tanh bounds the correction to +-kResidualScale (~100 mm at 5 m), so that one bad step
     // cannot throw the output far off (the loss grows with the cube of the error).
-    return depth + FpnConfig::kResidualScale * torch::tanh(up + fine);
+    return depth + FpnConfig::kResidualScale * torch::tanh((up + fine).to(input.scalar_type()));
 }
 
 torch::Tensor FpnImpl::forward(const torch::Tensor& x)
@@ -280,6 +285,32 @@ void useChannelsLast(torch::nn::Module& module)
     for (auto& p : module.parameters())
         if (p.dim() == 4)
             p.set_data(p.contiguous(torch::MemoryFormat::ChannelsLast));
+}
+
+Fpn bfloat16Copy(Fpn& model)
+{
+    Fpn copy(model->config());
+    {
+        torch::NoGradGuard ng;
+        const auto params = model->named_parameters(), buffers = model->named_buffers();
+        for (auto& p : copy->named_parameters())
+            p.value().copy_(params[p.key()]);
+        for (auto& b : copy->named_buffers())
+            b.value().copy_(buffers[b.key()]);
+    }
+    copy->to(deviceOf(*model), torch::kBFloat16);
+    copy->eval();
+    useChannelsLast(*copy);
+    return copy;
+}
+
+bool cpuHasNativeBFloat16()
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+    return __builtin_cpu_supports("avx512bf16");
+#else
+    return false;
+#endif
 }
 
 std::int64_t parameterCount(torch::nn::Module& module)

@@ -76,6 +76,16 @@ torch::Device modelDevice(const std::string& name = "auto");
 /// The device of a module's parameters (the CPU for a module without any).
 torch::Device deviceOf(torch::nn::Module& module);
 
+/// A copy of `model` for inference in bfloat16 (weights and activations; eval mode,
+/// channels-last weights). The input stays float: forward takes and returns float, and the
+/// residual head adds its correction to the float input depth. On a CPU with native bfloat16
+/// (cpuHasNativeBFloat16) the convolutions run about twice as fast; the network's output is
+/// rounded to about 3 significant digits (see CorrectionModel::setPrecision).
+Fpn bfloat16Copy(Fpn& model);
+/// Whether this CPU computes bfloat16 natively (AVX512_BF16, which the AMX CPUs have too):
+/// without it oneDNN emulates bfloat16, slower than float.
+bool cpuHasNativeBFloat16();
+
 /// Stores the 4-D weights (convolutions) channels-last (NHWC) for inference: with an NHWC input
 /// oneDNN's convolutions skip their layout conversions (640x480 resnet18, 2 threads: ~570 vs
 /// ~640-850 ms in eager PyTorch on this machine). The output is the same up to float rounding.

@@ -199,8 +199,44 @@ CorrectionModel CorrectionModel::load(const std::string& path, const torch::Devi
     return m;
 }
 
+std::string inferencePrecisionName(InferencePrecision p) { return p == InferencePrecision::BFloat16 ? "bf16" : "fp32"; }
+
+InferencePrecision parseInferencePrecision(const std::string& text)
+{
+    if (text == "fp32")
+        return InferencePrecision::Float32;
+    if (text == "bf16")
+        return InferencePrecision::BFloat16;
+    throwUsageError("--precision must be fp32 or bf16, not '" + text + "'");
+}
+
+void CorrectionModel::setPrecision(InferencePrecision precision)
+{
+    if (precision == precision_)
+        return;
+    if (precision == InferencePrecision::Float32) {
+        low_ = nullptr;
+        precision_ = precision;
+        return;
+    }
+    if (!fpn_)
+        throwUsageError("bf16 inference needs a tofmpi model, not a TorchScript file");
+    if (info_.fpn.head != OutputHead::Residual)
+        throwUsageError("bf16 inference needs a residual-head model: the reference head outputs the depth itself, "
+                        "which bfloat16 would round by up to 0.4% (20 mm at 5 m)");
+    if (!device_.is_cpu())
+        throwUsageError("bf16 inference is for the CPU; on CUDA the model runs in float");
+    if (!cpuHasNativeBFloat16())
+        throwUsageError("bf16 inference needs a CPU with native bfloat16 (avx512_bf16); on this one it would be "
+                        "slower than fp32");
+    low_ = bfloat16Copy(fpn_);
+    precision_ = precision;
+}
+
 torch::Tensor CorrectionModel::forward(const torch::Tensor& x)
 {
+    if (low_)
+        return low_->forward(x.contiguous(torch::MemoryFormat::ChannelsLast)).contiguous();
     if (fpn_)
         return fpn_->forward(x.to(device_).contiguous(torch::MemoryFormat::ChannelsLast)).to(torch::kCPU).contiguous();
     TORCH_CHECK(x.dim() == 4 && x.size(1) == 3, "the model takes [B, 3, H, W] input");
@@ -224,7 +260,8 @@ std::string CorrectionModel::description() const
                                  : std::string("tofmpi model");
     const std::string head = info_.fpn.head == OutputHead::Residual ? ", residual head" : "";
     const std::string input = info_.input == ModelInput::DepthAb ? ", depth+ab input" : "";
-    return "resnet" + std::to_string(info_.fpn.backbone) + " FPN (" + kind + head + input + ")";
+    const std::string low = precision_ == InferencePrecision::BFloat16 ? ", bf16" : "";
+    return "resnet" + std::to_string(info_.fpn.backbone) + " FPN (" + kind + head + input + low + ")";
 }
 
 } // namespace tofmpi

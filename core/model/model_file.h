@@ -45,6 +45,14 @@ LoadedModel loadModel(const std::string& path);
 /// the file and the first missing, unexpected or mis-shaped tensor.
 void loadStateDict(Fpn& model, const std::string& path);
 
+/// The arithmetic a model runs in. BFloat16 runs the network in bfloat16 on a CPU that has it
+/// natively (about twice as fast at 640x480 as float); residual-head tofmpi models only, whose
+/// output is the float input depth plus the network's correction.
+enum class InferencePrecision { Float32, BFloat16 };
+std::string inferencePrecisionName(InferencePrecision p); ///< "fp32" or "bf16"
+/// "fp32" or "bf16"; throws Error(Usage) for anything else.
+InferencePrecision parseInferencePrecision(const std::string& text);
+
 /// A correction model of any kind the tool runs: its own model files, or TorchScript
 /// (torch.jit.trace / script of the reference FPN, see app/tools/tofmpi-fpn.py).
 class CorrectionModel {
@@ -58,13 +66,21 @@ public:
     /// [B, 3, H, W] normalized input -> [B, 1, H, W] in (0, 1), on the CPU whatever the model's
     /// device; any H, W (padded to a multiple of 32 and cropped back for TorchScript models too).
     torch::Tensor forward(const torch::Tensor& x);
-    /// "resnet18 FPN (tofmpi model)", "resnet18 FPN (tofmpi checkpoint, epoch 5)" or "TorchScript".
+    /// Float32 (the default) or BFloat16. BFloat16 throws Error(Usage) saying why for a model
+    /// that cannot take it: TorchScript, the reference head (its output is the depth itself,
+    /// which bfloat16 would round by up to 0.4%), a model on CUDA, or a CPU without native bfloat16.
+    void setPrecision(InferencePrecision precision);
+    InferencePrecision precision() const { return precision_; }
+    /// "resnet18 FPN (tofmpi model)", "resnet18 FPN (tofmpi checkpoint, epoch 5)" or
+    /// "TorchScript"; ", bf16" is added when it runs in bfloat16.
     std::string description() const;
     bool isTorchScript() const { return script_ != nullptr; }
     const ModelInfo& info() const { return info_; }
 
 private:
     Fpn fpn_{nullptr};
+    Fpn low_{nullptr}; ///< fpn_'s bfloat16 copy, when precision_ is BFloat16
+    InferencePrecision precision_ = InferencePrecision::Float32;
     std::shared_ptr<torch::jit::Module> script_;
     ModelInfo info_;
     torch::Device device_{torch::kCPU};

@@ -1,6 +1,9 @@
 // Inference speed of the FPN correction model on a 640x480 frame with 2 threads (inference
 // mode), backbone 18 and 101: the C++ model alone, and interleaved with the same network on the
-// same weights in eager PyTorch (Python, app/tools/tofmpi-fpn.py bench), the baseline.
+// same weights in eager PyTorch (Python, app/tools/tofmpi-fpn.py bench), the baseline, run as it
+// is and with glibc's malloc tunables set as the C++ tools set them (keepFreedFrameBuffers: big
+// buffers kept instead of mapped and zeroed anew on every forward), and the C++ model in
+// bfloat16 (--precision bf16) where the CPU has it natively.
 //   bench_model [--benchmark_filter=...]    (set TOFMPI_BENCH_PYTHON=0 to skip the baseline)
 
 #include "model/fpn.h"
@@ -75,34 +78,64 @@ void interleavedSameWeights(benchmark::State& state)
     model->eval();
     useChannelsLast(*model); // as CorrectionModel runs tofmpi models
     const auto x = torch::rand({1, 3, 480, 640}).contiguous(torch::MemoryFormat::ChannelsLast);
-    std::vector<double> cpp, py;
+    const bool bf16 = cpuHasNativeBFloat16();
+    Fpn low = bf16 ? bfloat16Copy(model) : Fpn(nullptr); // as --precision bf16 runs it
+    std::vector<double> cpp, lows, py, pyTool;
+    auto medianOf5 = [](auto&& f) {
+        std::vector<double> t;
+        for (int k = 0; k < 5; ++k) {
+            const auto t0 = std::chrono::steady_clock::now();
+            benchmark::DoNotOptimize(f());
+            t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
+        return median(t);
+    };
+    auto python = [&](bool toolAllocator) {
+        QProcess p;
+        if (toolAllocator) { // glibc's tunables as keepFreedFrameBuffers() sets them in the C++ tools
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert("MALLOC_MMAP_THRESHOLD_", "536870912");
+            env.insert("MALLOC_TRIM_THRESHOLD_", "1073741824");
+            p.setProcessEnvironment(env);
+        }
+        p.start(TOFMPI_PYTHON, {TOFMPI_FPN_SCRIPT, "bench", "--backbone", QString::number(backbone), "--weights",
+                                weights, "--threads", "2", "--repeat", "5"});
+        if (!p.waitForFinished(600000) || p.exitCode() != 0)
+            return -1.0;
+        return QJsonDocument::fromJson(p.readAllStandardOutput()).object()["median_ms"].toDouble();
+    };
     for (auto _ : state) {
         torch::InferenceMode guard;
         model->forward(x); // warm-up
+        if (bf16)
+            low->forward(x);
         for (int r = 0; r < rounds; ++r) {
-            std::vector<double> t;
-            for (int k = 0; k < 5; ++k) {
-                const auto t0 = std::chrono::steady_clock::now();
-                benchmark::DoNotOptimize(model->forward(x));
-                t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-            }
-            cpp.push_back(median(t));
-            QProcess p;
-            p.start(TOFMPI_PYTHON, {TOFMPI_FPN_SCRIPT, "bench", "--backbone", QString::number(backbone), "--weights",
-                                    weights, "--threads", "2", "--repeat", "5"});
-            if (!p.waitForFinished(600000) || p.exitCode() != 0) {
+            cpp.push_back(medianOf5([&] { return model->forward(x); }));
+            if (bf16)
+                lows.push_back(medianOf5([&] { return low->forward(x); }));
+            py.push_back(python(false));
+            pyTool.push_back(python(true));
+            if (py.back() < 0 || pyTool.back() < 0) {
                 state.SkipWithError("the PyTorch baseline failed");
                 return;
             }
-            py.push_back(QJsonDocument::fromJson(p.readAllStandardOutput()).object()["median_ms"].toDouble());
-            std::fprintf(stderr, "resnet%d round %d: C++ %.1f ms, PyTorch eager %.1f ms\n", backbone, r, cpp.back(),
-                         py.back());
+            std::fprintf(stderr,
+                         "resnet%d round %d: C++ %.1f ms, C++ bf16 %.1f ms, PyTorch eager %.1f ms, PyTorch eager with "
+                         "the tools' allocator settings %.1f ms\n",
+                         backbone, r, cpp.back(), bf16 ? lows.back() : 0.0, py.back(), pyTool.back());
         }
         state.SetIterationTime(median(cpp) / 1000.0);
     }
     state.counters["cpp_ms"] = median(cpp);
     state.counters["pytorch_ms"] = median(py);
     state.counters["cpp_over_pytorch"] = median(cpp) / median(py);
+    state.counters["pytorch_tool_alloc_ms"] = median(pyTool);
+    state.counters["cpp_over_pytorch_tool_alloc"] = median(cpp) / median(pyTool);
+    if (bf16) {
+        state.counters["cpp_bf16_ms"] = median(lows);
+        state.counters["pytorch_over_cpp_bf16"] = median(py) / median(lows);
+        state.counters["pytorch_tool_alloc_over_cpp_bf16"] = median(pyTool) / median(lows);
+    }
     state.SetLabel("same weights, 640x480, 2 threads, medians of 5 interleaved rounds");
 }
 BENCHMARK(interleavedSameWeights)->Arg(18)->Arg(101)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);

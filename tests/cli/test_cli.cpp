@@ -501,6 +501,13 @@ private Q_SLOTS:
         r = runCli({"predict", rec, "--model", model, "--out", dir_.filePath("ptpu"), "--device", "tpu"});
         QCOMPARE(r.code, 2);
         QVERIFY(r.err.contains("auto, cpu or cuda"));
+        // --precision bf16 needs a residual-head model (this is the reference head's), and
+        // there is no fp16; nothing is written.
+        r = runCli({"predict", rec, "--model", model, "--out", dir_.filePath("pbf16"), "--precision", "bf16"});
+        QVERIFY2(r.code == 2 && r.err.contains("residual-head"), qPrintable(r.err));
+        r = runCli({"predict", rec, "--model", model, "--out", dir_.filePath("pbf16"), "--precision", "fp16"});
+        QVERIFY2(r.code == 2 && r.err.contains("fp32 or bf16"), qPrintable(r.err));
+        QVERIFY(!QFileInfo::exists(dir_.filePath("pbf16")));
         // Eval on held-out synthetic frames: the report, the per-frame CSV and the histograms.
         const QString evalDir = dir_.filePath("eval");
         r = runCli({"eval", "--model", model, "--synthetic", "3", "--size", "64x64", "--seed", "9", "--out", evalDir,

@@ -17,6 +17,7 @@
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QAction>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
@@ -99,6 +100,27 @@ private Q_SLOTS:
         QCOMPARE(w.modelRunner()->modelPath(), model);
         QVERIFY2(QTest::qWaitFor([&] { return !w.corrected().empty(); }, 120000), "no corrected depth");
         tofmpi::test::saveScreenshot(d->grab().toImage(), QStringLiteral("train_dialog.png"));
+
+        // Model > Fast inference (bf16): the shown correction is computed again in bfloat16,
+        // within a fraction of a millimetre of float's; switched off, float's exactly.
+        QAction* fast = w.findChild<QAction*>(QStringLiteral("fastInference"));
+        QVERIFY(fast);
+        if (!tofmpi::gui::ModelRunner::fastInferenceAvailable()) {
+            QVERIFY(!fast->isEnabled());
+        } else {
+            const cv::Mat inFloat = w.corrected().clone();
+            fast->trigger();
+            QVERIFY2(w.modelRunner()->description().contains(QStringLiteral("bf16")),
+                     qPrintable(w.modelRunner()->description()));
+            QVERIFY2(QTest::qWaitFor([&] { return !w.corrected().empty(); }, 120000), "no bf16 correction");
+            const double bf16Diff = tofmpi::test::maxDiff(w.corrected(), inFloat);
+            qInfo("bf16 vs float correction of the shown frame: max %.3f mm", bf16Diff);
+            QVERIFY(bf16Diff < 2.0);
+            fast->trigger();
+            QVERIFY(!w.modelRunner()->description().contains(QStringLiteral("bf16")));
+            QVERIFY(QTest::qWaitFor([&] { return !w.corrected().empty(); }, 120000));
+            QCOMPARE(tofmpi::test::maxDiff(w.corrected(), inFloat), 0.0);
+        }
 
         // The same name again is refused (its dataset exists), and nothing starts.
         d->startTraining();

@@ -27,7 +27,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 using namespace tofmpi;
 using tofmpi::test::errorOf;
@@ -304,6 +306,76 @@ private Q_SLOTS:
         QVERIFY2(e.find("magic-head.tofmpi-model") != std::string::npos && e.find("unknown output head") != std::string::npos,
                  e.c_str());
         QVERIFY(!errorOf([] { parseOutputHead("magic"); }).empty());
+    }
+
+    void bfloat16FollowsFloat()
+    {
+        // A residual model whose head corrects by tens of mm (its last layers given weights, as
+        // training gives them), on a physically simulated 320x240 frame: bf16 inference must
+        // give the float correction to a fraction of a millimetre.
+        torch::manual_seed(11);
+        Fpn fpn(FpnConfig{18, OutputHead::Residual});
+        {
+            torch::NoGradGuard ng;
+            for (auto& p : fpn->named_parameters())
+                if (p.key().rfind("predict2", 0) == 0 || p.key().rfind("refine", 0) == 0)
+                    p.value().normal_(0, 0.05);
+        }
+        ModelInfo info;
+        info.fpn = fpn->config();
+        const std::string path = tmp_.filePath("bf16.tofmpi-model").toStdString();
+        saveModel(path, fpn, info);
+        CorrectionModel m = CorrectionModel::load(path);
+        SynthParams sp;
+        sp.width = 320, sp.height = 240, sp.frames = 1, sp.seed = 4242, sp.mpiModel = MpiModel::Physical;
+        const SynthFrame sf = renderSynthFrame(sp, 0);
+        Frame frame;
+        sf.depth.convertTo(frame.depth, CV_32F);
+        frame.camera = sp.camera();
+        const cv::Mat full = correctFrame(m, frame);
+        if (!cpuHasNativeBFloat16()) {
+            const std::string e = errorOf([&] { m.setPrecision(InferencePrecision::BFloat16); });
+            QVERIFY2(e.find("avx512_bf16") != std::string::npos, e.c_str());
+            QSKIP("this CPU has no native bfloat16 (avx512_bf16): bf16 inference is refused, as checked");
+        }
+        m.setPrecision(InferencePrecision::BFloat16);
+        QVERIFY2(m.description().find("bf16") != std::string::npos, m.description().c_str());
+        const cv::Mat low = correctFrame(m, frame);
+        std::vector<double> corr, diff;
+        for (int v = 0; v < frame.depth.rows; ++v)
+            for (int u = 0; u < frame.depth.cols; ++u) {
+                const float d = frame.depth.at<float>(v, u);
+                if (d <= 0) {
+                    QCOMPARE(low.at<float>(v, u), 0.f); // holes stay holes
+                    continue;
+                }
+                corr.push_back(std::abs(full.at<float>(v, u) - d));
+                diff.push_back(std::abs(low.at<float>(v, u) - full.at<float>(v, u)));
+            }
+        auto pct = [](std::vector<double> x, double q) {
+            std::sort(x.begin(), x.end());
+            return x[std::size_t(q * double(x.size() - 1))];
+        };
+        const double meanCorr = std::accumulate(corr.begin(), corr.end(), 0.0) / double(corr.size());
+        const double meanDiff = std::accumulate(diff.begin(), diff.end(), 0.0) / double(diff.size());
+        qInfo("float correction: mean %.1f mm; bf16 - float: mean %.3f, p99 %.3f, max %.3f mm", meanCorr, meanDiff,
+              pct(diff, 0.99), pct(diff, 1.0));
+        QVERIFY2(meanCorr > 5, "the model corrects too little for the comparison to mean anything");
+        QVERIFY(meanDiff < 0.1);
+        QVERIFY(pct(diff, 0.99) < 0.5);
+        QVERIFY(pct(diff, 1.0) < 2.0);
+        // Back to float: the float output again, exactly.
+        m.setPrecision(InferencePrecision::Float32);
+        QCOMPARE(cv::norm(correctFrame(m, frame), full, cv::NORM_INF), 0.0);
+        // Models bf16 cannot serve are refused, saying why.
+        Fpn ref(FpnConfig{18});
+        info.fpn = ref->config();
+        const std::string refPath = tmp_.filePath("bf16-reference.tofmpi-model").toStdString();
+        saveModel(refPath, ref, info);
+        CorrectionModel r = CorrectionModel::load(refPath);
+        const std::string e = errorOf([&] { r.setPrecision(InferencePrecision::BFloat16); });
+        QVERIFY2(e.find("residual-head") != std::string::npos, e.c_str());
+        QVERIFY(!errorOf([] { parseInferencePrecision("fp16"); }).empty());
     }
 
     void smallFramesTakeTheFastPathWithTheSameOutput()
