@@ -387,6 +387,22 @@
         <source>%1: no model result (Model &gt; Load model)</source>
         <translation>%1: kein Modellergebnis (Modell &gt; Modell laden)</translation>
     </message>
+    <message>
+        <source>A: %1</source>
+        <translation>A: %1</translation>
+    </message>
+    <message>
+        <source>B: %1</source>
+        <translation>B: %1</translation>
+    </message>
+    <message>
+        <source>%1 (running...)</source>
+        <translation>%1 (läuft...)</translation>
+    </message>
+    <message>
+        <source>A − B</source>
+        <translation>A − B</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::DepthView</name>
@@ -1108,6 +1124,30 @@ Prüfprojekt: %1</translation>
     <message>
         <source>Models run in float</source>
         <translation>Modelle rechnen in float</translation>
+    </message>
+    <message>
+        <source>3D pick (model B) %1</source>
+        <translation>3D-Auswahl (Modell B) %1</translation>
+    </message>
+    <message>
+        <source>C&amp;ompare with another model...</source>
+        <translation>Mit anderem Modell &amp;vergleichen...</translation>
+    </message>
+    <message>
+        <source>Comparing %1 (A) with %2 (B)</source>
+        <translation>Vergleich von %1 (A) mit %2 (B)</translation>
+    </message>
+    <message>
+        <source>Load a second model to compare with (Model &gt; Load model): the active one is A, the other B</source>
+        <translation>Laden Sie ein zweites Modell zum Vergleich (Modell &gt; Modell laden): das aktive ist A, das andere B</translation>
+    </message>
+    <message>
+        <source>Compare with</source>
+        <translation>Vergleichen mit</translation>
+    </message>
+    <message>
+        <source>Model B (A is the active model, %1):</source>
+        <translation>Modell B (A ist das aktive Modell, %1):</translation>
     </message>
 </context>
 <context>

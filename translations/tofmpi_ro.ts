@@ -387,6 +387,22 @@
         <source>%1: no model result (Model &gt; Load model)</source>
         <translation>%1: niciun rezultat al modelului (Model &gt; Încarcă modelul)</translation>
     </message>
+    <message>
+        <source>A: %1</source>
+        <translation>A: %1</translation>
+    </message>
+    <message>
+        <source>B: %1</source>
+        <translation>B: %1</translation>
+    </message>
+    <message>
+        <source>%1 (running...)</source>
+        <translation>%1 (rulează...)</translation>
+    </message>
+    <message>
+        <source>A − B</source>
+        <translation>A − B</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::DepthView</name>
@@ -1108,6 +1124,30 @@ proiect de verificare: %1</translation>
     <message>
         <source>Models run in float</source>
         <translation>Modelele rulează în float</translation>
+    </message>
+    <message>
+        <source>3D pick (model B) %1</source>
+        <translation>Selecție 3D (modelul B) %1</translation>
+    </message>
+    <message>
+        <source>C&amp;ompare with another model...</source>
+        <translation>C&amp;ompară cu alt model...</translation>
+    </message>
+    <message>
+        <source>Comparing %1 (A) with %2 (B)</source>
+        <translation>Se compară %1 (A) cu %2 (B)</translation>
+    </message>
+    <message>
+        <source>Load a second model to compare with (Model &gt; Load model): the active one is A, the other B</source>
+        <translation>Încărcați un al doilea model pentru comparație (Model &gt; Încarcă modelul): cel activ este A, celălalt B</translation>
+    </message>
+    <message>
+        <source>Compare with</source>
+        <translation>Compară cu</translation>
+    </message>
+    <message>
+        <source>Model B (A is the active model, %1):</source>
+        <translation>Modelul B (A este modelul activ, %1):</translation>
     </message>
 </context>
 <context>

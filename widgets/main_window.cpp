@@ -142,8 +142,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
     // Linked selection: the hovered 2D pixel is marked in 3D and in the other 2D view; a point
     // picked in 3D is marked in 2D.
-    connect(depthPanel_, &DepthPanel::hovered, this, [this](int u, int v, float d, bool right) {
-        const bool signedValue = right && depthPanel_->rightView()->kind() == DepthView::Kind::Signed;
+    connect(depthPanel_, &DepthPanel::hovered, this, [this](int u, int v, float d, bool signedValue) {
         hoverLabel_->setText(signedValue ? DepthView::formatSigned(u, v, d, true)
                                          : DepthView::formatValue(u, v, d));
         depthPanel_->setMarker(QPoint(u, v));
@@ -180,6 +179,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     addToolBar(Qt::TopToolBarArea, modelBar_);
     connect(modelBar_, &ModelBar::loadRequested, this, &MainWindow::chooseModel);
     connect(modelBar_, &ModelBar::runRequested, this, &MainWindow::runModel);
+    connect(model_, &ModelRunner::modelsChanged, this, [this] { // model B unloaded, or made A
+        if (comparePath_.isEmpty())
+            return;
+        if (!model_->modelPaths().contains(comparePath_) || comparePath_ == model_->modelPath())
+            setCompareModel(QString());
+        else
+            depthPanel_->setCompareMode(true, QFileInfo(model_->modelPath()).fileName(), QFileInfo(comparePath_).fileName());
+    });
     connect(modelBar_, &ModelBar::activeModelChanged, this, [this] {
         clearCorrected();
         requestModel();
@@ -192,6 +199,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(depthPanel_, &DepthPanel::colorMapChanged, correctedView, &CloudView::setColorMap);
     connect(depthPanel_, &DepthPanel::hovered, correctedView,
             [correctedView](int u, int v) { correctedView->setMarker(QPoint(u, v)); });
+    CloudView* comparedView = cloudPanel_->comparedView();
+    connect(depthPanel_, &DepthPanel::colorMapChanged, comparedView, &CloudView::setColorMap);
+    connect(depthPanel_, &DepthPanel::hovered, comparedView,
+            [comparedView](int u, int v) { comparedView->setMarker(QPoint(u, v)); });
+    connect(comparedView, &CloudView::pointPicked, this, [this](int u, int v) {
+        depthPanel_->setMarker(QPoint(u, v));
+        cloudView()->setMarker(QPoint(u, v));
+        const float d = compared_.empty() ? 0.f : compared_.at<float>(v, u);
+        hoverLabel_->setText(tr("3D pick (model B) %1").arg(DepthView::formatValue(u, v, d)));
+    });
     connect(correctedView, &CloudView::pointPicked, this, [this](int u, int v) {
         depthPanel_->setMarker(QPoint(u, v));
         cloudView()->setMarker(QPoint(u, v));

@@ -118,6 +118,14 @@ public:
     /// false with the message in *error (or a notice) when it cannot be loaded.
     bool loadModel(const QString& path, QString* error = nullptr);
     ModelRunner* modelRunner() const { return model_; }
+    /// Model > Compare with another model: with two models loaded, the 2D views show the active
+    /// model A | model B (`path`) | A - B and the 3D view A's and B's clouds beside the raw one,
+    /// the cameras linked; both run on every frame shown. "" ends it; false (nothing changes)
+    /// when `path` is not a loaded model other than the active one.
+    bool setCompareModel(const QString& path);
+    QString compareModel() const { return comparePath_; }
+    /// Model B's correction of the shown frame (empty until it ran).
+    const cv::Mat& compared() const { return compared_; }
     /// Model > Fast inference (bf16): every model that can runs in bfloat16 (remembered); the
     /// corrections shown are computed again; a notice names the models that stay in float.
     void setFastInference(bool bf16);
@@ -269,6 +277,10 @@ private:
     void clearCorrected();
     QAction* autoModelAction_ = nullptr;
     QAction* fastModelAction_ = nullptr;
+    QString comparePath_; ///< model B of the comparison ("" when not comparing)
+    cv::Mat compared_;
+    void chooseCompareModel();
+    void showCompared(const cv::Mat& corrected, const std::shared_ptr<const tofmpi::PointCloud>& cloud);
     void onModelFinished(const ModelOutcome& outcome);
     void requestModel();
     tofmpi::GroundTruthParams previewParams_;

@@ -161,6 +161,8 @@ void MainWindow::createActions()
             statusBar()->showMessage(tr("Model run cancelled"), 4000);
         }
     });
+    add(modelMenu, tr("C&ompare with another model..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M),
+        &MainWindow::chooseCompareModel, &recordingActions_);
     add(modelMenu, tr("2D: corrected depth as a &third view"), QKeySequence(Qt::Key_J),
         [this] { depthPanel_->setThirdVisible(!depthPanel_->thirdVisible()); });
     add(modelMenu, tr("3D: corrected cloud &beside (linked cameras)"), QKeySequence(Qt::Key_B),

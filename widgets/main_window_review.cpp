@@ -301,26 +301,49 @@ void MainWindow::showCorrected(const cv::Mat& corrected, const std::shared_ptr<c
         cloudPanel_->clearCorrected();
 }
 
+void MainWindow::showCompared(const cv::Mat& corrected, const std::shared_ptr<const tofmpi::PointCloud>& cloud)
+{
+    compared_ = corrected;
+    depthPanel_->setCompared(corrected);
+    if (cloud && frame_)
+        cloudPanel_->setComparedCloud(*cloud, frame_->camera.depthKind, depthView()->range());
+    else
+        cloudPanel_->clearCompared();
+}
+
 void MainWindow::clearCorrected()
 {
     corrected_ = cv::Mat();
+    compared_ = cv::Mat();
     depthPanel_->clearCorrected();
+    depthPanel_->clearCompared();
     cloudPanel_->clearCorrected();
+    cloudPanel_->clearCompared();
 }
 
 void MainWindow::requestModel()
 {
     if (!frame_ || !model_->hasModel())
         return;
-    const QString key = model_->modelPath() + QLatin1Char('|') + QString::number(current_);
-    for (const ModelCacheEntry& e : modelCache_)
-        if (e.key == key) {
-            showCorrected(e.corrected, e.cloud);
-            Q_EMIT correctedShown(current_, 0);
-            return;
-        }
+    auto cached = [this](const QString& path) -> const ModelCacheEntry* {
+        const QString key = path + QLatin1Char('|') + QString::number(current_);
+        for (const ModelCacheEntry& e : modelCache_)
+            if (e.key == key)
+                return &e;
+        return nullptr;
+    };
+    const ModelCacheEntry* a = cached(model_->modelPath());
+    const ModelCacheEntry* b = comparePath_.isEmpty() ? nullptr : cached(comparePath_);
+    if (a)
+        showCorrected(a->corrected, a->cloud);
+    if (b)
+        showCompared(b->corrected, b->cloud);
+    if (a && (b || comparePath_.isEmpty())) {
+        Q_EMIT correctedShown(current_, 0);
+        return;
+    }
     statusBar()->showMessage(tr("Running the model on frame %1...").arg(current_));
-    model_->request(current_, frame_);
+    model_->request(current_, frame_, comparePath_.isEmpty() ? QStringList() : QStringList{comparePath_});
 }
 
 void MainWindow::onModelFinished(const ModelOutcome& o)
@@ -332,13 +355,22 @@ void MainWindow::onModelFinished(const ModelOutcome& o)
     modelCache_.push_front({o.modelPath + QLatin1Char('|') + QString::number(o.frameIndex), o.corrected, o.cloud});
     if (modelCache_.size() > 16)
         modelCache_.pop_back();
-    if (o.frameIndex != current_ || o.modelPath != model_->modelPath())
+    if (o.frameIndex != current_)
+        return;
+    if (!comparePath_.isEmpty() && o.modelPath == comparePath_) {
+        showCompared(o.corrected, o.cloud);
+        if (o.last)
+            Q_EMIT correctedShown(o.frameIndex, o.ms);
+        return;
+    }
+    if (o.modelPath != model_->modelPath())
         return;
     showCorrected(o.corrected, o.cloud);
     const QString took = tr("%1 ms").arg(o.ms, 0, 'f', 0);
     modelBar_->setLastRun(took);
     statusBar()->showMessage(tr("Frame %1 corrected by %2 in %3").arg(o.frameIndex).arg(model_->description(), took), 5000);
-    Q_EMIT correctedShown(o.frameIndex, o.ms);
+    if (o.last)
+        Q_EMIT correctedShown(o.frameIndex, o.ms);
 }
 
 // ---- decisions -----------------------------------------------------------------------------

@@ -1,14 +1,17 @@
-// MainWindow: Model > Train on accepted frames... (train_dialog.h) and Model > Fast inference.
+// MainWindow: Model > Train on accepted frames... (train_dialog.h), Compare with another model and
+// Fast inference.
 #include "main_window.h"
 
 #include "model_runner.h"
 #include "train_dialog.h"
+#include "view_panels.h"
 
 #include <QAction>
 #include <QDateTime>
 #include <algorithm>
 #include <QDir>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QSettings>
 #include <QStatusBar>
 
@@ -70,6 +73,54 @@ void MainWindow::setFastInference(bool bf16)
         showNotice(kept);
     else
         statusBar()->showMessage(bf16 ? tr("Models run in bfloat16") : tr("Models run in float"), 4000);
+}
+
+bool MainWindow::setCompareModel(const QString& path)
+{
+    if (!path.isEmpty() && (!model_->modelPaths().contains(path) || path == model_->modelPath()))
+        return false;
+    if (path == comparePath_)
+        return true;
+    comparePath_ = path;
+    compared_ = cv::Mat();
+    depthPanel_->clearCompared();
+    cloudPanel_->clearCompared();
+    const bool on = !path.isEmpty();
+    depthPanel_->setCompareMode(on, QFileInfo(model_->modelPath()).fileName(), QFileInfo(path).fileName());
+    cloudPanel_->setCompareVisible(on);
+    if (on) {
+        statusBar()->showMessage(tr("Comparing %1 (A) with %2 (B)")
+                                     .arg(QFileInfo(model_->modelPath()).fileName(), QFileInfo(path).fileName()),
+                                 5000);
+        requestModel();
+    }
+    return true;
+}
+
+void MainWindow::chooseCompareModel()
+{
+    if (!comparePath_.isEmpty()) { // the action ends a comparison in progress
+        setCompareModel(QString());
+        return;
+    }
+    QStringList others;
+    for (const QString& p : model_->modelPaths())
+        if (p != model_->modelPath())
+            others << p;
+    if (others.isEmpty()) {
+        showNotice(tr("Load a second model to compare with (Model > Load model): the active one is A, the other B"));
+        return;
+    }
+    QString b = others.back();
+    if (others.size() > 1) {
+        bool ok = false;
+        b = QInputDialog::getItem(this, tr("Compare with"),
+                                  tr("Model B (A is the active model, %1):").arg(QFileInfo(model_->modelPath()).fileName()),
+                                  others, others.size() - 1, false, &ok);
+        if (!ok)
+            return;
+    }
+    setCompareModel(b);
 }
 
 } // namespace tofmpi::gui

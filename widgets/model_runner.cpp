@@ -24,8 +24,7 @@ struct ModelRunner::Impl {
         std::uint64_t id = 0;
         int frameIndex = -1;
         std::shared_ptr<const tofmpi::Frame> frame;
-        std::shared_ptr<tofmpi::CorrectionModel> model;
-        QString path;
+        std::vector<std::pair<QString, std::shared_ptr<tofmpi::CorrectionModel>>> runs; ///< the active first
     };
     std::mutex mutex;
     std::mutex runMutex; ///< one forward pass at a time on the model
@@ -55,25 +54,28 @@ ModelRunner::ModelRunner(QObject* parent) : QObject(parent), d_(std::make_unique
                 job = std::move(*d_->pending);
                 d_->pending.reset();
             }
-            ModelOutcome o;
-            o.id = job.id;
-            o.frameIndex = job.frameIndex;
-            o.modelPath = job.path;
-            const auto t0 = std::chrono::steady_clock::now();
-            try {
-                std::lock_guard<std::mutex> run(d_->runMutex);
-                o.corrected = tofmpi::correctFrame(*job.model, *job.frame);
-                if (d_->latest.load() == job.id)
-                    o.cloud = std::make_shared<const tofmpi::PointCloud>(
-                        tofmpi::depthToCloud(o.corrected, job.frame->camera));
-            } catch (const std::exception& e) {
-                o.error = QString::fromStdString(e.what());
+            for (std::size_t k = 0; k < job.runs.size() && d_->latest.load() == job.id; ++k) {
+                ModelOutcome o;
+                o.id = job.id;
+                o.frameIndex = job.frameIndex;
+                o.modelPath = job.runs[k].first;
+                o.last = k + 1 == job.runs.size();
+                const auto t0 = std::chrono::steady_clock::now();
+                try {
+                    std::lock_guard<std::mutex> run(d_->runMutex);
+                    o.corrected = tofmpi::correctFrame(*job.runs[k].second, *job.frame);
+                    if (d_->latest.load() == job.id)
+                        o.cloud = std::make_shared<const tofmpi::PointCloud>(
+                            tofmpi::depthToCloud(o.corrected, job.frame->camera));
+                } catch (const std::exception& e) {
+                    o.error = QString::fromStdString(e.what());
+                }
+                o.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                if (d_->latest.load() != job.id)
+                    break;
+                QMetaObject::invokeMethod(this, [this, o = std::move(o)]() mutable { deliver(std::move(o)); },
+                                          Qt::QueuedConnection);
             }
-            o.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-            if (d_->latest.load() != job.id)
-                continue;
-            QMetaObject::invokeMethod(this, [this, o = std::move(o)]() mutable { deliver(std::move(o)); },
-                                      Qt::QueuedConnection);
         }
     });
 }
@@ -183,12 +185,16 @@ QString ModelRunner::descriptionOf(const QString& path) const
     return {};
 }
 
-std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame)
+std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame, const QStringList& also)
 {
     const Impl::Loaded* active = d_->active();
     if (!active || !frame)
         return 0;
-    Impl::Job job{0, frameIndex, std::move(frame), active->model, active->path};
+    Impl::Job job{0, frameIndex, std::move(frame), {{active->path, active->model}}};
+    for (const QString& path : also)
+        for (const Impl::Loaded& m : d_->models)
+            if (m.path == path && path != active->path)
+                job.runs.emplace_back(m.path, m.model);
     {
         std::lock_guard<std::mutex> lock(d_->mutex);
         job.id = d_->latest.fetch_add(1) + 1;
@@ -247,7 +253,8 @@ void ModelRunner::deliver(ModelOutcome outcome)
 {
     if (outcome.id != d_->latest.load())
         return;
-    setBusy(false);
+    if (outcome.last)
+        setBusy(false);
     Q_EMIT finished(outcome);
 }
 

@@ -36,6 +36,8 @@ struct ModelOutcome {
     std::shared_ptr<const tofmpi::PointCloud> cloud; ///< the corrected depth back-projected
     double ms = 0;     ///< inference time
     QString error;
+    /// The last outcome of its request (a request can run the active model and others after it).
+    bool last = true;
 };
 
 class ModelRunner : public QObject {
@@ -61,8 +63,10 @@ public:
     QString description() const;
     QString descriptionOf(const QString& path) const;
 
-    /// Runs the active model on `frame` (the frame's number `frameIndex`); returns the id.
-    std::uint64_t request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame);
+    /// Runs the active model on `frame` (the frame's number `frameIndex`), then the loaded
+    /// models of `also` (others are skipped); one outcome per model, in that order, with the
+    /// same id. Returns the id.
+    std::uint64_t request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame, const QStringList& also = {});
     /// A function that runs the active model (held by the function) on a frame, from any
     /// thread, one forward pass at a time with the worker. For batch work on a thread of its own.
     std::function<cv::Mat(const tofmpi::Frame&)> activeCorrector() const;

@@ -12,6 +12,23 @@
 
 namespace tofmpi::gui {
 
+namespace {
+/// a - b where both are valid (> 0), and the mask of those pixels.
+void signedDifference(const cv::Mat& a, const cv::Mat& b, cv::Mat& diff, cv::Mat& valid)
+{
+    diff = cv::Mat(a.size(), CV_32FC1, cv::Scalar(0));
+    valid = cv::Mat(a.size(), CV_8UC1, cv::Scalar(0));
+    for (int v = 0; v < a.rows; ++v)
+        for (int u = 0; u < a.cols; ++u) {
+            const float x = a.at<float>(v, u), y = b.at<float>(v, u);
+            if (x > 0 && y > 0) {
+                diff.at<float>(v, u) = x - y;
+                valid.at<std::uint8_t>(v, u) = 255;
+            }
+        }
+}
+} // namespace
+
 QColor DepthPanel::overlayColor(Overlay overlay)
 {
     switch (overlay) {
@@ -94,9 +111,8 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
             if (a != b)
                 connect(a, &DepthView::viewChanged, b, &DepthView::setView);
     for (DepthView* v : {raw_, rightView_, third_}) {
-        const bool isRight = v == rightView_;
         connect(v, &DepthView::hovered, this,
-                [this, isRight](int u, int vv, float d) { Q_EMIT hovered(u, vv, d, isRight); });
+                [this, v](int u, int vv, float d) { Q_EMIT hovered(u, vv, d, v->kind() == DepthView::Kind::Signed); });
         connect(v, &DepthView::hoverLeft, this, &DepthPanel::hoverLeft);
         connect(v, &DepthView::pixelClicked, this, &DepthPanel::pixelClicked);
     }
@@ -105,8 +121,11 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
 
 void DepthPanel::setRaw(const cv::Mat& depthMm)
 {
+    rawDepth_ = depthMm;
     raw_->setDepth(depthMm);
+    rawRange_ = raw_->range();
     corrected_ = cv::Mat();
+    compared_ = cv::Mat();
     clearResult();
 }
 
@@ -120,6 +139,71 @@ void DepthPanel::clearCorrected()
 {
     corrected_ = cv::Mat();
     showRight();
+}
+
+void DepthPanel::setCompared(const cv::Mat& correctedMm)
+{
+    compared_ = correctedMm;
+    showRight();
+}
+
+void DepthPanel::clearCompared()
+{
+    compared_ = cv::Mat();
+    showRight();
+}
+
+void DepthPanel::setCompareMode(bool on, const QString& nameA, const QString& nameB)
+{
+    nameA_ = nameA;
+    nameB_ = nameB;
+    if (on == compare_) {
+        showRight();
+        return;
+    }
+    compare_ = on;
+    rightCombo_->setEnabled(!on);
+    thirdBox_->setEnabled(!on);
+    for (QCheckBox* b : overlayBoxes_)
+        b->setEnabled(!on);
+    for (int i = 0; i < 3; ++i) { // the inlier overlays are of the raw depth's ground truth
+        raw_->setOverlayVisible(i, !on && overlayBoxes_[i]->isChecked());
+        rightView_->setOverlayVisible(i, !on && overlayBoxes_[i]->isChecked());
+    }
+    if (!on) {
+        raw_->setTitle(tr("Raw"));
+        if (!rawDepth_.empty())
+            raw_->setDepth(rawDepth_);
+        else
+            raw_->clear();
+    }
+    if (on)
+        setSideBySide(true);
+    updateVisibility();
+    showRight();
+}
+
+void DepthPanel::showCompare()
+{
+    const QString a = tr("A: %1").arg(nameA_), b = tr("B: %1").arg(nameB_);
+    raw_->setTitle(corrected_.empty() ? tr("%1 (running...)").arg(a) : a);
+    rightView_->setTitle(compared_.empty() ? tr("%1 (running...)").arg(b) : b);
+    third_->setTitle(tr("A \u2212 B"));
+    if (corrected_.empty())
+        raw_->clear();
+    else
+        raw_->setDepth(corrected_, rawRange_);
+    if (compared_.empty())
+        rightView_->clear();
+    else
+        rightView_->setDepth(compared_, rawRange_);
+    if (corrected_.empty() || compared_.empty() || corrected_.size() != compared_.size()) {
+        third_->clear();
+        return;
+    }
+    cv::Mat diff, valid;
+    signedDifference(corrected_, compared_, diff, valid);
+    third_->setSigned(diff, 0, valid);
 }
 
 void DepthPanel::setResult(const tofmpi::GroundTruthResult& r)
@@ -156,25 +240,12 @@ void DepthPanel::clearResult()
 void DepthPanel::clear()
 {
     raw_->clear();
+    rawDepth_ = cv::Mat();
+    corrected_ = cv::Mat();
+    compared_ = cv::Mat();
     clearResult();
 }
 
-namespace {
-/// a - b where both are valid (> 0), and the mask of those pixels.
-void signedDifference(const cv::Mat& a, const cv::Mat& b, cv::Mat& diff, cv::Mat& valid)
-{
-    diff = cv::Mat(a.size(), CV_32FC1, cv::Scalar(0));
-    valid = cv::Mat(a.size(), CV_8UC1, cv::Scalar(0));
-    for (int v = 0; v < a.rows; ++v)
-        for (int u = 0; u < a.cols; ++u) {
-            const float x = a.at<float>(v, u), y = b.at<float>(v, u);
-            if (x > 0 && y > 0) {
-                diff.at<float>(v, u) = x - y;
-                valid.at<std::uint8_t>(v, u) = 255;
-            }
-        }
-}
-} // namespace
 
 void DepthPanel::showThird()
 {
@@ -184,7 +255,7 @@ void DepthPanel::showThird()
         return;
     }
     third_->setTitle(tr("Corrected (model)"));
-    third_->setDepth(corrected_, raw_->range());
+    third_->setDepth(corrected_, rawRange_);
     if (raw_->zoom() > 1.0)
         third_->setView(raw_->zoom(), raw_->viewCenter());
 }
@@ -201,6 +272,10 @@ bool DepthPanel::thirdVisible() const { return thirdBox_->isChecked(); }
 
 void DepthPanel::showRight()
 {
+    if (compare_) {
+        showCompare();
+        return;
+    }
     showThird();
     const bool needsGt = right_ == Right::GroundTruth || right_ == Right::Difference ||
                          right_ == Right::CorrectedMinusGt || right_ == Right::MpiBias;
@@ -224,11 +299,11 @@ void DepthPanel::showRight()
     rightView_->setTitle(title);
     cv::Mat diff, valid;
     switch (right_) {
-    case Right::GroundTruth: rightView_->setDepth(gtDepth_, raw_->range()); break; // the raw view's colours
+    case Right::GroundTruth: rightView_->setDepth(gtDepth_, rawRange_); break; // the raw view's colours
     case Right::Difference: rightView_->setSigned(correction_, 0, valid_); break;
-    case Right::Corrected: rightView_->setDepth(corrected_, raw_->range()); break;
+    case Right::Corrected: rightView_->setDepth(corrected_, rawRange_); break;
     case Right::CorrectedMinusRaw:
-        signedDifference(corrected_, raw_->depth(), diff, valid);
+        signedDifference(corrected_, rawDepth_, diff, valid);
         rightView_->setSigned(diff, 0, valid);
         break;
     case Right::CorrectedMinusGt:
@@ -269,18 +344,18 @@ void DepthPanel::updateVisibility()
 {
     raw_->setVisible(sideBySide_ || !showingRight_);
     rightView_->setVisible(sideBySide_ || showingRight_);
-    third_->setVisible(sideBySide_ && thirdBox_->isChecked());
+    third_->setVisible(sideBySide_ && (thirdBox_->isChecked() || compare_));
 }
 
 void DepthPanel::setOverlayVisible(Overlay overlay, bool visible)
 {
     if (overlayBoxes_[overlay]->isChecked() != visible)
         overlayBoxes_[overlay]->setChecked(visible); // re-enters through toggled
-    raw_->setOverlayVisible(overlay, visible);
-    rightView_->setOverlayVisible(overlay, visible);
+    raw_->setOverlayVisible(overlay, visible && !compare_);
+    rightView_->setOverlayVisible(overlay, visible && !compare_);
 }
 
-bool DepthPanel::overlayVisible(Overlay overlay) const { return raw_->overlayVisible(overlay); }
+bool DepthPanel::overlayVisible(Overlay overlay) const { return overlayBoxes_[overlay]->isChecked(); }
 
 void DepthPanel::setColorMap(ColorMap map)
 {
@@ -345,12 +420,17 @@ CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
     corrected_->shareCameraOf(view_);
     corrected_->setAxesVisible(false);
     corrected_->hide();
+    compared_ = new CloudView(views);
+    compared_->shareCameraOf(view_);
+    compared_->setAxesVisible(false);
+    compared_->hide();
     views->addWidget(view_);
     views->addWidget(corrected_);
+    views->addWidget(compared_);
     layout->addWidget(views, 1);
-    // Linked cameras: a render of one view that moved the shared camera renders the other.
-    connect(view_, &CloudView::rendered, this, [this] { followCamera(view_, corrected_); });
-    connect(corrected_, &CloudView::rendered, this, [this] { followCamera(corrected_, view_); });
+    // Linked cameras: a render of one view that moved the shared camera renders the others.
+    for (CloudView* v : {view_, corrected_, compared_})
+        connect(v, &CloudView::rendered, this, [this, v] { followCamera(v); });
     connect(besideBox_, &QCheckBox::toggled, this, &CloudPanel::setCorrectedBeside);
 
     connect(showCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this,
@@ -363,14 +443,15 @@ CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
 
 void CloudPanel::cycleShow() { showCombo_->setCurrentIndex((showCombo_->currentIndex() + 1) % 3); }
 
-void CloudPanel::followCamera(CloudView* from, CloudView* to)
+void CloudPanel::followCamera(CloudView* from)
 {
     const auto pose = from->cameraPose();
     if (pose == lastPose_)
         return;
     lastPose_ = pose;
-    if (to->isVisible())
-        to->update();
+    for (CloudView* to : {view_, corrected_, compared_})
+        if (to != from && to->isVisible())
+            to->update();
 }
 
 void CloudPanel::setCorrectedCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colourBy,
@@ -380,6 +461,20 @@ void CloudPanel::setCorrectedCloud(const tofmpi::PointCloud& cloud, tofmpi::Dept
 }
 
 void CloudPanel::clearCorrected() { corrected_->clear(); }
+
+void CloudPanel::setComparedCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colourBy, const DepthRange& range)
+{
+    compared_->setCloud(cloud, colourBy, range);
+}
+
+void CloudPanel::clearCompared() { compared_->clear(); }
+
+void CloudPanel::setCompareVisible(bool on)
+{
+    if (on)
+        setCorrectedBeside(true);
+    compared_->setVisible(on);
+}
 
 void CloudPanel::setCorrectedBeside(bool on)
 {

@@ -53,6 +53,16 @@ public:
     /// Marks a pixel in both views ((-1, -1) removes the mark).
     void setMarker(const QPoint& pixel);
 
+    /// Comparing two models: the three views show model A's correction (the one set with
+    /// setCorrected) | model B's | A - B, side by side, colours over the raw depth's range;
+    /// off, the views show what they showed before.
+    void setCompareMode(bool on, const QString& nameA = {}, const QString& nameB = {});
+    bool compareMode() const { return compare_; }
+    /// Model B's correction of the shown frame (CV_32FC1 mm).
+    void setCompared(const cv::Mat& correctedMm);
+    void clearCompared();
+    bool hasCompared() const { return !compared_.empty(); }
+
     DepthView* rawView() const { return raw_; }
     DepthView* rightView() const { return rightView_; }
     /// The third view (raw | second view | corrected), shown side by side when asked for.
@@ -65,7 +75,8 @@ public:
     static QColor overlayColor(Overlay overlay);
 
 Q_SIGNALS:
-    void hovered(int u, int v, float valueMm, bool rightView);
+    /// `signedValue`: the view hovered shows a difference (mm, signed), not a depth.
+    void hovered(int u, int v, float valueMm, bool signedValue);
     void hoverLeft();
     void pixelClicked(int u, int v);
     void colorMapChanged(tofmpi::gui::ColorMap map);
@@ -73,6 +84,7 @@ Q_SIGNALS:
 private:
     void showRight();
     void showThird();
+    void showCompare();
     void updateVisibility();
 
     DepthView* raw_ = nullptr;
@@ -83,7 +95,11 @@ private:
     QComboBox* rightCombo_ = nullptr;
     QCheckBox* sideBySideBox_ = nullptr;
     QCheckBox* overlayBoxes_[3] = {};
-    cv::Mat gtDepth_, correction_, valid_, corrected_;
+    cv::Mat rawDepth_; ///< the raw view's depth (in compare mode the raw view shows model A)
+    DepthRange rawRange_;
+    cv::Mat gtDepth_, correction_, valid_, corrected_, compared_;
+    bool compare_ = false;
+    QString nameA_, nameB_;
     cv::Mat mpiBias_, mpiValid_; ///< the physical mode's estimated multipath (mm) and where it is set
     Right right_ = Right::GroundTruth;
     bool sideBySide_ = true;
@@ -111,11 +127,18 @@ public:
     /// Shows the corrected view beside the main one.
     void setCorrectedBeside(bool on);
     bool correctedBeside() const;
+    /// Comparing two models: model B's cloud in a third view, beside model A's (the corrected
+    /// view, shown too), the three cameras linked.
+    CloudView* comparedView() const { return compared_; }
+    void setComparedCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colourBy, const DepthRange& range);
+    void clearCompared();
+    void setCompareVisible(bool on);
 
 private:
-    void followCamera(CloudView* from, CloudView* to);
+    void followCamera(CloudView* from);
     CloudView* view_ = nullptr;
     CloudView* corrected_ = nullptr;
+    CloudView* compared_ = nullptr;
     QComboBox* showCombo_ = nullptr;
     QComboBox* colorCombo_ = nullptr;
     QCheckBox* planesBox_ = nullptr;

@@ -8,6 +8,7 @@
 #include "main_window.h"
 #include "model_runner.h"
 #include "train_dialog.h"
+#include "view_panels.h"
 #include "support/gui_test_support.h"
 #include "review/project.h"
 #include "synth/synth.h"
@@ -162,6 +163,49 @@ private Q_SLOTS:
         QVERIFY(hist.exportCsv(csv));
         QVERIFY(tofmpi::test::readBytes(csv.toStdString())
                     .startsWith("bin_lo,bin_hi,raw,ground_truth,corrected_studio.model,corrected_cancelled.model.ckpt\n"));
+
+        // Compare the two: A (the active, trained model) | B (the checkpoint) | A - B in 2D, and
+        // both corrected clouds beside the raw one in 3D; both run on every frame shown.
+        const QString ckpt = cancelled + QStringLiteral(".ckpt");
+        QVERIFY(!w.setCompareModel(model)); // the active model is A, it cannot be B
+        QVERIFY(!w.setCompareModel(tmp_.filePath(QStringLiteral("not-loaded.model"))));
+        QVERIFY(w.setCompareModel(ckpt));
+        tofmpi::gui::DepthPanel* panel = w.depthPanel();
+        QVERIFY(panel->compareMode() && panel->thirdView()->isVisible());
+        w.showFrame(2);
+        QVERIFY2(QTest::qWaitFor([&] { return !w.corrected().empty() && !w.compared().empty(); }, 120000),
+                 "no comparison");
+        QVERIFY(QTest::qWaitFor([&] { return !w.modelRunner()->busy(); }, 120000));
+        QVERIFY2(panel->rawView()->title() == QStringLiteral("A: studio.model"), qPrintable(panel->rawView()->title()));
+        QVERIFY2(panel->rightView()->title() == QStringLiteral("B: cancelled.model.ckpt"),
+                 qPrintable(panel->rightView()->title()));
+        QCOMPARE(panel->thirdView()->kind(), tofmpi::gui::DepthView::Kind::Signed);
+        int checked = 0;
+        for (int v = 0; v < 72; v += 7)
+            for (int u = 0; u < 96; u += 5) {
+                const float a = w.corrected().at<float>(v, u), b = w.compared().at<float>(v, u);
+                if (a <= 0 || b <= 0)
+                    continue;
+                QCOMPARE(panel->rawView()->depthAt(u, v), a);
+                QCOMPARE(panel->rightView()->depthAt(u, v), b);
+                QVERIFY(std::abs(panel->thirdView()->depthAt(u, v) - (a - b)) < 1e-3f);
+                ++checked;
+            }
+        QVERIFY(checked > 50);
+        QVERIFY(tofmpi::test::maxDiff(w.corrected(), w.compared()) > 0); // two different models
+        tofmpi::gui::CloudPanel* clouds = w.cloudPanel();
+        QVERIFY(clouds->correctedView()->isVisible() && clouds->comparedView()->isVisible());
+        QVERIFY(clouds->comparedView()->pointCount() > 0 && clouds->correctedView()->pointCount() > 0);
+        w.resize(1500, 900);
+        QTest::qWait(300);
+        tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), QStringLiteral("compare_models.png"));
+        // Ended: the raw view shows the raw depth again. Making B the active model ends it too.
+        QVERIFY(w.setCompareModel(QString()));
+        QVERIFY(!panel->compareMode() && !clouds->comparedView()->isVisible());
+        QCOMPARE(tofmpi::test::maxDiff(panel->rawView()->depth(), w.frame()->depth), 0.0);
+        QVERIFY(w.setCompareModel(ckpt));
+        QVERIFY(w.modelRunner()->setActive(ckpt));
+        QVERIFY(!panel->compareMode() && w.compareModel().isEmpty());
     }
 
 private:
