@@ -284,6 +284,14 @@
         <source>The correction model&apos;s cloud in a second view with the same camera (B)</source>
         <translation>Die Punktwolke des Korrekturmodells in einer zweiten Ansicht mit derselben Kamera (B)</translation>
     </message>
+    <message>
+        <source>Corrected (model)</source>
+        <translation>Korrigiert (Modell)</translation>
+    </message>
+    <message>
+        <source>Model B</source>
+        <translation>Modell B</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::DepthPanel</name>
@@ -1148,6 +1156,14 @@ Prüfprojekt: %1</translation>
     <message>
         <source>Model B (A is the active model, %1):</source>
         <translation>Modell B (A ist das aktive Modell, %1):</translation>
+    </message>
+    <message>
+        <source>A: %1</source>
+        <translation>A: %1</translation>
+    </message>
+    <message>
+        <source>B: %1</source>
+        <translation>B: %1</translation>
     </message>
 </context>
 <context>

@@ -284,6 +284,14 @@
         <source>The correction model&apos;s cloud in a second view with the same camera (B)</source>
         <translation>Norul de puncte al modelului de corecție într-o a doua vedere, cu aceeași cameră (B)</translation>
     </message>
+    <message>
+        <source>Corrected (model)</source>
+        <translation>Corectat (model)</translation>
+    </message>
+    <message>
+        <source>Model B</source>
+        <translation>Modelul B</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::DepthPanel</name>
@@ -1148,6 +1156,14 @@ proiect de verificare: %1</translation>
     <message>
         <source>Model B (A is the active model, %1):</source>
         <translation>Modelul B (A este modelul activ, %1):</translation>
+    </message>
+    <message>
+        <source>A: %1</source>
+        <translation>A: %1</translation>
+    </message>
+    <message>
+        <source>B: %1</source>
+        <translation>B: %1</translation>
     </message>
 </context>
 <context>

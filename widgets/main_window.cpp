@@ -152,7 +152,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(depthPanel_, &DepthPanel::colorMapChanged, cloudView(), &CloudView::setColorMap);
     connect(cloudView(), &CloudView::pointPicked, this, [this](int u, int v) {
         depthPanel_->setMarker(QPoint(u, v));
-        const float d = depthPanel_->rawView()->depthAt(u, v);
+        const float d = depthPanel_->rawDepthAt(u, v);
         hoverLabel_->setText(tr("3D pick %1").arg(DepthView::formatValue(u, v, d)));
     });
     connect(cloudView(), &CloudView::rendered, this, [this](double ms) {
@@ -184,8 +184,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
             return;
         if (!model_->modelPaths().contains(comparePath_) || comparePath_ == model_->modelPath())
             setCompareModel(QString());
-        else
-            depthPanel_->setCompareMode(true, QFileInfo(model_->modelPath()).fileName(), QFileInfo(comparePath_).fileName());
+        else {
+            const QString a = QFileInfo(model_->modelPath()).fileName(), b = QFileInfo(comparePath_).fileName();
+            depthPanel_->setCompareMode(true, a, b);
+            cloudPanel_->setCaptions(tr("A: %1").arg(a), tr("B: %1").arg(b));
+        }
     });
     connect(modelBar_, &ModelBar::activeModelChanged, this, [this] {
         clearCorrected();

@@ -343,7 +343,8 @@ void MainWindow::requestModel()
         return;
     }
     statusBar()->showMessage(tr("Running the model on frame %1...").arg(current_));
-    model_->request(current_, frame_, comparePath_.isEmpty() ? QStringList() : QStringList{comparePath_});
+    // Only what is not cached: A (the active model), then B when comparing.
+    model_->request(current_, frame_, comparePath_.isEmpty() || b ? QStringList() : QStringList{comparePath_}, !a);
 }
 
 void MainWindow::onModelFinished(const ModelOutcome& o)

@@ -86,14 +86,17 @@ bool MainWindow::setCompareModel(const QString& path)
     depthPanel_->clearCompared();
     cloudPanel_->clearCompared();
     const bool on = !path.isEmpty();
+    model_->cancelAll(); // a run for the old comparison; requested again below
     depthPanel_->setCompareMode(on, QFileInfo(model_->modelPath()).fileName(), QFileInfo(path).fileName());
     cloudPanel_->setCompareVisible(on);
-    if (on) {
+    if (on)
+        cloudPanel_->setCaptions(tr("A: %1").arg(QFileInfo(model_->modelPath()).fileName()),
+                                 tr("B: %1").arg(QFileInfo(path).fileName()));
+    if (on)
         statusBar()->showMessage(tr("Comparing %1 (A) with %2 (B)")
                                      .arg(QFileInfo(model_->modelPath()).fileName(), QFileInfo(path).fileName()),
                                  5000);
-        requestModel();
-    }
+    requestModel(); // A from the cache when it ran (then correctedShown), B when comparing
     return true;
 }
 

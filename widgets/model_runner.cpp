@@ -131,11 +131,14 @@ QString ModelRunner::setFastInference(bool bf16)
     bf16_ = bf16;
     cancelAll();
     QStringList kept;
-    std::lock_guard<std::mutex> run(d_->runMutex); // not while a forward pass runs
     for (Impl::Loaded& m : d_->models) {
-        const QString k = applyPrecision(*m.model, m.path);
+        // A new model object (sharing the float weights): a run in progress, or a histogram
+        // that holds the old one, goes on in the precision it started with.
+        auto model = std::make_shared<tofmpi::CorrectionModel>(*m.model);
+        const QString k = applyPrecision(*model, m.path);
         if (!k.isEmpty())
             kept << k;
+        m.model = std::move(model);
         m.description = QString::fromStdString(m.model->description());
     }
     Q_EMIT modelsChanged();
@@ -185,16 +188,21 @@ QString ModelRunner::descriptionOf(const QString& path) const
     return {};
 }
 
-std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame, const QStringList& also)
+std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame, const QStringList& also,
+                                   bool withActive)
 {
     const Impl::Loaded* active = d_->active();
     if (!active || !frame)
         return 0;
-    Impl::Job job{0, frameIndex, std::move(frame), {{active->path, active->model}}};
+    Impl::Job job{0, frameIndex, std::move(frame), {}};
+    if (withActive)
+        job.runs.emplace_back(active->path, active->model);
     for (const QString& path : also)
         for (const Impl::Loaded& m : d_->models)
             if (m.path == path && path != active->path)
                 job.runs.emplace_back(m.path, m.model);
+    if (job.runs.empty())
+        return 0;
     {
         std::lock_guard<std::mutex> lock(d_->mutex);
         job.id = d_->latest.fetch_add(1) + 1;

@@ -63,10 +63,11 @@ public:
     QString description() const;
     QString descriptionOf(const QString& path) const;
 
-    /// Runs the active model on `frame` (the frame's number `frameIndex`), then the loaded
-    /// models of `also` (others are skipped); one outcome per model, in that order, with the
-    /// same id. Returns the id.
-    std::uint64_t request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame, const QStringList& also = {});
+    /// Runs the active model on `frame` (the frame's number `frameIndex`; not when
+    /// `withActive` is false), then the loaded models of `also` (others are skipped); one
+    /// outcome per model, in that order, with the same id. Returns the id (0: nothing to run).
+    std::uint64_t request(int frameIndex, std::shared_ptr<const tofmpi::Frame> frame, const QStringList& also = {},
+                          bool withActive = true);
     /// A function that runs the active model (held by the function) on a frame, from any
     /// thread, one forward pass at a time with the worker. For batch work on a thread of its own.
     std::function<cv::Mat(const tofmpi::Frame&)> activeCorrector() const;

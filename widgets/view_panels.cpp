@@ -122,7 +122,7 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
 void DepthPanel::setRaw(const cv::Mat& depthMm)
 {
     rawDepth_ = depthMm;
-    raw_->setDepth(depthMm);
+    raw_->setDepth(depthMm, DepthRange{}); // its own range (compare mode fixed it)
     rawRange_ = raw_->range();
     corrected_ = cv::Mat();
     compared_ = cv::Mat();
@@ -173,14 +173,31 @@ void DepthPanel::setCompareMode(bool on, const QString& nameA, const QString& na
     if (!on) {
         raw_->setTitle(tr("Raw"));
         if (!rawDepth_.empty())
-            raw_->setDepth(rawDepth_);
+            raw_->setDepth(rawDepth_, DepthRange{});
         else
             raw_->clear();
-    }
-    if (on)
+        applyOverlays(); // cleared while a view waited for a model
+        setSideBySide(sideBySideBeforeCompare_);
+    } else {
+        sideBySideBeforeCompare_ = sideBySide_;
         setSideBySide(true);
+    }
     updateVisibility();
     showRight();
+}
+
+float DepthPanel::rawDepthAt(int u, int v) const
+{
+    if (rawDepth_.empty() || u < 0 || v < 0 || u >= rawDepth_.cols || v >= rawDepth_.rows)
+        return 0.f;
+    return rawDepth_.at<float>(v, u);
+}
+
+void DepthPanel::applyOverlays()
+{
+    for (DepthView* v : {raw_, rightView_})
+        for (int i = 0; i < 3; ++i)
+            v->setOverlay(i, overlayMasks_[i], overlayColor(Overlay(i)));
 }
 
 void DepthPanel::showCompare()
@@ -215,11 +232,10 @@ void DepthPanel::setResult(const tofmpi::GroundTruthResult& r)
     if (!mpiBias_.empty())
         cv::compare(mpiBias_, 0, mpiValid_, cv::CMP_NE);
     hasResult_ = true;
-    for (DepthView* v : {raw_, rightView_}) {
-        v->setOverlay(LooseOverlay, r.looseMask, overlayColor(LooseOverlay));
-        v->setOverlay(TightOverlay, r.tightMask, overlayColor(TightOverlay));
-        v->setOverlay(ChangedOverlay, r.changed, overlayColor(ChangedOverlay));
-    }
+    overlayMasks_[LooseOverlay] = r.looseMask;
+    overlayMasks_[TightOverlay] = r.tightMask;
+    overlayMasks_[ChangedOverlay] = r.changed;
+    applyOverlays();
     showRight();
 }
 
@@ -231,9 +247,9 @@ void DepthPanel::clearResult()
     valid_ = cv::Mat();
     mpiBias_ = cv::Mat();
     mpiValid_ = cv::Mat();
-    for (DepthView* v : {raw_, rightView_})
-        for (int i = 0; i < 3; ++i)
-            v->setOverlay(i, cv::Mat(), overlayColor(Overlay(i)));
+    for (cv::Mat& m : overlayMasks_)
+        m = cv::Mat();
+    applyOverlays();
     showRight();
 }
 
@@ -416,17 +432,27 @@ CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
     layout->addLayout(bar);
     auto* views = new QSplitter(Qt::Horizontal, this);
     view_ = new CloudView(views);
-    corrected_ = new CloudView(views);
-    corrected_->shareCameraOf(view_);
-    corrected_->setAxesVisible(false);
-    corrected_->hide();
-    compared_ = new CloudView(views);
-    compared_->shareCameraOf(view_);
-    compared_->setAxesVisible(false);
-    compared_->hide();
+    // The views beside it, each under a caption (a label cannot lie over the GL window).
+    auto boxed = [&](QWidget*& box, QLabel*& caption, const QString& text) {
+        box = new QWidget(views);
+        auto* v = new QVBoxLayout(box);
+        v->setContentsMargins(0, 0, 0, 0);
+        v->setSpacing(0);
+        caption = new QLabel(text, box);
+        caption->setContentsMargins(6, 1, 6, 1);
+        v->addWidget(caption);
+        auto* view = new CloudView(box);
+        view->shareCameraOf(view_);
+        view->setAxesVisible(false);
+        v->addWidget(view, 1);
+        box->hide();
+        return view;
+    };
+    corrected_ = boxed(correctedBox_, correctedCaption_, tr("Corrected (model)"));
+    compared_ = boxed(comparedBox_, comparedCaption_, tr("Model B"));
     views->addWidget(view_);
-    views->addWidget(corrected_);
-    views->addWidget(compared_);
+    views->addWidget(correctedBox_);
+    views->addWidget(comparedBox_);
     layout->addWidget(views, 1);
     // Linked cameras: a render of one view that moved the shared camera renders the others.
     for (CloudView* v : {view_, corrected_, compared_})
@@ -471,9 +497,16 @@ void CloudPanel::clearCompared() { compared_->clear(); }
 
 void CloudPanel::setCompareVisible(bool on)
 {
-    if (on)
+    if (on == !comparedBox_->isHidden())
+        return;
+    if (on) {
+        besideBeforeCompare_ = correctedBeside();
         setCorrectedBeside(true);
-    compared_->setVisible(on);
+    } else {
+        setCaptions({}, {});
+        setCorrectedBeside(besideBeforeCompare_);
+    }
+    comparedBox_->setVisible(on);
 }
 
 void CloudPanel::setCorrectedBeside(bool on)
@@ -481,9 +514,18 @@ void CloudPanel::setCorrectedBeside(bool on)
     if (besideBox_->isChecked() != on)
         besideBox_->setChecked(on); // comes back here through toggled()
     else
-        corrected_->setVisible(on);
+        correctedBox_->setVisible(on);
 }
 
-bool CloudPanel::correctedBeside() const { return !corrected_->isHidden(); }
+bool CloudPanel::correctedBeside() const { return !correctedBox_->isHidden(); }
+
+void CloudPanel::setCaptions(const QString& corrected, const QString& compared)
+{
+    correctedCaption_->setText(corrected.isEmpty() ? tr("Corrected (model)") : corrected);
+    comparedCaption_->setText(compared.isEmpty() ? tr("Model B") : compared);
+}
+
+QString CloudPanel::correctedCaption() const { return correctedCaption_->text(); }
+QString CloudPanel::comparedCaption() const { return comparedCaption_->text(); }
 
 } // namespace tofmpi::gui

@@ -15,6 +15,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QLabel;
 
 namespace tofmpi::gui {
 
@@ -63,6 +64,10 @@ public:
     void clearCompared();
     bool hasCompared() const { return !compared_.empty(); }
 
+    /// The raw depth of the shown frame, whatever the views show (compare mode shows model A
+    /// in the raw view); 0 outside the image.
+    float rawDepthAt(int u, int v) const;
+
     DepthView* rawView() const { return raw_; }
     DepthView* rightView() const { return rightView_; }
     /// The third view (raw | second view | corrected), shown side by side when asked for.
@@ -85,6 +90,7 @@ private:
     void showRight();
     void showThird();
     void showCompare();
+    void applyOverlays();
     void updateVisibility();
 
     DepthView* raw_ = nullptr;
@@ -98,7 +104,9 @@ private:
     cv::Mat rawDepth_; ///< the raw view's depth (in compare mode the raw view shows model A)
     DepthRange rawRange_;
     cv::Mat gtDepth_, correction_, valid_, corrected_, compared_;
+    cv::Mat overlayMasks_[3]; ///< loose, tight and changed of the shown ground truth
     bool compare_ = false;
+    bool sideBySideBeforeCompare_ = true;
     QString nameA_, nameB_;
     cv::Mat mpiBias_, mpiValid_; ///< the physical mode's estimated multipath (mm) and where it is set
     Right right_ = Right::GroundTruth;
@@ -133,17 +141,26 @@ public:
     void setComparedCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colourBy, const DepthRange& range);
     void clearCompared();
     void setCompareVisible(bool on);
+    /// The captions above the corrected and compared views ("" restores "Corrected (model)").
+    void setCaptions(const QString& corrected, const QString& compared);
+    QString correctedCaption() const;
+    QString comparedCaption() const;
 
 private:
     void followCamera(CloudView* from);
     CloudView* view_ = nullptr;
     CloudView* corrected_ = nullptr;
     CloudView* compared_ = nullptr;
+    QWidget* correctedBox_ = nullptr; ///< the corrected view under its caption
+    QWidget* comparedBox_ = nullptr;
+    QLabel* correctedCaption_ = nullptr;
+    QLabel* comparedCaption_ = nullptr;
     QComboBox* showCombo_ = nullptr;
     QComboBox* colorCombo_ = nullptr;
     QCheckBox* planesBox_ = nullptr;
     QCheckBox* besideBox_ = nullptr;
     std::array<double, 10> lastPose_{};
+    bool besideBeforeCompare_ = false;
 };
 
 } // namespace tofmpi::gui

@@ -169,9 +169,11 @@ private Q_SLOTS:
         const QString ckpt = cancelled + QStringLiteral(".ckpt");
         QVERIFY(!w.setCompareModel(model)); // the active model is A, it cannot be B
         QVERIFY(!w.setCompareModel(tmp_.filePath(QStringLiteral("not-loaded.model"))));
-        QVERIFY(w.setCompareModel(ckpt));
         tofmpi::gui::DepthPanel* panel = w.depthPanel();
-        QVERIFY(panel->compareMode() && panel->thirdView()->isVisible());
+        panel->setSideBySide(false); // compare mode shows the three views, and gives this back
+        const bool besideBefore = w.cloudPanel()->correctedBeside();
+        QVERIFY(w.setCompareModel(ckpt));
+        QVERIFY(panel->compareMode() && panel->sideBySide() && panel->thirdView()->isVisible());
         w.showFrame(2);
         QVERIFY2(QTest::qWaitFor([&] { return !w.corrected().empty() && !w.compared().empty(); }, 120000),
                  "no comparison");
@@ -196,13 +198,23 @@ private Q_SLOTS:
         tofmpi::gui::CloudPanel* clouds = w.cloudPanel();
         QVERIFY(clouds->correctedView()->isVisible() && clouds->comparedView()->isVisible());
         QVERIFY(clouds->comparedView()->pointCount() > 0 && clouds->correctedView()->pointCount() > 0);
+        QCOMPARE(clouds->correctedCaption(), QStringLiteral("A: studio.model"));
+        QCOMPARE(clouds->comparedCaption(), QStringLiteral("B: cancelled.model.ckpt"));
         w.resize(1500, 900);
         QTest::qWait(300);
         tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), QStringLiteral("compare_models.png"));
         // Ended: the raw view shows the raw depth again. Making B the active model ends it too.
         QVERIFY(w.setCompareModel(QString()));
         QVERIFY(!panel->compareMode() && !clouds->comparedView()->isVisible());
+        QCOMPARE(clouds->correctedCaption(), QStringLiteral("Corrected (model)"));
         QCOMPARE(tofmpi::test::maxDiff(panel->rawView()->depth(), w.frame()->depth), 0.0);
+        QVERIFY(!panel->sideBySide() && clouds->correctedBeside() == besideBefore);
+        panel->setSideBySide(true);
+        // The raw view takes each frame's own colour range again (compare mode had fixed it).
+        w.showFrame(3);
+        const tofmpi::gui::DepthRange own = tofmpi::gui::robustDepthRange(w.frame()->depth);
+        QCOMPARE(panel->rawView()->range().minMm, own.minMm);
+        QCOMPARE(panel->rawView()->range().maxMm, own.maxMm);
         QVERIFY(w.setCompareModel(ckpt));
         QVERIFY(w.modelRunner()->setActive(ckpt));
         QVERIFY(!panel->compareMode() && w.compareModel().isEmpty());

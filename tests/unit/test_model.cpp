@@ -333,9 +333,19 @@ private Q_SLOTS:
         sf.depth.convertTo(frame.depth, CV_32F);
         frame.camera = sp.camera();
         const cv::Mat full = correctFrame(m, frame);
+        // Models bf16 cannot serve are refused, saying why (whatever the CPU).
+        Fpn ref(FpnConfig{18});
+        ModelInfo refInfo;
+        refInfo.fpn = ref->config();
+        const std::string refPath = tmp_.filePath("bf16-reference.tofmpi-model").toStdString();
+        saveModel(refPath, ref, refInfo);
+        CorrectionModel r = CorrectionModel::load(refPath);
+        const std::string e = errorOf([&] { r.setPrecision(InferencePrecision::BFloat16); });
+        QVERIFY2(e.find("residual-head") != std::string::npos, e.c_str());
+        QVERIFY(!errorOf([] { parseInferencePrecision("fp16"); }).empty());
         if (!cpuHasNativeBFloat16()) {
-            const std::string e = errorOf([&] { m.setPrecision(InferencePrecision::BFloat16); });
-            QVERIFY2(e.find("avx512_bf16") != std::string::npos, e.c_str());
+            const std::string why = errorOf([&] { m.setPrecision(InferencePrecision::BFloat16); });
+            QVERIFY2(why.find("avx512_bf16") != std::string::npos, why.c_str());
             QSKIP("this CPU has no native bfloat16 (avx512_bf16): bf16 inference is refused, as checked");
         }
         m.setPrecision(InferencePrecision::BFloat16);
@@ -367,15 +377,6 @@ private Q_SLOTS:
         // Back to float: the float output again, exactly.
         m.setPrecision(InferencePrecision::Float32);
         QCOMPARE(cv::norm(correctFrame(m, frame), full, cv::NORM_INF), 0.0);
-        // Models bf16 cannot serve are refused, saying why.
-        Fpn ref(FpnConfig{18});
-        info.fpn = ref->config();
-        const std::string refPath = tmp_.filePath("bf16-reference.tofmpi-model").toStdString();
-        saveModel(refPath, ref, info);
-        CorrectionModel r = CorrectionModel::load(refPath);
-        const std::string e = errorOf([&] { r.setPrecision(InferencePrecision::BFloat16); });
-        QVERIFY2(e.find("residual-head") != std::string::npos, e.c_str());
-        QVERIFY(!errorOf([] { parseInferencePrecision("fp16"); }).empty());
     }
 
     void smallFramesTakeTheFastPathWithTheSameOutput()
