@@ -139,9 +139,19 @@ std::string Args::helpText() const
                << p.help << "\n";
     }
     os << "\nOptions:\n";
+    // A help of several lines goes on under the first one, in the description column.
+    auto indented = [](const std::string& help) {
+        std::string out;
+        for (const char c : help) {
+            out += c;
+            if (c == '\n')
+                out += std::string(28, ' ');
+        }
+        return out;
+    };
     for (const auto& o : opts_) {
         std::string left = "--" + o.name + (o.isFlag ? "" : " " + o.valueName);
-        os << "  " << left << std::string(left.size() < 26 ? 26 - left.size() : 1, ' ') << o.help;
+        os << "  " << left << std::string(left.size() < 26 ? 26 - left.size() : 1, ' ') << indented(o.help);
         if (!o.def.empty())
             os << " (default " << o.def << ")";
         os << "\n";

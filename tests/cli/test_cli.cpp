@@ -68,6 +68,11 @@ private Q_SLOTS:
             QVERIFY(r.out.contains("Exit codes"));
             QCOMPARE(runCli({cmd, "--version"}).code, 0);
         }
+        // A help of several lines goes on in the description column.
+        r = runCli({"train", "--help"});
+        QVERIFY2(r.code == 0 && r.out.contains("--crop WxH") &&
+                     r.out.contains("\n" + QString(28, ' ') + "validation on whole frames); 0: whole frames"),
+                 qPrintable(r.out));
         QCOMPARE(runCli({}).code, 2);
         r = runCli({"frobnicate"});
         QCOMPARE(r.code, 2);
