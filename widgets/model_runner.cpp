@@ -213,29 +213,28 @@ std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi:
     return d_->latest.load();
 }
 
-std::function<cv::Mat(const tofmpi::Frame&)> ModelRunner::activeCorrector() const
+namespace {
+/// Runs `model` on a frame from any thread, one forward pass at a time with the worker.
+std::function<cv::Mat(const tofmpi::Frame&)> correctorOf(std::shared_ptr<tofmpi::CorrectionModel> model,
+                                                          std::mutex* runMutex)
 {
-    if (!d_->active())
-        return {};
-    std::shared_ptr<tofmpi::CorrectionModel> model = d_->active()->model;
-    Impl* impl = d_.get();
-    return [model, impl](const tofmpi::Frame& frame) {
-        std::lock_guard<std::mutex> run(impl->runMutex);
+    return [model = std::move(model), runMutex](const tofmpi::Frame& frame) {
+        std::lock_guard<std::mutex> run(*runMutex);
         return tofmpi::correctFrame(*model, frame);
     };
+}
+} // namespace
+
+std::function<cv::Mat(const tofmpi::Frame&)> ModelRunner::activeCorrector() const
+{
+    return d_->active() ? correctorOf(d_->active()->model, &d_->runMutex) : nullptr;
 }
 
 std::vector<std::pair<QString, std::function<cv::Mat(const tofmpi::Frame&)>>> ModelRunner::allCorrectors() const
 {
     std::vector<std::pair<QString, std::function<cv::Mat(const tofmpi::Frame&)>>> out;
-    Impl* impl = d_.get();
-    for (auto it = d_->models.rbegin(); it != d_->models.rend(); ++it) { // the active one is last
-        std::shared_ptr<tofmpi::CorrectionModel> model = it->model;
-        out.emplace_back(it->path, [model, impl](const tofmpi::Frame& frame) {
-            std::lock_guard<std::mutex> run(impl->runMutex);
-            return tofmpi::correctFrame(*model, frame);
-        });
-    }
+    for (auto it = d_->models.rbegin(); it != d_->models.rend(); ++it) // the active one is last
+        out.emplace_back(it->path, correctorOf(it->model, &d_->runMutex));
     return out;
 }
 

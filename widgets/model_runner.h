@@ -47,7 +47,8 @@ public:
     ~ModelRunner() override;
 
     /// Loads a model and makes it the active one (a model of the same path is loaded again);
-    /// false with the message (naming the file) in *error when it cannot be loaded.
+    /// false with the message (naming the file) in *error when it cannot be loaded. Loaded but
+    /// kept in float while fast inference is on: true, and *error says why.
     /// `threads`: libtorch's CPU threads.
     bool load(const QString& path, QString* error, int threads = 2);
     /// Removes the active model; the most recently loaded other one becomes active.

@@ -77,7 +77,6 @@ bool TrainJob::start(const TrainJobParams& params, QString* error)
     epochsDone_ = 0;
     cancelRequested_ = false;
     signalsReady_ = false;
-    createdDataset_ = true;
     stage_ = Stage::Export;
 
     tofmpi::ExportDatasetParams ep;
@@ -130,10 +129,8 @@ void TrainJob::exportDone(int ok, int failedFrames, const QString& error, bool w
         delete exporter_;
         exporter_ = nullptr;
     }
-    const auto dropDataset = [this] {
-        if (createdDataset_)
-            QDir(params_.datasetDir()).removeRecursively();
-    };
+    // start() refused an existing dataset folder: this one is the run's own.
+    const auto dropDataset = [this] { QDir(params_.datasetDir()).removeRecursively(); };
     if (wasCancelled || cancelRequested_) {
         dropDataset();
         end();

@@ -89,7 +89,6 @@ private:
     TrainJobParams params_;
     QThread* exporter_ = nullptr;
     std::shared_ptr<std::atomic<bool>> cancelExport_;
-    bool createdDataset_ = false;
     QProcess* process_ = nullptr;
     QByteArray pending_;
     QString log_;
