@@ -145,30 +145,33 @@ int runEval(const std::vector<std::string>& argv)
     std::vector<CorrectionModel> models = loadModelOptions(a);
     const std::vector<std::string> names = a.all("model");
     const bool quiet = a.has("quiet");
-    std::vector<EvaluationReport> reports;
+    std::vector<CorrectionModel*> pointers;
+    for (std::size_t k = 0; k < models.size(); ++k) {
+        pointers.push_back(&models[k]);
+        if (overlapsTraining(models[k], p))
+            std::cerr << "warning: " << names[k] << ": seed " << p.seed
+                      << " and this size are the model's training frames; pass another --seed to hold frames out\n";
+    }
+    // Every frame is made (or read) and its ground truths computed once; each model runs on it.
+    ProgressMeter meter(models.size() > 1 ? "eval of " + std::to_string(models.size()) + " models" : std::string("eval"),
+                        quiet);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<EvaluationReport> reports = evaluateModels(pointers, p, [&](int done, int total) {
+        meter.update(done, total, 0, 0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    });
+    meter.finish();
     std::vector<QJsonObject> jsons;
     int failed = 0;
     for (std::size_t k = 0; k < models.size(); ++k) {
-        CorrectionModel& model = models[k];
-        const bool overlap = overlapsTraining(model, p);
-        if (overlap)
-            std::cerr << "warning: " << names[k] << ": seed " << p.seed
-                      << " and this size are the model's training frames; pass another --seed to hold frames out\n";
-        ProgressMeter meter(models.size() > 1 ? "eval " + names[k] : std::string("eval"), quiet);
-        const auto t0 = std::chrono::steady_clock::now();
-        reports.push_back(evaluateModel(model, p, [&](int done, int total) {
-            meter.update(done, total, 0, 0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        }));
-        meter.finish();
-        const EvaluationReport& r = reports.back();
+        const EvaluationReport& r = reports[k];
         for (const FrameEvaluation& e : r.frames)
             if (!e.error.empty())
                 std::cerr << "error: " << (models.size() > 1 ? names[k] + ": " : std::string()) << "frame " << e.index
                           << ": " << e.error << "\n";
         QJsonObject json = r.toJson();
         json["model_file"] = QString::fromStdString(names[k]);
-        json["overlaps_training"] = overlap;
-        json["device"] = QString::fromStdString(model.device().str());
+        json["overlaps_training"] = overlapsTraining(models[k], p);
+        json["device"] = QString::fromStdString(models[k].device().str());
         jsons.push_back(json);
         failed = std::max(failed, r.failed);
     }

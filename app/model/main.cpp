@@ -13,7 +13,9 @@
 #include "common/frame_range.h"
 #include "common/memory.h"
 #include "io/cloud_files.h"
+#include "groundtruth/groundtruth.h"
 #include "metrics/curvature.h"
+#include "metrics/frame_curvature.h"
 #include "model/inference.h"
 #include "model/model_file.h"
 #include "model/training.h"
@@ -283,6 +285,43 @@ int runTrain(const std::vector<std::string>& argv)
     return history.empty() ? 1 : 0;
 }
 
+/// predict --region floor: the frame's ground truth (the options' engine), and the curvature
+/// gradient of the raw depth, the ground truth and the correction on the floor pixels valid in
+/// all three (one pixel set, as eval and the studio's histograms), with how the correction moved
+/// the floor and how far it stays from the ground truth there.
+void reportFloor(QJsonObject& fo, const Frame& frame, const cv::Mat& corrected, const GroundTruthParams& gp)
+{
+    const GroundTruthResult gt = computeGroundTruth(frame, gp);
+    CurvatureParams cp;
+    cp.region = MetricRegion::Floor;
+    const FrameCurvature c = frameCurvature(frame, &gt, &corrected, cp);
+    fo["raw_curvature_gradient"] = c.raw.curvatureGradient;
+    fo["ground_truth_curvature_gradient"] = c.groundTruth.curvatureGradient;
+    fo["corrected_curvature_gradient"] = c.corrected.curvatureGradient;
+    fo["raw_plane_rms_mm"] = c.raw.planeRms * 1000.0;
+    fo["corrected_plane_rms_mm"] = c.corrected.planeRms * 1000.0;
+    fo["floor_pixels"] = double(c.raw.inliers);
+    double moved = 0, off = 0;
+    std::size_t n = 0;
+    for (int v = 0; v < frame.depth.rows; ++v)
+        for (int u = 0; u < frame.depth.cols; ++u) {
+            const float r = frame.depth.at<float>(v, u), k = corrected.at<float>(v, u);
+            const double g = gt.depth.at<std::uint16_t>(v, u);
+            if (!gt.floorMask.at<std::uint8_t>(v, u) || !(r > 0) || !(k > 0) || !(g > 0))
+                continue;
+            moved += k - r, off += (k - g) * (k - g), ++n;
+        }
+    fo["floor_correction_mean_mm"] = n ? moved / double(n) : 0.0;      // corrected - raw
+    fo["floor_corrected_vs_ground_truth_rms_mm"] = n ? std::sqrt(off / double(n)) : 0.0;
+    fo["camera_above_floor_m"] = gt.axis.floorHeightM;
+    fo["axis_pitch_deg"] = gt.axis.pitchDeg, fo["axis_roll_deg"] = gt.axis.rollDeg;
+    QJsonArray warnings;
+    for (const std::string& w : gt.warnings)
+        warnings.append(QString::fromStdString(w));
+    if (!warnings.isEmpty())
+        fo["ground_truth_warnings"] = warnings;
+}
+
 int runPredict(const std::vector<std::string>& argv)
 {
     Args a("tofmpi predict",
@@ -292,15 +331,27 @@ int runPredict(const std::vector<std::string>& argv)
     addModelOptions(a);
     a.option("frames", "A-B", "frames: N, A-B, A-, -B or all", "all")
         .option("out", "DIR", "folder for frame_NNNNNN_corrected.png")
+        .option("region", "largest-plane|floor",
+                "pixels of --json's curvature gradient: each image's largest plane, or the floor of the\n"
+                "frame's ground truth (the ground-truth options below), valid in raw, ground truth and\n"
+                "corrected, with the ground truth's own gradient and the correction's shift of the floor",
+                "largest-plane")
         .flag("json", "print JSON (timing, curvature gradient raw vs corrected)");
     addOpenOptions(a);
+    addGroundTruthOptions(a);
     a.epilog(exitCodesHelp());
     if (!a.parse(argv))
         return 0;
     if (!a.has("model") || !a.has("out"))
         throwUsageError("tofmpi predict: --model MODEL and --out DIR are required");
+    const MetricRegion region = parseMetricRegion(a.str("region"));
+    if (region == MetricRegion::LargestPlane && groundTruthOptionsGiven(a))
+        throwUsageError("tofmpi predict: the ground-truth options need --region floor");
     CorrectionModel m = loadModelOption(a);
     const auto rec = openForCli(a.positionalValue("FILE"), a);
+    GroundTruthParams gp = groundTruthParamsFrom(a);
+    if (region == MetricRegion::Floor)
+        resolveRecordingAxis(gp, *rec);
     const FrameRange range = parseFrameRange(a.str("frames"), rec->frameCount());
     const std::string dir = a.str("out");
     ensureDirectory(dir);
@@ -321,7 +372,16 @@ int runPredict(const std::vector<std::string>& argv)
             const std::string file = QDir(QString::fromStdString(dir)).filePath(name).toStdString();
             writeDepthPng(file, corrected);
             fo["file"] = QString::fromStdString(file);
-            if (a.has("json")) {
+            if (a.has("json") && region == MetricRegion::Floor) {
+                try {
+                    reportFloor(fo, frame, corrected, gp);
+                } catch (const Error& e) { // the correction is written; its floor is not measured
+                    if (e.code() != ErrorCode::InvalidInput)
+                        throw;
+                    fo["floor_error"] = QString::fromStdString(e.what());
+                    std::cerr << "warning: " << e.what() << " (its floor is not measured)\n";
+                }
+            } else if (a.has("json")) {
                 const auto raw = curvatureGradient(frame.depth, frame.camera, cp, frameContext(frame) + " raw");
                 const auto cor = curvatureGradient(corrected, frame.camera, cp, frameContext(frame) + " corrected");
                 fo["raw_curvature_gradient"] = raw.curvatureGradient;
@@ -342,6 +402,7 @@ int runPredict(const std::vector<std::string>& argv)
         out["model_kind"] = QString::fromStdString(m.description());
         out["threads"] = int(a.integer("threads", 1, 256));
         out["device"] = QString::fromStdString(m.device().str());
+        out["region"] = metricRegionName(region);
         out["frames"] = frames;
         std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).constData();
     }

@@ -55,7 +55,7 @@ Plot layout(const std::string& title, const std::vector<HistogramSeries>& series
     Plot p;
     p.width = width;
     p.height = height;
-    const double left = 70, right = 20, top = 50, bottom = 70 + 18.0 * double(series.size());
+    const double left = 70, right = 20, top = 64, bottom = 70 + 18.0 * double(series.size());
     const double pw = width - left - right, ph = height - top - bottom;
     const Histogram& h0 = series.front().histogram;
     const std::size_t bins = h0.counts.size();
@@ -96,7 +96,7 @@ Plot layout(const std::string& title, const std::vector<HistogramSeries>& series
             p.texts.push_back({x, top + ph + 18, number(h0.lo + step * double(b), 2), 11, Anchor::Middle});
     }
     p.texts.push_back({left + pw / 2, top + ph + 38, "curvature gradient (0.5: flat, symmetric noise)", 12, Anchor::Middle});
-    p.texts.push_back({14, top - 14, "frames", 11, Anchor::Left});
+    p.texts.push_back({14, top - 10, "frames", 11, Anchor::Left}); // below a long title
     for (std::size_t s = 0; s < series.size(); ++s) {
         const double y = top + ph + 64 + 18.0 * double(s);
         p.boxes.push_back({left, y - 10, 14, 12, series[s].rgb});

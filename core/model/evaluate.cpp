@@ -14,6 +14,7 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -71,12 +72,22 @@ double timed(Fn&& fn)
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-FrameEvaluation evaluateSynthetic(CorrectionModel& model, const SynthParams& scene, int index,
-                                  const CurvatureParams& cp)
+FrameEvaluation failedFrame(int index, const std::string& name, const Error& err)
 {
     FrameEvaluation e;
     e.index = index;
-    e.name = "synthetic " + std::to_string(index);
+    e.name = name;
+    e.error = err.what();
+    return e;
+}
+
+/// One synthetic frame for every model: the frame is rendered and its ground truths made once.
+std::vector<FrameEvaluation> evaluateSynthetic(const std::vector<CorrectionModel*>& models, const SynthParams& scene,
+                                               int index, const CurvatureParams& cp)
+{
+    FrameEvaluation shared;
+    shared.index = index;
+    shared.name = "synthetic " + std::to_string(index);
     const SyntheticFrame s = syntheticFrame(scene, index);
     const SynthFrame& sf = s.rendered;
     const Frame& frame = s.frame;
@@ -93,52 +104,66 @@ FrameEvaluation evaluateSynthetic(CorrectionModel& model, const SynthParams& sce
             if (err.code() != ErrorCode::InvalidInput)
                 throw;
             withPhysical = false;
-            e.physicalError = err.what();
+            shared.physicalError = err.what();
         }
     }
-    cv::Mat corrected;
-    e.inferenceMs = timed([&] { corrected = correctFrame(model, frame); });
-    Rms raw, truth, phys, cor, wallRaw, wallCor;
-    for (int v = 0; v < frame.depth.rows; ++v)
-        for (int u = 0; u < frame.depth.cols; ++u) {
-            const double t = sf.trueDepthF.at<float>(v, u), r = at(frame.depth, v, u);
-            const double g = at(gt.depth, v, u), c = corrected.at<float>(v, u);
-            const std::uint16_t label = sf.labels.at<std::uint16_t>(v, u);
-            if (!(t > 0) || !(r > 0) || !(c > 0))
-                continue;
-            const bool wall = label == LabelBackWall || label == LabelLeftWall || label == LabelRightWall ||
-                              label == LabelRearWall;
-            if (wall)
-                wallRaw.add(r - t), wallCor.add(c - t);
-            if (label != LabelFloor || !(g > 0))
-                continue;
-            const double ph = withPhysical ? at(physical.depth, v, u) : 0.0;
-            if (withPhysical && !(ph > 0))
-                continue;
-            raw.add(r - t), truth.add(g - t), cor.add(c - t);
-            if (withPhysical)
-                phys.add(ph - t);
+    std::vector<FrameEvaluation> out;
+    for (CorrectionModel* model : models) {
+        FrameEvaluation e = shared;
+        try {
+            cv::Mat corrected;
+            e.inferenceMs = timed([&] { corrected = correctFrame(*model, frame); });
+            Rms raw, truth, phys, cor, wallRaw, wallCor;
+            for (int v = 0; v < frame.depth.rows; ++v)
+                for (int u = 0; u < frame.depth.cols; ++u) {
+                    const double t = sf.trueDepthF.at<float>(v, u), r = at(frame.depth, v, u);
+                    const double g = at(gt.depth, v, u), c = corrected.at<float>(v, u);
+                    const std::uint16_t label = sf.labels.at<std::uint16_t>(v, u);
+                    if (!(t > 0) || !(r > 0) || !(c > 0))
+                        continue;
+                    const bool wall = label == LabelBackWall || label == LabelLeftWall || label == LabelRightWall ||
+                                      label == LabelRearWall;
+                    if (wall)
+                        wallRaw.add(r - t), wallCor.add(c - t);
+                    if (label != LabelFloor || !(g > 0))
+                        continue;
+                    const double ph = withPhysical ? at(physical.depth, v, u) : 0.0;
+                    if (withPhysical && !(ph > 0))
+                        continue;
+                    raw.add(r - t), truth.add(g - t), cor.add(c - t);
+                    if (withPhysical)
+                        phys.add(ph - t);
+                }
+            if (raw.n == 0)
+                throwInputError(context, "has no valid floor pixel");
+            e.pixels = raw.n;
+            e.rawRmsMm = raw.value(), e.groundTruthRmsMm = truth.value(), e.correctedRmsMm = cor.value();
+            e.physicalGroundTruthRmsMm = phys.value();
+            e.rawWallRmsMm = wallRaw.value(), e.correctedWallRmsMm = wallCor.value();
+            e.wallPixels = wallRaw.n;
+            curvaturesOf(e, [&] { return frameCurvature(frame, &gt, &corrected, cp); });
+        } catch (const Error& err) {
+            e = failedFrame(shared.index, shared.name, err);
         }
-    if (raw.n == 0)
-        throwInputError(context, "has no valid floor pixel");
-    e.pixels = raw.n;
-    e.rawRmsMm = raw.value(), e.groundTruthRmsMm = truth.value(), e.correctedRmsMm = cor.value();
-    e.physicalGroundTruthRmsMm = phys.value();
-    e.rawWallRmsMm = wallRaw.value(), e.correctedWallRmsMm = wallCor.value();
-    e.wallPixels = wallRaw.n;
-    curvaturesOf(e, [&] { return frameCurvature(frame, &gt, &corrected, cp); });
-    return e;
+        out.push_back(std::move(e));
+    }
+    return out;
 }
 
+/// One dataset pair for one model (`ab` empty when the model takes depth only; `abError` says
+/// why a depth+ab model has none).
 FrameEvaluation evaluatePair(CorrectionModel& model, const DatasetFiles& files, const CameraModel& camera, int index,
+                             const cv::Mat& depth, const cv::Mat& gt, const cv::Mat& ab, const std::string& abError,
                              const CurvatureParams& cp)
 {
     FrameEvaluation e;
     e.index = index;
     e.name = files.name;
-    cv::Mat depth, gt, ab, corrected;
-    readDatasetPair(files, camera, depth, gt, model.input() == ModelInput::DepthAb ? &ab : nullptr);
-    e.inferenceMs = timed([&] { corrected = correctDepth(model, depth, ab, files.input); });
+    if (model.input() == ModelInput::DepthAb && !abError.empty())
+        throw Error(ErrorCode::InvalidInput, abError);
+    cv::Mat corrected;
+    e.inferenceMs = timed([&] { corrected = correctDepth(model, depth, model.input() == ModelInput::DepthAb ? ab : cv::Mat(),
+                                                         files.input); });
     Rms changedRaw, changedCor, allRaw, allCor;
     for (int v = 0; v < depth.rows; ++v)
         for (int u = 0; u < depth.cols; ++u) {
@@ -185,75 +210,65 @@ FrameEvaluation evaluatePair(CorrectionModel& model, const DatasetFiles& files, 
     return e;
 }
 
+/// One dataset pair for every model: read once (its AB once, when a model takes it).
+std::vector<FrameEvaluation> evaluatePairs(const std::vector<CorrectionModel*>& models, const DatasetFiles& files,
+                                           const CameraModel& camera, int index, const CurvatureParams& cp)
+{
+    cv::Mat depth, gt, ab;
+    std::string abError;
+    const bool needsAb = std::any_of(models.begin(), models.end(),
+                                     [](const CorrectionModel* m) { return m->input() == ModelInput::DepthAb; });
+    if (needsAb) {
+        try {
+            readDatasetPair(files, camera, depth, gt, &ab);
+        } catch (const Error& err) { // the depth models still run on it
+            if (err.code() != ErrorCode::InvalidInput)
+                throw;
+            abError = err.what();
+            readDatasetPair(files, camera, depth, gt, nullptr);
+        }
+    } else {
+        readDatasetPair(files, camera, depth, gt, nullptr);
+    }
+    std::vector<FrameEvaluation> out;
+    for (CorrectionModel* model : models) {
+        try {
+            out.push_back(evaluatePair(*model, files, camera, index, depth, gt, ab, abError, cp));
+        } catch (const Error& err) {
+            out.push_back(failedFrame(index, files.name, err));
+        }
+    }
+    return out;
+}
+
 QJsonValue number(double v)
 {
     return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
 }
 
-} // namespace
-
-EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& p,
-                               const std::function<void(int, int)>& progress)
+/// Means and histograms of a report's frames.
+void summarize(EvaluationReport& r, int bins)
 {
-    p.validate();
-    EvaluationReport r;
-    r.model = model.description();
-    r.curvature = p.curvature;
-    std::vector<SynthParams> scenes;
-    std::vector<DatasetFiles> files;
-    CameraModel camera;
-    if (p.synthetic > 0) {
-        SyntheticSetParams set;
-        set.count = p.synthetic;
-        set.width = p.width;
-        set.height = p.height;
-        set.seed = p.seed;
-        set.mpiModel = p.mpiModel;
-        scenes = syntheticScenes(set);
-        r.source = std::to_string(p.synthetic) + " synthetic " + std::to_string(p.width) + "x" +
-                   std::to_string(p.height) + " frames (" + mpiModelName(p.mpiModel) + " multipath), seed " +
-                   std::to_string(p.seed);
-        r.reference = "synthetic truth (floor pixels)";
-    } else {
-        camera = readDatasetCamera(p.dataset);
-        files = listReferenceSplit(p.dataset, "test");
-        if (files.empty())
-            throwInputError(p.dataset, "combined_ddd/test has no PNG to evaluate on");
-        r.source = p.dataset + " (test split, " + std::to_string(files.size()) + " frames)";
-        r.reference = "ground truth (rectified pixels)";
-    }
-    const int total = p.synthetic > 0 ? p.synthetic : int(files.size());
     std::vector<double> rawCg, gtCg, corCg;
     double rawSum = 0, gtSum = 0, corSum = 0, msSum = 0, physSum = 0, wallRawSum = 0, wallCorSum = 0;
     int ok = 0, withGt = 0, withPhys = 0, withWalls = 0;
-    for (int i = 0; i < total; ++i) {
-        FrameEvaluation e;
-        try {
-            e = p.synthetic > 0 ? evaluateSynthetic(model, scenes[std::size_t(i)], i, p.curvature)
-                                : evaluatePair(model, files[std::size_t(i)], camera, i, p.curvature);
-        } catch (const Error& err) {
-            e = FrameEvaluation{};
-            e.index = i;
-            e.name = p.synthetic > 0 ? "synthetic " + std::to_string(i) : files[std::size_t(i)].name;
-            e.error = err.what();
+    r.failed = 0;
+    for (const FrameEvaluation& e : r.frames) {
+        if (!e.error.empty()) {
             ++r.failed;
+            continue;
         }
-        if (e.error.empty()) {
-            rawCg.push_back(e.rawCg), gtCg.push_back(e.groundTruthCg), corCg.push_back(e.correctedCg);
-            msSum += e.inferenceMs;
-            if (std::isfinite(e.rawRmsMm) && std::isfinite(e.correctedRmsMm)) {
-                rawSum += e.rawRmsMm, corSum += e.correctedRmsMm, ++ok;
-                if (std::isfinite(e.groundTruthRmsMm))
-                    gtSum += e.groundTruthRmsMm, ++withGt;
-                if (std::isfinite(e.physicalGroundTruthRmsMm))
-                    physSum += e.physicalGroundTruthRmsMm, ++withPhys;
-                if (std::isfinite(e.rawWallRmsMm) && std::isfinite(e.correctedWallRmsMm))
-                    wallRawSum += e.rawWallRmsMm, wallCorSum += e.correctedWallRmsMm, ++withWalls;
-            }
+        rawCg.push_back(e.rawCg), gtCg.push_back(e.groundTruthCg), corCg.push_back(e.correctedCg);
+        msSum += e.inferenceMs;
+        if (std::isfinite(e.rawRmsMm) && std::isfinite(e.correctedRmsMm)) {
+            rawSum += e.rawRmsMm, corSum += e.correctedRmsMm, ++ok;
+            if (std::isfinite(e.groundTruthRmsMm))
+                gtSum += e.groundTruthRmsMm, ++withGt;
+            if (std::isfinite(e.physicalGroundTruthRmsMm))
+                physSum += e.physicalGroundTruthRmsMm, ++withPhys;
+            if (std::isfinite(e.rawWallRmsMm) && std::isfinite(e.correctedWallRmsMm))
+                wallRawSum += e.rawWallRmsMm, wallCorSum += e.correctedWallRmsMm, ++withWalls;
         }
-        r.frames.push_back(std::move(e));
-        if (progress)
-            progress(i + 1, total);
     }
     if (ok > 0) {
         r.meanRawRmsMm = rawSum / ok, r.meanCorrectedRmsMm = corSum / ok;
@@ -263,11 +278,75 @@ EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& p,
     r.meanPhysicalGroundTruthRmsMm = withPhys ? physSum / withPhys : FrameEvaluation::kNone;
     r.meanRawWallRmsMm = withWalls ? wallRawSum / withWalls : FrameEvaluation::kNone;
     r.meanCorrectedWallRmsMm = withWalls ? wallCorSum / withWalls : FrameEvaluation::kNone;
-    const int done = total - r.failed;
+    const int done = int(r.frames.size()) - r.failed;
     r.meanInferenceMs = done ? msSum / done : 0;
-    r.rawCg = histogram(rawCg, p.bins), r.groundTruthCg = histogram(gtCg, p.bins);
-    r.correctedCg = histogram(corCg, p.bins);
-    return r;
+    r.rawCg = histogram(rawCg, bins), r.groundTruthCg = histogram(gtCg, bins);
+    r.correctedCg = histogram(corCg, bins);
+}
+
+} // namespace
+
+std::vector<EvaluationReport> evaluateModels(const std::vector<CorrectionModel*>& models, const EvalParams& p,
+                                             const std::function<void(int, int)>& progress)
+{
+    p.validate();
+    if (models.empty())
+        throwUsageError("no model to evaluate");
+    std::vector<EvaluationReport> reports(models.size());
+    std::vector<SynthParams> scenes;
+    std::vector<DatasetFiles> files;
+    CameraModel camera;
+    std::string source, reference;
+    if (p.synthetic > 0) {
+        SyntheticSetParams set;
+        set.count = p.synthetic;
+        set.width = p.width;
+        set.height = p.height;
+        set.seed = p.seed;
+        set.mpiModel = p.mpiModel;
+        scenes = syntheticScenes(set);
+        source = std::to_string(p.synthetic) + " synthetic " + std::to_string(p.width) + "x" +
+                 std::to_string(p.height) + " frames (" + mpiModelName(p.mpiModel) + " multipath), seed " +
+                 std::to_string(p.seed);
+        reference = "synthetic truth (floor pixels)";
+    } else {
+        camera = readDatasetCamera(p.dataset);
+        files = listReferenceSplit(p.dataset, "test");
+        if (files.empty())
+            throwInputError(p.dataset, "combined_ddd/test has no PNG to evaluate on");
+        source = p.dataset + " (test split, " + std::to_string(files.size()) + " frames)";
+        reference = "ground truth (rectified pixels)";
+    }
+    for (std::size_t k = 0; k < models.size(); ++k) {
+        reports[k].model = models[k]->description();
+        reports[k].curvature = p.curvature;
+        reports[k].source = source;
+        reports[k].reference = reference;
+    }
+    const int total = p.synthetic > 0 ? p.synthetic : int(files.size());
+    for (int i = 0; i < total; ++i) {
+        std::vector<FrameEvaluation> frame;
+        try {
+            frame = p.synthetic > 0 ? evaluateSynthetic(models, scenes[std::size_t(i)], i, p.curvature)
+                                    : evaluatePairs(models, files[std::size_t(i)], camera, i, p.curvature);
+        } catch (const Error& err) { // the frame itself (its rendering, reading or ground truth)
+            frame.assign(models.size(),
+                         failedFrame(i, p.synthetic > 0 ? "synthetic " + std::to_string(i) : files[std::size_t(i)].name, err));
+        }
+        for (std::size_t k = 0; k < models.size(); ++k)
+            reports[k].frames.push_back(std::move(frame[k]));
+        if (progress)
+            progress(i + 1, total);
+    }
+    for (EvaluationReport& r : reports)
+        summarize(r, p.bins);
+    return reports;
+}
+
+EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& p,
+                               const std::function<void(int, int)>& progress)
+{
+    return evaluateModels({&model}, p, progress).front();
 }
 
 QJsonObject EvaluationReport::toJson() const

@@ -82,4 +82,11 @@ struct EvaluationReport {
 EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& params,
                                const std::function<void(int done, int total)>& progress = {});
 
+/// The same for several models on the same frames, one report each in order: every frame is
+/// rendered (or read) and its ground truths made once, then every model runs on it. A frame
+/// that fails for one model only (a depth+ab model on a dataset frame without AB) fails in
+/// that model's report.
+std::vector<EvaluationReport> evaluateModels(const std::vector<CorrectionModel*>& models, const EvalParams& params,
+                                             const std::function<void(int done, int total)>& progress = {});
+
 } // namespace tofmpi

@@ -494,6 +494,20 @@ private Q_SLOTS:
         const cv::Mat png = cv::imread(dir_.filePath("pred/frame_000001_corrected.png").toStdString(), cv::IMREAD_UNCHANGED);
         QCOMPARE(png.type(), CV_16UC1);
         QCOMPARE(png.cols, 64);
+        // --region floor: the three gradients on the ground truth's floor, one pixel set.
+        r = runCli({"predict", rec, "--model", model, "--frames", "0", "--out", dir_.filePath("pfloor"), "--json",
+                    "--region", "floor"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject floorReport = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(floorReport["region"].toString(), QString("floor"));
+        const QJsonObject f0 = floorReport["frames"].toArray()[0].toObject();
+        QVERIFY2(f0["floor_pixels"].toDouble() > 500 && f0.contains("ground_truth_curvature_gradient") &&
+                     f0["camera_above_floor_m"].toDouble() > 0.3,
+                 qPrintable(QJsonDocument(f0).toJson()));
+        for (const char* key : {"raw_curvature_gradient", "ground_truth_curvature_gradient", "corrected_curvature_gradient"})
+            QVERIFY2(f0[key].toDouble() > 0 && f0[key].toDouble() < 1, key);
+        r = runCli({"predict", rec, "--model", model, "--out", dir_.filePath("pfloor2"), "--loose-angle", "10"});
+        QVERIFY2(r.code == 2 && r.err.contains("--region floor"), qPrintable(r.err));
         // The device: the CPU on request; CUDA only where this libtorch and machine have it.
         r = runCli({"predict", rec, "--model", model, "--frames", "0", "--out", dir_.filePath("pcpu"), "--device", "cpu", "--json"});
         QVERIFY2(r.code == 0, qPrintable(r.err));

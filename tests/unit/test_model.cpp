@@ -439,6 +439,29 @@ private Q_SLOTS:
             sum += f.rawRmsMm;
         QVERIFY(std::abs(r.meanRawRmsMm - sum / 3) < 1e-9);
         QCOMPARE(int(r.rawCg.n + r.correctedCg.n), 6);
+        // Several models on the same frames (each frame made once): every report is the one the
+        // model gets on its own.
+        Fpn other(FpnConfig{18});
+        const std::string otherPath = tmp_.filePath("eval2.tofmpi-model").toStdString();
+        saveModel(otherPath, other, info);
+        CorrectionModel second = CorrectionModel::load(otherPath);
+        const std::vector<EvaluationReport> both2 = evaluateModels({&model, &second}, p);
+        const EvaluationReport alone = evaluateModel(second, p);
+        QCOMPARE(int(both2.size()), 2);
+        for (int k = 0; k < 2; ++k) {
+            const EvaluationReport& want = k == 0 ? r : alone;
+            QCOMPARE(int(both2[k].frames.size()), 3);
+            QCOMPARE(both2[k].meanRawRmsMm, want.meanRawRmsMm);
+            QCOMPARE(both2[k].meanGroundTruthRmsMm, want.meanGroundTruthRmsMm);
+            QCOMPARE(both2[k].meanCorrectedRmsMm, want.meanCorrectedRmsMm);
+            QCOMPARE(both2[k].model, want.model);
+            for (int i = 0; i < 3; ++i) {
+                QCOMPARE(both2[k].frames[i].correctedRmsMm, want.frames[i].correctedRmsMm);
+                QCOMPARE(both2[k].frames[i].correctedCg, want.frames[i].correctedCg);
+                QCOMPARE(both2[k].frames[i].correctedWallRmsMm, want.frames[i].correctedWallRmsMm);
+            }
+        }
+        QVERIFY(both2[0].meanCorrectedRmsMm != both2[1].meanCorrectedRmsMm); // two different models
         // A dataset needs its test split; the frames come from one source only.
         EvalParams both = p;
         both.dataset = tmp_.path().toStdString();

@@ -296,6 +296,12 @@ private Q_SLOTS:
         QCOMPARE(int(loadReferenceDataset(dir.path().toStdString()).train.size()), 1); // a depth model needs no AB
         const EvaluationReport failed = evaluateModel(model, ep);
         QCOMPARE(failed.failed, 1);
+        // Evaluated together, the depth model still measures the frame; the depth+ab one names the AB.
+        CorrectionModel depthOnly = untrainedModel(tmp_.filePath("ds-depth.tofmpi-model").toStdString(), ModelInput::Depth);
+        const std::vector<EvaluationReport> together = evaluateModels({&depthOnly, &model}, ep);
+        QCOMPARE(together[0].failed, 0);
+        QCOMPARE(together[1].failed, 1);
+        QVERIFY2(together[1].frames[0].error.find("AB") != std::string::npos, together[1].frames[0].error.c_str());
     }
 
     void evaluationMeasuresPhysicalFramesAndWalls()
