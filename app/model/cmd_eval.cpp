@@ -146,13 +146,16 @@ int runEval(const std::vector<std::string>& argv)
     const std::vector<std::string> names = a.all("model");
     const bool quiet = a.has("quiet");
     std::vector<CorrectionModel*> pointers;
+    std::vector<bool> overlaps;
     for (std::size_t k = 0; k < models.size(); ++k) {
         pointers.push_back(&models[k]);
-        if (overlapsTraining(models[k], p))
+        overlaps.push_back(overlapsTraining(models[k], p));
+        if (overlaps.back())
             std::cerr << "warning: " << names[k] << ": seed " << p.seed
                       << " and this size are the model's training frames; pass another --seed to hold frames out\n";
     }
-    // Every frame is made (or read) and its ground truths computed once; each model runs on it.
+    // Every synthetic frame is made and its ground truths computed once (a dataset pair read once);
+    // each model runs on it.
     ProgressMeter meter(models.size() > 1 ? "eval of " + std::to_string(models.size()) + " models" : std::string("eval"),
                         quiet);
     const auto t0 = std::chrono::steady_clock::now();
@@ -170,7 +173,7 @@ int runEval(const std::vector<std::string>& argv)
                           << ": " << e.error << "\n";
         QJsonObject json = r.toJson();
         json["model_file"] = QString::fromStdString(names[k]);
-        json["overlaps_training"] = overlapsTraining(models[k], p);
+        json["overlaps_training"] = bool(overlaps[k]);
         json["device"] = QString::fromStdString(models[k].device().str());
         jsons.push_back(json);
         failed = std::max(failed, r.failed);

@@ -300,8 +300,8 @@ void reportFloor(QJsonObject& fo, const Frame& frame, const cv::Mat& corrected, 
     fo["corrected_curvature_gradient"] = c.corrected.curvatureGradient;
     fo["raw_plane_rms_mm"] = c.raw.planeRms * 1000.0;
     fo["corrected_plane_rms_mm"] = c.corrected.planeRms * 1000.0;
-    fo["floor_pixels"] = double(c.raw.inliers);
-    double moved = 0, off = 0;
+    fo["cg_pixels"] = double(c.raw.inliers);
+    double moved = 0, off = 0, rawOff = 0;
     std::size_t n = 0;
     for (int v = 0; v < frame.depth.rows; ++v)
         for (int u = 0; u < frame.depth.cols; ++u) {
@@ -309,24 +309,24 @@ void reportFloor(QJsonObject& fo, const Frame& frame, const cv::Mat& corrected, 
             const double g = gt.depth.at<std::uint16_t>(v, u);
             if (!gt.floorMask.at<std::uint8_t>(v, u) || !(r > 0) || !(k > 0) || !(g > 0))
                 continue;
-            moved += k - r, off += (k - g) * (k - g), ++n;
+            moved += k - r, off += (k - g) * (k - g), rawOff += (r - g) * (r - g), ++n;
         }
-    fo["floor_correction_mean_mm"] = n ? moved / double(n) : 0.0;      // corrected - raw
-    fo["floor_corrected_vs_ground_truth_rms_mm"] = n ? std::sqrt(off / double(n)) : 0.0;
-    fo["camera_above_floor_m"] = gt.axis.floorHeightM;
-    fo["axis_pitch_deg"] = gt.axis.pitchDeg, fo["axis_roll_deg"] = gt.axis.rollDeg;
-    QJsonArray warnings;
-    for (const std::string& w : gt.warnings)
-        warnings.append(QString::fromStdString(w));
-    if (!warnings.isEmpty())
-        fo["ground_truth_warnings"] = warnings;
+    // frameCurvature threw above when the floor has no pixel valid in all three, so n > 0.
+    fo["floor_correction_mean_mm"] = moved / double(n); // corrected - raw
+    fo["floor_corrected_vs_ground_truth_rms_mm"] = std::sqrt(off / double(n));
+    fo["floor_raw_vs_ground_truth_rms_mm"] = std::sqrt(rawOff / double(n));
+    fo["ground_truth"] = groundTruthSummary(gt); // planes, axis, floor height, warnings
 }
 
 int runPredict(const std::vector<std::string>& argv)
 {
     Args a("tofmpi predict",
            "Runs a correction model on frames of a recording and writes the corrected depth as 16-bit\n"
-           "PNG (mm); --json adds per-frame timing and the curvature gradient raw vs corrected.");
+           "PNG (mm); --json adds per-frame timing and the curvature gradient raw vs corrected, and with\n"
+           "--region floor that of the frame's ground truth, the correction's mean shift of its floor and\n"
+           "the RMS of raw and corrected from it there. The ground-truth options apply to every frame (a\n"
+           "review project's per-frame parameters are not used). A frame whose floor is not found counts\n"
+           "as failed (exit 5); its corrected depth is still written.");
     a.positional("FILE", "recording file, PNG folder or PCD file");
     addModelOptions(a);
     a.option("frames", "A-B", "frames: N, A-B, A-, -B or all", "all")
@@ -347,6 +347,8 @@ int runPredict(const std::vector<std::string>& argv)
     const MetricRegion region = parseMetricRegion(a.str("region"));
     if (region == MetricRegion::LargestPlane && groundTruthOptionsGiven(a))
         throwUsageError("tofmpi predict: the ground-truth options need --region floor");
+    if (a.has("region") && !a.has("json"))
+        throwUsageError("tofmpi predict: --region chooses what --json measures; add --json");
     CorrectionModel m = loadModelOption(a);
     const auto rec = openForCli(a.positionalValue("FILE"), a);
     GroundTruthParams gp = groundTruthParamsFrom(a);
@@ -379,7 +381,8 @@ int runPredict(const std::vector<std::string>& argv)
                     if (e.code() != ErrorCode::InvalidInput)
                         throw;
                     fo["floor_error"] = QString::fromStdString(e.what());
-                    std::cerr << "warning: " << e.what() << " (its floor is not measured)\n";
+                    std::cerr << "error: " << e.what() << " (the corrected depth is written; its floor is not measured)\n";
+                    ++failures;
                 }
             } else if (a.has("json")) {
                 const auto raw = curvatureGradient(frame.depth, frame.camera, cp, frameContext(frame) + " raw");
@@ -403,6 +406,8 @@ int runPredict(const std::vector<std::string>& argv)
         out["threads"] = int(a.integer("threads", 1, 256));
         out["device"] = QString::fromStdString(m.device().str());
         out["region"] = metricRegionName(region);
+        if (region == MetricRegion::Floor)
+            out["ground_truth_params"] = paramsToJson(gp);
         out["frames"] = frames;
         std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).constData();
     }

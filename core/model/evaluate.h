@@ -82,8 +82,9 @@ struct EvaluationReport {
 EvaluationReport evaluateModel(CorrectionModel& model, const EvalParams& params,
                                const std::function<void(int done, int total)>& progress = {});
 
-/// The same for several models on the same frames, one report each in order: every frame is
-/// rendered (or read) and its ground truths made once, then every model runs on it. A frame
+/// The same for several models on the same frames, one report each in order (the pointers must
+/// not be null): every synthetic frame is rendered and its ground truths made once (a dataset
+/// pair read once), then every model runs on it. A frame
 /// that fails for one model only (a depth+ab model on a dataset frame without AB) fails in
 /// that model's report.
 std::vector<EvaluationReport> evaluateModels(const std::vector<CorrectionModel*>& models, const EvalParams& params,

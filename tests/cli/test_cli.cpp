@@ -501,13 +501,30 @@ private Q_SLOTS:
         const QJsonObject floorReport = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(floorReport["region"].toString(), QString("floor"));
         const QJsonObject f0 = floorReport["frames"].toArray()[0].toObject();
-        QVERIFY2(f0["floor_pixels"].toDouble() > 500 && f0.contains("ground_truth_curvature_gradient") &&
-                     f0["camera_above_floor_m"].toDouble() > 0.3,
+        QVERIFY2(f0["cg_pixels"].toDouble() > 500 && f0.contains("ground_truth_curvature_gradient") &&
+                     f0["ground_truth"].toObject()["axis"].toObject()["floor_height_m"].toDouble() > 0.3,
                  qPrintable(QJsonDocument(f0).toJson()));
         for (const char* key : {"raw_curvature_gradient", "ground_truth_curvature_gradient", "corrected_curvature_gradient"})
             QVERIFY2(f0[key].toDouble() > 0 && f0[key].toDouble() < 1, key);
+        // The raw floor's distance from its ground truth is the multipath and noise the engine took
+        // out; the correction's shift and distance are finite numbers beside it.
+        QVERIFY(f0["floor_raw_vs_ground_truth_rms_mm"].toDouble() > 0.5);
+        QVERIFY(std::isfinite(f0["floor_correction_mean_mm"].toDouble()) &&
+                f0["floor_corrected_vs_ground_truth_rms_mm"].toDouble() > 0);
+        QCOMPARE(floorReport["ground_truth_params"].toObject()["loose_threshold_m"].toDouble(), 0.017); // the paper preset
         r = runCli({"predict", rec, "--model", model, "--out", dir_.filePath("pfloor2"), "--loose-angle", "10"});
         QVERIFY2(r.code == 2 && r.err.contains("--region floor"), qPrintable(r.err));
+        r = runCli({"predict", rec, "--model", model, "--out", dir_.filePath("pfloor2"), "--region", "floor"});
+        QVERIFY2(r.code == 2 && r.err.contains("--json"), qPrintable(r.err));
+        // A frame without a floor along the axis given: its correction is written, the frame
+        // counts as failed (exit 5) and says why.
+        r = runCli({"predict", rec, "--model", model, "--frames", "0", "--out", dir_.filePath("pfloor3"), "--json",
+                    "--region", "floor", "--axis-pitch", "80", "--loose-angle", "2", "--tight-angle", "2"});
+        QCOMPARE(r.code, 5);
+        const QJsonObject noFloor = QJsonDocument::fromJson(r.out.toUtf8()).object()["frames"].toArray()[0].toObject();
+        QVERIFY2(noFloor["floor_error"].toString().contains("no floor") && !noFloor.contains("cg_pixels"),
+                 qPrintable(QJsonDocument(noFloor).toJson()));
+        QVERIFY(QFileInfo::exists(dir_.filePath("pfloor3/frame_000000_corrected.png")));
         // The device: the CPU on request; CUDA only where this libtorch and machine have it.
         r = runCli({"predict", rec, "--model", model, "--frames", "0", "--out", dir_.filePath("pcpu"), "--device", "cpu", "--json"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
