@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace tofmpi {
 
@@ -150,24 +151,34 @@ std::vector<FrameEvaluation> evaluateSynthetic(const std::vector<CorrectionModel
     return out;
 }
 
-/// One dataset pair for one model (`ab` empty when the model takes depth only; `abError` says
-/// why a depth+ab model has none).
-FrameEvaluation evaluatePair(CorrectionModel& model, const DatasetFiles& files, const CameraModel& camera, int index,
-                             const cv::Mat& depth, const cv::Mat& gt, const cv::Mat& ab, const std::string& abError,
+/// A dataset pair as read, with what does not depend on a model: its clouds and its floor.
+struct DatasetPair {
+    cv::Mat depth, gt, ab;
+    std::string abError; ///< why a depth+ab model has no AB here (empty: it has)
+    std::shared_ptr<const RayTable> rays;
+    PointSet rawPts, gtPts;
+    cv::Mat floorMask;      ///< the ground truth's rectified plane (region Floor, least squares)
+    std::string floorError; ///< why it has none
+};
+
+/// One dataset pair for one model.
+FrameEvaluation evaluatePair(CorrectionModel& model, const DatasetPair& pair, const DatasetFiles& files, int index,
                              const CurvatureParams& cp)
 {
     FrameEvaluation e;
     e.index = index;
     e.name = files.name;
-    if (model.input() == ModelInput::DepthAb && !abError.empty())
-        throw Error(ErrorCode::InvalidInput, abError);
+    if (model.input() == ModelInput::DepthAb && !pair.abError.empty())
+        throw Error(ErrorCode::InvalidInput, pair.abError);
+    const cv::Mat& depth = pair.depth;
     cv::Mat corrected;
-    e.inferenceMs = timed([&] { corrected = correctDepth(model, depth, model.input() == ModelInput::DepthAb ? ab : cv::Mat(),
-                                                         files.input); });
+    e.inferenceMs = timed([&] {
+        corrected = correctDepth(model, depth, model.input() == ModelInput::DepthAb ? pair.ab : cv::Mat(), files.input);
+    });
     Rms changedRaw, changedCor, allRaw, allCor;
     for (int v = 0; v < depth.rows; ++v)
         for (int u = 0; u < depth.cols; ++u) {
-            const double r = depth.at<std::uint16_t>(v, u), g = gt.at<std::uint16_t>(v, u),
+            const double r = depth.at<std::uint16_t>(v, u), g = pair.gt.at<std::uint16_t>(v, u),
                          c = corrected.at<float>(v, u);
             if (!(r > 0) || !(g > 0))
                 continue;
@@ -180,60 +191,64 @@ FrameEvaluation evaluatePair(CorrectionModel& model, const DatasetFiles& files, 
     e.pixels = changedRaw.n;
     e.rawRmsMm = changedRaw.value(), e.correctedRmsMm = changedCor.value();
     e.rawAllRmsMm = allRaw.value(), e.correctedAllRmsMm = allCor.value();
-    const auto rays = rayTableFor(camera);
-    const PointSet rawPts = PointSet::fromDepth(depth, *rays), gtPts = PointSet::fromDepth(gt, *rays),
-                   corPts = PointSet::fromDepth(corrected, *rays);
-    // The dataset holds no floor mask: the floor is the ground truth's rectified plane, the
-    // pixels within 2 mm of its largest plane (its depth is rounded to 1 mm along the ray).
-    cv::Mat floorMask = cv::Mat::zeros(depth.size(), CV_8UC1);
-    if (cp.region == MetricRegion::Floor && cp.definition == CurvatureDefinition::LeastSquares) {
-        CurvatureParams find = cp;
-        find.thresholdM = 0.002;
-        std::vector<std::uint32_t> onPlane;
-        try {
-            curvatureGradient(gtPts, find, files.groundTruth, &onPlane);
-        } catch (const Error& err) {
-            if (err.code() != ErrorCode::InvalidInput)
-                throw;
-            e.cgError = err.what();
-            return e;
-        }
-        std::uint8_t* m = floorMask.ptr<std::uint8_t>(0);
-        for (const std::uint32_t i : onPlane)
-            m[gtPts.pixel[i]] = 255;
+    if (!pair.floorError.empty()) {
+        e.cgError = pair.floorError;
+        return e;
     }
+    const PointSet corPts = PointSet::fromDepth(corrected, *pair.rays);
     curvaturesOf(e, [&] {
-        const auto r = curvatureGradients({&rawPts, &gtPts, &corPts}, floorMask, cp,
+        const auto r = curvatureGradients({&pair.rawPts, &pair.gtPts, &corPts}, pair.floorMask, cp,
                                           {files.input + " raw", files.groundTruth, files.input + " corrected"});
         return FrameCurvature{r[0], r[1], r[2]};
     });
     return e;
 }
 
-/// One dataset pair for every model: read once (its AB once, when a model takes it).
+/// One dataset pair for every model: read once (its AB once, when a model takes it), its clouds
+/// and its floor found once.
 std::vector<FrameEvaluation> evaluatePairs(const std::vector<CorrectionModel*>& models, const DatasetFiles& files,
                                            const CameraModel& camera, int index, const CurvatureParams& cp)
 {
-    cv::Mat depth, gt, ab;
-    std::string abError;
+    DatasetPair pair;
     const bool needsAb = std::any_of(models.begin(), models.end(),
                                      [](const CorrectionModel* m) { return m->input() == ModelInput::DepthAb; });
     if (needsAb) {
         try {
-            readDatasetPair(files, camera, depth, gt, &ab);
+            readDatasetPair(files, camera, pair.depth, pair.gt, &pair.ab);
         } catch (const Error& err) { // the depth models still run on it
             if (err.code() != ErrorCode::InvalidInput)
                 throw;
-            abError = err.what();
-            readDatasetPair(files, camera, depth, gt, nullptr);
+            pair.abError = err.what();
+            readDatasetPair(files, camera, pair.depth, pair.gt, nullptr);
         }
     } else {
-        readDatasetPair(files, camera, depth, gt, nullptr);
+        readDatasetPair(files, camera, pair.depth, pair.gt, nullptr);
+    }
+    pair.rays = rayTableFor(camera);
+    pair.rawPts = PointSet::fromDepth(pair.depth, *pair.rays);
+    pair.gtPts = PointSet::fromDepth(pair.gt, *pair.rays);
+    // The dataset holds no floor mask: the floor is the ground truth's rectified plane, the
+    // pixels within 2 mm of its largest plane (its depth is rounded to 1 mm along the ray).
+    pair.floorMask = cv::Mat::zeros(pair.depth.size(), CV_8UC1);
+    if (cp.region == MetricRegion::Floor && cp.definition == CurvatureDefinition::LeastSquares) {
+        CurvatureParams find = cp;
+        find.thresholdM = 0.002;
+        std::vector<std::uint32_t> onPlane;
+        try {
+            curvatureGradient(pair.gtPts, find, files.groundTruth, &onPlane);
+            std::uint8_t* m = pair.floorMask.ptr<std::uint8_t>(0);
+            for (const std::uint32_t i : onPlane)
+                m[pair.gtPts.pixel[i]] = 255;
+        } catch (const Error& err) {
+            if (err.code() != ErrorCode::InvalidInput)
+                throw;
+            pair.floorError = err.what();
+        }
     }
     std::vector<FrameEvaluation> out;
     for (CorrectionModel* model : models) {
         try {
-            out.push_back(evaluatePair(*model, files, camera, index, depth, gt, ab, abError, cp));
+            out.push_back(evaluatePair(*model, pair, files, index, cp));
         } catch (const Error& err) {
             out.push_back(failedFrame(index, files.name, err));
         }
