@@ -94,6 +94,9 @@ int runTrain(const std::vector<std::string>& argv)
         .option("head", "reference|residual",
                 "output head: reference (the paper's Sigmoid depth) or residual (tofmpi's: a correction\n"
                 "added to the input depth, starting at zero)", "reference")
+        .option("residual-scale", "F",
+                "residual head: the correction's bound, a fraction of the frame's maximum depth (tanh x F;\n"
+                "0.02, earlier models' bound, is 100 mm at 5 m: too little for physical multipath on dark floors)", "0.08")
         .option("epochs", "E", "epochs", "25")
         .option("batch", "B", "batch size (on the CPU, 1 is ~4x slower a frame for frames up to ~400x300:\n"
                               "libtorch's native kernel for small batch-1 convolutions)", "2")
@@ -101,7 +104,9 @@ int runTrain(const std::vector<std::string>& argv)
         .option("lr-step", "K", "lr x 0.1 every K epochs (0: constant)", "6")
         .option("weight-decay", "W", "Adam L2 weight decay", "4e-5")
         .option("clip-grad", "NORM", "clip the gradients' total L2 norm to NORM (0: off, as the reference)", "0")
-        .option("loss", "paper|reference", "loss variant (reference: RMSE per axis, bracket x 10)", "paper")
+        .option("loss", "paper|reference|l1",
+                "loss: the paper's 3D loss, the reference code's (RMSE per axis, bracket x 10), or l1 (tofmpi's:\n"
+                "the mean 3D distance of the points, linear in the error; --loss-scale unused)", "paper")
         .option("loss-scale", "S", "the loss scale s", "1e5")
         .option("seed", "S", "seed of the initialization, the data and the shuffling", "1")
         .option("threads", "N", "CPU threads", "2")
@@ -112,8 +117,9 @@ int runTrain(const std::vector<std::string>& argv)
         .option("max-minutes", "M", "stop after the epoch past which the next would end later than M minutes\n"
                                     "after the start of training (0: no limit)", "0")
         .option("preset", "quick",
-                "quick: a useful model in at most 10 minutes on 2 cores (--head residual --crop 320x256\n"
-                "--epochs 90 --lr 1e-4 --lr-step 60 --clip-grad 1 --checkpoint-every 30 --max-minutes 10);\n"
+                "quick: a useful model in at most 10 minutes on 2 cores (--head residual --residual-scale 0.02\n"
+                "--crop 320x256 --epochs 90 --lr 1e-4 --lr-step 60 --clip-grad 1 --checkpoint-every 30\n"
+                "--max-minutes 10);\n"
                 "options given explicitly override it")
         .option("resume", "CKPT", "go on from a checkpoint (OUT.ckpt or OUT.epochK.ckpt)")
         .option("log", "CSV", "write the losses per epoch (default OUT.log.csv)")
@@ -130,7 +136,8 @@ int runTrain(const std::vector<std::string>& argv)
             throwUsageError("tofmpi train: unknown --preset '" + a.str("preset") + "' (quick)");
         // Measured on the bundled sample (README "A quick model of your own frames").
         for (const auto& [name, value] :
-             {std::pair<const char*, const char*>{"head", "residual"}, {"crop", "320x256"}, {"epochs", "90"},
+             {std::pair<const char*, const char*>{"head", "residual"}, {"residual-scale", "0.02"}, {"crop", "320x256"},
+              {"epochs", "90"},
               {"lr", "1e-4"}, {"lr-step", "60"}, {"clip-grad", "1"}, {"checkpoint-every", "30"}, {"max-minutes", "10"}})
             a.preset(name, value);
     }
@@ -148,6 +155,9 @@ int runTrain(const std::vector<std::string>& argv)
         throwUsageError("--backbone must be resnet18, resnet34, resnet50 or resnet101");
     }
     p.head = parseOutputHead(a.str("head"));
+    p.residualScale = a.real("residual-scale");
+    if (a.has("residual-scale") && !a.has("preset") && p.head != OutputHead::Residual)
+        throwUsageError("tofmpi train: --residual-scale bounds the residual head (--head residual)");
     p.epochs = int(a.integer("epochs", 1, 100000));
     p.batch = int(a.integer("batch", 1, 256));
     p.lr = a.real("lr");

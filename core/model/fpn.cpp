@@ -2,6 +2,8 @@
 
 #include "common/error.h"
 
+#include <sstream>
+
 namespace tofmpi {
 
 namespace nn = torch::nn;
@@ -23,6 +25,11 @@ void FpnConfig::validate() const
     if (backbone != 18 && backbone != 34 && backbone != 50 && backbone != 101)
         throwUsageError("backbone must be resnet18, resnet34, resnet50 or resnet101 (got " +
                         std::to_string(backbone) + ")");
+    if (!(residualScale > 0 && residualScale <= kMaxResidualScale)) { // NaN fails too
+        std::ostringstream m;
+        m << "residual-scale must be in (0, " << kMaxResidualScale << "] (got " << residualScale << ")";
+        throwUsageError(m.str());
+    }
 }
 
 namespace {
@@ -242,9 +249,9 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
         return (mean - depth) * valid / FpnConfig::kDetailScale;
     };
     const auto fine = refine->forward(torch::cat({detail(3).to(net), detail(5).to(net), up, valid.to(net)}, 1));
-    // tanh bounds the correction to +-kResidualScale (~100 mm at 5 m), so that one bad step
+    // tanh bounds the correction to +-residualScale (8 %: 400 mm at 5 m), so that one bad step
     // cannot throw the output far off (the loss grows with the cube of the error).
-    return depth + FpnConfig::kResidualScale * torch::tanh((up + fine).to(input.scalar_type()));
+    return depth + config_.residualScale * torch::tanh((up + fine).to(input.scalar_type()));
 }
 
 torch::Tensor FpnImpl::forward(const torch::Tensor& x)

@@ -24,7 +24,7 @@ namespace tofmpi {
 /// the Sigmoid predicts a correction, zero at the start, that is upsampled and refined at full
 /// resolution by three small 3x3 convolutions over [the depth's local detail (depth minus its
 /// 3x3 and 5x5 means), coarse correction, valid mask], and added to the input depth:
-/// out = d + kResidualScale * tanh(coarse + refine). A raw frame is then the starting point: the net
+/// out = d + residualScale * tanh(coarse + refine). A raw frame is then the starting point: the net
 /// learns the MPI bending and the smoothing of noise, not depth to 0.1 %.
 enum class OutputHead { Reference, Residual };
 std::string outputHeadName(OutputHead h);
@@ -34,12 +34,18 @@ OutputHead parseOutputHead(const std::string& text);
 struct FpnConfig {
     int backbone = 18; ///< ResNet depth: 18, 34, 50 or 101
     OutputHead head = OutputHead::Reference;
-    /// Residual head: the correction's scale in normalized depth (1 = the frame's maximum depth).
-    static constexpr double kResidualScale = 0.02;
+    /// Residual head: the correction's bound in normalized depth (1 = the frame's maximum depth),
+    /// stored in model files. kLegacyResidualScale is that of the files written before it was an
+    /// option (tanh x 2 %: 100 mm at 5 m, less than physical multipath on a dark floor needs);
+    /// kDefaultResidualScale new models' (measured in README "Training on physical multipath").
+    double residualScale = kDefaultResidualScale;
+    static constexpr double kLegacyResidualScale = 0.02;
+    static constexpr double kDefaultResidualScale = 0.08;
+    static constexpr double kMaxResidualScale = 0.5;
     /// Residual head: the unit of the local detail fed to the refinement (~ the sensor noise).
     static constexpr double kDetailScale = 0.002;
 
-    /// Throws Error(Usage) for an unsupported backbone.
+    /// Throws Error(Usage) for an unsupported backbone or a residual scale outside (0, kMaxResidualScale].
     void validate() const;
 };
 

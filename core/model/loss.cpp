@@ -6,7 +6,15 @@
 
 namespace tofmpi {
 
-std::string lossVariantName(LossVariant v) { return v == LossVariant::Paper ? "paper" : "reference"; }
+std::string lossVariantName(LossVariant v)
+{
+    switch (v) {
+    case LossVariant::Paper: return "paper";
+    case LossVariant::Reference: return "reference";
+    case LossVariant::L1: return "l1";
+    }
+    return "paper";
+}
 
 LossVariant parseLossVariant(const std::string& text)
 {
@@ -14,7 +22,9 @@ LossVariant parseLossVariant(const std::string& text)
         return LossVariant::Paper;
     if (text == "reference")
         return LossVariant::Reference;
-    throwUsageError("loss variant must be 'paper' or 'reference' (got '" + text + "')");
+    if (text == "l1")
+        return LossVariant::L1;
+    throwUsageError("loss variant must be 'paper', 'reference' or 'l1' (got '" + text + "')");
 }
 
 void LossParams::validate() const
@@ -54,6 +64,11 @@ torch::Tensor planarLoss(const torch::Tensor& pred, const torch::Tensor& gt, con
         }
         const auto zp = (p * rs).masked_select(mask), zg = (g * rs).masked_select(mask);
         const auto xs = rx.masked_select(mask), ys = ry.masked_select(mask);
+        if (params.variant == LossVariant::L1) {
+            // The points' 3D distance, |dz| * |(x, y, 1)|, in % of the frame's maximum depth.
+            losses.push_back(100.0 * ((zg - zp).abs() * (xs * xs + ys * ys + 1).sqrt()).mean());
+            continue;
+        }
         auto lx = ((xs * zg - xs * zp).pow(2)).mean();
         auto ly = ((ys * zg - ys * zp).pow(2)).mean();
         auto lz = ((zg - zp).pow(2)).mean();

@@ -7,6 +7,10 @@
 ///  - Paper: lossX/Y/Z are the mean squared differences per axis (equations 3-5);
 ///  - Reference: the reference code (DDDDepthDiff) takes their square roots (RMSE per axis)
 ///    and multiplies the bracket by 10: s * RMSE_log * |10 (3 - e^rX - e^rY - e^rZ)|.
+///  - L1 (tofmpi's, not in the paper): 100 x the mean 3D distance between predicted and true
+///    points (in % of the frame's maximum depth). The paper's loss grows with about the cube of
+///    the error, so frames with little multipath hardly count in a batch; L1 weighs every
+///    millimetre alike, as the evaluation's RMS does. `scale` is not used.
 /// For small errors the bracket is about -(lossX + lossY + lossZ). Batches are supported (the
 /// reference code uses sample 0 only): the loss is the mean of the per-sample losses.
 
@@ -18,7 +22,7 @@
 
 namespace tofmpi {
 
-enum class LossVariant { Paper, Reference };
+enum class LossVariant { Paper, Reference, L1 };
 std::string lossVariantName(LossVariant v);
 LossVariant parseLossVariant(const std::string& text);
 

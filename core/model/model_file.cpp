@@ -17,6 +17,13 @@ namespace {
 constexpr const char* kMetaKey = "tofmpi_metadata";
 constexpr const char* kFormat = "tofmpi-fpn";
 constexpr std::int64_t kMaxModelBytes = std::int64_t(2) << 30;
+/// 0.08 -> "8 %", 0.025 -> "2.5 %".
+std::string percentText(double fraction)
+{
+    std::ostringstream t;
+    t << fraction * 100 << " %";
+    return t.str();
+}
 } // namespace
 
 void saveModel(const std::string& path, Fpn& model, ModelInfo info)
@@ -25,13 +32,18 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
     QJsonObject meta;
     meta["format"] = kFormat;
     // Version 1 files are the reference head's on depth, 2 the residual head's, 3 a depth+ab
-    // model's: a reader refuses a version it does not know ("written by a newer tofmpi").
-    meta["version"] = info.input == ModelInput::DepthAb ? 3 : info.fpn.head == OutputHead::Reference ? 1 : 2;
+    // model's, 4 a residual head with another bound than 2 % (which an older tofmpi would run
+    // with 2 %, wrongly): a reader refuses a version it does not know ("written by a newer tofmpi").
+    const bool residual = info.fpn.head == OutputHead::Residual;
+    const bool newBound = residual && info.fpn.residualScale != FpnConfig::kLegacyResidualScale;
+    meta["version"] = newBound ? 4 : info.input == ModelInput::DepthAb ? 3 : residual ? 2 : 1;
     meta["architecture"] = "fpn-resnet";
     meta["backbone"] = info.fpn.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(info.fpn.head));
     meta["normalization"] = QString::fromStdString(info.normalization);
     meta["input"] = QString::fromStdString(modelInputName(info.input));
+    if (residual)
+        meta["residual_scale"] = info.fpn.residualScale;
     meta["training"] = info.training;
     meta["tool_version"] = QString::fromStdString(info.toolVersion);
     meta["parameters"] = double(parameterCount(*model));
@@ -58,6 +70,7 @@ LoadedModel loadCheckpointModel(const std::string& path, torch::serialize::Input
     LoadedModel m;
     m.info.fpn.backbone = meta.backbone;
     m.info.fpn.head = parseOutputHead(meta.head);
+    m.info.fpn.residualScale = meta.residualScale;
     m.info.input = meta.input;
     m.info.training = meta.training;
     m.model = Fpn(m.info.fpn);
@@ -96,6 +109,7 @@ std::optional<LoadedModel> loadIfTofmpiModel(const std::string& path, std::strin
     LoadedModel m;
     m.info.fpn.backbone = meta.backbone;
     m.info.fpn.head = parseOutputHead(meta.head);
+    m.info.fpn.residualScale = meta.residualScale;
     m.info.normalization = meta.normalization;
     m.info.input = meta.input;
     m.info.training = meta.training;
@@ -258,7 +272,9 @@ std::string CorrectionModel::description() const
     const std::string kind = info_.training.contains("checkpoint_epoch")
                                  ? "tofmpi checkpoint, epoch " + std::to_string(info_.training["checkpoint_epoch"].toInt())
                                  : std::string("tofmpi model");
-    const std::string head = info_.fpn.head == OutputHead::Residual ? ", residual head" : "";
+    const std::string head = info_.fpn.head == OutputHead::Residual
+                                 ? ", residual head +-" + percentText(info_.fpn.residualScale)
+                                 : "";
     const std::string input = info_.input == ModelInput::DepthAb ? ", depth+ab input" : "";
     const std::string low = precision_ == InferencePrecision::BFloat16 ? ", bf16" : "";
     return "resnet" + std::to_string(info_.fpn.backbone) + " FPN (" + kind + head + input + low + ")";

@@ -18,9 +18,10 @@
 namespace tofmpi {
 
 struct ModelInfo {
-    /// 2: the residual head, 3: the depth+ab input (older files are still written as 1 or 2, so
-    /// a tofmpi that knows their features reads them, and an older one refuses what it does not know).
-    static constexpr int kFormatVersion = 3;
+    /// 2: the residual head, 3: the depth+ab input, 4: a residual bound other than 2 % (a file
+    /// is written with the lowest version that has its features, so that a tofmpi that knows them
+    /// reads it, and an older one refuses what it does not know).
+    static constexpr int kFormatVersion = 4;
     FpnConfig fpn;
     ModelInput input = ModelInput::Depth;    ///< what the model sees (inference.h)
     std::string normalization = "input-max"; ///< depth / the input's maximum

@@ -61,6 +61,18 @@ ModelInput checkedInput(const QJsonObject& meta, const std::string& path, const 
                                   "'; depth or depth+ab)");
     return parseModelInput(text);
 }
+double checkedResidualScale(const QJsonObject& meta, const std::string& path, const char* what)
+{
+    const QJsonValue v = meta.value("residual_scale");
+    if (v.isUndefined())
+        return 0.02; // files written before the bound was an option
+    const double s = v.toDouble(-1);
+    if (!v.isDouble() || !(s > 0 && s <= 0.5))
+        throwInputError(path, std::string("the ") + what + " names an invalid residual scale (" +
+                                  (v.isDouble() ? QString::number(s).toStdString() : std::string("not a number")) +
+                                  "; in (0, 0.5])");
+    return s;
+}
 } // namespace
 
 ModelMetadata parseModelMetadata(const std::string& text, const std::string& path, int maxVersion)
@@ -81,6 +93,7 @@ ModelMetadata parseModelMetadata(const std::string& text, const std::string& pat
     m.backbone = checkedBackbone(meta, path, "metadata");
     m.head = checkedHead(meta, path, "metadata");
     m.input = checkedInput(meta, path, "metadata");
+    m.residualScale = checkedResidualScale(meta, path, "metadata");
     m.normalization = meta.value("normalization").toString().toStdString();
     if (m.normalization != "input-max")
         throwInputError(path, "normalization '" + m.normalization + "' is not supported (input-max)");
@@ -99,6 +112,7 @@ ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string
     m.backbone = checkedBackbone(meta, path, "checkpoint");
     m.head = checkedHead(meta, path, "checkpoint");
     m.input = checkedInput(meta, path, "checkpoint");
+    m.residualScale = checkedResidualScale(meta, path, "checkpoint");
     m.epochsDone = meta.value("epochs_done").toInt(-1);
     if (m.epochsDone < 0)
         throwInputError(path, "the checkpoint has no valid epoch count");

@@ -25,6 +25,8 @@ struct ModelMetadata {
     std::string head = "reference"; ///< output head: reference or residual (absent = reference)
     std::string normalization = "input-max";
     ModelInput input = ModelInput::Depth;
+    /// The residual head's bound ("residual_scale"; absent = 0.02, FpnConfig::kLegacyResidualScale).
+    double residualScale = 0.02;
     QJsonObject training;      ///< model files: free form; checkpoints: dataset and epoch
     std::string toolVersion;
     int epochsDone = 0;        ///< checkpoints
@@ -32,7 +34,7 @@ struct ModelMetadata {
 
 /// A model file's metadata; `maxVersion` is the newest format this tofmpi reads. Throws
 /// Error(InvalidInput) naming `path` and the problem (not JSON, another format, a newer version,
-/// another architecture, an unsupported backbone or normalization).
+/// another architecture, an unsupported backbone or normalization, a residual scale outside (0, 0.5]).
 ModelMetadata parseModelMetadata(const std::string& text, const std::string& path, int maxVersion);
 /// A training checkpoint's metadata; throws Error(InvalidInput) naming `path`.
 ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string& path);

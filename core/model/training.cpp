@@ -30,7 +30,7 @@ namespace tofmpi {
 
 void TrainParams::validate() const
 {
-    FpnConfig{backbone, head}.validate();
+    FpnConfig{backbone, head, residualScale}.validate();
     auto check = [](bool ok, const std::string& what) {
         if (!ok)
             throwUsageError(what);
@@ -332,6 +332,8 @@ void writeCheckpoint(const std::string& path, Fpn& model, torch::optim::Adam& ad
     meta["backbone"] = p.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(p.head));
     meta["input"] = QString::fromStdString(modelInputName(p.input));
+    if (p.head == OutputHead::Residual)
+        meta["residual_scale"] = p.residualScale;
     meta["epochs_done"] = epochsDone;
     meta["dataset"] = summary;
     QJsonArray h;
@@ -371,7 +373,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     torch::manual_seed(p.seed);
     torch::set_num_threads(p.threads);
     const torch::Device device = modelDevice(p.device);
-    Fpn model(FpnConfig{p.backbone, p.head});
+    Fpn model(FpnConfig{p.backbone, p.head, p.residualScale});
     model->to(device);
     const RayTensors rays = raysOn(data.rays, device);
     torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(p.lr)
@@ -400,6 +402,10 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         if (checked.head != outputHeadName(p.head))
             throwUsageError(resume + ": the checkpoint has the " + checked.head + " output head, not the " +
                             outputHeadName(p.head) + " head asked for (--head)");
+        if (p.head == OutputHead::Residual && checked.residualScale != p.residualScale)
+            throwUsageError(resume + ": the checkpoint's residual head is bounded at " +
+                            QString::number(checked.residualScale).toStdString() + ", not at the " +
+                            QString::number(p.residualScale).toStdString() + " asked for (--residual-scale)");
         if (checked.input != p.input)
             throwUsageError(resume + ": the checkpoint's model takes " + modelInputName(checked.input) + ", not the " +
                             modelInputName(p.input) + " asked for (--input)");
@@ -512,6 +518,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     ModelInfo info;
     info.fpn.backbone = p.backbone;
     info.fpn.head = p.head;
+    info.fpn.residualScale = p.residualScale;
     info.input = p.input;
     QJsonObject training;
     training["dataset"] = data.summary;
@@ -526,6 +533,8 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     if (crop)
         training["crop"] = QString::number(cropW) + "x" + QString::number(cropH);
     training["head"] = QString::fromStdString(outputHeadName(p.head));
+    if (p.head == OutputHead::Residual)
+        training["residual_scale"] = p.residualScale;
     training["input"] = QString::fromStdString(modelInputName(p.input));
     training["lr"] = p.lr;
     training["lr_step"] = p.lrStep;

@@ -25,6 +25,8 @@ namespace tofmpi {
 struct TrainParams {
     int backbone = 18;
     OutputHead head = OutputHead::Reference; ///< reference (the paper's) or residual (tofmpi's)
+    /// Residual head: the correction's bound, a fraction of the frame's maximum depth (fpn.h).
+    double residualScale = FpnConfig::kDefaultResidualScale;
     int epochs = 25;
     int batch = 2;             ///< batch 1 is ~4x slower a frame on the CPU (inference.cpp)
     double lr = 1e-4;

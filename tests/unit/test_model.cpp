@@ -145,6 +145,14 @@ private Q_SLOTS:
         rp.variant = LossVariant::Reference;
         const double gotRef = planarLoss(pred, gt, rays, rp).item<double>();
         QVERIFY2(std::abs(gotRef - ref) < 1e-4 * ref, qPrintable(QString("%1 vs %2").arg(gotRef).arg(ref)));
+        // L1: 100 x the mean 3D distance, |dz| |(x, y, 1)|.
+        LossParams l1;
+        l1.variant = LossVariant::L1;
+        const double l1Hand = 100 * (0.1 + 0.2 * std::sqrt(1.25)) / 2;
+        const double gotL1 = planarLoss(pred, gt, rays, l1).item<double>();
+        QVERIFY2(std::abs(gotL1 - l1Hand) < 1e-4 * l1Hand, qPrintable(QString("%1 vs %2").arg(gotL1).arg(l1Hand)));
+        QCOMPARE(planarLoss(gt, gt, rays, l1).item<double>(), 0.0);
+        QCOMPARE(lossVariantName(parseLossVariant("l1")), std::string("l1"));
         // Equal clouds: 0. A batch is the mean of its samples.
         QCOMPARE(planarLoss(gt, gt, rays, {}).item<double>(), 0.0);
         const auto batchPred = torch::cat({pred, gt}, 0), batchGt = torch::cat({gt, gt}, 0);
@@ -156,7 +164,7 @@ private Q_SLOTS:
         QCOMPARE(p.grad()[0][0][0][2].item<double>(), 0.0); // masked pixel
         // A prediction exactly right (a residual head's start on a window without floor) has
         // a finite gradient, in both variants: the square roots of zero means do not give NaN.
-        for (const LossVariant v : {LossVariant::Paper, LossVariant::Reference}) {
+        for (const LossVariant v : {LossVariant::Paper, LossVariant::Reference, LossVariant::L1}) {
             auto exact = gt.clone().requires_grad_(true);
             LossParams lp;
             lp.variant = v;
@@ -256,7 +264,7 @@ private Q_SLOTS:
         // At the start the residual head's output is the input depth (to float rounding of the
         // normalization: under 1e-3 of the frame's maximum).
         torch::manual_seed(5);
-        Fpn model(FpnConfig{18, OutputHead::Residual});
+        Fpn model(FpnConfig{18, OutputHead::Residual, FpnConfig::kLegacyResidualScale});
         model->eval();
         cv::Mat depth(48, 64, CV_32FC1);
         cv::randu(depth, 500, 4000);
@@ -276,16 +284,12 @@ private Q_SLOTS:
         const std::vector<double> losses = adamSteps(model, adam, x, mask, y, rays, 15);
         qInfo("residual head, loss over 15 Adam steps: %.5f -> %.5f", losses.front(), losses.back());
         QVERIFY2(losses.back() < 0.8 * losses.front(), "the loss did not fall");
-        // The correction is bounded: at most kResidualScale of the frame's maximum depth.
         model->eval();
         const cv::Mat after = correctDepth(model, depth, "test");
-        double maxMm = 0;
-        cv::minMaxLoc(depth, nullptr, &maxMm);
-        QVERIFY(cv::norm(after, depth, cv::NORM_INF) <= FpnConfig::kResidualScale * maxMm + 1e-2);
 
-        // The head is in the model file's metadata and comes back with it.
+        // The head is in the model file's metadata and comes back with it (a 2 % bound: format 2).
         ModelInfo info;
-        info.fpn = FpnConfig{18, OutputHead::Residual};
+        info.fpn = FpnConfig{18, OutputHead::Residual, FpnConfig::kLegacyResidualScale};
         const std::string path = tmp_.filePath("residual.tofmpi-model").toStdString();
         saveModel(path, model, info);
         const LoadedModel loaded = loadModel(path);
@@ -308,13 +312,91 @@ private Q_SLOTS:
         QVERIFY(!errorOf([] { parseOutputHead("magic"); }).empty());
     }
 
+    void residualBoundIsAModelOption()
+    {
+        // The head's last layer pushed far into tanh's saturation: every valid pixel is then moved
+        // by the bound itself, residualScale x the frame's maximum depth.
+        auto saturated = [](double scale) {
+            torch::manual_seed(6);
+            Fpn fpn(FpnConfig{18, OutputHead::Residual, scale});
+            torch::NoGradGuard ng;
+            for (auto& p : fpn->named_parameters())
+                if (p.key() == "predict2.0.bias")
+                    p.value().fill_(20.0);
+            fpn->eval();
+            return fpn;
+        };
+        cv::Mat depth(48, 64, CV_32FC1);
+        cv::randu(depth, 500, 4000);
+        depth.at<float>(4, 7) = 0;
+        double maxMm = 0;
+        cv::minMaxLoc(depth, nullptr, &maxMm);
+        auto shift = [&](Fpn& fpn, double* spread = nullptr) {
+            const cv::Mat d = correctDepth(fpn, depth, "test") - depth;
+            double lo = 0, hi = 0;
+            cv::minMaxLoc(d, &lo, &hi, nullptr, nullptr, depth > 0);
+            if (spread)
+                *spread = hi - lo;
+            return cv::mean(d, depth > 0)[0];
+        };
+        Fpn narrow = saturated(0.005), wide = saturated(0.08);
+        double spread = 0;
+        const double narrowMm = shift(narrow, &spread);
+        QVERIFY2(std::abs(narrowMm - 0.005 * maxMm) < 0.02 * 0.005 * maxMm, std::to_string(narrowMm).c_str());
+        QVERIFY2(spread < 0.01 * narrowMm, std::to_string(spread).c_str());
+        const double wideMm = shift(wide);
+        QVERIFY2(std::abs(wideMm / narrowMm - 16.0) < 0.2, std::to_string(wideMm).c_str());
+        QCOMPARE(correctDepth(narrow, depth, "test").at<float>(4, 7), 0.f); // holes stay holes
+
+        // Stored in the file: a bound other than 2 % is format 4 (an older tofmpi would run it
+        // with 2 % and refuses it instead), and it comes back with the same output.
+        ModelInfo info;
+        info.fpn = narrow->config();
+        const std::string path = tmp_.filePath("narrow.tofmpi-model").toStdString();
+        saveModel(path, narrow, info);
+        const QByteArray bytes = test::readBytes(path);
+        QVERIFY(bytes.contains(R"("version":4)") && bytes.contains(R"("residual_scale":0.005)"));
+        LoadedModel back = loadModel(path);
+        QCOMPARE(back.info.fpn.residualScale, 0.005);
+        QVERIFY(std::abs(shift(back.model) - narrowMm) < 1e-3);
+        QVERIFY2(CorrectionModel::load(path).description().find("+-0.5 %") != std::string::npos,
+                 CorrectionModel::load(path).description().c_str());
+
+        // A file without the key (written before it existed) has the old 2 % bound.
+        auto withMetadata = [&](const std::string& name, const std::string& meta) {
+            torch::serialize::OutputArchive archive;
+            narrow->save(archive);
+            archive.write("tofmpi_metadata", c10::IValue(meta));
+            const std::string file = tmp_.filePath(QString::fromStdString(name)).toStdString();
+            archive.save_to(file);
+            return file;
+        };
+        const std::string head =
+            R"({"format":"tofmpi-fpn","version":2,"architecture":"fpn-resnet","backbone":18,"head":"residual","normalization":"input-max")";
+        LoadedModel old = loadModel(withMetadata("old.tofmpi-model", head + "}"));
+        QCOMPARE(old.info.fpn.residualScale, FpnConfig::kLegacyResidualScale);
+        QVERIFY(std::abs(shift(old.model) - 0.02 * maxMm) < 0.02 * 0.02 * maxMm);
+        // Bad values are named, with the file.
+        for (const char* bad : {R"("residual_scale":0)", R"("residual_scale":0.9)", R"("residual_scale":"wide")"}) {
+            const std::string e = errorOf([&] { loadModel(withMetadata("bad-scale.tofmpi-model", head + "," + bad + "}")); });
+            QVERIFY2(e.find("bad-scale.tofmpi-model") != std::string::npos && e.find("residual scale") != std::string::npos,
+                     e.c_str());
+        }
+        QVERIFY(!errorOf([] { Fpn(FpnConfig{18, OutputHead::Residual, 0.0}); }).empty());
+        QVERIFY(!errorOf([] { Fpn(FpnConfig{18, OutputHead::Residual, std::nan("")}); }).empty());
+        TrainParams tp;
+        tp.head = OutputHead::Residual;
+        tp.residualScale = 0.7;
+        QVERIFY(errorOf([&] { tp.validate(); }).find("residual-scale") != std::string::npos);
+    }
+
     void bfloat16FollowsFloat()
     {
         // A residual model whose head corrects by tens of mm (its last layers given weights, as
         // training gives them), on a physically simulated 320x240 frame: bf16 inference must
         // give the float correction to a fraction of a millimetre.
         torch::manual_seed(11);
-        Fpn fpn(FpnConfig{18, OutputHead::Residual});
+        Fpn fpn(FpnConfig{18, OutputHead::Residual, FpnConfig::kLegacyResidualScale}); // ~19 mm corrections
         {
             torch::NoGradGuard ng;
             for (auto& p : fpn->named_parameters())
@@ -478,11 +560,21 @@ private Q_SLOTS:
         tp.epochs = 1;
         tp.batch = 2;
         tp.checkpointEvery = 0;
+        tp.head = OutputHead::Residual;
+        tp.residualScale = 0.05;
         const std::string out = tmp_.filePath("ck.tofmpi-model").toStdString();
         trainModel(d, tp, out);
         CorrectionModel m = CorrectionModel::load(out), c = CorrectionModel::load(out + ".ckpt");
         QVERIFY2(c.description().find("checkpoint, epoch 1") != std::string::npos, c.description().c_str());
         QCOMPARE(c.info().fpn.backbone, 18);
+        // The residual bound goes with the model and its checkpoint; resuming with another is refused.
+        QCOMPARE(m.info().fpn.residualScale, 0.05);
+        QCOMPARE(c.info().fpn.residualScale, 0.05);
+        TrainParams other = tp;
+        other.epochs = 2;
+        other.residualScale = 0.08;
+        const std::string mismatch = errorOf([&] { trainModel(d, other, out, out + ".ckpt"); });
+        QVERIFY2(mismatch.find("--residual-scale") != std::string::npos, mismatch.c_str());
         cv::Mat depth(48, 64, CV_32FC1, cv::Scalar(2000));
         QCOMPARE(cv::norm(correctDepth(m, depth, {}, "t"), correctDepth(c, depth, {}, "t"), cv::NORM_INF), 0.0);
         // A checkpoint whose metadata is not a checkpoint's is reported, naming the file.
