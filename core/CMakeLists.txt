@@ -54,6 +54,7 @@ add_library(tofmpi_core STATIC
   review/project.cpp
   review/locate.cpp
   review/project_json.cpp
+  review/merge.cpp
   synth/room.cpp
   synth/physical.cpp
   synth/synth.cpp

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/frame_range.h"
+#include "review/merge.h"
 #include "review/project.h"
 
 #include <QJsonArray>
@@ -31,10 +32,57 @@ QJsonObject frameJson(const FrameReview& f, const ReviewProject& project)
     o["timestamp"] = QString::fromStdString(f.timestamp);
     return o;
 }
+int runReviewMerge(const std::vector<std::string>& argv)
+{
+    Args a("tofmpi review --merge",
+           "Merges two reviewers' projects of the same recording into a new one: agreements are kept, a\n"
+           "decision only one reviewer made is taken, and conflicts become flagged, with both decisions,\n"
+           "reviewers and notes in the note and the audit trail. Reports the agreement (Cohen's kappa).");
+    a.flag("merge", "merge projects A and B")
+        .positional("A", "the first reviewer's project (FILE.tofmpi.json)")
+        .positional("B", "the second reviewer's project of the same recording")
+        .option("out", "PROJECT", "the merged project to write (must not exist)")
+        .flag("json", "print the report as JSON");
+    a.epilog("Refused, naming the files, when the two projects review different recordings. A's frames\n"
+             "start the merge; its defaults and parameters are kept on conflicts.\n" +
+             exitCodesHelp());
+    if (!a.parse(argv))
+        return 0;
+    if (!a.has("out"))
+        throwUsageError("tofmpi review --merge: --out PROJECT is required");
+    const ReviewProject first = ReviewProject::load(a.positionalValue("A"));
+    const ReviewProject second = ReviewProject::load(a.positionalValue("B"));
+    ReviewMergeReport r;
+    const ReviewProject merged = ReviewProject::merge(first, second, a.str("out"), &r);
+    if (a.has("json")) {
+        std::cout << QJsonDocument(r.toJson()).toJson(QJsonDocument::Indented).constData();
+        return 0;
+    }
+    std::printf("merged %s (%s) and %s (%s) into %s\n", r.first.c_str(), r.firstReviewer.c_str(), r.second.c_str(),
+                r.secondReviewer.c_str(), merged.path().c_str());
+    std::printf("%d frames: %d decided by both (%d agree, %d conflict -> flagged), %d by the first only, %d by the "
+                "second only (taken), %d pending in both\n",
+                r.frames, r.bothDecided, r.agreements, r.conflicts, r.onlyFirst, r.onlySecond, r.neither);
+    if (r.kappa)
+        std::printf("agreement %.1f %%, Cohen's kappa %.3f\n", 100.0 * r.agreements / r.bothDecided, *r.kappa);
+    else
+        std::printf("Cohen's kappa undefined (%s)\n",
+                    r.bothDecided == 0 ? "no frame decided by both" : "both used one status only");
+    if (!r.conflictFrames.empty()) {
+        std::printf("conflicts:");
+        for (int f : r.conflictFrames)
+            std::printf(" %d", f);
+        std::printf("\n");
+    }
+    return 0;
+}
 } // namespace
 
 int runReview(const std::vector<std::string>& argv)
 {
+    for (const std::string& arg : argv)
+        if (arg == "--merge")
+            return runReviewMerge(argv);
     Args a("tofmpi review",
            "The review project of a recording (FILE.tofmpi.json, as the studio keeps it): lists the\n"
            "frames' statuses, or sets them. A missing project is created with every frame pending.");
@@ -47,6 +95,7 @@ int runReview(const std::vector<std::string>& argv)
         .flag("json", "print JSON");
     addOpenOptions(a);
     a.epilog("Each decision is written at once, atomically, and appended to the project's history.\n"
+             "tofmpi review --merge A B --out C merges two reviewers' projects (see --merge --help).\n"
              "--set needs an explicit --frames.\n" +
              exitCodesHelp());
     if (!a.parse(argv))

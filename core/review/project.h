@@ -40,6 +40,7 @@ class QLockFile;
 namespace tofmpi {
 
 struct GroundTruthResult;
+struct ReviewMergeReport;
 
 enum class FrameStatus { Pending, Accepted, Rejected, Flagged };
 
@@ -134,6 +135,10 @@ public:
     const RecordingCheck& recordingCheck() const { return check_; }
     /// The recording's hash as stored (hashRecordingFile) and its method.
     const std::string& recordingHash() const { return recordingHash_; }
+    const std::string& recordingHashMethod() const { return hashMethod_; }
+    /// The recording's size in bytes and frame count as stored.
+    std::uint64_t recordingSize() const { return recordingSize_; }
+    int recordingFrames() const { return recordingFrames_; }
     /// Re-hashes the recording and updates recordingCheck(); `frameCount` < 0 skips the frame
     /// count comparison.
     const RecordingCheck& verifyRecording(int frameCount = -1);
@@ -210,6 +215,13 @@ public:
     void lockForWriting();
 
     QJsonObject toJson() const;
+
+    /// Two reviewers' projects of the same recording merged into a new project at `outPath`,
+    /// written before returning (review/merge.h: the rules and the report). Throws
+    /// Error(InvalidInput) naming both files when their recordings differ, Error(Output) when
+    /// `outPath` exists (a project is never overwritten) or cannot be written.
+    static ReviewProject merge(const ReviewProject& a, const ReviewProject& b, const std::string& outPath,
+                               ReviewMergeReport* report = nullptr);
 
 private:
     ReviewProject() = default;

@@ -462,6 +462,29 @@ private Q_SLOTS:
         QCOMPARE(r.code, 3);
         QVERIFY2(r.err.contains("bad.tofmpi.json"), qPrintable(r.err));
         QCOMPARE(test::readBytes(bad.toStdString()), QByteArray("{ not json"));
+        // A second reviewer's project of the same recording, merged with the first.
+        const QString second = dir_.filePath("review-second.tofmpi.json");
+        QCOMPARE(runCli({"review", rec, "--project", second, "--frames", "1", "--set", "accepted"}).code, 0);
+        QCOMPARE(runCli({"review", rec, "--project", second, "--frames", "0", "--set", "flagged"}).code, 0);
+        const QString merged = dir_.filePath("review-merged.tofmpi.json");
+        r = runCli({"review", "--merge", rec + ".tofmpi.json", second, "--out", merged, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject m = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(m["conflicts"].toInt(), 1);   // frame 1: rejected vs accepted
+        QCOMPARE(m["only_second"].toInt(), 1); // frame 0
+        QCOMPARE(m["only_first"].toInt(), 2);  // frames 2, 3
+        QCOMPARE(m["conflict_frames"].toArray().at(0).toInt(), 1);
+        r = runCli({"review", rec, "--project", merged, "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject mc = QJsonDocument::fromJson(r.out.toUtf8()).object()["counts"].toObject();
+        QCOMPARE(mc["flagged"].toInt(), 2);
+        QCOMPARE(mc["rejected"].toInt(), 1);
+        QCOMPARE(mc["accepted"].toInt(), 1);
+        const QByteArray mergedBytes = test::readBytes(merged.toStdString());
+        r = runCli({"review", "--merge", rec + ".tofmpi.json", second, "--out", merged});
+        QVERIFY(r.code != 0 && r.err.contains("exists"));
+        QCOMPARE(test::readBytes(merged.toStdString()), mergedBytes);
+        QCOMPARE(runCli({"review", "--merge", rec + ".tofmpi.json", second}).code, 2); // no --out
     }
 
     void trainAndPredict()
