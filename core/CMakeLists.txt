@@ -60,6 +60,7 @@ add_library(tofmpi_core STATIC
   synth/synth.cpp
   batch/batch_run.cpp
   batch/manifest.cpp
+  batch/slurm.cpp
   batch/gt_cache.cpp
   batch/accept_rule.cpp
   batch/export_dataset.cpp

@@ -1,4 +1,4 @@
-# Qt Test suite, run by CTest. Labels: unit, cli, gui, data (needs ../shared).
+# Qt Test suite, run by CTest. Labels: unit, cli, gui, data (needs ../shared), cluster (Slurm).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 set(CMAKE_AUTOMOC ON)
 
@@ -99,6 +99,16 @@ if(TOFMPI_WITH_MODEL)
   tofmpi_test(test_model_parity SOURCES unit/test_model_parity.cpp LIBS tofmpi_model LABELS unit TIMEOUT 600)
   target_compile_definitions(test_model_parity PRIVATE TOFMPI_PYTHON="${TOFMPI_PYTHON}"
     TOFMPI_FPN_SCRIPT="${PROJECT_SOURCE_DIR}/app/tools/tofmpi-fpn.py")
+endif()
+# The cluster jobs of packaging/cluster/ on a one-node Slurm (slurm-wlm, munge) that the test
+# starts on 127.0.0.1 and stops again. It skips, exiting with 77, only when the daemons cannot run
+# here, and says why; .ci/run sets TOFMPI_REQUIRE_CLUSTER=1, which makes that a failure. Not in
+# sanitizer builds: it runs the batch commands under the scheduler, whose code test_batch covers
+# there, and its time is the scheduler's.
+if(NOT TOFMPI_SANITIZE)
+  tofmpi_test(test_cluster SOURCES cluster/test_cluster.cpp cluster/local_slurm.cpp LABELS cluster TIMEOUT 300)
+  target_compile_definitions(test_cluster PRIVATE TOFMPI_CLUSTER_SCRIPTS="${PROJECT_SOURCE_DIR}/packaging/cluster")
+  set_tests_properties(test_cluster PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 tofmpi_test(test_review SOURCES unit/test_review.cpp LABELS unit TIMEOUT 60)
 tofmpi_test(test_review_merge SOURCES unit/test_review_merge.cpp LABELS unit TIMEOUT 60)

@@ -7,6 +7,7 @@
 #include "batch/batch_gt.h"
 #include "batch/export_dataset.h"
 #include "batch/manifest.h"
+#include "batch/slurm.h"
 #include "common/error.h"
 #include "common/files.h"
 
@@ -195,7 +196,8 @@ int runMerge(const std::vector<std::string>& argv)
     Args a("tofmpi merge",
            "Join the manifests of the N shards of a batch-gt or export-dataset run (DIR/manifest.\n"
            "shard-K-of-N.json, all written to the same folder) into DIR/manifest.json and .csv;\n"
-           "for batch-gt also write the review projects.");
+           "for batch-gt also write the review projects. Shards run by Slurm recorded their job: the\n"
+           "merge reports which array tasks wrote a shard, which did not and which were restarted.");
     a.positional("DIR", "the run's output folder")
         .flag("json", "print the merged counts as JSON");
     a.epilog(exitCodesHelp());
@@ -207,6 +209,8 @@ int runMerge(const std::vector<std::string>& argv)
     QJsonObject out = merged.value("counts").toObject();
     out["manifest"] = QString::fromStdString(file);
     out["shards"] = merged.value("merged_from");
+    if (merged.contains("slurm_shards")) // the shards' array jobs and tasks (Slurm's view)
+        out["slurm"] = merged.value("slurm_shards");
     if (merged.value("command").toString() == QLatin1String("batch-gt")) {
         const QJsonObject projects = writeBatchGtProjects(merged, dir);
         for (auto it = projects.begin(); it != projects.end(); ++it)
@@ -218,6 +222,8 @@ int runMerge(const std::vector<std::string>& argv)
         std::cerr << "merged " << out.value("shards").toInt() << " shards: " << out.value("ok").toInt() << " of "
                   << out.value("total").toInt() << " frames ok, " << out.value("failed").toInt()
                   << " failed; manifest " << file << "\n";
+    if (!a.has("json") && out.contains("slurm"))
+        std::cerr << describeSlurmReport(out.value("slurm").toObject()) << "\n";
     return out.value("failed").toInt() > 0 ? kExitSomeItemsFailed : 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include "batch/gt_cache.h"
 #include "batch/manifest.h"
+#include "batch/slurm.h"
 #include "common/error.h"
 #include "common/files.h"
 #include "groundtruth/floor_axis.h"
@@ -214,7 +215,9 @@ BatchSummary batchGroundTruth(const BatchGtParams& p, const std::function<void(c
         "summary.floor_rms_after_mm", "summary.fill_rate", "summary.normals_angle_deg", "summary.axis_source",
         "summary.axis_pitch_deg", "summary.axis_roll_deg", "summary.floor_height_m", "note", "error",
         "cache", "tool_version"};
-    const QJsonObject manifest = makeManifest("batch-gt", identity, p.shard, entries, columns);
+    QJsonObject manifest = makeManifest("batch-gt", identity, p.shard, entries, columns);
+    if (const QJsonObject job = slurmJobFromEnvironment(); !job.isEmpty())
+        manifest["slurm"] = job; // the array task that wrote this shard, for tofmpi merge
     summary.manifest = writeManifest(p.outDir, base, manifest);
     journal.finish();
     if (p.shard.whole())

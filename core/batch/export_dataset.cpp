@@ -2,6 +2,7 @@
 
 #include "batch/gt_cache.h"
 #include "batch/manifest.h"
+#include "batch/slurm.h"
 #include "common/error.h"
 #include "common/files.h"
 #include "geometry/sidecar.h"
@@ -324,7 +325,9 @@ BatchSummary exportDataset(const ExportDatasetParams& p, const std::function<voi
         "summary.floor_rms_before_mm", "summary.floor_rms_after_mm", "summary.fill_rate", "summary.axis_source",
         "summary.axis_pitch_deg", "summary.axis_roll_deg", "params.axis_source", "ground_truth", "tool_version",
         "error", "project"};
-    const QJsonObject manifest = makeManifest("export-dataset", identity, p.shard, entries, columns);
+    QJsonObject manifest = makeManifest("export-dataset", identity, p.shard, entries, columns);
+    if (const QJsonObject job = slurmJobFromEnvironment(); !job.isEmpty())
+        manifest["slurm"] = job; // the array task that wrote this shard, for tofmpi merge
     summary.manifest = writeManifest(p.outDir, base, manifest);
     journal.finish();
     summary.total = int(entries.size());

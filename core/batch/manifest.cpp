@@ -1,5 +1,6 @@
 #include "batch/manifest.h"
 
+#include "batch/slurm.h"
 #include "common/error.h"
 #include "common/files.h"
 #include "review/project.h"
@@ -166,15 +167,9 @@ QJsonObject mergeShardManifests(const std::string& dir)
     }
     if (files.empty())
         throwInputError(dir, "holds no shard manifests (manifest.shard-K-of-N.json)");
-    std::string missing;
-    for (int k = 1; k <= count; ++k)
-        if (!files.count(k))
-            missing += (missing.empty() ? "" : ", ") + std::to_string(k);
-    if (!missing.empty())
-        throwInputError(dir, "shard(s) " + missing + " of " + std::to_string(count) +
-                                 " have not finished (no manifest.shard-K-of-" + std::to_string(count) + ".json)");
     QJsonObject first;
     std::map<int, QJsonObject> entries;
+    std::map<int, QJsonObject> slurm; // the shards' Slurm jobs, by K
     for (const auto& [k, file] : files) {
         const QJsonObject m = readManifest(file);
         if (first.isEmpty()) {
@@ -188,6 +183,18 @@ QJsonObject mergeShardManifests(const std::string& dir)
                 throwInputError(file, "repeats item " + std::to_string(id) + " of another shard");
             entries[id] = e;
         }
+        slurm[k] = slurmRecordOf(m, file);
+    }
+    const QJsonObject report = slurmReport(slurm, count);
+    std::string missing;
+    for (int k = 1; k <= count; ++k)
+        if (!files.count(k))
+            missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+    if (!missing.empty()) {
+        const std::string view = describeSlurmReport(report);
+        throwInputError(dir, "shard(s) " + missing + " of " + std::to_string(count) +
+                                 " have not finished (no manifest.shard-K-of-" + std::to_string(count) + ".json)" +
+                                 (view.empty() ? "" : "; " + view));
     }
     std::vector<std::string> columns;
     for (const auto& c : first.value("csv_columns").toArray())
@@ -195,6 +202,8 @@ QJsonObject mergeShardManifests(const std::string& dir)
     QJsonObject merged = makeManifest(first.value("command").toString().toStdString(),
                                       first.value("identity").toObject(), Shard{}, entries, columns);
     merged["merged_from"] = count;
+    if (!report.isEmpty())
+        merged["slurm_shards"] = report;
     return merged;
 }
 

@@ -6,6 +6,7 @@
 /// JSON: { "format": "tofmpi-manifest", "version": 1, "command": "export-dataset" | "batch-gt",
 ///         "tool_version", "created", "identity": { the run's inputs and options },
 ///         "shard": "all" | "K/N", "counts": { "total", "ok", "failed", ... },
+///         "slurm": { the Slurm job that ran it, slurm.h; only when run by Slurm },
 ///         "csv_columns": [ dotted entry paths ], "entries": [ one object per item, by id ] }
 /// The CSV has one row per entry with the columns named by csv_columns ('.' -> '_').
 
@@ -34,7 +35,9 @@ QJsonObject readManifest(const std::string& file);
 
 /// Joins the shard manifests in `dir` (manifest.shard-K-of-N.json): they must be all N shards
 /// of one run (same command and identity) or Error(InvalidInput) names the missing or
-/// mismatched ones. Returns the merged manifest (shard "all"), not yet written.
+/// mismatched ones (and, for shards run by Slurm, which array tasks wrote theirs). Returns the
+/// merged manifest (shard "all", "merged_from": N, and "slurm_shards": the report of slurm.h
+/// when shards were run by Slurm), not yet written.
 QJsonObject mergeShardManifests(const std::string& dir);
 
 /// The entries of a manifest by id.

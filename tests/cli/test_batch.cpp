@@ -85,6 +85,36 @@ std::map<QString, QByteArray> filesUnder(const QString& dir, const QStringList& 
     return out;
 }
 
+/// Runs tofmpi with the Slurm variables of `slurm` (NAME=VALUE) and none of the caller's.
+Run runAsSlurmTask(const QStringList& args, const QStringList& slurm)
+{
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const QString& key : env.keys())
+        if (key.startsWith("SLURM"))
+            env.remove(key);
+    for (const QString& kv : slurm)
+        env.insert(kv.section('=', 0, 0), kv.section('=', 1));
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(TOFMPI_CLI, args);
+    if (!p.waitForFinished(300000))
+        return {};
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+/// The variables Slurm gives task `task` of array job `job` (tasks 1-`count`).
+QStringList arrayTask(int job, int task, int count, int restarts = 0)
+{
+    QStringList v{QString("SLURM_JOB_ID=%1").arg(job + task), QString("SLURM_ARRAY_JOB_ID=%1").arg(job),
+                  QString("SLURM_ARRAY_TASK_ID=%1").arg(task), QString("SLURM_ARRAY_TASK_COUNT=%1").arg(count),
+                  "SLURM_ARRAY_TASK_MIN=1", QString("SLURM_ARRAY_TASK_MAX=%1").arg(count), "SLURM_ARRAY_TASK_STEP=1",
+                  QString("SLURMD_NODENAME=node-%1").arg(task), "SLURM_CLUSTER_NAME=test"};
+    if (restarts > 0)
+        v << QString("SLURM_RESTART_COUNT=%1").arg(restarts);
+    return v;
+}
+
 } // namespace
 
 class TestBatch : public QObject {
@@ -505,6 +535,78 @@ private Q_SLOTS:
         const ReviewProject pa = ReviewProject::load((bg + "/a.bin.tofmpi.json").toStdString());
         const ReviewProject pb = ReviewProject::load((bg + "/b.bin.tofmpi.json").toStdString());
         QCOMPARE(pa.counts().accepted + pb.counts().accepted, 13);
+    }
+
+    /// Shards run as Slurm array tasks record their job; merge reports the tasks that wrote a
+    /// shard, those that did not, the restarted ones and the shards run without Slurm.
+    void slurmShardsAreReported()
+    {
+        const QString out = path("bg-slurm");
+        const QStringList run{"batch-gt", a_, b_, "--out", out, "--accept-if", "always", "--quiet"};
+        QCOMPARE(runAsSlurmTask(run + QStringList{"--shard", "1/3"}, arrayTask(500, 1, 3)).code, 0);
+        QCOMPARE(runAsSlurmTask(run + QStringList{"--shard", "2/3"}, arrayTask(500, 2, 3, 2)).code, 0);
+        const QJsonObject shard2 = readJson(out + "/manifest.shard-2-of-3.json").value("slurm").toObject();
+        QCOMPARE(shard2.value("job_id").toInt(), 502);
+        QCOMPARE(shard2.value("array_job_id").toInt(), 500);
+        QCOMPARE(shard2.value("array_task_id").toInt(), 2);
+        QCOMPARE(shard2.value("array_task_count").toInt(), 3);
+        QCOMPARE(shard2.value("restart_count").toInt(), 2);
+        QCOMPARE(shard2.value("node").toString(), QString("node-2"));
+
+        // A task missing: merge refuses, naming the shard and the array task that did not write it.
+        Run r = runCli({"merge", out});
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("shard(s) 3 of 3 have not finished"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("Slurm array job 500: tasks 1, 2 of 1-3 wrote their shards, task 3 did not; "
+                                "task 2 was restarted 2 times"),
+                 qPrintable(r.err));
+
+        // The last shard run without Slurm: merged, and reported as such.
+        r = runAsSlurmTask(run + QStringList{"--shard", "3/3"}, {});
+        QCOMPARE(r.code, 0);
+        QVERIFY(!readJson(out + "/manifest.shard-3-of-3.json").contains("slurm"));
+        r = runCli({"merge", out, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject report = QJsonDocument::fromJson(r.out.toUtf8()).object().value("slurm").toObject();
+        const QJsonArray jobs = report.value("jobs").toArray();
+        QCOMPARE(jobs.size(), 1);
+        const QJsonObject job = jobs.first().toObject();
+        QCOMPARE(job.value("job_id").toInt(), 500);
+        QVERIFY(job.value("array").toBool());
+        QCOMPARE(job.value("tasks").toArray(), (QJsonArray{1, 2}));
+        QCOMPARE(job.value("shards").toArray(), (QJsonArray{1, 2}));
+        QCOMPARE(job.value("missing_tasks").toArray(), (QJsonArray{3}));
+        QCOMPARE(job.value("task_count").toInt(), 3);
+        QCOMPARE(job.value("restarts").toArray(), (QJsonArray{QJsonObject{{"task", 2}, {"restarts", 2}}}));
+        QCOMPARE(job.value("nodes").toArray(), (QJsonArray{"node-1", "node-2"}));
+        QCOMPARE(report.value("shards_without_slurm").toArray(), (QJsonArray{3}));
+        QCOMPARE(report.value("missing_shards").toArray(), QJsonArray{});
+        QCOMPARE(readJson(out + "/manifest.json").value("slurm_shards").toObject(), report);
+        r = runCli({"merge", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("shard 3 not run by Slurm"), qPrintable(r.err));
+
+        // Shards as separate (non-array) jobs; a resubmitted task is a job of its own.
+        const QString projectA = path("bg/a.bin.tofmpi.json");
+        const QString ds = path("ds-slurm");
+        const QStringList exportRun{"export-dataset", projectA, "--out", ds, "--quiet"};
+        QCOMPARE(runAsSlurmTask(exportRun + QStringList{"--shard", "1/2"}, {"SLURM_JOB_ID=7"}).code, 0);
+        QCOMPARE(runAsSlurmTask(exportRun + QStringList{"--shard", "2/2"}, {"SLURM_JOB_ID=8"}).code, 0);
+        r = runCli({"merge", ds});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("Slurm job 7 wrote shard 1; Slurm job 8 wrote shard 2"), qPrintable(r.err));
+
+        // A malformed record is refused, naming the file.
+        QFile f(ds + "/manifest.shard-2-of-2.json");
+        QJsonObject m = readJson(f.fileName());
+        m["slurm"] = QJsonObject{{"job_id", "eight"}};
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(QJsonDocument(m).toJson());
+        f.close();
+        r = runCli({"merge", ds});
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("manifest.shard-2-of-2.json") && r.err.contains("job_id is not a job or task number"),
+                 qPrintable(r.err));
     }
 };
 

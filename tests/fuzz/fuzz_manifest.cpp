@@ -4,6 +4,7 @@
 #include "fuzz_support.h"
 
 #include "batch/manifest.h"
+#include "batch/slurm.h"
 
 using namespace tofmpi;
 
@@ -21,6 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         } else {
             const QJsonObject m = readManifest(path);
             (void)manifestEntries(m);
+            const QJsonObject slurm = slurmRecordOf(m, path); // what merge reports
+            (void)describeSlurmReport(slurmReport({{1, slurm}}, 2));
         }
     });
     return 0;

@@ -354,6 +354,11 @@ int main(int argc, char** argv)
         entries[1] = QJsonObject{{"id", 1}, {"status", "failed"}, {"error", "a.bin: frame 1: truncated"}};
         const QJsonObject m = makeManifest("export-dataset", identity, Shard{}, entries, {"id", "name", "split"});
         put("manifest", "manifest.json", QByteArray(1, '\0') + QJsonDocument(m).toJson());
+        QJsonObject shard = makeManifest("export-dataset", identity, Shard{3, 4}, entries, {"id", "name", "split"});
+        shard["slurm"] = QJsonObject{{"job_id", 21}, {"array_job_id", 17}, {"array_task_id", 3},
+                                     {"array_task_count", 4}, {"array_task_min", 1}, {"array_task_max", 4},
+                                     {"array_task_step", 1}, {"restart_count", 1}, {"node", "node1"}};
+        put("manifest", "shard-slurm.json", QByteArray(1, '\0') + QJsonDocument(shard).toJson());
         put("manifest", "journal", QByteArray(1, '\1') + R"({"identity":{"command":"export-dataset"}})" "\n"
                                                          R"({"id":0,"status":"ok","name":"00000"})" "\n"
                                                          R"({"id":1,"status":"fai)");
