@@ -131,6 +131,7 @@ int runTrain(const std::vector<std::string>& argv)
              exitCodesHelp());
     if (!a.parse(argv))
         return 0;
+    const bool scaleGiven = a.has("residual-scale"); // before the preset sets it
     if (a.has("preset")) {
         if (a.str("preset") != "quick")
             throwUsageError("tofmpi train: unknown --preset '" + a.str("preset") + "' (quick)");
@@ -156,7 +157,7 @@ int runTrain(const std::vector<std::string>& argv)
     }
     p.head = parseOutputHead(a.str("head"));
     p.residualScale = a.real("residual-scale");
-    if (a.has("residual-scale") && !a.has("preset") && p.head != OutputHead::Residual)
+    if (scaleGiven && p.head != OutputHead::Residual)
         throwUsageError("tofmpi train: --residual-scale bounds the residual head (--head residual)");
     p.epochs = int(a.integer("epochs", 1, 100000));
     p.batch = int(a.integer("batch", 1, 256));

@@ -13,6 +13,8 @@
 /// Inputs are padded to a multiple of 32 (replicating the border) and the output is cropped
 /// back, so any camera size works; the reference code needs H, W divisible by 4.
 
+#include "model/model_metadata.h"
+
 #include <torch/torch.h>
 
 #include <string>
@@ -39,9 +41,9 @@ struct FpnConfig {
     /// option (tanh x 2 %: 100 mm at 5 m, less than physical multipath on a dark floor needs);
     /// kDefaultResidualScale new models' (measured in README "Training on physical multipath").
     double residualScale = kDefaultResidualScale;
-    static constexpr double kLegacyResidualScale = 0.02;
+    static constexpr double kLegacyResidualScale = tofmpi::kLegacyResidualScale;
     static constexpr double kDefaultResidualScale = 0.08;
-    static constexpr double kMaxResidualScale = 0.5;
+    static constexpr double kMaxResidualScale = tofmpi::kMaxResidualScale;
     /// Residual head: the unit of the local detail fed to the refinement (~ the sensor noise).
     static constexpr double kDetailScale = 0.002;
 

@@ -65,9 +65,9 @@ double checkedResidualScale(const QJsonObject& meta, const std::string& path, co
 {
     const QJsonValue v = meta.value("residual_scale");
     if (v.isUndefined())
-        return 0.02; // files written before the bound was an option
+        return kLegacyResidualScale; // files written before the bound was an option
     const double s = v.toDouble(-1);
-    if (!v.isDouble() || !(s > 0 && s <= 0.5))
+    if (!v.isDouble() || !(s > 0 && s <= kMaxResidualScale))
         throwInputError(path, std::string("the ") + what + " names an invalid residual scale (" +
                                   (v.isDouble() ? QString::number(s).toStdString() : std::string("not a number")) +
                                   "; in (0, 0.5])");
@@ -105,7 +105,8 @@ ModelMetadata parseModelMetadata(const std::string& text, const std::string& pat
 ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string& path)
 {
     const QJsonObject meta = parseObject(text, path, "checkpoint");
-    if (meta.value("format").toString() != QLatin1String("tofmpi-checkpoint"))
+    const QString format = meta.value("format").toString();
+    if (format != QLatin1String("tofmpi-checkpoint") && format != QLatin1String("tofmpi-checkpoint-2"))
         throwInputError(path, "its checkpoint metadata is not that of a tofmpi training checkpoint");
     ModelMetadata m;
     m.checkpoint = true;

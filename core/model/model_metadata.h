@@ -18,6 +18,11 @@ std::string modelInputName(ModelInput input); ///< "depth" or "depth+ab"
 /// "depth" or "depth+ab"; throws Error(Usage) naming the value otherwise.
 ModelInput parseModelInput(const std::string& text);
 
+/// The residual head's bound of files written before it was stored, and the largest accepted
+/// (FpnConfig uses the same values; this header does without libtorch).
+constexpr double kLegacyResidualScale = 0.02;
+constexpr double kMaxResidualScale = 0.5;
+
 struct ModelMetadata {
     bool checkpoint = false;   ///< a training checkpoint's ("tofmpi-checkpoint") metadata
     int version = 1;           ///< model format version (model files)
@@ -25,8 +30,8 @@ struct ModelMetadata {
     std::string head = "reference"; ///< output head: reference or residual (absent = reference)
     std::string normalization = "input-max";
     ModelInput input = ModelInput::Depth;
-    /// The residual head's bound ("residual_scale"; absent = 0.02, FpnConfig::kLegacyResidualScale).
-    double residualScale = 0.02;
+    /// The residual head's bound ("residual_scale"; absent = kLegacyResidualScale).
+    double residualScale = kLegacyResidualScale;
     QJsonObject training;      ///< model files: free form; checkpoints: dataset and epoch
     std::string toolVersion;
     int epochsDone = 0;        ///< checkpoints

@@ -328,7 +328,10 @@ void writeCheckpoint(const std::string& path, Fpn& model, torch::optim::Adam& ad
                      const TrainParams& p, const QJsonObject& summary, const std::vector<EpochStats>& history)
 {
     QJsonObject meta;
-    meta["format"] = "tofmpi-checkpoint";
+    // A bound other than 2 % renames the format, so that a tofmpi from before the option refuses
+    // the checkpoint (as it refuses model format 4) instead of running or resuming it at 2 %.
+    const bool newBound = p.head == OutputHead::Residual && p.residualScale != FpnConfig::kLegacyResidualScale;
+    meta["format"] = newBound ? "tofmpi-checkpoint-2" : "tofmpi-checkpoint";
     meta["backbone"] = p.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(p.head));
     meta["input"] = QString::fromStdString(modelInputName(p.input));

@@ -51,12 +51,7 @@ std::string mainReviewer(const ReviewProject& p)
     return best;
 }
 
-bool sameParams(const std::optional<GroundTruthParams>& a, const std::optional<GroundTruthParams>& b)
-{
-    if (a.has_value() != b.has_value())
-        return false;
-    return !a || paramsToJson(*a) == paramsToJson(*b);
-}
+bool sameParams(const GroundTruthParams& a, const GroundTruthParams& b) { return paramsToJson(a) == paramsToJson(b); }
 
 } // namespace
 
@@ -111,11 +106,16 @@ ReviewProject ReviewProject::merge(const ReviewProject& a, const ReviewProject& 
                                    ReviewMergeReport* report)
 {
     if (a.recordingHash_ != b.recordingHash_ || a.hashMethod_ != b.hashMethod_ ||
-        a.recordingSize_ != b.recordingSize_ || a.frameCount() != b.frameCount())
+        a.recordingSize_ != b.recordingSize_ || a.frameCount() != b.frameCount() ||
+        (!a.recordingTopic_.empty() && !b.recordingTopic_.empty() && a.recordingTopic_ != b.recordingTopic_))
         throwInputError(a.path_, "reviews another recording than " + b.path_ + " (" + a.recordingRelative_ + ", " +
                                      std::to_string(a.frameCount()) + " frames, " + a.recordingHash_.substr(0, 12) +
                                      " vs " + b.recordingRelative_ + ", " + std::to_string(b.frameCount()) +
-                                     " frames, " + b.recordingHash_.substr(0, 12) + "); nothing merged");
+                                     " frames, " + b.recordingHash_.substr(0, 12) +
+                                     (a.recordingTopic_ != b.recordingTopic_
+                                          ? "; topics " + a.recordingTopic_ + " vs " + b.recordingTopic_
+                                          : std::string()) +
+                                     "); nothing merged");
     const QString file = QFileInfo(QDir::cleanPath(qs(outPath))).absoluteFilePath();
     if (QFileInfo::exists(file))
         throwOutputError(file.toStdString(), "exists already; a merge never overwrites a review project");
@@ -136,11 +136,12 @@ ReviewProject ReviewProject::merge(const ReviewProject& a, const ReviewProject& 
     const std::string time = isoTimestampNow(), reviewer = currentReviewer();
     std::vector<HistoryEvent> events;
     std::vector<int> labelsA, labelsB;
-    auto event = [&](int index, FrameStatus from, FrameStatus to, const std::string& note) {
+    auto event = [&](int index, FrameStatus from, FrameStatus to, const std::string& note,
+                     const std::string& action = {}) {
         HistoryEvent e;
         e.time = time;
         e.reviewer = reviewer;
-        e.action = "merge:" + verb(to);
+        e.action = action.empty() ? "merge:" + verb(to) : action;
         e.frames = {index};
         e.from = from;
         e.to = to;
@@ -159,22 +160,32 @@ ReviewProject ReviewProject::merge(const ReviewProject& a, const ReviewProject& 
         } else if (!da && db) {
             ++r.onlySecond;
             out = fb; // B's decision, note, reviewer, time, summary and parameters
+            if (!fb.params && !sameParams(b.defaults_, a.defaults_))
+                out.params = b.defaults_; // the parameters B's decision was made with
             event(i, fa.status, fb.status, "from " + b.path_ + ": " + decisionText(fb));
         } else {
             ++r.bothDecided;
             labelsA.push_back(int(fa.status) - 1), labelsB.push_back(int(fb.status) - 1);
+            const bool paramsDiffer = !sameParams(a.paramsFor(i), b.paramsFor(i));
             if (fa.status == fb.status) {
                 ++r.agreements;
-                if (!fb.note.empty() && fb.note != fa.note) {
-                    out.note = fa.note.empty() ? fb.note : fa.note + " | " + fb.note;
+                std::string note = fa.note;
+                if (!fb.note.empty() && fb.note != fa.note)
+                    note = fa.note.empty() ? fb.note : fa.note + " | " + fb.note;
+                if (paramsDiffer)
+                    note += std::string(note.empty() ? "" : "; ") + "both " + frameStatusName(fa.status) +
+                            ", the second reviewer with other parameters (the first's are kept)";
+                if (note != fa.note) {
+                    out.note = note;
                     out.timestamp = time;
                     out.toolVersion = TOFMPI_VERSION;
+                    event(i, fa.status, fa.status, note, "merge:note");
                 }
             } else {
                 ++r.conflicts;
                 r.conflictFrames.push_back(i);
                 std::string note = "conflict: " + decisionText(fa) + " vs " + decisionText(fb);
-                if (!sameParams(fa.params, fb.params))
+                if (paramsDiffer)
                     note += "; the second reviewer's parameters differ (the first's are kept)";
                 out.status = FrameStatus::Flagged;
                 out.note = note;
@@ -195,6 +206,12 @@ ReviewProject ReviewProject::merge(const ReviewProject& a, const ReviewProject& 
                 "): " + std::to_string(r.agreements) + " agreements, " + std::to_string(r.conflicts) +
                 " conflicts (flagged), " + std::to_string(r.onlySecond) + " decisions taken from the second";
     m.append(std::move(head));
+    // The second reviewer's audit trail follows, each event marked "second:" with its own time
+    // and reviewer, then the merge's own events.
+    for (HistoryEvent e : b.history_) {
+        e.action = "second:" + e.action;
+        m.append(std::move(e));
+    }
     for (HistoryEvent& e : events)
         m.append(std::move(e));
     m.dirty_ = true;

@@ -4,14 +4,16 @@
 /// ReviewProject::merge). The recordings must be the same (size, hash and frame count). Frame by
 /// frame, the merged project starts from A and:
 ///  - both reviewers made the same decision (or neither decided): A's frame is kept (B's note is
-///    added when it differs);
+///    added when it differs, and the note says when B used other parameters);
 ///  - one decided, the other left it pending: that decision is taken, with its note, reviewer,
-///    time and parameters;
+///    time and the parameters it was made with (B's defaults when B's frame had none of its own);
 ///  - they decided differently: a conflict. The frame becomes flagged, its note names both
 ///    decisions with their reviewers and notes, and A's parameters are kept (the note says when
 ///    B's differ).
-/// Every frame the merge changes gets an event "merge:accept|reject|flag" in the audit trail
-/// (the note as above), after one "merge" event naming the two projects and the counts.
+/// The audit trail is A's, then one "merge" event naming the two projects and the counts, then
+/// B's events (actions marked "second:", their own times and reviewers), then an event for every
+/// frame the merge changed: "merge:accept|reject|flag", or "merge:note" for a note only.
+/// The recordings must match in size, hash, frame count and, when both name one, ROS topic.
 /// Agreement is reported over the frames both decided: the count of equal decisions and Cohen's
 /// kappa over accepted / rejected / flagged.
 

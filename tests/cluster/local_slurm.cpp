@@ -67,9 +67,10 @@ QString resolve(const QString& host)
     return QString::fromLatin1(text);
 }
 
+/// A loopback address: 127.0.0.0/8 (Debian's /etc/hosts gives the host's name 127.0.1.1) or ::1.
 bool isLocalhost(const QString& address)
 {
-    return address == "127.0.0.1" || address == "::1" || address == "::ffff:127.0.0.1";
+    return address.startsWith("127.") || address == "::1" || address.startsWith("::ffff:127.");
 }
 
 /// A TCP port free on `address` now (bound to port 0, read back, closed).
@@ -181,7 +182,7 @@ QString LocalSlurm::writeConfig(int cpus)
       << "ClusterName=tofmpi-test"
       << QString("SlurmctldHost=%1(%2)").arg(host_, address) << QString("SlurmctldPort=%1").arg(ctldPort_)
       << QString("SlurmdPort=%1").arg(slurmdPort_)
-      // Bind to the address of the host's name (checked to be 127.0.0.1), not to every address.
+      // Bind to the address of the host's name (checked to be a loopback address), not to every address.
       << "CommunicationParameters=NoCtldInAddrAny,NoInAddrAny"
       << "SlurmUser=" + user << "SlurmdUser=" + user
       << "AuthType=auth/munge" << "CredType=cred/munge" << "AuthInfo=socket=" + mungeSocket_
@@ -233,8 +234,8 @@ QString LocalSlurm::start(int cpus, int timeoutMs)
     const QString address = resolve(host_);
     if (!isLocalhost(address))
         return "this host's name '" + host_ + "' resolves to " + (address.isEmpty() ? QString("nothing") : address) +
-               ", not to 127.0.0.1: slurmctld binds to that address, and nothing of this test may listen "
-               "outside 127.0.0.1";
+               ", not to a loopback address (127.0.0.0/8): slurmctld binds to that address, and nothing of "
+               "this test may listen outside the loopback";
     QDir root(root_);
     for (const char* sub : {"munge", "munge-key", "state", "spool", "log"})
         if (!root.mkpath(sub))

@@ -60,7 +60,7 @@ public:
     bool waitEnded(const QString& job, int timeoutMs, QString* why = nullptr) const;
 
     /// The TCP sockets that processes of this cluster listen on, "ADDRESS:PORT pid PID (NAME)";
-    /// with `outsideLocalhost` only those not bound to 127.0.0.1 or ::1.
+    /// with `outsideLocalhost` only those not bound to a loopback address (127.0.0.0/8, ::1).
     QStringList listeners(bool outsideLocalhost) const;
     /// The processes alive that belong to this cluster, by PID with their name.
     std::map<long, QString> processes() const;

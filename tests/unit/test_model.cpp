@@ -570,6 +570,8 @@ private Q_SLOTS:
         // The residual bound goes with the model and its checkpoint; resuming with another is refused.
         QCOMPARE(m.info().fpn.residualScale, 0.05);
         QCOMPARE(c.info().fpn.residualScale, 0.05);
+        // Its format is renamed, so that a tofmpi from before the option refuses it.
+        QVERIFY(test::readBytes(out + ".ckpt").contains("tofmpi-checkpoint-2"));
         TrainParams other = tp;
         other.epochs = 2;
         other.residualScale = 0.08;

@@ -80,7 +80,12 @@ private Q_SLOTS:
         GroundTruthParams own = b.defaults();
         own.tightThresholdM = 0.02;
         qputenv("USER", "bob");
-        b.setParams({5}, own);
+        b.setParams({5, 7}, own); // 7: an agreement made with other parameters
+        // Bob changes his defaults, then decides frame 9 with them (no parameters of its own).
+        GroundTruthParams bobDefaults = b.defaults();
+        bobDefaults.looseThresholdM = 0.05;
+        b.setDefaults(bobDefaults);
+        decide(b, "bob", 9, A, "late");
         const QByteArray aBefore = readBytes(a.path()), bBefore = readBytes(b.path());
 
         qputenv("USER", "carol");
@@ -93,8 +98,8 @@ private Q_SLOTS:
         QCOMPARE(r.agreements, 4);   // 0 2 4 7
         QCOMPARE(r.conflicts, 3);    // 1 3 8
         QCOMPARE(r.onlyFirst, 0);
-        QCOMPARE(r.onlySecond, 1);   // 5
-        QCOMPARE(r.neither, 2);      // 6 9
+        QCOMPARE(r.onlySecond, 2);   // 5 9
+        QCOMPARE(r.neither, 1);      // 6
         QCOMPARE(r.conflictFrames, (std::vector<int>{1, 3, 8}));
         QCOMPARE(r.firstReviewer, std::string("alice"));
         QCOMPARE(r.secondReviewer, std::string("bob"));
@@ -114,7 +119,7 @@ private Q_SLOTS:
         ReviewProject reopened = ReviewProject::load(out);
         QVERIFY2(reopened.verifyRecording(10).matches, reopened.recordingCheck().message.c_str());
 
-        const S expected[10] = {A, F, R, F, A, A, P, A, F, P};
+        const S expected[10] = {A, F, R, F, A, A, P, A, F, A};
         for (int i = 0; i < 10; ++i)
             QVERIFY2(back.frame(i).status == expected[i], std::to_string(i).c_str());
         // A conflict names both decisions, reviewers and notes.
@@ -127,12 +132,18 @@ private Q_SLOTS:
         QCOMPARE(back.frame(5).reviewer, std::string("bob"));
         QVERIFY(back.frame(5).params.has_value());
         QCOMPARE(back.frame(5).params->tightThresholdM, 0.02);
-        // An agreement keeps alice's frame and adds bob's other note.
+        // A decision bob made with his (changed) defaults keeps them.
+        QVERIFY(back.frame(9).params.has_value());
+        QCOMPARE(back.frame(9).params->looseThresholdM, 0.05);
+        QCOMPARE(back.paramsFor(6).looseThresholdM, a.defaults().looseThresholdM); // A's defaults
+        // An agreement keeps alice's frame and adds bob's other note, or says that his parameters differ.
         QCOMPARE(back.frame(4).reviewer, std::string("alice"));
         QCOMPARE(back.frame(4).note, std::string("floor ok | slight bend"));
-        // The audit trail: alice's events, one "merge" event, then one per changed frame.
+        QVERIFY2(back.frame(7).note.find("other parameters") != std::string::npos, back.frame(7).note.c_str());
+        QVERIFY(!back.frame(7).params.has_value()); // alice's
+        // The audit trail: alice's events, one "merge" event, bob's events, then one per changed frame.
         const auto& h = back.history();
-        int merges = 0, frameEvents = 0;
+        int merges = 0, frameEvents = 0, bobs = 0;
         for (const HistoryEvent& e : h) {
             if (e.action == "merge") {
                 ++merges;
@@ -141,11 +152,17 @@ private Q_SLOTS:
             } else if (e.action.rfind("merge:", 0) == 0) {
                 ++frameEvents;
                 QCOMPARE(e.reviewer, std::string("carol"));
+            } else if (e.action.rfind("second:", 0) == 0) {
+                ++bobs;
+                QCOMPARE(e.reviewer, std::string("bob"));
             }
         }
         QCOMPARE(merges, 1);
-        QCOMPARE(frameEvents, 4); // frames 1, 3, 8 flagged; 5 taken
-        QCOMPARE(int(h.size()), int(a.history().size()) + 5);
+        QCOMPARE(bobs, int(b.history().size()));
+        QCOMPARE(frameEvents, 7); // frames 1, 3, 8 flagged; 5, 9 taken; notes of 4 and 7
+        QCOMPARE(int(h.size()), int(a.history().size()) + 1 + int(b.history().size()) + 7);
+        for (std::size_t k = 1; k < h.size(); ++k)
+            QCOMPARE(h[k].seq, h[k - 1].seq + 1);
 
         // The JSON report.
         const QJsonObject j = r.toJson();
