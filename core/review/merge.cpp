@@ -16,17 +16,6 @@ namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
-std::string verb(FrameStatus s)
-{
-    switch (s) {
-    case FrameStatus::Accepted: return "accept";
-    case FrameStatus::Rejected: return "reject";
-    case FrameStatus::Flagged: return "flag";
-    case FrameStatus::Pending: break;
-    }
-    return "reset";
-}
-
 /// "accepted by alice ('floor ok')".
 std::string decisionText(const FrameReview& f)
 {
@@ -141,7 +130,7 @@ ReviewProject ReviewProject::merge(const ReviewProject& a, const ReviewProject& 
         HistoryEvent e;
         e.time = time;
         e.reviewer = reviewer;
-        e.action = action.empty() ? "merge:" + verb(to) : action;
+        e.action = action.empty() ? "merge:" + decisionVerb(to) : action;
         e.frames = {index};
         e.from = from;
         e.to = to;

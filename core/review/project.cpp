@@ -50,17 +50,6 @@ std::string fileNameOf(const std::string& path)
     return QFileInfo(QDir::cleanPath(qs(path))).fileName().toStdString();
 }
 
-std::string verbOf(FrameStatus s)
-{
-    switch (s) {
-    case FrameStatus::Accepted: return "accept";
-    case FrameStatus::Rejected: return "reject";
-    case FrameStatus::Flagged: return "flag";
-    case FrameStatus::Pending: break;
-    }
-    return "reset";
-}
-
 void addSize(QCryptographicHash& h, std::uint64_t size)
 {
     char le[8];
@@ -219,6 +208,17 @@ std::string isoTimestampNow()
 }
 
 // ---- ReviewProject: opening -------------------------------------------------------------
+
+std::string decisionVerb(FrameStatus s)
+{
+    switch (s) {
+    case FrameStatus::Accepted: return "accept";
+    case FrameStatus::Rejected: return "reject";
+    case FrameStatus::Flagged: return "flag";
+    case FrameStatus::Pending: break;
+    }
+    return "reset";
+}
 
 std::string ReviewProject::defaultPath(const std::string& recordingPath)
 {
@@ -421,7 +421,7 @@ void ReviewProject::setDecision(int index, FrameStatus status, const std::string
         HistoryEvent e;
         e.time = isoTimestampNow();
         e.reviewer = currentReviewer();
-        e.action = action.empty() ? verbOf(status) : action;
+        e.action = action.empty() ? decisionVerb(status) : action;
         e.frames = {index};
         e.from = f.status;
         e.to = status;
@@ -448,7 +448,7 @@ void ReviewProject::setDecisions(const std::vector<Decision>& decisions, const s
             HistoryEvent e;
             e.time = time;
             e.reviewer = reviewer;
-            e.action = d.action.empty() ? actionPrefix + verbOf(d.status) : d.action;
+            e.action = d.action.empty() ? actionPrefix + decisionVerb(d.status) : d.action;
             e.frames = {d.index};
             e.from = f.status;
             e.to = d.status;

@@ -46,6 +46,8 @@ enum class FrameStatus { Pending, Accepted, Rejected, Flagged };
 
 /// "pending", "accepted", "rejected", "flagged".
 std::string frameStatusName(FrameStatus s);
+/// The audit trail's verb of a decision: "accept", "reject", "flag", "reset" (back to pending).
+std::string decisionVerb(FrameStatus s);
 /// Inverse of frameStatusName (case-insensitive); throws Error(InvalidInput) naming `context`.
 FrameStatus parseFrameStatus(const std::string& text, const std::string& context);
 
