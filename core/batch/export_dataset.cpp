@@ -42,7 +42,8 @@ void parseSplit(const std::string& text, int& train, int& test)
     } catch (const std::exception&) {
         throwUsageError("--split must be TRAIN:TEST (e.g. 2:1), not '" + text + "'");
     }
-    if (train < 0 || test < 0 || train + test == 0 || train > 1000 || test > 1000)
+    // Range first: train + test of two large parts would overflow.
+    if (train < 0 || test < 0 || train > 1000 || test > 1000 || train + test == 0)
         throwUsageError("--split " + text + ": parts must be 0..1000 and not both 0");
 }
 

@@ -436,6 +436,9 @@ private Q_SLOTS:
         QVERIFY2(r.err.contains("camera differs"), qPrintable(r.err));
         // Usage errors.
         for (const QStringList& args : {QStringList{"export-dataset", projectA, "--out", path("x"), "--split", "2-1"},
+                                        // parts whose sum overflows an int (a fuzzer's find)
+                                        QStringList{"export-dataset", projectA, "--out", path("x"), "--split",
+                                                    "1555555555:888555555"},
                                         QStringList{"export-dataset", projectA, "--out", path("x"), "--shard", "4/3"},
                                         QStringList{"export-dataset", projectA, "--out", path("x"), "--jobs", "0"},
                                         QStringList{"export-dataset", projectA},
