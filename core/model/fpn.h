@@ -47,6 +47,9 @@ struct FpnConfig {
     /// Residual head: the unit of the local detail fed to the refinement (~ the sensor noise).
     static constexpr double kDetailScale = 0.002;
 
+    /// A residual head bounded otherwise than the files written before the bound was stored: such
+    /// a model and its checkpoints get a file format that an older tofmpi refuses.
+    bool hasNewBound() const { return head == OutputHead::Residual && residualScale != kLegacyResidualScale; }
     /// Throws Error(Usage) for an unsupported backbone or a residual scale outside (0, kMaxResidualScale].
     void validate() const;
 };

@@ -35,8 +35,7 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
     // model's, 4 a residual head with another bound than 2 % (which an older tofmpi would run
     // with 2 %, wrongly): a reader refuses a version it does not know ("written by a newer tofmpi").
     const bool residual = info.fpn.head == OutputHead::Residual;
-    const bool newBound = residual && info.fpn.residualScale != FpnConfig::kLegacyResidualScale;
-    meta["version"] = newBound ? 4 : info.input == ModelInput::DepthAb ? 3 : residual ? 2 : 1;
+    meta["version"] = info.fpn.hasNewBound() ? 4 : info.input == ModelInput::DepthAb ? 3 : residual ? 2 : 1;
     meta["architecture"] = "fpn-resnet";
     meta["backbone"] = info.fpn.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(info.fpn.head));

@@ -30,7 +30,7 @@ namespace tofmpi {
 
 void TrainParams::validate() const
 {
-    FpnConfig{backbone, head, residualScale}.validate();
+    fpn().validate();
     auto check = [](bool ok, const std::string& what) {
         if (!ok)
             throwUsageError(what);
@@ -330,8 +330,7 @@ void writeCheckpoint(const std::string& path, Fpn& model, torch::optim::Adam& ad
     QJsonObject meta;
     // A bound other than 2 % renames the format, so that a tofmpi from before the option refuses
     // the checkpoint (as it refuses model format 4) instead of running or resuming it at 2 %.
-    const bool newBound = p.head == OutputHead::Residual && p.residualScale != FpnConfig::kLegacyResidualScale;
-    meta["format"] = newBound ? "tofmpi-checkpoint-2" : "tofmpi-checkpoint";
+    meta["format"] = p.fpn().hasNewBound() ? "tofmpi-checkpoint-2" : "tofmpi-checkpoint";
     meta["backbone"] = p.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(p.head));
     meta["input"] = QString::fromStdString(modelInputName(p.input));
@@ -376,7 +375,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     torch::manual_seed(p.seed);
     torch::set_num_threads(p.threads);
     const torch::Device device = modelDevice(p.device);
-    Fpn model(FpnConfig{p.backbone, p.head, p.residualScale});
+    Fpn model(p.fpn());
     model->to(device);
     const RayTensors rays = raysOn(data.rays, device);
     torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(p.lr)
@@ -519,9 +518,7 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
         }
     }
     ModelInfo info;
-    info.fpn.backbone = p.backbone;
-    info.fpn.head = p.head;
-    info.fpn.residualScale = p.residualScale;
+    info.fpn = p.fpn();
     info.input = p.input;
     QJsonObject training;
     training["dataset"] = data.summary;

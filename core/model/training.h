@@ -46,6 +46,8 @@ struct TrainParams {
     std::string device = "auto"; ///< auto (CUDA when available), cpu or cuda
     ModelInput input = ModelInput::Depth; ///< what the model sees (the dataset must hold it)
     LossParams loss;
+    /// The network these parameters train.
+    FpnConfig fpn() const { return FpnConfig{backbone, head, residualScale}; }
     /// Throws Error(Usage) naming the bad value.
     void validate() const;
 };

@@ -222,6 +222,24 @@ class TestCluster : public QObject {
         QVERIFY2(log.contains("Slurm array job " + array + ": tasks 1-4 of 1-4 wrote their shards"), qPrintable(log));
     }
 
+    /// Submits `kind`'s array job over `inputs` with its merge, waits, and compares the output
+    /// folder with `reference` (the single-process run's) and the merge's Slurm report.
+    void arrayAndMergeGiveTheReference(const QString& kind, const QString& out, const QString& inputs,
+                                       const QString& reference)
+    {
+        QString error;
+        const auto [array, merge] = submit(kind, out, inputs, error);
+        QVERIFY2(!array.isEmpty(), qPrintable(error));
+        QString why;
+        QVERIFY2(slurm_->waitEnded(merge, kWaitMs, &why), qPrintable(why + "\n" + slurm_->logTails()));
+        const QString bad = allCompleted(array, merge);
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        const QString diff = difference(reference, out);
+        QVERIFY2(diff.isEmpty(), qPrintable(diff));
+        checkReport(out, array, merge, {});
+        qInfo("%s array and merge: %.1f s", qPrintable(kind), clock_.elapsed() / 1000.0);
+    }
+
 public:
     const QString& skipped() const { return skipped_; }
 
@@ -284,21 +302,7 @@ private Q_SLOTS:
     void init() { clock_.start(); }
 
     /// batch-gt as a 4-task array job and the merge after it: the single-process run's files.
-    void batchGtArrayAndMerge()
-    {
-        const QString out = path("gt");
-        QString error;
-        const auto [array, merge] = submit("gt", out, recordings_, error);
-        QVERIFY2(!array.isEmpty(), qPrintable(error));
-        QString why;
-        QVERIFY2(slurm_->waitEnded(merge, kWaitMs, &why), qPrintable(why + "\n" + slurm_->logTails()));
-        const QString bad = allCompleted(array, merge);
-        QVERIFY2(bad.isEmpty(), qPrintable(bad));
-        const QString diff = difference(path("ref-gt"), out);
-        QVERIFY2(diff.isEmpty(), qPrintable(diff));
-        checkReport(out, array, merge, {});
-        qInfo("batch-gt array and merge: %.1f s", clock_.elapsed() / 1000.0);
-    }
+    void batchGtArrayAndMerge() { arrayAndMergeGiveTheReference("gt", path("gt"), recordings_, path("ref-gt")); }
 
     /// A task cancelled in the middle of its slice (scancel), then requeued: --resume finishes
     /// the slice without redoing its finished frames, to the single-process result; the merge,
@@ -367,19 +371,9 @@ private Q_SLOTS:
     /// export-dataset of the single-process projects as an array job: the same dataset.
     void exportDatasetArrayAndMerge()
     {
-        const QString out = path("ds");
-        QString error;
-        const auto [array, merge] =
-            submit("dataset", out, path("ref-gt/a.bin.tofmpi.json") + " " + path("ref-gt/b.bin.tofmpi.json"), error);
-        QVERIFY2(!array.isEmpty(), qPrintable(error));
-        QString why;
-        QVERIFY2(slurm_->waitEnded(merge, kWaitMs, &why), qPrintable(why + "\n" + slurm_->logTails()));
-        const QString bad = allCompleted(array, merge);
-        QVERIFY2(bad.isEmpty(), qPrintable(bad));
-        const QString diff = difference(path("ref-ds"), out);
-        QVERIFY2(diff.isEmpty(), qPrintable(diff));
-        checkReport(out, array, merge, {});
-        qInfo("export-dataset array and merge: %.1f s", clock_.elapsed() / 1000.0);
+        arrayAndMergeGiveTheReference("dataset", path("ds"),
+                                      path("ref-gt/a.bin.tofmpi.json") + " " + path("ref-gt/b.bin.tofmpi.json"),
+                                      path("ref-ds"));
     }
 
     void cleanupTestCase()
