@@ -55,6 +55,7 @@ add_library(tofmpi_core STATIC
   review/locate.cpp
   review/project_json.cpp
   review/merge.cpp
+  review/quality_scan.cpp
   synth/room.cpp
   synth/physical.cpp
   synth/synth.cpp

@@ -104,6 +104,18 @@
         <source>redo %1</source>
         <translation>%1 wiederholen</translation>
     </message>
+    <message>
+        <source>accept by rule</source>
+        <translation>nach Regel annehmen</translation>
+    </message>
+    <message>
+        <source>reject by rule</source>
+        <translation>nach Regel ablehnen</translation>
+    </message>
+    <message>
+        <source>flag by rule</source>
+        <translation>nach Regel markieren</translation>
+    </message>
 </context>
 <context>
     <name>Translations</name>
@@ -453,6 +465,88 @@
         <source>&lt;b&gt;%1&lt;/b&gt; frames: &lt;span style=&apos;color:%6&apos;&gt;%2 pending&lt;/span&gt;, &lt;span style=&apos;color:%7&apos;&gt;%3 accepted&lt;/span&gt;, &lt;span style=&apos;color:%8&apos;&gt;%4 rejected&lt;/span&gt;, &lt;span style=&apos;color:%9&apos;&gt;%5 flagged&lt;/span&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; Bilder: &lt;span style=&apos;color:%6&apos;&gt;%2 offen&lt;/span&gt;, &lt;span style=&apos;color:%7&apos;&gt;%3 angenommen&lt;/span&gt;, &lt;span style=&apos;color:%8&apos;&gt;%4 abgelehnt&lt;/span&gt;, &lt;span style=&apos;color:%9&apos;&gt;%5 markiert&lt;/span&gt;</translation>
     </message>
+    <message>
+        <source>Conflicts</source>
+        <translation>Konflikte</translation>
+    </message>
+    <message>
+        <source>Show the frames of a status, or the conflicts of a merged project</source>
+        <translation>Die Bilder eines Status zeigen, oder die Konflikte eines zusammengeführten Projekts</translation>
+    </message>
+    <message>
+        <source>Rule, e.g. floor_rms_after_mm &lt; 2 &amp;&amp; warnings == 0</source>
+        <translation>Regel, z. B. floor_rms_after_mm &lt; 2 &amp;&amp; warnings == 0</translation>
+    </message>
+    <message>
+        <source>Show only the frames whose quality matches a rule, in the --accept-if grammar of batch-gt: NAME OP NUMBER joined by &amp;&amp;; names: %1. A frame with a warning matches only a rule with a clause on warnings.</source>
+        <translation>Nur die Bilder zeigen, deren Qualität eine Regel erfüllt, in der --accept-if-Grammatik von batch-gt: NAME OP ZAHL, verbunden mit &amp;&amp;; Namen: %1. Ein Bild mit einer Warnung erfüllt nur eine Regel mit einer Bedingung auf warnings.</translation>
+    </message>
+    <message>
+        <source>Apply to pending</source>
+        <translation>Auf offene anwenden</translation>
+    </message>
+    <message>
+        <source>Accept, reject or flag the pending frames that match the rule, as one undoable step</source>
+        <translation>Die offenen Bilder, die die Regel erfüllen, annehmen, ablehnen oder markieren, als ein rückgängig machbarer Schritt</translation>
+    </message>
+    <message>
+        <source>Accept matching pending frames…</source>
+        <translation>Passende offene Bilder annehmen…</translation>
+    </message>
+    <message>
+        <source>Reject matching pending frames…</source>
+        <translation>Passende offene Bilder ablehnen…</translation>
+    </message>
+    <message>
+        <source>Flag matching pending frames…</source>
+        <translation>Passende offene Bilder markieren…</translation>
+    </message>
+    <message>
+        <source>quality %v / %m</source>
+        <translation>Qualität %v / %m</translation>
+    </message>
+    <message>
+        <source>Scan quality</source>
+        <translation>Qualität berechnen</translation>
+    </message>
+    <message>
+        <source>Compute the ground-truth quality of every frame that has none, or one made with other parameters (in the background, kept in the review project)</source>
+        <translation>Die Ground-Truth-Qualität jedes Bildes berechnen, das keine hat oder eine mit anderen Parametern (im Hintergrund, im Review-Projekt gespeichert)</translation>
+    </message>
+    <message>
+        <source>Conflicts (%1)</source>
+        <translation>Konflikte (%1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) match</source>
+        <translation>
+            <numerusform>%n Bild passt</numerusform>
+            <numerusform>%n Bilder passen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n of them pending</source>
+        <translation>
+            <numerusform>%n davon offen</numerusform>
+            <numerusform>%n davon offen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>(%1 of %2 frames have a quality yet)</source>
+        <translation>(%1 von %2 Bildern haben schon eine Qualität)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Frame %1 was a conflict of the merge:&lt;/b&gt; %2</source>
+        <translation>&lt;b&gt;Bild %1 war ein Konflikt der Zusammenführung:&lt;/b&gt; %2</translation>
+    </message>
+    <message>
+        <source>Decided since: %1</source>
+        <translation>Seitdem entschieden: %1</translation>
+    </message>
+    <message>
+        <source>Cancel scan</source>
+        <translation>Berechnung abbrechen</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::FrameTableModel</name>
@@ -489,12 +583,84 @@
         <translation>Parameter</translation>
     </message>
     <message>
-        <source>Floor RMS mm</source>
-        <translation>Boden-RMS mm</translation>
-    </message>
-    <message>
         <source>Note</source>
         <translation>Notiz</translation>
+    </message>
+    <message>
+        <source>Made with other parameters than the frame&apos;s; the quality scan makes it again.</source>
+        <translation>Mit anderen Parametern als denen des Bildes berechnet; die Qualitätsberechnung wiederholt es.</translation>
+    </message>
+    <message>
+        <source>Tight inliers, % of the valid points (inlier_fraction)</source>
+        <translation>Enge Inlier, % der gültigen Punkte (inlier_fraction)</translation>
+    </message>
+    <message>
+        <source>Floor RMS of the raw depth against the ground-truth plane, mm</source>
+        <translation>Boden-RMS der Rohtiefe gegen die Ground-Truth-Ebene, mm</translation>
+    </message>
+    <message>
+        <source>Floor RMS of the ground truth, mm</source>
+        <translation>Boden-RMS der Ground Truth, mm</translation>
+    </message>
+    <message>
+        <source>Floor pixels that got a ground truth, %</source>
+        <translation>Bodenpixel mit Ground Truth, %</translation>
+    </message>
+    <message>
+        <source>Angle between the loose and the tight plane&apos;s normal, degrees</source>
+        <translation>Winkel zwischen der Normalen der weiten und der engen Ebene, Grad</translation>
+    </message>
+    <message>
+        <source>The floor axis&apos;s pitch, degrees</source>
+        <translation>Neigung der Bodenachse, Grad</translation>
+    </message>
+    <message>
+        <source>The floor axis&apos;s roll, degrees</source>
+        <translation>Rollwinkel der Bodenachse, Grad</translation>
+    </message>
+    <message>
+        <source>Physical mode: the estimated multipath on the floor (median), mm</source>
+        <translation>Physikalischer Modus: die geschätzte Mehrwegeausbreitung auf dem Boden (Median), mm</translation>
+    </message>
+    <message>
+        <source>Warnings of the ground truth (what the engine cannot stand behind)</source>
+        <translation>Warnungen der Ground Truth (wofür die Engine nicht einstehen kann)</translation>
+    </message>
+    <message>
+        <source>Inliers %</source>
+        <translation>Inlier %</translation>
+    </message>
+    <message>
+        <source>Raw mm</source>
+        <translation>Roh mm</translation>
+    </message>
+    <message>
+        <source>GT mm</source>
+        <translation>GT mm</translation>
+    </message>
+    <message>
+        <source>Fill %</source>
+        <translation>Füllung %</translation>
+    </message>
+    <message>
+        <source>Normals °</source>
+        <translation>Normalen °</translation>
+    </message>
+    <message>
+        <source>Pitch °</source>
+        <translation>Neigung °</translation>
+    </message>
+    <message>
+        <source>Roll °</source>
+        <translation>Rollen °</translation>
+    </message>
+    <message>
+        <source>MPI mm</source>
+        <translation>MPI mm</translation>
+    </message>
+    <message>
+        <source>Warn.</source>
+        <translation>Warn.</translation>
     </message>
 </context>
 <context>
@@ -1164,6 +1330,65 @@ Prüfprojekt: %1</translation>
     <message>
         <source>B: %1</source>
         <translation>B: %1</translation>
+    </message>
+    <message>
+        <source>Quality of %1 frames made in %2 s (%3 without a ground truth)</source>
+        <translation>Qualität von %1 Bildern in %2 s berechnet (%3 ohne Ground Truth)</translation>
+    </message>
+    <message>
+        <source>The decisions were not saved: %1</source>
+        <translation>Die Entscheidungen wurden nicht gespeichert: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s): %1 (saved)</source>
+        <translation>
+            <numerusform>%n Bild: %1 (gespeichert)</numerusform>
+            <numerusform>%n Bilder: %1 (gespeichert)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Rule not applied: %1</source>
+        <translation>Regel nicht angewendet: %1</translation>
+    </message>
+    <message>
+        <source>No pending frame matches %1.</source>
+        <translation>Kein offenes Bild erfüllt %1.</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>Annehmen</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>Ablehnen</translation>
+    </message>
+    <message>
+        <source>Flag</source>
+        <translation>Markieren</translation>
+    </message>
+    <message>
+        <source>Apply to pending frames</source>
+        <translation>Auf offene Bilder anwenden</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 %n pending frame(s) matching
+%2
+?</source>
+        <translation>
+            <numerusform>%1: %n offenes Bild, das
+%2
+erfüllt?</numerusform>
+            <numerusform>%1: %n offene Bilder, die
+%2
+erfüllen?</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 %n pending frame(s) by rule</source>
+        <translation>
+            <numerusform>%1: %n offenes Bild nach Regel</numerusform>
+            <numerusform>%1: %n offene Bilder nach Regel</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -104,6 +104,18 @@
         <source>redo %1</source>
         <translation>refacere %1</translation>
     </message>
+    <message>
+        <source>accept by rule</source>
+        <translation>acceptare după regulă</translation>
+    </message>
+    <message>
+        <source>reject by rule</source>
+        <translation>respingere după regulă</translation>
+    </message>
+    <message>
+        <source>flag by rule</source>
+        <translation>marcare după regulă</translation>
+    </message>
 </context>
 <context>
     <name>Translations</name>
@@ -453,6 +465,90 @@
         <source>&lt;b&gt;%1&lt;/b&gt; frames: &lt;span style=&apos;color:%6&apos;&gt;%2 pending&lt;/span&gt;, &lt;span style=&apos;color:%7&apos;&gt;%3 accepted&lt;/span&gt;, &lt;span style=&apos;color:%8&apos;&gt;%4 rejected&lt;/span&gt;, &lt;span style=&apos;color:%9&apos;&gt;%5 flagged&lt;/span&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; cadre: &lt;span style=&apos;color:%6&apos;&gt;%2 în așteptare&lt;/span&gt;, &lt;span style=&apos;color:%7&apos;&gt;%3 acceptate&lt;/span&gt;, &lt;span style=&apos;color:%8&apos;&gt;%4 respinse&lt;/span&gt;, &lt;span style=&apos;color:%9&apos;&gt;%5 marcate&lt;/span&gt;</translation>
     </message>
+    <message>
+        <source>Conflicts</source>
+        <translation>Conflicte</translation>
+    </message>
+    <message>
+        <source>Show the frames of a status, or the conflicts of a merged project</source>
+        <translation>Arată cadrele unei stări sau conflictele unui proiect combinat</translation>
+    </message>
+    <message>
+        <source>Rule, e.g. floor_rms_after_mm &lt; 2 &amp;&amp; warnings == 0</source>
+        <translation>Regulă, de ex. floor_rms_after_mm &lt; 2 &amp;&amp; warnings == 0</translation>
+    </message>
+    <message>
+        <source>Show only the frames whose quality matches a rule, in the --accept-if grammar of batch-gt: NAME OP NUMBER joined by &amp;&amp;; names: %1. A frame with a warning matches only a rule with a clause on warnings.</source>
+        <translation>Arată doar cadrele a căror calitate respectă o regulă, în gramatica --accept-if a batch-gt: NUME OP NUMĂR legate cu &amp;&amp;; nume: %1. Un cadru cu un avertisment respectă doar o regulă cu o condiție pe warnings.</translation>
+    </message>
+    <message>
+        <source>Apply to pending</source>
+        <translation>Aplică celor în așteptare</translation>
+    </message>
+    <message>
+        <source>Accept, reject or flag the pending frames that match the rule, as one undoable step</source>
+        <translation>Acceptă, respinge sau marchează cadrele în așteptare care respectă regula, ca un singur pas reversibil</translation>
+    </message>
+    <message>
+        <source>Accept matching pending frames…</source>
+        <translation>Acceptă cadrele în așteptare potrivite…</translation>
+    </message>
+    <message>
+        <source>Reject matching pending frames…</source>
+        <translation>Respinge cadrele în așteptare potrivite…</translation>
+    </message>
+    <message>
+        <source>Flag matching pending frames…</source>
+        <translation>Marchează cadrele în așteptare potrivite…</translation>
+    </message>
+    <message>
+        <source>quality %v / %m</source>
+        <translation>calitate %v / %m</translation>
+    </message>
+    <message>
+        <source>Scan quality</source>
+        <translation>Calculează calitatea</translation>
+    </message>
+    <message>
+        <source>Compute the ground-truth quality of every frame that has none, or one made with other parameters (in the background, kept in the review project)</source>
+        <translation>Calculează calitatea adevărului de referință pentru fiecare cadru care nu are una sau are una făcută cu alți parametri (în fundal, păstrată în proiectul de revizuire)</translation>
+    </message>
+    <message>
+        <source>Conflicts (%1)</source>
+        <translation>Conflicte (%1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) match</source>
+        <translation>
+            <numerusform>%n cadru se potrivește</numerusform>
+            <numerusform>%n cadre se potrivesc</numerusform>
+            <numerusform>%n de cadre se potrivesc</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n of them pending</source>
+        <translation>
+            <numerusform>%n dintre ele în așteptare</numerusform>
+            <numerusform>%n dintre ele în așteptare</numerusform>
+            <numerusform>%n dintre ele în așteptare</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>(%1 of %2 frames have a quality yet)</source>
+        <translation>(%1 din %2 cadre au deja o calitate)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Frame %1 was a conflict of the merge:&lt;/b&gt; %2</source>
+        <translation>&lt;b&gt;Cadrul %1 a fost un conflict al combinării:&lt;/b&gt; %2</translation>
+    </message>
+    <message>
+        <source>Decided since: %1</source>
+        <translation>Decis de atunci: %1</translation>
+    </message>
+    <message>
+        <source>Cancel scan</source>
+        <translation>Anulează calculul</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::FrameTableModel</name>
@@ -489,12 +585,84 @@
         <translation>Parametri</translation>
     </message>
     <message>
-        <source>Floor RMS mm</source>
-        <translation>RMS podea mm</translation>
-    </message>
-    <message>
         <source>Note</source>
         <translation>Notă</translation>
+    </message>
+    <message>
+        <source>Made with other parameters than the frame&apos;s; the quality scan makes it again.</source>
+        <translation>Făcut cu alți parametri decât ai cadrului; calculul calității îl reface.</translation>
+    </message>
+    <message>
+        <source>Tight inliers, % of the valid points (inlier_fraction)</source>
+        <translation>Inlieri strânși, % din punctele valide (inlier_fraction)</translation>
+    </message>
+    <message>
+        <source>Floor RMS of the raw depth against the ground-truth plane, mm</source>
+        <translation>RMS-ul podelei al adâncimii brute față de planul de referință, mm</translation>
+    </message>
+    <message>
+        <source>Floor RMS of the ground truth, mm</source>
+        <translation>RMS-ul podelei al adevărului de referință, mm</translation>
+    </message>
+    <message>
+        <source>Floor pixels that got a ground truth, %</source>
+        <translation>Pixeli de podea care au primit o referință, %</translation>
+    </message>
+    <message>
+        <source>Angle between the loose and the tight plane&apos;s normal, degrees</source>
+        <translation>Unghiul dintre normala planului larg și a celui strâns, grade</translation>
+    </message>
+    <message>
+        <source>The floor axis&apos;s pitch, degrees</source>
+        <translation>Înclinarea axei podelei, grade</translation>
+    </message>
+    <message>
+        <source>The floor axis&apos;s roll, degrees</source>
+        <translation>Ruliul axei podelei, grade</translation>
+    </message>
+    <message>
+        <source>Physical mode: the estimated multipath on the floor (median), mm</source>
+        <translation>Modul fizic: multipath-ul estimat pe podea (mediană), mm</translation>
+    </message>
+    <message>
+        <source>Warnings of the ground truth (what the engine cannot stand behind)</source>
+        <translation>Avertismentele referinței (ce nu poate garanta motorul)</translation>
+    </message>
+    <message>
+        <source>Inliers %</source>
+        <translation>Inlieri %</translation>
+    </message>
+    <message>
+        <source>Raw mm</source>
+        <translation>Brut mm</translation>
+    </message>
+    <message>
+        <source>GT mm</source>
+        <translation>GT mm</translation>
+    </message>
+    <message>
+        <source>Fill %</source>
+        <translation>Umplere %</translation>
+    </message>
+    <message>
+        <source>Normals °</source>
+        <translation>Normale °</translation>
+    </message>
+    <message>
+        <source>Pitch °</source>
+        <translation>Înclinare °</translation>
+    </message>
+    <message>
+        <source>Roll °</source>
+        <translation>Ruliu °</translation>
+    </message>
+    <message>
+        <source>MPI mm</source>
+        <translation>MPI mm</translation>
+    </message>
+    <message>
+        <source>Warn.</source>
+        <translation>Avert.</translation>
     </message>
 </context>
 <context>
@@ -1164,6 +1332,70 @@ proiect de verificare: %1</translation>
     <message>
         <source>B: %1</source>
         <translation>B: %1</translation>
+    </message>
+    <message>
+        <source>Quality of %1 frames made in %2 s (%3 without a ground truth)</source>
+        <translation>Calitatea a %1 cadre calculată în %2 s (%3 fără referință)</translation>
+    </message>
+    <message>
+        <source>The decisions were not saved: %1</source>
+        <translation>Deciziile nu au fost salvate: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s): %1 (saved)</source>
+        <translation>
+            <numerusform>%n cadru: %1 (salvat)</numerusform>
+            <numerusform>%n cadre: %1 (salvate)</numerusform>
+            <numerusform>%n de cadre: %1 (salvate)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Rule not applied: %1</source>
+        <translation>Regula nu a fost aplicată: %1</translation>
+    </message>
+    <message>
+        <source>No pending frame matches %1.</source>
+        <translation>Niciun cadru în așteptare nu respectă %1.</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>Acceptă</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>Respinge</translation>
+    </message>
+    <message>
+        <source>Flag</source>
+        <translation>Marchează</translation>
+    </message>
+    <message>
+        <source>Apply to pending frames</source>
+        <translation>Aplică cadrelor în așteptare</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 %n pending frame(s) matching
+%2
+?</source>
+        <translation>
+            <numerusform>%1 %n cadru în așteptare care respectă
+%2
+?</numerusform>
+            <numerusform>%1 %n cadre în așteptare care respectă
+%2
+?</numerusform>
+            <numerusform>%1 %n de cadre în așteptare care respectă
+%2
+?</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 %n pending frame(s) by rule</source>
+        <translation>
+            <numerusform>%1 %n cadru în așteptare după regulă</numerusform>
+            <numerusform>%1 %n cadre în așteptare după regulă</numerusform>
+            <numerusform>%1 %n de cadre în așteptare după regulă</numerusform>
+        </translation>
     </message>
 </context>
 <context>

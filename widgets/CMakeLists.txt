@@ -15,6 +15,8 @@ add_library(tofmpi_widgets STATIC
   camera_dialog.cpp
   gt_worker.h
   gt_worker.cpp
+  quality_scanner.cpp
+  quality_scanner.h
   model_runner.h
   model_runner.cpp
   model_bar.h
@@ -36,6 +38,7 @@ add_library(tofmpi_widgets STATIC
   main_window.h
   main_window.cpp
   main_window_menus.cpp
+  main_window_triage.cpp
   main_window_review.cpp
   main_window_train.cpp
   about_dialog.h

@@ -1,27 +1,49 @@
 #pragma once
 /// @file frame_browser.h
-/// The frame list of the review: every frame with its status (colour-coded), whether it has
-/// its own parameters, the ground-truth floor RMS and its note; a status filter, the counts
-/// per status and "next pending". Reads a tofmpi::ReviewProject; the window calls refresh()
-/// after it changed.
+/// The frame list of the review, a triage table: every frame with its status (colour-coded),
+/// whether it has its own parameters, and its quality from the ground-truth summary kept in the
+/// project (tight-inlier fraction, floor RMS raw and after, fill rate, loose/tight normal
+/// angle, the floor axis's pitch and roll, the physical mode's multipath estimate, warnings),
+/// then its note. Every column sorts (numerically). A summary made with other parameters than
+/// the frame's is shown grey until the quality scan has made it again.
+///
+/// Filters: by status, by the conflicts of a merged project, and by a rule in the --accept-if
+/// grammar of batch-gt, with the count of matching frames shown as it is typed; "Apply to
+/// pending" asks the window to decide the matching pending frames. Below the table: the
+/// scan's progress (with Scan / Cancel), the counts per status and, on a conflicting frame,
+/// both reviewers' decisions. Reads a tofmpi::ReviewProject; the window calls refresh() after
+/// it changed.
 
+#include "batch/accept_rule.h"
 #include "review/project.h"
 
 #include <QAbstractTableModel>
 #include <QWidget>
 
+#include <map>
+#include <optional>
+#include <string>
+
 class QComboBox;
 class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
 class QSortFilterProxyModel;
 class QTableView;
+class QToolButton;
 
 namespace tofmpi::gui {
 
 class FrameTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { Index, Status, Params, FloorRms, Note, ColumnCount };
+    enum Column {
+        Index, Status, Params, Inliers, RmsRaw, RmsGt, Fill, Normals, Pitch, Roll, Mpi, Warnings, Note,
+        ColumnCount
+    };
     static constexpr int StatusRole = Qt::UserRole + 1;
+    static constexpr int SortRole = Qt::UserRole + 2; ///< a number (frames without one sort last)
 
     using QAbstractTableModel::QAbstractTableModel;
     void setProject(const tofmpi::ReviewProject* project);
@@ -34,6 +56,7 @@ public:
     QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
 
 private:
+    QVariant sortValue(const tofmpi::FrameReview& f, int column) const;
     const tofmpi::ReviewProject* project_ = nullptr;
 };
 
@@ -44,32 +67,73 @@ QColor statusColor(tofmpi::FrameStatus s);
 class FrameBrowser : public QWidget {
     Q_OBJECT
 public:
+    /// The filter combo's entries besides the statuses.
+    static constexpr int AllFrames = -1, Conflicts = -2;
+
     explicit FrameBrowser(QWidget* parent = nullptr);
+    /// Wide enough for the quality columns (the dock's first width).
+    QSize sizeHint() const override;
 
     void setProject(const tofmpi::ReviewProject* project);
-    /// Updates one frame's row (or all with -1) and the counts.
+    /// Updates one frame's row (or all with -1), the filters and the counts.
     void refresh(int frame = -1);
     /// Selects the row of `frame` without emitting frameActivated.
     void setCurrentFrame(int frame);
     /// Shows only frames of a status (empty = all).
     void setFilter(std::optional<tofmpi::FrameStatus> status);
-    /// Frames listed under the current filter.
+    /// Shows only the conflicts of a merged project.
+    void setConflictsFilter();
+    /// Shows only frames matching `rule` (the --accept-if grammar; empty: no rule). False, with
+    /// the problem shown under the field, when it does not parse (the rule filter is then off).
+    bool setRule(const QString& rule);
+    /// The rule in force (none when empty or invalid).
+    const std::optional<tofmpi::AcceptRule>& rule() const { return rule_; }
+    /// Frames matching the rule in force (all pending or not) and the pending ones among them.
+    std::vector<int> ruleMatches(bool pendingOnly) const;
+    /// The scan's progress (total 0: hidden).
+    void setScanProgress(int done, int total, bool running);
+    /// Frames listed under the current filters.
     int visibleRows() const;
+    /// The frame shown in row `row` of the table as sorted and filtered.
+    int frameAtRow(int row) const;
     QString countsText() const;
+    QString ruleCountText() const;
+    QString conflictText() const;
     QTableView* table() const { return table_; }
     QComboBox* filterCombo() const { return filter_; }
+    QLineEdit* ruleEdit() const { return ruleEdit_; }
+    QToolButton* applyButton() const { return apply_; }
+    QPushButton* scanButton() const { return scan_; }
 
 Q_SIGNALS:
     void frameActivated(int frame);
     void nextPendingRequested();
+    /// "Apply to pending": decide the pending frames matching the rule.
+    void applyRuleRequested(const QString& rule, tofmpi::FrameStatus status);
+    void scanRequested();
+    void scanCancelRequested();
 
 private:
+    void updateRuleCount();
+    void updateConflict(int frame);
+    void refilter();
+
     FrameTableModel* model_ = nullptr;
     QSortFilterProxyModel* proxy_ = nullptr;
     QTableView* table_ = nullptr;
     QComboBox* filter_ = nullptr;
+    QLineEdit* ruleEdit_ = nullptr;
+    QLabel* ruleCount_ = nullptr;
+    QToolButton* apply_ = nullptr;
+    QPushButton* scan_ = nullptr;
+    QProgressBar* scanBar_ = nullptr;
     QLabel* counts_ = nullptr;
+    QLabel* conflict_ = nullptr;
     const tofmpi::ReviewProject* project_ = nullptr;
+    std::optional<tofmpi::AcceptRule> rule_;
+    std::map<int, std::string> conflicts_; ///< frame -> the merge's note
+    bool scanning_ = false;
+    int shownFrame_ = -1;
     bool selecting_ = false;
 };
 

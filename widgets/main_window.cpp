@@ -12,6 +12,7 @@
 #include "model_bar.h"
 #include "model_runner.h"
 #include "parameter_panel.h"
+#include "quality_scanner.h"
 #include "view_panels.h"
 
 #include "common/error.h"
@@ -161,6 +162,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     });
     connect(browser_, &FrameBrowser::frameActivated, this, &MainWindow::showFrame);
     connect(browser_, &FrameBrowser::nextPendingRequested, this, &MainWindow::nextPending);
+    setupTriage();
     connect(paramPanel_, &ParameterPanel::previewRequested, this, &MainWindow::requestPreview);
     connect(paramPanel_, &ParameterPanel::editFinished, this, [this](const tofmpi::GroundTruthParams& p) {
         if (!reviewed(current_))
@@ -229,6 +231,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 MainWindow::~MainWindow()
 {
     worker_->cancelAll();
+    scanner_->cancel(); // its threads read recording_, a member destroyed before the children
     saveProjectNow();
     // The frame browser (a child widget, destroyed after the members) must not read the project
     // once it is gone: its view asks the model for rows while it is torn down (found by ASan).
@@ -320,6 +323,7 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
     }
 
     worker_->cancelAll();
+    scanner_->cancel(); // it reads the recording about to be replaced
     saveProjectNow();
     const bool sameFile = keepView && path == path_;
     const int keepFrame = sameFile ? current_ : 0;
@@ -361,6 +365,8 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
         setStatusWarning(notices.join(QLatin1Char('\n')));
     }
     browser_->setProject(project_.get());
+    browser_->setScanProgress(0, 0, false);
+    scheduleQualityScan(); // the table's quality, once the first frame is shown
     updateControls();
     if (!keepView)
         cloudView()->resetCamera();
@@ -484,6 +490,7 @@ void MainWindow::editCamera()
 void MainWindow::closeRecording()
 {
     worker_->cancelAll();
+    cancelQualityScan();
     saveProjectNow();
     undo_->clear();
     project_.reset();

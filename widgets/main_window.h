@@ -54,6 +54,7 @@ class ModelBar;
 class ModelRunner;
 struct ModelOutcome;
 class ParameterPanel;
+class QualityScanner;
 class HintsDialog;
 class TrainDialog;
 struct GtOutcome;
@@ -158,6 +159,23 @@ public:
                      const std::optional<tofmpi::GroundTruthParams>& params,
                      const std::string& action, int focus) override;
     bool applyDefaults(const tofmpi::GroundTruthParams& params) override;
+    bool applyStatuses(const std::vector<int>& frames, tofmpi::FrameStatus status, const std::string& action,
+                       const std::string& note) override;
+
+    // Triage (main_window_triage.cpp).
+    QualityScanner* qualityScanner() const { return scanner_; }
+    /// Starts the quality scan of the frames whose summary is missing or stale (all with
+    /// `all`); a running scan is replaced. Runs by itself when a project opens and after
+    /// parameter changes, unless setAutoScan(false).
+    void startQualityScan(bool all = false);
+    void cancelQualityScan();
+    bool autoScan() const { return autoScan_; }
+    void setAutoScan(bool on) { autoScan_ = on; }
+    /// Apply to pending: sets the pending frames matching `rule` to `status` as one undoable
+    /// step, recorded as one audit-trail entry naming the rule. With `confirm`, asks first,
+    /// naming the count. Returns the number of frames decided (0: none matched, the rule is
+    /// invalid, the user said no, or the save failed; a notice says which).
+    int applyRuleToPending(const QString& rule, tofmpi::FrameStatus status, bool confirm = true);
 
 public Q_SLOTS:
     void showFrame(int index);
@@ -248,6 +266,10 @@ private:
     std::function<void()> takeAfterStep();
     void scheduleProjectSave();
     void saveProjectNow();
+    void onFrameScanned(int frame, const tofmpi::ResultSummary& summary);
+    /// A quality scan after parameter edits (coalesced, when auto-scan is on).
+    void scheduleQualityScan();
+    void setupTriage();
     void addRecentFile(const QString& path);
     void updateRecentMenu();
     void restoreLayout();
@@ -263,6 +285,10 @@ private:
     int current_ = -1;
 
     GroundTruthWorker* worker_ = nullptr;
+    QualityScanner* scanner_ = nullptr;
+    QTimer* scanTimer_ = nullptr;    ///< starts the scan after parameter edits settle
+    QTimer* browserTimer_ = nullptr; ///< refreshes the table while the scan fills it
+    bool autoScan_ = true;
     ModelRunner* model_ = nullptr;
     ModelBar* modelBar_ = nullptr;
     QPointer<HintsDialog> hints_; ///< Help > Getting started, while it is open

@@ -4,6 +4,8 @@
 
 #include "main_window.h"
 
+#include "frame_browser.h"
+
 #include "about_dialog.h"
 #include "cloud_view.h"
 #include "depth_view.h"
@@ -21,10 +23,14 @@
 #include <QKeyEvent>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QDockWidget>
+#include <QHeaderView>
 #include <QSettings>
+#include <QTableView>
 #include <QStatusBar>
 #include <QSplitter>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -295,8 +301,17 @@ void MainWindow::restoreLayout()
     QSettings settings;
     if (settings.contains("window/geometry"))
         restoreGeometry(settings.value("window/geometry").toByteArray());
-    if (settings.contains("window/state"))
+    if (settings.contains("window/state")) {
         restoreState(settings.value("window/state").toByteArray());
+    } else {
+        // First start: the frame table wide enough for its quality columns (once laid out).
+        QTimer::singleShot(0, this, [this] {
+            if (auto* frames = findChild<QDockWidget*>(QStringLiteral("framesDock")))
+                resizeDocks({frames}, {460}, Qt::Horizontal);
+        });
+    }
+    if (settings.contains("browser/header")) // column widths, order and sorting
+        browser_->table()->horizontalHeader()->restoreState(settings.value("browser/header").toByteArray());
     if (settings.contains("window/splitter"))
         splitter_->restoreState(settings.value("window/splitter").toByteArray());
     // View choices.
@@ -319,6 +334,7 @@ void MainWindow::saveLayout()
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
     settings.setValue("window/splitter", splitter_->saveState());
+    settings.setValue("browser/header", browser_->table()->horizontalHeader()->saveState());
     settings.setValue("view/colorMap", int(depthPanel_->colorMap()));
     settings.setValue("view/right", int(depthPanel_->right()));
     settings.setValue("view/sideBySide", depthPanel_->sideBySide());

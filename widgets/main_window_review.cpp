@@ -515,6 +515,7 @@ bool MainWindow::applyParams(const std::vector<int>& frames,
     }
     for (int f : frames)
         browser_->refresh(f);
+    scheduleQualityScan(); // their summaries were made with the parameters before
     if (std::find(frames.begin(), frames.end(), current_) != frames.end()) {
         const tofmpi::GroundTruthParams p = project_->paramsFor(current_);
         paramPanel_->setParams(p, project_->frame(current_).params.has_value());
@@ -638,6 +639,7 @@ bool MainWindow::applyDefaults(const tofmpi::GroundTruthParams& params)
         return false;
     }
     browser_->refresh();
+    scheduleQualityScan(); // the summaries of the frames using the defaults are stale
     if (current_ >= 0 && current_ < project_->frameCount() && !project_->frame(current_).params) {
         const tofmpi::GroundTruthParams p = project_->paramsFor(current_);
         paramPanel_->setParams(p, false);

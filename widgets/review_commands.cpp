@@ -15,7 +15,10 @@ const char* const kActions[][2] = {{"accept", QT_TRANSLATE_NOOP("ReviewCommands"
                                    {"reject", QT_TRANSLATE_NOOP("ReviewCommands", "reject")},
                                    {"flag", QT_TRANSLATE_NOOP("ReviewCommands", "flag")},
                                    {"note", QT_TRANSLATE_NOOP("ReviewCommands", "note")},
-                                   {"reset", QT_TRANSLATE_NOOP("ReviewCommands", "reset")}};
+                                   {"reset", QT_TRANSLATE_NOOP("ReviewCommands", "reset")},
+                                   {"rule:accept", QT_TRANSLATE_NOOP("ReviewCommands", "accept by rule")},
+                                   {"rule:reject", QT_TRANSLATE_NOOP("ReviewCommands", "reject by rule")},
+                                   {"rule:flag", QT_TRANSLATE_NOOP("ReviewCommands", "flag by rule")}};
 
 /// Parameters as comparable text (empty for the defaults).
 QByteArray key(const std::optional<tofmpi::GroundTruthParams>& p)
@@ -122,6 +125,38 @@ void DefaultsCommand::redo()
 void DefaultsCommand::undo()
 {
     if (!target_->applyDefaults(before_))
+        setObsolete(true);
+}
+
+StatusesCommand::StatusesCommand(ReviewTarget* target, std::vector<int> frames,
+                                 std::vector<tofmpi::FrameStatus> before, tofmpi::FrameStatus after,
+                                 std::string action, std::string note, const QString& text)
+    : target_(target), frames_(std::move(frames)), before_(std::move(before)), after_(after),
+      action_(std::move(action)), note_(std::move(note))
+{
+    setText(text);
+}
+
+void StatusesCommand::redo()
+{
+    if (first_) {
+        first_ = false;
+        return;
+    }
+    if (!target_->applyStatuses(frames_, after_, "redo:" + action_, note_))
+        setObsolete(true);
+}
+
+void StatusesCommand::undo()
+{
+    // One entry per status the frames had before (all pending for Apply to pending).
+    std::map<int, std::vector<int>> groups;
+    for (std::size_t i = 0; i < frames_.size(); ++i)
+        groups[int(before_[i])].push_back(frames_[i]);
+    bool ok = true;
+    for (const auto& [status, frames] : groups)
+        ok = target_->applyStatuses(frames, tofmpi::FrameStatus(status), "undo:" + action_, note_) && ok;
+    if (!ok)
         setObsolete(true);
 }
 

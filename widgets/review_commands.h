@@ -34,6 +34,9 @@ public:
                              const std::optional<tofmpi::GroundTruthParams>& params,
                              const std::string& action, int focus) = 0;
     virtual bool applyDefaults(const tofmpi::GroundTruthParams& params) = 0;
+    /// Several frames' status as one decision (ReviewProject::setStatuses).
+    virtual bool applyStatuses(const std::vector<int>& frames, tofmpi::FrameStatus status,
+                               const std::string& action, const std::string& note) = 0;
 };
 
 class DecisionCommand : public QUndoCommand {
@@ -83,6 +86,25 @@ public:
 private:
     ReviewTarget* target_;
     tofmpi::GroundTruthParams before_, after_;
+    bool first_ = true;
+};
+
+/// The status of several frames set as one step (Apply to pending): one audit-trail entry
+/// naming the rule, one undo.
+class StatusesCommand : public QUndoCommand {
+public:
+    /// `before[i]` is what frames[i] had.
+    StatusesCommand(ReviewTarget* target, std::vector<int> frames, std::vector<tofmpi::FrameStatus> before,
+                    tofmpi::FrameStatus after, std::string action, std::string note, const QString& text);
+    void undo() override;
+    void redo() override;
+
+private:
+    ReviewTarget* target_;
+    std::vector<int> frames_;
+    std::vector<tofmpi::FrameStatus> before_;
+    tofmpi::FrameStatus after_;
+    std::string action_, note_;
     bool first_ = true;
 };
 

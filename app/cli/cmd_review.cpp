@@ -4,16 +4,19 @@
 
 #include "cli/commands.h"
 
+#include "batch/accept_rule.h"
 #include "common/error.h"
 #include "common/frame_range.h"
 #include "review/merge.h"
 #include "review/project.h"
+#include "review/quality_scan.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
 #include <cstdio>
+#include <optional>
 #include <iostream>
 
 namespace tofmpi::cli {
@@ -91,20 +94,33 @@ int runReview(const std::vector<std::string>& argv)
         .option("frames", "A-B", "frames to list or set: N, A-B, A-, -B or all", "all")
         .option("set", "STATUS", "set the frames' status: accepted, rejected, flagged or pending")
         .option("note", "TEXT", "with --set: the note stored with the decision")
+        .option("where", "RULE", "only frames whose quality matches RULE (the --accept-if grammar of batch-gt); "
+                                 "with --set, the pending ones, as one decision naming the rule")
+        .flag("scan", "compute the quality (ground-truth summary) of frames that have none or one made "
+                      "with other parameters, and keep it in the project")
+        .flag("rescan", "like --scan, for every frame")
+        .option("jobs", "N", "worker threads of --scan", "2")
         .flag("history", "print the audit trail instead of the frames")
         .flag("json", "print JSON");
     addOpenOptions(a);
     a.epilog("Each decision is written at once, atomically, and appended to the project's history.\n"
              "tofmpi review --merge A B --out C merges two reviewers' projects (see --merge --help).\n"
-             "--set needs an explicit --frames.\n" +
+             "--set needs an explicit --frames or --where. --where uses the summaries kept in the project\n"
+             "(run --scan first); a frame without one matches no rule.\n" +
              exitCodesHelp());
     if (!a.parse(argv))
         return 0;
     const std::string file = a.positionalValue("FILE");
     if (a.has("note") && !a.has("set"))
         throwUsageError("tofmpi review: --note goes with --set");
-    if (a.has("set") && !a.has("frames"))
-        throwUsageError("tofmpi review: --set needs --frames (N, A-B, A-, -B or all)");
+    if (a.has("set") && !a.has("frames") && !a.has("where"))
+        throwUsageError("tofmpi review: --set needs --frames (N, A-B, A-, -B or all) or --where RULE");
+    if (a.has("note") && a.has("where"))
+        throwUsageError("tofmpi review: --note does not go with --where (the decision's note names the rule)");
+    std::optional<AcceptRule> rule;
+    if (a.has("where"))
+        rule = parseAcceptRule(a.str("where"));
+    const int jobs = int(a.integer("jobs", 1, 256));
     const auto rec = openForCli(file, a);
     std::string where;
     const std::string projectPath = a.has("project") ? a.str("project") : reviewProjectPathFor(file, &where);
@@ -117,7 +133,42 @@ int runReview(const std::vector<std::string>& argv)
         std::cerr << "warning: " << project.recordingCheck().message << "\n";
     const FrameRange range = parseFrameRange(a.str("frames"), project.frameCount());
 
-    if (a.has("set")) {
+    if (a.has("scan") || a.has("rescan")) {
+        project.lockForWriting();
+        QualityScanParams qp;
+        for (const QualityScanItem& item : qualityScanItems(project, a.has("rescan")))
+            if (item.frame >= range.first && item.frame <= range.last)
+                qp.items.push_back(item);
+        qp.jobs = jobs;
+        const QualityScanReport r = scanQuality(
+            *rec, qp, [&](int frame, const ResultSummary& s) { project.setSummary(frame, s); });
+        project.save();
+        std::cerr << "scanned " << qp.items.size() << " frames (" << r.computed << " with a ground truth, " << r.failed
+                  << " without) in " << r.seconds << " s; " << (range.last - range.first + 1) - int(qp.items.size())
+                  << " were up to date\n";
+    }
+    auto matches = [&](int i) { return !rule || rule->accepts(project.frame(i).summary); };
+
+    if (a.has("set") && rule) {
+        FrameStatus status = FrameStatus::Pending;
+        try {
+            status = parseFrameStatus(a.str("set"), "tofmpi review --set");
+        } catch (const Error& e) {
+            throwUsageError(e.what());
+        }
+        std::vector<int> chosen;
+        for (int i = range.first; i <= range.last; ++i)
+            if (project.frame(i).status == FrameStatus::Pending && matches(i))
+                chosen.push_back(i);
+        if (chosen.empty()) {
+            std::cerr << "no pending frame matches " << rule->text << "; nothing set\n";
+        } else {
+            project.lockForWriting();
+            project.setStatuses(chosen, status, "rule:" + decisionVerb(status), "rule: " + rule->text);
+            std::cerr << "set " << chosen.size() << " pending frames matching " << rule->text << " to "
+                      << frameStatusName(status) << " in " << project.path() << "\n";
+        }
+    } else if (a.has("set")) {
         FrameStatus status = FrameStatus::Pending;
         try {
             status = parseFrameStatus(a.str("set"), "tofmpi review --set");
@@ -181,7 +232,8 @@ int runReview(const std::vector<std::string>& argv)
         out["counts"] = counts;
         QJsonArray frames;
         for (int i = range.first; i <= range.last; ++i)
-            frames.append(frameJson(project.frame(i), project));
+            if (matches(i))
+                frames.append(frameJson(project.frame(i), project));
         out["frames"] = frames;
         std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).constData();
         return 0;
@@ -190,6 +242,8 @@ int runReview(const std::vector<std::string>& argv)
                 project.path().c_str(), c.total(), c.pending, c.accepted, c.rejected, c.flagged);
     std::printf("frame  status    params    floor RMS mm (raw -> gt)  reviewer  note\n");
     for (int i = range.first; i <= range.last; ++i) {
+        if (!matches(i))
+            continue;
         const FrameReview& f = project.frame(i);
         char rms[64] = "-";
         if (f.summary.valid)

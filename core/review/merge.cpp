@@ -210,4 +210,18 @@ ReviewProject ReviewProject::merge(const ReviewProject& a, const ReviewProject& 
     return m;
 }
 
+std::vector<MergeConflict> mergeConflicts(const ReviewProject& project)
+{
+    std::map<int, std::string> found;
+    for (const HistoryEvent& e : project.history())
+        if (e.action == "merge:flag" && e.note.rfind("conflict: ", 0) == 0)
+            for (int f : e.frames)
+                if (f >= 0 && f < project.frameCount())
+                    found[f] = e.note;
+    std::vector<MergeConflict> out;
+    for (const auto& [frame, note] : found)
+        out.push_back({frame, note});
+    return out;
+}
+
 } // namespace tofmpi

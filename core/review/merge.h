@@ -41,6 +41,15 @@ struct ReviewMergeReport {
     QJsonObject toJson() const;
 };
 
+/// A merged project's conflicts: the frames a merge flagged because the two reviewers decided
+/// differently (its "merge:flag" events), with the merge's note naming both decisions. A frame
+/// decided again since is still listed (the studio's Conflicts filter shows what was disputed).
+struct MergeConflict {
+    int frame = 0;
+    std::string note; ///< "conflict: accepted by ana (...) vs rejected by ben (...)"
+};
+std::vector<MergeConflict> mergeConflicts(const ReviewProject& project);
+
 /// Cohen's kappa of two raters' labels (the same length, categories 0..k-1); none when undefined.
 std::optional<double> cohensKappa(const std::vector<int>& a, const std::vector<int>& b, int categories);
 

@@ -170,16 +170,41 @@ ResultSummary summarizeResult(const GroundTruthResult& r)
     s.axisRollDeg = r.axis.rollDeg;
     s.floorHeightM = r.axis.floorHeightM;
     s.warnings = r.warnings;
+    if (r.mpi.used && !r.mpiBiasMm.empty() && !r.floorMask.empty()) {
+        std::vector<float> bias;
+        bias.reserve(r.floorPixels);
+        for (int y = 0; y < r.floorMask.rows; ++y) {
+            const auto* m = r.floorMask.ptr<std::uint8_t>(y);
+            const auto* b = r.mpiBiasMm.ptr<float>(y);
+            for (int x = 0; x < r.floorMask.cols; ++x)
+                if (m[x] && std::isfinite(b[x]))
+                    bias.push_back(b[x]);
+        }
+        if (!bias.empty()) {
+            auto mid = bias.begin() + std::ptrdiff_t(bias.size() / 2);
+            std::nth_element(bias.begin(), mid, bias.end());
+            s.mpiBiasMm = std::max(0.0, double(*mid));
+        }
+    }
+    s.paramsHash = paramsFingerprint(r.params);
     s.ms = r.ms;
     return s;
 }
 
-ResultSummary failedSummary(const std::string& error)
+ResultSummary failedSummary(const std::string& error, const GroundTruthParams* params)
 {
     ResultSummary s;
     s.valid = false;
     s.error = error;
+    if (params)
+        s.paramsHash = paramsFingerprint(*params);
     return s;
+}
+
+std::string paramsFingerprint(const GroundTruthParams& params)
+{
+    const QByteArray json = QJsonDocument(paramsToJson(params)).toJson(QJsonDocument::Compact);
+    return QCryptographicHash::hash(json, QCryptographicHash::Sha256).toHex().left(16).toStdString();
 }
 
 FileHash hashRecordingFile(const std::string& path)
@@ -462,18 +487,50 @@ void ReviewProject::setDecisions(const std::vector<Decision>& decisions, const s
     });
 }
 
-void ReviewProject::setParams(const std::vector<int>& indices,
-                              const std::optional<GroundTruthParams>& params, const std::string& action)
+std::vector<int> ReviewProject::checkedFrames(const std::vector<int>& indices, const char* change) const
 {
     if (indices.empty())
-        throwUsageError("no frames given for the parameter change");
+        throwUsageError(std::string("no frames given for the ") + change);
     for (int i : indices)
         checkIndex(i);
-    if (params)
-        params->validate();
     std::vector<int> frames = indices;
     std::sort(frames.begin(), frames.end());
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    return frames;
+}
+
+void ReviewProject::setStatuses(const std::vector<int>& indices, FrameStatus status, const std::string& action,
+                                const std::string& note)
+{
+    const std::vector<int> frames = checkedFrames(indices, "decision");
+    commit([&] {
+        HistoryEvent e;
+        e.time = isoTimestampNow();
+        e.reviewer = currentReviewer();
+        e.action = action.empty() ? decisionVerb(status) : action;
+        e.frames = frames;
+        e.to = status;
+        e.note = note;
+        const FrameStatus first = frames_[std::size_t(frames.front())].status;
+        bool same = true;
+        for (int i : frames) {
+            FrameReview& f = frames_[std::size_t(i)];
+            same = same && f.status == first;
+            f.status = status;
+            touch(f, e);
+        }
+        if (same)
+            e.from = first;
+        append(std::move(e));
+    });
+}
+
+void ReviewProject::setParams(const std::vector<int>& indices,
+                              const std::optional<GroundTruthParams>& params, const std::string& action)
+{
+    const std::vector<int> frames = checkedFrames(indices, "parameter change");
+    if (params)
+        params->validate();
 
     commit([&] {
         HistoryEvent e;

@@ -65,11 +65,22 @@ struct ResultSummary {
     double axisPitchDeg = 0, axisRollDeg = 0; ///< the floor axis the result used
     double floorHeightM = 0;     ///< camera above the floor plane
     std::vector<std::string> warnings; ///< what the engine could not stand behind
+    /// Physical mode: the estimated multipath on the floor (median over its pixels, mm of
+    /// depth); negative when the run had no physical estimate.
+    double mpiBiasMm = -1;
+    /// paramsFingerprint() of the parameters the run used; empty when unknown (summaries
+    /// written before 0.3). A summary whose fingerprint differs from its frame's parameters
+    /// is stale (quality_scan.h recomputes it).
+    std::string paramsHash;
     double ms = 0;
 };
+/// The summary of a run, with the fingerprint of result.params.
 ResultSummary summarizeResult(const GroundTruthResult& result);
-/// A failed run: valid = false with the message.
-ResultSummary failedSummary(const std::string& error);
+/// A failed run: valid = false with the message; `params` (optional) are the parameters tried.
+ResultSummary failedSummary(const std::string& error, const GroundTruthParams* params = nullptr);
+/// A short stable text (16 hex digits) that differs between parameter sets: a hash of their
+/// compact JSON (paramsToJson).
+std::string paramsFingerprint(const GroundTruthParams& params);
 QJsonObject summaryToJson(const ResultSummary& s);
 ResultSummary summaryFromJson(const QJsonObject& o, const std::string& context);
 
@@ -189,6 +200,13 @@ public:
         std::string action; ///< empty: actionPrefix + the status's verb
     };
     void setDecisions(const std::vector<Decision>& decisions, const std::string& actionPrefix);
+    /// Sets the status of several frames as one decision: one history event listing them all,
+    /// with `action` (e.g. "rule:accept", "undo:rule:accept") and `note` (e.g. the rule that
+    /// chose them); the frames' own notes and summaries are kept. The event's `from` is set when
+    /// all frames had the same status. Throws Error(Usage) for no frames or an index outside the
+    /// project (nothing set).
+    void setStatuses(const std::vector<int>& indices, FrameStatus status, const std::string& action,
+                     const std::string& note = {});
     /// Sets (or, with an empty optional, clears back to the defaults) the parameters of the
     /// given frames. Validates the parameters (Error(Usage)). Clearing with the default action
     /// is recorded as "params-cleared".
@@ -228,6 +246,8 @@ public:
 private:
     ReviewProject() = default;
     void checkIndex(int index) const;
+    /// `indices` sorted without repeats; Error(Usage) for none or one outside the project.
+    std::vector<int> checkedFrames(const std::vector<int>& indices, const char* change) const;
     void rememberDiskState();
     void append(HistoryEvent event);
     /// Applies `change`, then saves; on any failure restores the state before and rethrows.

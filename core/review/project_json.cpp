@@ -209,6 +209,10 @@ QJsonObject summaryToJson(const ResultSummary& s)
             w.append(qs(text));
         o["warnings"] = w;
     }
+    if (s.mpiBiasMm >= 0)
+        o["mpi_bias_mm"] = number(s.mpiBiasMm);
+    if (!s.paramsHash.empty())
+        o["params_hash"] = qs(s.paramsHash);
     o["ms"] = number(s.ms);
     return o;
 }
@@ -239,6 +243,10 @@ ResultSummary summaryFromJson(const QJsonObject& o, const std::string& context)
             f.fail("warnings", "is not an array of texts");
         s.warnings.push_back(text.toString().toStdString());
     }
+    s.mpiBiasMm = o.contains("mpi_bias_mm") ? f.real("mpi_bias_mm", false) : -1.0;
+    if (o.contains("mpi_bias_mm") && !(s.mpiBiasMm >= 0))
+        f.fail("mpi_bias_mm", "is not a number >= 0");
+    s.paramsHash = f.string("params_hash", false);
     s.ms = f.real("ms", false);
     return s;
 }

@@ -2,9 +2,11 @@
 // `tofmpi export-dataset` on 1,000 synthetic 640x480 frames (ground truth, PNG encoding and
 // writing included; the recording is written once to $TMPDIR before the timing). --jobs 2 runs
 // first and --jobs 1 right after it, so their ratio is the speed-up of the second core.
+// BM_QualityScanVsBatchGt: the studio's quality scan against batch-gt on the same frames.
 //   bench_batch [--benchmark_filter=...]     TOFMPI_BENCH_FRAMES=N for another frame count
 
 #include <QDir>
+#include <QFile>
 #include <QProcess>
 #include <QString>
 
@@ -86,6 +88,39 @@ BENCHMARK(BM_BatchGtThenExportDataset)
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);
+
+/// The triage table's quality scan (`tofmpi review --rescan`, the function the studio runs on
+/// its worker) against `batch-gt --no-cache` on the same frames, both with 2 threads, one after
+/// the other in each iteration.
+void BM_QualityScanVsBatchGt(benchmark::State& state)
+{
+    const QString rec = recording();
+    double scanS = 0, gtS = 0;
+    for (auto _ : state) {
+        const QString gt = scratch() + "/gt-scan", project = scratch() + "/scan.tofmpi.json";
+        state.PauseTiming();
+        QDir(gt).removeRecursively();
+        QFile::remove(project);
+        state.ResumeTiming();
+        auto t0 = std::chrono::steady_clock::now();
+        if (!run({"batch-gt", rec, "--out", gt, "--jobs", "2", "--no-cache", "--quiet"})) {
+            state.SkipWithError("tofmpi batch-gt failed");
+            return;
+        }
+        gtS += seconds(t0);
+        t0 = std::chrono::steady_clock::now();
+        if (!run({"review", rec, "--project", project, "--rescan", "--jobs", "2", "--frames", "all"})) {
+            state.SkipWithError("tofmpi review --rescan failed");
+            return;
+        }
+        scanS += seconds(t0);
+    }
+    const double n = double(frameCount()) * double(state.iterations());
+    state.counters["scan_frames_per_s"] = n / scanS;
+    state.counters["batch_gt_frames_per_s"] = n / gtS;
+    state.counters["scan_over_batch_gt_time"] = scanS / gtS;
+}
+BENCHMARK(BM_QualityScanVsBatchGt)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 
 } // namespace
 

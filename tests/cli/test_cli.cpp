@@ -13,6 +13,9 @@
 #include "support/scene.h"
 #include "support/test_support.h"
 
+#include <algorithm>
+#include <vector>
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -485,6 +488,59 @@ private Q_SLOTS:
         QVERIFY(r.code != 0 && r.err.contains("exists"));
         QCOMPARE(test::readBytes(merged.toStdString()), mergedBytes);
         QCOMPARE(runCli({"review", "--merge", rec + ".tofmpi.json", second}).code, 2); // no --out
+    }
+
+    void reviewScanAndRule()
+    {
+        // Headless triage: the quality of every frame kept in the project, a rule listing the
+        // frames it matches, and --set with --where deciding the matching pending ones at once.
+        const QString rec = dir_.filePath("triage.bin");
+        QCOMPARE(runCli({"synth", "--out", rec, "--frames", "6", "--width", "160", "--height", "120", "--seed", "515",
+                         "--quiet"}).code, 0);
+        QCOMPARE(runCli({"review", rec, "--frames", "0", "--set", "rejected"}).code, 0);
+        Run r = runCli({"review", rec, "--scan", "--jobs", "2"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("scanned 6 frames"), qPrintable(r.err));
+        r = runCli({"review", rec, "--scan"});
+        QVERIFY2(r.err.contains("scanned 0 frames") && r.err.contains("6 were up to date"), qPrintable(r.err));
+        r = runCli({"review", rec, "--json"});
+        const QJsonArray frames = QJsonDocument::fromJson(r.out.toUtf8()).object()["frames"].toArray();
+        QCOMPARE(frames.size(), 6);
+        std::vector<double> raw;
+        for (const auto& f : frames) {
+            const QJsonObject s = f.toObject()["summary"].toObject();
+            QVERIFY(s["valid"].toBool() && !s["params_hash"].toString().isEmpty());
+            raw.push_back(s["floor_rms_before_mm"].toDouble());
+        }
+        std::vector<double> sorted = raw;
+        std::sort(sorted.begin(), sorted.end());
+        const QString rule = QStringLiteral("floor_rms_before_mm > %1 && warnings <= 9").arg(sorted[2], 0, 'f', 6);
+        int matching = 0, pendingMatching = 0;
+        for (std::size_t i = 0; i < raw.size(); ++i)
+            if (raw[i] > QString::number(sorted[2], 'f', 6).toDouble()) {
+                ++matching;
+                pendingMatching += i == 0 ? 0 : 1;
+            }
+        QVERIFY(matching >= 2 && matching <= 4);
+        r = runCli({"review", rec, "--where", rule, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["frames"].toArray().size(), matching);
+        r = runCli({"review", rec, "--where", rule, "--set", "flagged"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = runCli({"review", rec, "--json"});
+        QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["counts"].toObject()["flagged"].toInt(), pendingMatching);
+        r = runCli({"review", rec, "--history", "--json"});
+        const QJsonObject last = QJsonDocument::fromJson(r.out.toUtf8()).array().last().toObject();
+        QCOMPARE(last["action"].toString(), QStringLiteral("rule:flag"));
+        QCOMPARE(last["frames"].toArray().size(), pendingMatching);
+        QVERIFY(last["note"].toString().contains(rule));
+        // Bad rules and options: exit 2, the project unchanged.
+        const QByteArray before = test::readBytes((rec + ".tofmpi.json").toStdString());
+        r = runCli({"review", rec, "--where", "floor_rms >= 2", "--set", "accepted"});
+        QVERIFY2(r.code == 2 && r.err.contains("floor_rms"), qPrintable(r.err));
+        QCOMPARE(runCli({"review", rec, "--where", rule, "--set", "accepted", "--note", "x"}).code, 2);
+        QCOMPARE(runCli({"review", rec, "--scan", "--jobs", "0"}).code, 2);
+        QCOMPARE(test::readBytes((rec + ".tofmpi.json").toStdString()), before);
     }
 
     void trainAndPredict()

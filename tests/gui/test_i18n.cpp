@@ -54,7 +54,7 @@ std::map<QString, std::pair<QString, bool>> readTs(const QString& path)
                 source = xml.readElementText();
             else if (xml.name() == QLatin1String("translation")) {
                 finished = xml.attributes().value(QLatin1String("type")).isEmpty();
-                translation = xml.readElementText();
+                translation = xml.readElementText(QXmlStreamReader::IncludeChildElements); // plural forms too
             }
         } else if (xml.isEndElement() && xml.name() == QLatin1String("message")) {
             out[context + QChar(0x1f) + source] = {translation, finished};

@@ -1,0 +1,328 @@
+// GUI test of the studio's triage (Xvfb): the quality scan fills the frame table on a worker
+// and keeps it in the review project; the table sorts by a quality column (a header click);
+// a rule in the --accept-if grammar filters the frames with a live count; Apply to pending
+// decides the matching pending frames as one undoable step and one audit-trail entry; a
+// parameter change makes the affected summaries stale and the scan makes them again; a merged
+// project opens with its conflicts filter and shows both decisions. Screenshot: triage.png.
+
+#include "frame_browser.h"
+#include "gt_worker.h"
+#include "main_window.h"
+#include "parameter_panel.h"
+#include "quality_scanner.h"
+#include "vtk_view_widget.h"
+
+#include "support/gui_test_support.h"
+
+#include "review/merge.h"
+#include "review/project.h"
+#include "review/quality_scan.h"
+#include "synth/synth.h"
+
+#include <QComboBox>
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QSettings>
+#include <QSlider>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <algorithm>
+#include <vector>
+
+using tofmpi::FrameStatus;
+using tofmpi::gui::FrameBrowser;
+using tofmpi::gui::FrameTableModel;
+using tofmpi::gui::MainWindow;
+
+class TestTriageStudio : public QObject {
+    Q_OBJECT
+public:
+    static void initMain() { tofmpi::test::initGuiTestProcess(); }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        TOFMPI_SKIP_WITHOUT_DISPLAY();
+        QVERIFY(tmp_.isValid());
+        QSettings().clear();
+        user_ = qgetenv("USER");
+    }
+    void cleanupTestCase() { qputenv("USER", user_); }
+    void scanSortFilterApplyUndo();
+    void parameterChangeScansAgain();
+    void mergedProjectShowsConflicts();
+    void previewWhileTheTableFills();
+
+private:
+    QString makeRecording(const QString& name, int frames, int seed)
+    {
+        tofmpi::SynthParams params;
+        params.frames = frames;
+        params.width = 320;
+        params.height = 240;
+        params.seed = std::uint64_t(seed);
+        params.mpiAmplitudeMm = 45;
+        const QString path = tmp_.filePath(name);
+        tofmpi::synthesizeRecording(path.toStdString(), params);
+        return path;
+    }
+    /// Opens `rec` in a shown window and waits for the scan the opening starts.
+    std::unique_ptr<MainWindow> openAndScan(const QString& rec, const QString& project = {})
+    {
+        auto w = std::make_unique<MainWindow>();
+        QString error;
+        if (!w->openRecording(rec, {}, &error, project)) {
+            qWarning("%s", qPrintable(error));
+            return nullptr;
+        }
+        w->resize(1600, 900);
+        w->show();
+        if (!QTest::qWaitForWindowExposed(w.get()))
+            return nullptr;
+        // The scan starts once the first frame is shown and ends with every summary current.
+        const bool done = QTest::qWaitFor(
+            [&] {
+                if (w->qualityScanner()->running())
+                    return false;
+                for (int f = 0; f < w->project()->frameCount(); ++f)
+                    if (!tofmpi::summaryIsCurrent(*w->project(), f))
+                        return false;
+                return true;
+            },
+            60000);
+        return done ? std::move(w) : nullptr;
+    }
+
+    QTemporaryDir tmp_;
+    QByteArray user_;
+};
+
+void TestTriageStudio::scanSortFilterApplyUndo()
+{
+    const int n = 10;
+    const QString rec = makeRecording(QStringLiteral("triage.bin"), n, 9311);
+    auto w = openAndScan(rec);
+    QVERIFY(w);
+    const tofmpi::ReviewProject& p = *w->project();
+    FrameBrowser* b = w->frameBrowser();
+
+    // Every frame has its quality, and it is in the project file.
+    QVERIFY(QTest::qWaitFor([&] { return !p.dirty(); }, 5000));
+    const tofmpi::ReviewProject onDisk = tofmpi::ReviewProject::load(p.path());
+    std::vector<double> raw;
+    for (int f = 0; f < n; ++f) {
+        QVERIFY2(onDisk.frame(f).summary.valid, onDisk.frame(f).summary.error.c_str());
+        QVERIFY(tofmpi::summaryIsCurrent(onDisk, f));
+        raw.push_back(p.frame(f).summary.floorRmsBeforeMm);
+    }
+
+    // A click on the "Raw mm" header sorts by it; a second one reverses.
+    QHeaderView* header = b->table()->horizontalHeader();
+    const int x = header->sectionViewportPosition(FrameTableModel::RmsRaw) + header->sectionSize(FrameTableModel::RmsRaw) / 2;
+    QTest::mouseClick(header->viewport(), Qt::LeftButton, {}, QPoint(x, header->height() / 2));
+    auto rawAt = [&](int row) { return p.frame(b->frameAtRow(row)).summary.floorRmsBeforeMm; };
+    const Qt::SortOrder first = header->sortIndicatorOrder();
+    QCOMPARE(header->sortIndicatorSection(), int(FrameTableModel::RmsRaw));
+    for (int r = 1; r < n; ++r)
+        QVERIFY(first == Qt::AscendingOrder ? rawAt(r - 1) <= rawAt(r) : rawAt(r - 1) >= rawAt(r));
+    QTest::mouseClick(header->viewport(), Qt::LeftButton, {}, QPoint(x, header->height() / 2));
+    QVERIFY(header->sortIndicatorOrder() != first);
+    for (int r = 1; r < n; ++r)
+        QVERIFY(first == Qt::AscendingOrder ? rawAt(r - 1) >= rawAt(r) : rawAt(r - 1) <= rawAt(r));
+
+    // A rule: frames whose raw floor is worse than the median, warnings allowed.
+    std::vector<double> sorted = raw;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[n / 2];
+    const QString rule = QStringLiteral("floor_rms_before_mm >= %1 && warnings <= 9").arg(median, 0, 'f', 4);
+    int expected = 0;
+    for (double v : raw)
+        expected += v >= std::stod(QString::number(median, 'f', 4).toStdString()) ? 1 : 0;
+    QVERIFY(expected > 0 && expected < n);
+    w->setAdvanceAfterDecision(false);
+    w->showFrame(b->frameAtRow(0)); // decided by hand first: not pending, so Apply leaves it
+    const int byHand = w->currentFrame();
+    w->accept();
+    QTest::keyClicks(b->ruleEdit(), rule);
+    QCOMPARE(b->visibleRows(), expected);
+    const bool handMatches = raw[std::size_t(byHand)] >= std::stod(QString::number(median, 'f', 4).toStdString());
+    const int pendingMatches = expected - (handMatches ? 1 : 0);
+    QVERIFY2(b->ruleCountText().contains(QString::number(expected)), qPrintable(b->ruleCountText()));
+    QVERIFY(b->applyButton()->isEnabled());
+    // A rule that does not parse says why and filters nothing.
+    b->setRule(QStringLiteral("floor_rms >= 2"));
+    QVERIFY2(b->ruleCountText().contains(QStringLiteral("floor_rms")), qPrintable(b->ruleCountText()));
+    QVERIFY(!b->applyButton()->isEnabled());
+    QCOMPARE(b->visibleRows(), n);
+    b->setRule(rule);
+    QCOMPARE(b->visibleRows(), expected);
+    QVERIFY(QTest::qWaitFor([&] { return w->result() && !w->worker()->busy(); }, 15000));
+    QTest::qWait(200);
+    tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(w.get()), QStringLiteral("triage.png"));
+
+    // Apply to pending: one step, one entry naming the rule.
+    const int undoBefore = w->undoStack()->count();
+    const std::size_t historyBefore = p.history().size();
+    QCOMPARE(w->applyRuleToPending(rule, FrameStatus::Flagged, false), pendingMatches);
+    QCOMPARE(w->undoStack()->count(), undoBefore + 1);
+    QCOMPARE(p.history().size(), historyBefore + 1);
+    QCOMPARE(p.history().back().action, std::string("rule:flag"));
+    QCOMPARE(int(p.history().back().frames.size()), pendingMatches);
+    QVERIFY(p.history().back().note.find(rule.toStdString()) != std::string::npos);
+    int flagged = 0;
+    for (int f = 0; f < n; ++f)
+        flagged += p.frame(f).status == FrameStatus::Flagged ? 1 : 0;
+    QCOMPARE(flagged, pendingMatches);
+    QVERIFY(p.frame(byHand).status == FrameStatus::Accepted);
+    QCOMPARE(w->applyRuleToPending(rule, FrameStatus::Flagged, false), 0); // none pending now
+    QCOMPARE(tofmpi::ReviewProject::load(p.path()).counts().flagged, pendingMatches);
+
+    // Undo: all of them pending again, in one step; redo flags them again.
+    w->undoStack()->undo();
+    QCOMPARE(p.counts().flagged, 0);
+    QCOMPARE(p.counts().accepted, 1);
+    QCOMPARE(p.history().back().action, std::string("undo:rule:flag"));
+    QCOMPARE(tofmpi::ReviewProject::load(p.path()).counts().flagged, 0);
+    w->undoStack()->redo();
+    QCOMPARE(p.counts().flagged, pendingMatches);
+    QCOMPARE(p.history().back().action, std::string("redo:rule:flag"));
+}
+
+void TestTriageStudio::parameterChangeScansAgain()
+{
+    const QString rec = makeRecording(QStringLiteral("params.bin"), 6, 9312);
+    auto w = openAndScan(rec);
+    QVERIFY(w);
+    const tofmpi::ReviewProject& p = *w->project();
+    QSignalSpy scanned(w->qualityScanner(), &tofmpi::gui::QualityScanner::frameScanned);
+    // New defaults (through the undo stack, as Make defaults does): every frame is stale.
+    tofmpi::GroundTruthParams other = p.defaults();
+    other.tightThresholdM = 0.008;
+    QVERIFY(w->applyDefaults(other));
+    for (int f = 0; f < 6; ++f)
+        QVERIFY(!tofmpi::summaryIsCurrent(p, f));
+    QVERIFY(QTest::qWaitFor([&] {
+        if (w->qualityScanner()->running())
+            return false;
+        for (int f = 0; f < 6; ++f)
+            if (!tofmpi::summaryIsCurrent(p, f))
+                return false;
+        return true;
+    }, 60000));
+    QVERIFY(scanned.count() >= 5); // the shown frame may have been made by the live preview first
+    QCOMPARE(p.frame(3).summary.paramsHash, tofmpi::paramsFingerprint(other));
+
+    // Cancel: a full rescan stopped at once delivers nothing more.
+    w->startQualityScan(true);
+    QVERIFY(w->qualityScanner()->running());
+    w->cancelQualityScan();
+    QVERIFY(!w->qualityScanner()->running());
+    const int after = scanned.count();
+    QTest::qWait(500);
+    QCOMPARE(scanned.count(), after);
+}
+
+void TestTriageStudio::mergedProjectShowsConflicts()
+{
+    const QString rec = makeRecording(QStringLiteral("merge.bin"), 5, 9313);
+    const std::string a = tmp_.filePath("ana.tofmpi.json").toStdString(), b = tmp_.filePath("ben.tofmpi.json").toStdString();
+    {
+        qputenv("USER", "ana");
+        tofmpi::ReviewProject pa = tofmpi::ReviewProject::openOrCreate(rec.toStdString(), 5, {}, a);
+        pa.setDecision(0, FrameStatus::Accepted);
+        pa.setDecision(1, FrameStatus::Accepted, "floor fine");
+        pa.setDecision(2, FrameStatus::Rejected);
+        qputenv("USER", "ben");
+        tofmpi::ReviewProject pb = tofmpi::ReviewProject::openOrCreate(rec.toStdString(), 5, {}, b);
+        pb.setDecision(0, FrameStatus::Accepted);
+        pb.setDecision(1, FrameStatus::Rejected, "wall bent");
+        pb.setDecision(2, FrameStatus::Flagged);
+        qputenv("USER", user_);
+        tofmpi::ReviewProject::merge(pa, pb, tmp_.filePath("merged.tofmpi.json").toStdString());
+    }
+    auto w = openAndScan(rec, tmp_.filePath("merged.tofmpi.json"));
+    QVERIFY(w);
+    FrameBrowser* br = w->frameBrowser();
+    QCOMPARE(int(tofmpi::mergeConflicts(*w->project()).size()), 2);
+    br->setConflictsFilter();
+    QCOMPARE(br->visibleRows(), 2);
+    QCOMPARE(br->frameAtRow(0), 1);
+    QCOMPARE(br->frameAtRow(1), 2);
+    QVERIFY(br->filterCombo()->currentText().contains(QStringLiteral("2")));
+    w->showFrame(1);
+    const QString text = br->conflictText();
+    QVERIFY2(text.contains(QStringLiteral("accepted")) && text.contains(QStringLiteral("rejected")) &&
+                 text.contains(QStringLiteral("ana")) && text.contains(QStringLiteral("ben")) &&
+                 text.contains(QStringLiteral("wall bent")),
+             qPrintable(text));
+    w->showFrame(0);
+    QVERIFY(br->conflictText().isEmpty());
+    // Decided again: still listed as a conflict, with what it became.
+    w->showFrame(1);
+    w->setAdvanceAfterDecision(false);
+    w->reject();
+    QCOMPARE(br->visibleRows(), 2);
+    QVERIFY2(br->conflictText().contains(QStringLiteral("rejected")), qPrintable(br->conflictText()));
+    QVERIFY(QTest::qWaitFor([&] { return w->result() && !w->worker()->busy(); }, 15000));
+    QTest::qWait(200);
+    tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(w.get()), QStringLiteral("triage-conflict.png"));
+}
+
+void TestTriageStudio::previewWhileTheTableFills()
+{
+    // The studio's own latency (a parameter edit to both views showing its ground truth) at
+    // 640x480, idle and while the scan fills the table; printed, the ratio is in the README.
+    tofmpi::SynthParams params;
+    params.frames = 24;
+    params.seed = 9314;
+    const QString rec = tmp_.filePath(QStringLiteral("busy.bin"));
+    tofmpi::synthesizeRecording(rec.toStdString(), params);
+    MainWindow w;
+    w.setAutoScan(false);
+    QSignalSpy shown(&w, &MainWindow::groundTruthShown);
+    QString error;
+    QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+    w.resize(1600, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(QTest::qWaitFor([&] { return w.result() && !w.worker()->busy(); }, 15000));
+    QSlider* slider = w.parameterPanel()->tightThresholdSlider();
+    const int base = slider->value();
+    auto edits = [&](bool scanning) { // values not used before (the studio caches results)
+        std::vector<double> ms;
+        int scanned = 0;
+        for (int i = 0; i < 8; ++i) {
+            if (scanning && !w.qualityScanner()->running())
+                w.startQualityScan(true); // keep it filling during every edit
+            scanning ? scanned += w.qualityScanner()->running() ? 1 : 0 : 0;
+            const int before = shown.count();
+            slider->setValue(base + (i % 2 ? 40 : -40) + i + (scanning ? 10 : 0));
+            if (!QTest::qWaitFor([&] { return shown.count() > before && !w.worker()->busy(); }, 15000))
+                return std::make_pair(std::vector<double>{}, 0);
+            ms.push_back(w.lastPreviewLatencyMs());
+        }
+        return std::make_pair(ms, scanned);
+    };
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    const auto [idle, none] = edits(false);
+    const auto [busy, scanningEdits] = edits(true);
+    const int filled = w.qualityScanner()->done();
+    w.cancelQualityScan();
+    QCOMPARE(int(idle.size()), 8);
+    QCOMPARE(int(busy.size()), 8);
+    QCOMPARE(scanningEdits, 8); // every edit was made while the scan ran
+    qInfo("640x480 edit to view: idle median %.1f ms, while the table fills %.1f ms (x%.2f); %d frames scanned meanwhile",
+          median(idle), median(busy), median(busy) / median(idle), filled);
+    (void)none;
+}
+
+QTEST_MAIN(TestTriageStudio)
+#include "test_triage_studio.moc"
