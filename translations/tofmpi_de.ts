@@ -265,10 +265,6 @@
         <translation>Nach Mehrwegschätzung färben</translation>
     </message>
     <message>
-        <source>Inlier classes: green tight, cyan rectified floor, orange loose only</source>
-        <translation>Inlier-Klassen: grün streng, cyan rektifizierter Boden, orange nur locker</translation>
-    </message>
-    <message>
         <source>Planes</source>
         <translation>Ebenen</translation>
     </message>
@@ -303,6 +299,14 @@
     <message>
         <source>Model B</source>
         <translation>Modell B</translation>
+    </message>
+    <message>
+        <source>Colour by correction (GT − raw)</source>
+        <translation>Färbung nach Korrektur (GT − roh)</translation>
+    </message>
+    <message>
+        <source>Inlier classes: green tight, cyan rectified floor, orange loose only. Correction: blue where the ground truth is nearer than the raw depth, red where farther</source>
+        <translation>Inlier-Klassen: grün eng, cyan begradigter Boden, orange nur weit. Korrektur: blau, wo die Ground Truth näher als die Rohtiefe ist, rot, wo weiter</translation>
     </message>
 </context>
 <context>
@@ -441,6 +445,13 @@
     <message>
         <source>%1: no image</source>
         <translation>%1: kein Bild</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::Filmstrip</name>
+    <message>
+        <source>The frames around the one shown (a bar in each status&apos;s colour); click to go to one, the wheel scrolls</source>
+        <translation>Die Bilder um das gezeigte (ein Balken in der Farbe ihres Status); Klick springt hin, das Mausrad blättert</translation>
     </message>
 </context>
 <context>
@@ -1390,6 +1401,10 @@ erfüllen?</numerusform>
             <numerusform>%1: %n offene Bilder nach Regel</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Recording overview</source>
+        <translation>Aufnahmeübersicht</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>
@@ -1447,6 +1462,65 @@ erfüllen?</numerusform>
     <message>
         <source>%1 runs in float: %2</source>
         <translation>%1 rechnet in float: %2</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::OverviewChart</name>
+    <message>
+        <source>Floor RMS raw (mm)</source>
+        <translation>Boden-RMS roh (mm)</translation>
+    </message>
+    <message>
+        <source>Floor RMS ground truth (mm)</source>
+        <translation>Boden-RMS Ground Truth (mm)</translation>
+    </message>
+    <message>
+        <source>Tight inliers (%)</source>
+        <translation>Enge Inlier (%)</translation>
+    </message>
+    <message>
+        <source>Fill rate (%)</source>
+        <translation>Füllrate (%)</translation>
+    </message>
+    <message>
+        <source>Loose vs tight normal (°)</source>
+        <translation>Weite vs. enge Normale (°)</translation>
+    </message>
+    <message>
+        <source>Floor axis pitch (°)</source>
+        <translation>Neigung der Bodenachse (°)</translation>
+    </message>
+    <message>
+        <source>Floor axis roll (°)</source>
+        <translation>Rollwinkel der Bodenachse (°)</translation>
+    </message>
+    <message>
+        <source>Multipath estimate (mm)</source>
+        <translation>Mehrwege-Schätzung (mm)</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Warnungen</translation>
+    </message>
+    <message>
+        <source>The quality drawn over the frame index; click a point to go to its frame, drag along the frames to list a range in the frame table</source>
+        <translation>Die Qualität über dem Bildindex; Klick auf einen Punkt springt zu seinem Bild, Ziehen entlang der Bilder listet einen Bereich in der Bildtabelle</translation>
+    </message>
+    <message>
+        <source>All frames</source>
+        <translation>Alle Bilder</translation>
+    </message>
+    <message>
+        <source>List every frame again</source>
+        <translation>Wieder alle Bilder listen</translation>
+    </message>
+    <message>
+        <source>shown</source>
+        <translation>gezeigt</translation>
+    </message>
+    <message>
+        <source>frames %1–%2 listed</source>
+        <translation>Bilder %1–%2 gelistet</translation>
     </message>
 </context>
 <context>

@@ -265,10 +265,6 @@
         <translation>Colorare după estimarea multipath</translation>
     </message>
     <message>
-        <source>Inlier classes: green tight, cyan rectified floor, orange loose only</source>
-        <translation>Clase de inlieri: verde strict, cyan podea rectificată, portocaliu doar larg</translation>
-    </message>
-    <message>
         <source>Planes</source>
         <translation>Plane</translation>
     </message>
@@ -303,6 +299,14 @@
     <message>
         <source>Model B</source>
         <translation>Modelul B</translation>
+    </message>
+    <message>
+        <source>Colour by correction (GT − raw)</source>
+        <translation>Colorare după corecție (GT − brut)</translation>
+    </message>
+    <message>
+        <source>Inlier classes: green tight, cyan rectified floor, orange loose only. Correction: blue where the ground truth is nearer than the raw depth, red where farther</source>
+        <translation>Clase de inlieri: verde strânși, cyan podeaua rectificată, portocaliu doar largi. Corecție: albastru unde referința e mai aproape decât adâncimea brută, roșu unde e mai departe</translation>
     </message>
 </context>
 <context>
@@ -441,6 +445,13 @@
     <message>
         <source>%1: no image</source>
         <translation>%1: nicio imagine</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::Filmstrip</name>
+    <message>
+        <source>The frames around the one shown (a bar in each status&apos;s colour); click to go to one, the wheel scrolls</source>
+        <translation>Cadrele din jurul celui afișat (o bară în culoarea stării); clic pentru a merge la unul, rotița derulează</translation>
     </message>
 </context>
 <context>
@@ -1397,6 +1408,10 @@ proiect de verificare: %1</translation>
             <numerusform>%1 %n de cadre în așteptare după regulă</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Recording overview</source>
+        <translation>Prezentarea înregistrării</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>
@@ -1454,6 +1469,65 @@ proiect de verificare: %1</translation>
     <message>
         <source>%1 runs in float: %2</source>
         <translation>%1 rulează în float: %2</translation>
+    </message>
+</context>
+<context>
+    <name>tofmpi::gui::OverviewChart</name>
+    <message>
+        <source>Floor RMS raw (mm)</source>
+        <translation>RMS podea brut (mm)</translation>
+    </message>
+    <message>
+        <source>Floor RMS ground truth (mm)</source>
+        <translation>RMS podea referință (mm)</translation>
+    </message>
+    <message>
+        <source>Tight inliers (%)</source>
+        <translation>Inlieri strânși (%)</translation>
+    </message>
+    <message>
+        <source>Fill rate (%)</source>
+        <translation>Rată de umplere (%)</translation>
+    </message>
+    <message>
+        <source>Loose vs tight normal (°)</source>
+        <translation>Normala largă vs. strânsă (°)</translation>
+    </message>
+    <message>
+        <source>Floor axis pitch (°)</source>
+        <translation>Înclinarea axei podelei (°)</translation>
+    </message>
+    <message>
+        <source>Floor axis roll (°)</source>
+        <translation>Ruliul axei podelei (°)</translation>
+    </message>
+    <message>
+        <source>Multipath estimate (mm)</source>
+        <translation>Estimare multipath (mm)</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Avertismente</translation>
+    </message>
+    <message>
+        <source>The quality drawn over the frame index; click a point to go to its frame, drag along the frames to list a range in the frame table</source>
+        <translation>Calitatea desenată pe indicele cadrului; clic pe un punct merge la cadrul lui, tragerea de-a lungul cadrelor listează un interval în tabelul de cadre</translation>
+    </message>
+    <message>
+        <source>All frames</source>
+        <translation>Toate cadrele</translation>
+    </message>
+    <message>
+        <source>List every frame again</source>
+        <translation>Listează din nou toate cadrele</translation>
+    </message>
+    <message>
+        <source>shown</source>
+        <translation>afișat</translation>
+    </message>
+    <message>
+        <source>frames %1–%2 listed</source>
+        <translation>cadrele %1–%2 listate</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,7 @@ add_library(tofmpi_widgets STATIC
   axis_arrow.cpp
   cloud_view.h
   cloud_view.cpp
+  plane_patch.cpp
   camera_dialog.h
   camera_dialog.cpp
   gt_worker.h
@@ -33,6 +34,10 @@ add_library(tofmpi_widgets STATIC
   parameter_panel.cpp
   frame_browser.h
   frame_browser.cpp
+  overview_chart.h
+  overview_chart.cpp
+  filmstrip.h
+  filmstrip.cpp
   review_commands.h
   review_commands.cpp
   main_window.h

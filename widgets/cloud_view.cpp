@@ -33,70 +33,7 @@ namespace {
 constexpr double kLodMagnification = 0.55;
 /// A full-detail render slower than this (ms) makes the view thin out earlier.
 constexpr double kSlowMs = 30.0;
-
-/// Value at `percent` of a list (reordered in place); `fallback` when empty.
-float percentile(std::vector<float>& v, double percent, float fallback)
-{
-    if (v.empty())
-        return fallback;
-    const auto k = std::min(v.size() - 1, std::size_t(percent / 100.0 * double(v.size() - 1)));
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
-    return v[k];
-}
 } // namespace
-
-QRgb pointClassColor(PointClass c)
-{
-    switch (c) {
-    case kClassLoose: return qRgb(255, 160, 40);
-    case kClassFloor: return qRgb(60, 200, 255);
-    case kClassTight: return qRgb(80, 220, 80);
-    case kClassOther: break;
-    }
-    return qRgb(150, 150, 150);
-}
-
-PlanePatch planePatch(const tofmpi::Plane& plane, const tofmpi::PointCloud& cloud,
-                      const cv::Mat& mask, const QColor& color)
-{
-    PlanePatch patch;
-    patch.color = color;
-    if (mask.empty() || mask.type() != CV_8UC1 || mask.cols != cloud.width ||
-        mask.rows != cloud.height || int(cloud.points.size()) != cloud.width * cloud.height)
-        return patch;
-    const Eigen::Vector3d n = plane.normal.normalized();
-    // An in-plane basis: e1 along the camera X projected onto the plane.
-    Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - n * n.x();
-    if (e1.norm() < 1e-6)
-        e1 = Eigen::Vector3d::UnitZ() - n * n.z();
-    e1.normalize();
-    const Eigen::Vector3d e2 = n.cross(e1).normalized();
-    std::vector<float> a, b;
-    const int step = std::max(1, int(cloud.points.size() / 40000));
-    for (std::size_t i = 0; i < cloud.points.size(); i += std::size_t(step)) {
-        const auto& p = cloud.points[i];
-        if (!mask.data[i] || !tofmpi::PointCloud::isValid(p))
-            continue;
-        const Eigen::Vector3d q = p.cast<double>();
-        a.push_back(float(q.dot(e1)));
-        b.push_back(float(q.dot(e2)));
-    }
-    if (a.size() < 10)
-        return patch;
-    std::vector<float> a2 = a, b2 = b;
-    const float a0 = percentile(a, 2, 0), a1 = percentile(a2, 98, 0);
-    const float b0 = percentile(b, 2, 0), b1 = percentile(b2, 98, 0);
-    const Eigen::Vector3d onPlane = -plane.d * n / n.squaredNorm(); // closest point to origin
-    auto at = [&](float s, float t) {
-        const Eigen::Vector3d base = onPlane - e1 * onPlane.dot(e1) - e2 * onPlane.dot(e2);
-        return Eigen::Vector3f((base + e1 * s + e2 * t).cast<float>());
-    };
-    patch.origin = at(a0, b0);
-    patch.point1 = at(a1, b0);
-    patch.point2 = at(a0, b1);
-    patch.valid = true;
-    return patch;
-}
 
 // ---- one cloud in the scene --------------------------------------------------------------
 
@@ -307,7 +244,8 @@ void CloudView::colorLayer(Layer& layer, bool groundTruth)
     unsigned char* rgba = layer.count ? layer.colors->GetPointer(0) : nullptr;
     const bool byClass = colorBy_ == ColorBy::Class && !labels_.empty();
     const bool byMultipath = colorBy_ == ColorBy::Multipath && !multipath_.empty();
-    const bool floorTint = groundTruth && show_ == Show::Both && !byClass && !byMultipath;
+    const bool byCorrection = colorBy_ == ColorBy::Correction && !correction_.empty();
+    const bool floorTint = groundTruth && show_ == Show::Both && !byClass && !byMultipath && !byCorrection;
     for (std::size_t k = 0; k < layer.count; ++k) {
         QRgb c;
         const std::size_t px = std::size_t(layer.pixelOf[k]);
@@ -315,7 +253,14 @@ void CloudView::colorLayer(Layer& layer, bool groundTruth)
         const PointClass cls = byClass && std::size_t(layer.pixelOf[k]) < labels_.total()
                                    ? PointClass(labels_.data[layer.pixelOf[k]])
                                    : kClassOther;
-        if (byMultipath) {
+        const float moved = byCorrection && px < correction_.total() ? correction_.at<float>(int(px)) : 0.f;
+        if (byCorrection && moved != 0.f) {
+            // Diverging: blue towards the camera (GT nearer than raw), red away, white none.
+            c = mapColor(ColorMap::Diverging, 0.5f + 0.5f * std::clamp(moved / correctionTop_, -1.f, 1.f));
+        } else if (byCorrection) {
+            c = depthColor(layer.depthMm[k], colorRange_, ColorMap::Grey);
+            c = qRgb(40 + qRed(c) / 2, 40 + qGreen(c) / 2, 40 + qBlue(c) / 2);
+        } else if (byMultipath) {
             // Turbo from no multipath to the frame's 99th percentile; grey: not modelled.
             c = bias > 0 ? mapColor(ColorMap::Turbo, std::min(1.f, bias / multipathTop_)) : qRgb(90, 90, 90);
         } else if (floorTint) {
@@ -345,6 +290,7 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
     gtCloud_ = {};
     labels_ = cv::Mat();
     multipath_ = cv::Mat();
+    correction_ = cv::Mat();
     rawCloud_ = cloud;
     rawValid_ = 0;
     for (const auto& p : cloud.points)
@@ -357,20 +303,22 @@ void CloudView::setCloud(const tofmpi::PointCloud& cloud, tofmpi::DepthKind colo
     // What the camera reset frames, from a subsample of the points.
     const std::size_t n = raw_->count;
     const std::size_t step = std::max<std::size_t>(1, n / 50000);
-    std::vector<float> ax, ay, az, sample;
+    std::vector<float> ax, ay, az, sy, sample;
     const float* xyz = n ? raw_->xyz->GetPointer(0) : nullptr;
     for (std::size_t k = 0; k < n; k += step) {
         const float x = xyz[3 * k], y = xyz[3 * k + 1], z = xyz[3 * k + 2];
         ax.push_back(std::abs(x / z));
         ay.push_back(std::abs(y / z));
+        sy.push_back(y / z);
         az.push_back(z);
         sample.push_back(raw_->depthMm[k]);
     }
     colorRange_ = range.valid() ? range : robustRange(sample);
     if (n) {
-        tanHalfX_ = percentile(ax, 99.5, 0.6f);
-        tanHalfY_ = percentile(ay, 99.5, 0.45f);
-        medianZ_ = percentile(az, 50.0, 2.0f);
+        tanHalfX_ = samplePercentile(ax, 99.5, 0.6f);
+        tanHalfY_ = samplePercentile(ay, 99.5, 0.45f);
+        medianZ_ = samplePercentile(az, 50.0, 2.0f);
+        lowerTan_ = samplePercentile(sy, 75.0, 0.2f);
     }
     cloudRows_ = cloud.height;
     cloudColumns_ = cloud.width;
@@ -440,7 +388,8 @@ void CloudView::clearGroundTruth()
         planeValid_[i] = false;
     }
     axisArrow_->set({});
-    if (colorBy_ == ColorBy::Class)
+    correction_ = cv::Mat();
+    if (colorBy_ == ColorBy::Class || colorBy_ == ColorBy::Correction)
         colorLayer(*raw_, false);
     updateVisibility();
     update();
@@ -479,6 +428,14 @@ void CloudView::setMultipath(const cv::Mat& biasMm)
     multipath_ = biasMm.type() == CV_32FC1 ? biasMm : cv::Mat();
     multipathTop_ = std::max(1.f, positiveQuantile(multipath_, 0.99, 1.f));
     if (colorBy_ == ColorBy::Multipath)
+        recolorLayers();
+}
+
+void CloudView::setCorrection(const cv::Mat& correctionMm)
+{
+    correction_ = correctionMm.type() == CV_32FC1 ? correctionMm : cv::Mat();
+    correctionTop_ = std::max(1.f, positiveQuantile(cv::Mat(cv::abs(correction_)), 0.99, 1.f));
+    if (colorBy_ == ColorBy::Correction)
         recolorLayers();
 }
 
@@ -717,11 +674,18 @@ void CloudView::applyCameraReset()
 {
     resetPending_ = false;
     vtkCamera* camera = renderer()->GetActiveCamera();
-    // OpenCV camera frame: +X right, +Y down, +Z forward. Look along +Z with -Y up.
-    camera->SetPosition(0.0, 0.0, 0.0);
-    camera->SetFocalPoint(0.0, 0.0, std::max(0.1, medianZ_));
-    camera->SetViewUp(0.0, -1.0, 0.0);
-    // Vertical view angle that shows the whole cloud in the widget's aspect ratio.
+    // OpenCV camera frame: +X right, +Y down, +Z forward. Oblique: from above and behind the
+    // sensor (-Y up), looking down at the lower middle of the cloud, where a floor is, so that
+    // its bend shows without turning the view.
+    const double z = std::max(0.1, medianZ_);
+    const double elevation = kResetElevationDeg * M_PI / 180.0, distance = 1.6 * z;
+    const double focal[3] = {0.0, z * std::clamp(lowerTan_, -1.0, 1.0), z};
+    camera->SetFocalPoint(focal);
+    camera->SetPosition(focal[0], focal[1] - distance * std::sin(elevation),
+                        focal[2] - distance * std::cos(elevation));
+    camera->SetViewUp(0.0, -std::cos(elevation), std::sin(elevation));
+    // Vertical view angle that shows the whole cloud in the widget's aspect ratio (as seen from
+    // the sensor; from 1.6x further away it leaves a margin for the tilt).
     const double aspect = height() > 0 ? double(width()) / double(height()) : 4.0 / 3.0;
     const double tanHalf = std::max(tanHalfY_, tanHalfX_ / std::max(0.1, aspect)) * 1.06;
     const double angle = 2.0 * std::atan(tanHalf) * 180.0 / M_PI;

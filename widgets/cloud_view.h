@@ -5,8 +5,8 @@
 /// coloured by depth (the depth view's colour map) or by inlier class, with the fitted loose
 /// and tight planes drawn as translucent patches over the floor and the floor's up axis as an
 /// arrow standing on it. The pixel hovered in 2D can
-/// be marked; a click on a point emits its pixel (linked selection). The camera looks from the
-/// sensor along +Z with -Y up, is set for the first cloud (and on resetCamera()) only, and so
+/// be marked; a click on a point emits its pixel (linked selection). The camera looks from
+/// above and behind the sensor down at the floor, is set for the first cloud (and on resetCamera()) only, and so
 /// is kept while stepping frames. Point, colour and cell arrays are updated in place. When the view shows two or more
 /// points per screen pixel each way - or about one, when the renderer is slow (software OpenGL
 /// taking over 30 ms for every point) - only every N-th row and column of the cloud is drawn,
@@ -49,6 +49,9 @@ enum PointClass : std::uint8_t {
 /// Display colour of a class.
 QRgb pointClassColor(PointClass c);
 
+/// Value at `percent` of a list (reordered in place); `fallback` when empty.
+float samplePercentile(std::vector<float>& v, double percent, float fallback);
+
 /// A rectangle on a plane: origin and two edge end points (metres, camera frame).
 struct PlanePatch {
     Eigen::Vector3f origin, point1, point2;
@@ -78,7 +81,7 @@ class CloudView : public VtkViewWidget {
     Q_OBJECT
 public:
     enum class Show { Raw, GroundTruth, Both };
-    enum class ColorBy { Depth, Class, Multipath };
+    enum class ColorBy { Depth, Class, Multipath, Correction };
 
     explicit CloudView(QWidget* parent = nullptr);
     ~CloudView() override;
@@ -99,6 +102,13 @@ public:
     /// The physical mode's estimated multipath of the frame (CV_32FC1 mm per pixel, 0 where
     /// none; empty: none), drawn on both clouds in ColorBy::Multipath (0 to its 99th percentile).
     void setMultipath(const cv::Mat& biasMm);
+    /// The ground truth's correction of the frame (GT - raw, CV_32FC1 mm per pixel, 0 where
+    /// unchanged), drawn on both clouds in ColorBy::Correction on the diverging map, symmetric
+    /// to its 99th percentile of |correction|; unchanged pixels stay dim grey. Cleared with the
+    /// ground truth.
+    void setCorrection(const cv::Mat& correctionMm);
+    /// The map's half range (mm): |correction| at the 99th percentile (0: no correction).
+    float correctionRange() const { return correction_.empty() ? 0.f : correctionTop_; }
     /// Removes everything.
     void clear();
 
@@ -161,9 +171,14 @@ public:
     QSize sizeHint() const override { return {560, 480}; }
     QSize minimumSizeHint() const override { return {160, 160}; }
 
+public:
+    static constexpr double kResetElevationDeg = 30.0;
+
 public Q_SLOTS:
-    /// Looks from the sensor origin along +Z, -Y up, with a field of view that frames the
-    /// current cloud (applied at the next paint, when the widget's size is known).
+    /// The opening view: oblique, from above and behind the sensor (kResetElevationDeg over
+    /// its axis, -Y up), looking down at the lower middle of the cloud where a floor is, with a
+    /// field of view that frames the current cloud (applied at the next paint, when the
+    /// widget's size is known).
     void resetCamera();
 
 Q_SIGNALS:
@@ -192,6 +207,8 @@ private:
     cv::Mat labels_;
     cv::Mat multipath_;       ///< CV_32FC1 mm, the physical mode's estimate (or empty)
     float multipathTop_ = 1;  ///< its 99th percentile: the colour map's top
+    cv::Mat correction_;      ///< CV_32FC1 mm, GT - raw (or empty)
+    float correctionTop_ = 1; ///< 99th percentile of |correction|
     std::vector<vtkSmartPointer<vtkPlaneSource>> planeSources_;
     std::vector<vtkSmartPointer<vtkActor>> planeActors_;
     std::vector<bool> planeValid_;
@@ -217,6 +234,7 @@ private:
     bool follower_ = false;
     // What the camera reset frames: tan of the half angles (x / z, y / z) and the median Z.
     double tanHalfX_ = 0.6, tanHalfY_ = 0.45, medianZ_ = 2.0;
+    double lowerTan_ = 0.2; ///< y / z towards the lower part of the cloud (where a floor is)
     int cloudRows_ = 0;      ///< height of the last organized cloud (its angular resolution)
     int cloudColumns_ = 0;
     int lod_ = 1;            ///< every lod_-th row and column drawn (1: every point)

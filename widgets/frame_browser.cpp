@@ -75,9 +75,7 @@ int FrameTableModel::columnCount(const QModelIndex& parent) const
     return parent.isValid() ? 0 : ColumnCount;
 }
 
-namespace {
-/// The number a column shows for a valid summary (NaN when it has none).
-double columnNumber(const tofmpi::ResultSummary& s, int column)
+double FrameTableModel::qualityValue(const tofmpi::ResultSummary& s, int column)
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (!s.valid)
@@ -95,7 +93,7 @@ double columnNumber(const tofmpi::ResultSummary& s, int column)
     default: return nan;
     }
 }
-int columnDecimals(int column)
+int FrameTableModel::qualityDecimals(int column)
 {
     switch (column) {
     case FrameTableModel::Fill:
@@ -107,7 +105,6 @@ int columnDecimals(int column)
     default: return 2;
     }
 }
-} // namespace
 
 QVariant FrameTableModel::sortValue(const tofmpi::FrameReview& f, int column) const
 {
@@ -117,7 +114,7 @@ QVariant FrameTableModel::sortValue(const tofmpi::FrameReview& f, int column) co
     case Params: return f.params ? 1 : 0;
     case Note: return QString::fromStdString(f.note);
     default: {
-        const double v = columnNumber(f.summary, column);
+        const double v = qualityValue(f.summary, column);
         return std::isnan(v) ? std::numeric_limits<double>::max() : v; // frames without one last
     }
     }
@@ -168,8 +165,8 @@ QVariant FrameTableModel::data(const QModelIndex& index, int role) const
         if (role == Qt::DisplayRole) {
             if (!f.summary.valid)
                 return column == RmsGt && !f.summary.error.empty() ? tr("failed") : QString();
-            const double v = columnNumber(f.summary, column);
-            return std::isnan(v) ? QString() : QString::number(v, 'f', columnDecimals(column));
+            const double v = qualityValue(f.summary, column);
+            return std::isnan(v) ? QString() : QString::number(v, 'f', qualityDecimals(column));
         }
         if (role == Qt::ForegroundRole) {
             if (!f.summary.valid && f.summary.error.empty())
@@ -242,9 +239,11 @@ class FrameFilter : public QSortFilterProxyModel {
 public:
     using QSortFilterProxyModel::QSortFilterProxyModel;
     void set(const tofmpi::ReviewProject* project, std::optional<tofmpi::FrameStatus> status, bool conflictsOnly,
-             const std::map<int, std::string>* conflicts, const std::optional<tofmpi::AcceptRule>* rule)
+             const std::map<int, std::string>* conflicts, const std::optional<tofmpi::AcceptRule>* rule,
+             std::pair<int, int> range)
     {
         project_ = project, status_ = status, conflictsOnly_ = conflictsOnly, conflicts_ = conflicts, rule_ = rule;
+        range_ = range;
         invalidateRowsFilter();
     }
 
@@ -255,6 +254,8 @@ protected:
             return true;
         const tofmpi::FrameReview& f = project_->frames()[std::size_t(row)];
         if (status_ && f.status != *status_)
+            return false;
+        if (range_.first >= 0 && (row < range_.first || row > range_.second))
             return false;
         if (conflictsOnly_ && (!conflicts_ || !conflicts_->count(row)))
             return false;
@@ -270,6 +271,7 @@ private:
     bool conflictsOnly_ = false;
     const std::map<int, std::string>* conflicts_ = nullptr;
     const std::optional<tofmpi::AcceptRule>* rule_ = nullptr;
+    std::pair<int, int> range_{-1, -1};
 };
 } // namespace
 
@@ -401,14 +403,16 @@ void FrameBrowser::refilter()
     std::optional<tofmpi::FrameStatus> status;
     if (f >= 0)
         status = tofmpi::FrameStatus(f);
-    static_cast<FrameFilter*>(proxy_)->set(project_, status, f == Conflicts, &conflicts_, &rule_);
+    static_cast<FrameFilter*>(proxy_)->set(project_, status, f == Conflicts, &conflicts_, &rule_, range_);
     selecting_ = wasSelecting;
 }
 
 void FrameBrowser::setProject(const tofmpi::ReviewProject* project)
 {
     project_ = project;
+    range_ = {-1, -1};
     model_->setProject(project);
+    Q_EMIT projectChanged(project);
     refresh();
 }
 
@@ -428,13 +432,14 @@ void FrameBrowser::refresh(int frame)
                          conflicts_.empty() ? tr("Conflicts") : tr("Conflicts (%1)").arg(conflicts_.size()));
     // A status or summary change can move a row in or out of a filter (the proxy does not watch
     // what it filters on); without a filter there is nothing to redo.
-    if (filter_->currentData().toInt() != AllFrames || rule_)
+    if (filter_->currentData().toInt() != AllFrames || rule_ || range_.first >= 0)
         refilter();
     selecting_ = wasSelecting;
     updateRuleCount();
     updateConflict(shownFrame_);
     if (!project_) {
         counts_->setText(tr("No review project"));
+        Q_EMIT refreshed();
         return;
     }
     const tofmpi::StatusCounts c = project_->counts();
@@ -451,6 +456,13 @@ void FrameBrowser::refresh(int frame)
                               statusColor(tofmpi::FrameStatus::Accepted).name(),
                               statusColor(tofmpi::FrameStatus::Rejected).name(),
                               statusColor(tofmpi::FrameStatus::Flagged).name()));
+    Q_EMIT refreshed();
+}
+
+void FrameBrowser::setRange(int first, int last)
+{
+    range_ = first >= 0 && last >= first ? std::make_pair(first, last) : std::make_pair(-1, -1);
+    refilter();
 }
 
 bool FrameBrowser::setRule(const QString& text)
@@ -563,6 +575,7 @@ QString FrameBrowser::conflictText() const { return conflict_->isHidden() ? QStr
 void FrameBrowser::setCurrentFrame(int frame)
 {
     shownFrame_ = frame;
+    Q_EMIT currentFrameChanged(frame);
     updateConflict(frame);
     selecting_ = true;
     const QModelIndex i = proxy_->mapFromSource(model_->index(frame, 0));

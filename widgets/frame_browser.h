@@ -54,6 +54,10 @@ public:
     int columnCount(const QModelIndex& parent = {}) const override;
     QVariant data(const QModelIndex& index, int role) const override;
     QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
+    /// The number a quality column shows for a summary (NaN when it has none).
+    static double qualityValue(const tofmpi::ResultSummary& s, int column);
+    /// Decimals the column shows.
+    static int qualityDecimals(int column);
 
 private:
     QVariant sortValue(const tofmpi::FrameReview& f, int column) const;
@@ -83,6 +87,8 @@ public:
     void setFilter(std::optional<tofmpi::FrameStatus> status);
     /// Shows only the conflicts of a merged project.
     void setConflictsFilter();
+    /// Lists only frames first..last (the overview's selection); (-1, -1): all.
+    void setRange(int first, int last);
     /// Shows only frames matching `rule` (the --accept-if grammar; empty: no rule). False, with
     /// the problem shown under the field, when it does not parse (the rule filter is then off).
     bool setRule(const QString& rule);
@@ -112,6 +118,12 @@ Q_SIGNALS:
     void applyRuleRequested(const QString& rule, tofmpi::FrameStatus status);
     void scanRequested();
     void scanCancelRequested();
+    /// setProject() was called (before the first refresh of the new project).
+    void projectChanged(const tofmpi::ReviewProject* project);
+    /// After refresh() (the project's statuses or summaries changed).
+    void refreshed();
+    /// setCurrentFrame() was called.
+    void currentFrameChanged(int frame);
 
 private:
     void updateRuleCount();
@@ -131,6 +143,7 @@ private:
     QLabel* conflict_ = nullptr;
     const tofmpi::ReviewProject* project_ = nullptr;
     std::optional<tofmpi::AcceptRule> rule_;
+    std::pair<int, int> range_{-1, -1};
     std::map<int, std::string> conflicts_; ///< frame -> the merge's note
     bool scanning_ = false;
     int shownFrame_ = -1;

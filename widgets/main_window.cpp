@@ -7,6 +7,7 @@
 #include "camera_dialog.h"
 #include "cloud_view.h"
 #include "depth_view.h"
+#include "filmstrip.h"
 #include "frame_browser.h"
 #include "gt_worker.h"
 #include "model_bar.h"
@@ -232,6 +233,7 @@ MainWindow::~MainWindow()
 {
     worker_->cancelAll();
     scanner_->cancel(); // its threads read recording_, a member destroyed before the children
+    filmstrip_->setRecording(nullptr, nullptr); // so does the filmstrip's
     saveProjectNow();
     // The frame browser (a child widget, destroyed after the members) must not read the project
     // once it is gone: its view asks the model for rows while it is torn down (found by ASan).
@@ -244,7 +246,13 @@ CloudView* MainWindow::cloudView() const { return cloudPanel_->view(); }
 QWidget* MainWindow::createFrameControls()
 {
     auto* controls = new QWidget(this);
-    auto* row = new QHBoxLayout(controls);
+    auto* column = new QVBoxLayout(controls);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->setSpacing(2);
+    filmstrip_ = new Filmstrip(controls);
+    column->addWidget(filmstrip_);
+    auto* row = new QHBoxLayout;
+    column->addLayout(row);
     row->setContentsMargins(0, 0, 0, 0);
     prevButton_ = new QToolButton(controls);
     prevButton_->setIcon(style()->standardIcon(QStyle::SP_MediaSeekBackward));
@@ -324,6 +332,7 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
 
     worker_->cancelAll();
     scanner_->cancel(); // it reads the recording about to be replaced
+    filmstrip_->setRecording(nullptr, nullptr);
     saveProjectNow();
     const bool sameFile = keepView && path == path_;
     const int keepFrame = sameFile ? current_ : 0;
@@ -365,6 +374,7 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
         setStatusWarning(notices.join(QLatin1Char('\n')));
     }
     browser_->setProject(project_.get());
+    filmstrip_->setRecording(recording_.get(), project_.get());
     browser_->setScanProgress(0, 0, false);
     scheduleQualityScan(); // the table's quality, once the first frame is shown
     updateControls();
@@ -491,6 +501,7 @@ void MainWindow::closeRecording()
 {
     worker_->cancelAll();
     cancelQualityScan();
+    filmstrip_->setRecording(nullptr, nullptr);
     saveProjectNow();
     undo_->clear();
     project_.reset();

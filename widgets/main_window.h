@@ -53,6 +53,8 @@ class GroundTruthWorker;
 class ModelBar;
 class ModelRunner;
 struct ModelOutcome;
+class Filmstrip;
+class OverviewChart;
 class ParameterPanel;
 class QualityScanner;
 class HintsDialog;
@@ -164,6 +166,8 @@ public:
 
     // Triage (main_window_triage.cpp).
     QualityScanner* qualityScanner() const { return scanner_; }
+    OverviewChart* overview() const { return overview_; }
+    Filmstrip* filmstrip() const { return filmstrip_; }
     /// Starts the quality scan of the frames whose summary is missing or stale (all with
     /// `all`); a running scan is replaced. Runs by itself when a project opens and after
     /// parameter changes, unless setAutoScan(false).
@@ -286,6 +290,8 @@ private:
 
     GroundTruthWorker* worker_ = nullptr;
     QualityScanner* scanner_ = nullptr;
+    OverviewChart* overview_ = nullptr;
+    Filmstrip* filmstrip_ = nullptr;
     QTimer* scanTimer_ = nullptr;    ///< starts the scan after parameter edits settle
     QTimer* browserTimer_ = nullptr; ///< refreshes the table while the scan fills it
     bool autoScan_ = true;

@@ -180,6 +180,7 @@ void MainWindow::showResult(std::shared_ptr<const tofmpi::GroundTruthResult> res
     const tofmpi::GroundTruthResult& r = *shownResult_;
     depthPanel_->setResult(r);
     cloudView()->setMultipath(r.mpiBiasMm);
+    cloudView()->setCorrection(r.correctionMm);
     try {
         if (display)
             cloudView()->setGroundTruth(display->cloud, display->labels, display->planes, display->axis);

@@ -3,11 +3,14 @@
 
 #include "main_window.h"
 
+#include "filmstrip.h"
 #include "frame_browser.h"
+#include "overview_chart.h"
 #include "quality_scanner.h"
 
 #include "batch/accept_rule.h"
 
+#include <QDockWidget>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QTimer>
@@ -17,6 +20,20 @@ namespace tofmpi::gui {
 
 void MainWindow::setupTriage()
 {
+    overview_ = new OverviewChart(this);
+    auto* dock = new QDockWidget(tr("Recording overview"), this);
+    dock->setObjectName(QStringLiteral("overviewDock"));
+    dock->setWidget(overview_);
+    addDockWidget(Qt::BottomDockWidgetArea, dock);
+    connect(browser_, &FrameBrowser::projectChanged, overview_, &OverviewChart::setProject);
+    connect(browser_, &FrameBrowser::refreshed, overview_, &OverviewChart::refresh);
+    connect(browser_, &FrameBrowser::currentFrameChanged, overview_, &OverviewChart::setCurrentFrame);
+    connect(overview_, &OverviewChart::frameActivated, this, &MainWindow::showFrame);
+    connect(overview_, &OverviewChart::rangeSelected, browser_, &FrameBrowser::setRange);
+    connect(browser_, &FrameBrowser::refreshed, filmstrip_, qOverload<>(&QWidget::update));
+    connect(browser_, &FrameBrowser::currentFrameChanged, filmstrip_, &Filmstrip::setCurrentFrame);
+    connect(filmstrip_, &Filmstrip::frameActivated, this, &MainWindow::showFrame);
+
     scanner_ = new QualityScanner(this);
     scanTimer_ = new QTimer(this);
     scanTimer_->setSingleShot(true);

@@ -413,7 +413,8 @@ CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
     colorCombo_->addItem(tr("Colour by depth"));
     colorCombo_->addItem(tr("Colour by inlier class"));
     colorCombo_->addItem(tr("Colour by multipath estimate"));
-    colorCombo_->setToolTip(tr("Inlier classes: green tight, cyan rectified floor, orange loose only"));
+    colorCombo_->addItem(tr("Colour by correction (GT \u2212 raw)"));
+    colorCombo_->setToolTip(tr("Inlier classes: green tight, cyan rectified floor, orange loose only. Correction: blue where the ground truth is nearer than the raw depth, red where farther"));
     planesBox_ = new QCheckBox(tr("Planes"), this);
     planesBox_->setChecked(true);
     planesBox_->setToolTip(tr("The loose (orange) and tight (green) planes as patches"));

@@ -222,8 +222,9 @@ void TestReviewStudio::tuneDecideUndoReopen()
     QVERIFY2(picked.x() >= 0, "nothing picked at the centre of the 3D view");
     QTest::mouseClick(cloud, Qt::LeftButton, Qt::NoModifier, centre);
     QCOMPARE(raw->marker(), picked);
-    // The sensor looks along the view's axis: the centre pixel is near the principal point.
-    QVERIFY2(std::abs(picked.x() - 320) < 25 && std::abs(picked.y() - 240) < 25,
+    // The view looks down from above the sensor at the lower middle of the cloud (the floor):
+    // the centre pixel is below the principal point, on the middle column.
+    QVERIFY2(std::abs(picked.x() - 320) < 25 && picked.y() > 260 && picked.y() < 460,
              qPrintable(QStringLiteral("picked %1, %2").arg(picked.x()).arg(picked.y())));
 
     // Zoom is kept while stepping.

@@ -328,9 +328,12 @@ void TestStudio::opensRendersAndSteps()
     QVERIFY(foregroundFraction(rotated, bg) > 0.05);
     cloud->resetCamera();
     QVERIFY(renderOnce(cloud) >= 0);
-    double reset[3];
+    double reset[3], dop[3];
     cloud->renderer()->GetActiveCamera()->GetPosition(reset);
-    QCOMPARE(reset[2], 0.0);
+    // Oblique: above (-Y) and behind (-Z) the sensor, looking down at the floor.
+    cloud->renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
+    QVERIFY2(reset[1] < -0.2 && reset[2] < 0.0, qPrintable(QStringLiteral("%1 %2").arg(reset[1]).arg(reset[2])));
+    QVERIFY(std::abs(std::asin(dop[1]) * 180.0 / M_PI - CloudView::kResetElevationDeg) < 0.5);
 
     // Stepping past the end stays on the last frame.
     w.lastFrame();

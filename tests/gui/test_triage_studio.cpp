@@ -5,9 +5,13 @@
 // parameter change makes the affected summaries stale and the scan makes them again; a merged
 // project opens with its conflicts filter and shows both decisions. Screenshot: triage.png.
 
+#include "filmstrip.h"
 #include "frame_browser.h"
 #include "gt_worker.h"
+#include "cloud_view.h"
 #include "main_window.h"
+#include "overview_chart.h"
+#include "view_panels.h"
 #include "parameter_panel.h"
 #include "quality_scanner.h"
 #include "vtk_view_widget.h"
@@ -19,6 +23,7 @@
 #include "review/quality_scan.h"
 #include "synth/synth.h"
 
+#include <QChartView>
 #include <QComboBox>
 #include <QHeaderView>
 #include <QLineEdit>
@@ -30,6 +35,9 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include <algorithm>
 #include <vector>
@@ -57,6 +65,7 @@ private Q_SLOTS:
     void parameterChangeScansAgain();
     void mergedProjectShowsConflicts();
     void previewWhileTheTableFills();
+    void obliqueViewShowsTheCorrection();
 
 private:
     QString makeRecording(const QString& name, int frames, int seed)
@@ -121,6 +130,30 @@ void TestTriageStudio::scanSortFilterApplyUndo()
         raw.push_back(p.frame(f).summary.floorRmsBeforeMm);
     }
 
+    // The overview: every frame drawn; a click goes to a frame, a drag lists a range.
+    tofmpi::gui::OverviewChart* ov = w->overview();
+    QCOMPARE(ov->pointCounts()[0], n);
+    QWidget* plot = ov->chartView()->viewport();
+    QTest::mouseClick(plot, Qt::LeftButton, {}, ov->positionOf(7));
+    QCOMPARE(w->currentFrame(), 7);
+    QTest::mousePress(plot, Qt::LeftButton, {}, ov->positionOf(2));
+    QTest::mouseMove(plot, ov->positionOf(4));
+    QTest::mouseRelease(plot, Qt::LeftButton, {}, ov->positionOf(5));
+    QCOMPARE(ov->range(), std::make_pair(2, 5));
+    QCOMPARE(b->visibleRows(), 4);
+    QCOMPARE(b->frameAtRow(0), 2);
+    ov->clearRange();
+    QCOMPARE(b->visibleRows(), n);
+    // The filmstrip: the frames in view get their thumbnails (lazily); a click goes to one.
+    tofmpi::gui::Filmstrip* strip = w->filmstrip();
+    QVERIFY(!strip->framesInView().empty());
+    const int inView = int(strip->framesInView().size());
+    QVERIFY(QTest::qWaitFor([&] { return strip->cachedThumbnails() >= inView; }, 10000));
+    const int target = strip->framesInView().back();
+    QTest::mouseClick(strip, Qt::LeftButton, {}, strip->positionOf(target));
+    QCOMPARE(w->currentFrame(), target);
+    QVERIFY(std::find(strip->framesInView().begin(), strip->framesInView().end(), target) != strip->framesInView().end());
+
     // A click on the "Raw mm" header sorts by it; a second one reverses.
     QHeaderView* header = b->table()->horizontalHeader();
     const int x = header->sectionViewportPosition(FrameTableModel::RmsRaw) + header->sectionSize(FrameTableModel::RmsRaw) / 2;
@@ -178,6 +211,7 @@ void TestTriageStudio::scanSortFilterApplyUndo()
     for (int f = 0; f < n; ++f)
         flagged += p.frame(f).status == FrameStatus::Flagged ? 1 : 0;
     QCOMPARE(flagged, pendingMatches);
+    QCOMPARE(ov->pointCounts()[3], pendingMatches); // the overview colours them flagged
     QVERIFY(p.frame(byHand).status == FrameStatus::Accepted);
     QCOMPARE(w->applyRuleToPending(rule, FrameStatus::Flagged, false), 0); // none pending now
     QCOMPARE(tofmpi::ReviewProject::load(p.path()).counts().flagged, pendingMatches);
@@ -293,35 +327,74 @@ void TestTriageStudio::previewWhileTheTableFills()
     QVERIFY(QTest::qWaitFor([&] { return w.result() && !w.worker()->busy(); }, 15000));
     QSlider* slider = w.parameterPanel()->tightThresholdSlider();
     const int base = slider->value();
-    auto edits = [&](bool scanning) { // values not used before (the studio caches results)
-        std::vector<double> ms;
-        int scanned = 0;
-        for (int i = 0; i < 8; ++i) {
-            if (scanning && !w.qualityScanner()->running())
-                w.startQualityScan(true); // keep it filling during every edit
-            scanning ? scanned += w.qualityScanner()->running() ? 1 : 0 : 0;
-            const int before = shown.count();
-            slider->setValue(base + (i % 2 ? 40 : -40) + i + (scanning ? 10 : 0));
-            if (!QTest::qWaitFor([&] { return shown.count() > before && !w.worker()->busy(); }, 15000))
-                return std::make_pair(std::vector<double>{}, 0);
-            ms.push_back(w.lastPreviewLatencyMs());
+    // Interleaved, so that warming up and the machine's load fall on both alike.
+    std::vector<double> idle, busy;
+    int scanningEdits = 0, filled = 0;
+    for (int i = 0; i < 16; ++i) {
+        const bool scanning = i % 2 == 1;
+        if (scanning && !w.qualityScanner()->running())
+            w.startQualityScan(true);
+        if (!scanning)
+            w.cancelQualityScan();
+        const int before = shown.count(), doneBefore = w.qualityScanner()->done();
+        slider->setValue(base + (i % 4 < 2 ? 40 : -40) + 3 * i); // values not used before (results are cached)
+        QVERIFY(QTest::qWaitFor([&] { return shown.count() > before && !w.worker()->busy(); }, 15000));
+        (scanning ? busy : idle).push_back(w.lastPreviewLatencyMs());
+        if (scanning) {
+            scanningEdits += w.qualityScanner()->running() ? 1 : 0;
+            filled += w.qualityScanner()->done() - doneBefore;
         }
-        return std::make_pair(ms, scanned);
-    };
+    }
+    w.cancelQualityScan();
     auto median = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());
         return v[v.size() / 2];
     };
-    const auto [idle, none] = edits(false);
-    const auto [busy, scanningEdits] = edits(true);
-    const int filled = w.qualityScanner()->done();
-    w.cancelQualityScan();
-    QCOMPARE(int(idle.size()), 8);
-    QCOMPARE(int(busy.size()), 8);
-    QCOMPARE(scanningEdits, 8); // every edit was made while the scan ran
+    QCOMPARE(scanningEdits, 8); // every other edit was made while the scan ran
     qInfo("640x480 edit to view: idle median %.1f ms, while the table fills %.1f ms (x%.2f); %d frames scanned meanwhile",
           median(idle), median(busy), median(busy) / median(idle), filled);
-    (void)none;
+}
+
+void TestTriageStudio::obliqueViewShowsTheCorrection()
+{
+    // The 3D view opens above and behind the camera; Colour by correction paints the floor the
+    // ground truth moved towards the camera blue, what it left alone grey.
+    const QString rec = makeRecording(QStringLiteral("oblique.bin"), 2, 9315);
+    MainWindow w;
+    w.setAutoScan(false);
+    QString error;
+    QVERIFY2(w.openRecording(rec, &error), qPrintable(error));
+    w.resize(1600, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(QTest::qWaitFor([&] { return w.result() && !w.worker()->busy(); }, 15000));
+    tofmpi::gui::CloudView* view = w.cloudView();
+    double position[3], dop[3];
+    view->renderer()->GetActiveCamera()->GetPosition(position);
+    view->renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
+    QVERIFY2(position[1] < 0 && position[2] < 0, "the opening view is not above and behind the camera");
+    QVERIFY(dop[1] > 0.4); // looking down
+    w.cloudPanel()->showCombo()->setCurrentIndex(int(tofmpi::gui::CloudView::Show::GroundTruth));
+    w.cloudPanel()->colorCombo()->setCurrentIndex(int(tofmpi::gui::CloudView::ColorBy::Correction));
+    QCOMPARE(view->colorBy(), tofmpi::gui::CloudView::ColorBy::Correction);
+    QVERIFY(view->correctionRange() > 1.f); // mm
+    const int before = view->renderCount();
+    view->update();
+    QVERIFY(QTest::qWaitFor([&] { return view->renderCount() > before; }, 5000));
+    const QImage image = view->grabFramebuffer();
+    int blue = 0, grey = 0;
+    for (int y = 0; y < image.height(); y += 2)
+        for (int x = 0; x < image.width(); x += 2) {
+            const QRgb c = image.pixel(x, y);
+            blue += qBlue(c) > qRed(c) + 40 ? 1 : 0;
+            grey += std::abs(qRed(c) - qBlue(c)) < 8 && std::abs(qRed(c) - qGreen(c)) < 8 && qRed(c) > 45 ? 1 : 0;
+        }
+    const double quarter = image.width() * image.height() / 4.0;
+    qInfo("correction colours: %.1f %% blue (moved nearer), %.1f %% grey (unchanged); range +-%.1f mm",
+          100.0 * blue / quarter, 100.0 * grey / quarter, double(view->correctionRange()));
+    tofmpi::test::saveScreenshot(tofmpi::gui::VtkViewWidget::grabWithViews(&w), QStringLiteral("cloud-correction.png"));
+    // Depth colours would paint the walls orange (no grey) and the near floor blue.
+    QVERIFY(blue > quarter * 0.01 && grey > quarter * 0.05);
 }
 
 QTEST_MAIN(TestTriageStudio)
