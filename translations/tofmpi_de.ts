@@ -1405,6 +1405,14 @@ erfüllen?</numerusform>
         <source>Recording overview</source>
         <translation>Aufnahmeübersicht</translation>
     </message>
+    <message>
+        <source>&amp;Fit the 2D and 3D views to the image</source>
+        <translation>2D- und 3D-Ansichten an das Bild &amp;anpassen</translation>
+    </message>
+    <message>
+        <source>Share the width between the 2D images and the 3D view by the image&apos;s aspect; moving the divider by hand turns it off</source>
+        <translation>Die Breite nach dem Seitenverhältnis des Bildes zwischen den 2D-Bildern und der 3D-Ansicht teilen; ein Verschieben des Trenners von Hand schaltet es aus</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>

@@ -1412,6 +1412,14 @@ proiect de verificare: %1</translation>
         <source>Recording overview</source>
         <translation>Prezentarea înregistrării</translation>
     </message>
+    <message>
+        <source>&amp;Fit the 2D and 3D views to the image</source>
+        <translation>&amp;Potrivește vederile 2D și 3D la imagine</translation>
+    </message>
+    <message>
+        <source>Share the width between the 2D images and the 3D view by the image&apos;s aspect; moving the divider by hand turns it off</source>
+        <translation>Împarte lățimea între imaginile 2D și vederea 3D după proporțiile imaginii; mutarea manuală a separatorului o dezactivează</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>

@@ -30,6 +30,8 @@ add_library(tofmpi_widgets STATIC
   histogram_dialog.cpp
   view_panels.h
   view_panels.cpp
+  flow_layout.h
+  flow_layout.cpp
   parameter_panel.h
   parameter_panel.cpp
   frame_browser.h

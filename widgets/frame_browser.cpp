@@ -347,9 +347,9 @@ FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent)
     table_->horizontalHeader()->setSectionsMovable(true);
     table_->horizontalHeader()->setDefaultSectionSize(56);
     table_->setColumnWidth(FrameTableModel::Index, 48);
-    table_->setColumnWidth(FrameTableModel::Status, 84);
+    table_->setColumnWidth(FrameTableModel::Status, 96);
     table_->setColumnWidth(FrameTableModel::Params, 48);
-    table_->setMinimumWidth(300);
+    table_->setMinimumWidth(240);
     table_->setFocusPolicy(Qt::NoFocus); // the window's keys (A, R, F, arrows) stay in charge
     layout->addWidget(table_, 1);
 
@@ -391,7 +391,7 @@ FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent)
             });
 }
 
-QSize FrameBrowser::sizeHint() const { return {460, QWidget::sizeHint().height()}; }
+QSize FrameBrowser::sizeHint() const { return {380, QWidget::sizeHint().height()}; }
 
 void FrameBrowser::refilter()
 {

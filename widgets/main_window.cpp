@@ -46,6 +46,9 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QGuiApplication>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStyle>
@@ -123,8 +126,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     paramPanel_ = new ParameterPanel(this);
     auto* paramDock = new QDockWidget(tr("Ground truth"), this);
     paramDock->setObjectName(QStringLiteral("groundTruthDock"));
-    paramDock->setWidget(paramPanel_);
+    auto* paramScroll = new QScrollArea(paramDock); // a low screen (768 rows) scrolls the panel
+    paramScroll->setWidget(paramPanel_);
+    paramScroll->setWidgetResizable(true);
+    paramScroll->setFrameShape(QFrame::NoFrame);
+    paramScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    paramScroll->setMinimumWidth(paramPanel_->minimumSizeHint().width() + 14);
+    paramDock->setWidget(paramScroll);
     addDockWidget(Qt::RightDockWidgetArea, paramDock);
+    // The side docks run to the bottom; the overview dock lies under the views only.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
     fileLabel_ = new QLabel(this);
     frameLabel_ = new QLabel(this);
@@ -223,7 +235,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     });
 
     createActions();
-    resize(1600, 900);
+    // 1600 x 900, or the screen's available area when that is smaller (a 1366 x 768 laptop).
+    QSize size(1600, 900);
+    if (const QScreen* screen = QGuiApplication::primaryScreen())
+        size = size.boundedTo(screen->availableGeometry().size());
+    resize(size);
     restoreLayout();
     updateControls();
     updateStatus();
@@ -384,6 +400,7 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
     if (!sameFile && project_)
         start = project_->currentFrame();
     showFrame(std::clamp(start, 0, recording_->frameCount() - 1));
+    QTimer::singleShot(0, this, [this] { fitViewsToImage(); }); // the views' widths by the image's aspect
     addRecentFile(QFileInfo(path).absoluteFilePath());
     Q_EMIT recordingOpened(path);
     return true;

@@ -241,6 +241,7 @@ protected:
     void dropEvent(QDropEvent* event) override;
     /// The window's shortcuts also when no shortcut fired (no active window).
     void keyPressEvent(QKeyEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     /// A frame of the recording that the review project covers.
@@ -277,6 +278,10 @@ private:
     void addRecentFile(const QString& path);
     void updateRecentMenu();
     void restoreLayout();
+    /// View > Fit the 2D and 3D views to the image (on by default; a drag of the divider turns
+    /// it off, remembered).
+    void setFitViews(bool on);
+    void fitViewsToImage();
     void saveLayout();
 
     std::unique_ptr<tofmpi::Recording> recording_;
@@ -359,6 +364,8 @@ private:
     TrainDialog* trainDialog_ = nullptr;
     QList<QAction*> reviewActions_;    ///< enabled with a project
     QAction* advanceAction_ = nullptr;
+    QAction* fitAction_ = nullptr;
+    bool fitViews_ = true;
 };
 
 } // namespace tofmpi::gui

@@ -125,13 +125,19 @@ void MainWindow::createActions()
     view->addSeparator();
     add(view, tr("3D: cycle raw / &ground truth / both"), QKeySequence(Qt::Key_G), [this] { cloudPanel_->cycleShow(); });
     add(view, tr("3D: colour by inlier c&lass"), QKeySequence(Qt::Key_C), [this] {
-        cloudPanel_->colorCombo()->setCurrentIndex(1 - cloudPanel_->colorCombo()->currentIndex());
+        cloudPanel_->colorCombo()->setCurrentIndex(cloudPanel_->colorCombo()->currentIndex() == 1 ? 0 : 1);
     });
     add(view, tr("&Reset 3D view"), QKeySequence(Qt::CTRL | Qt::Key_R), [this] { cloudView()->resetCamera(); });
     add(view, tr("Reset 2D &zoom"), QKeySequence(Qt::Key_0), [this] {
         depthPanel_->rawView()->resetView();
         depthPanel_->rightView()->resetView();
     });
+    fitAction_ = add(view, tr("&Fit the 2D and 3D views to the image"), QKeySequence(Qt::CTRL | Qt::Key_F), [this](bool on) {
+        setFitViews(on);
+    });
+    fitAction_->setCheckable(true);
+    fitAction_->setToolTip(tr("Share the width between the 2D images and the 3D view by the image's aspect; "
+                              "moving the divider by hand turns it off"));
 
     QMenu* modelMenu = menuBar()->addMenu(tr("&Model"));
     add(modelMenu, tr("&Load model..."), QKeySequence(Qt::CTRL | Qt::Key_M), &MainWindow::chooseModel);
@@ -304,10 +310,14 @@ void MainWindow::restoreLayout()
     if (settings.contains("window/state")) {
         restoreState(settings.value("window/state").toByteArray());
     } else {
-        // First start: the frame table wide enough for its quality columns (once laid out).
+        // First start: the frame table about a quarter of the width (its quality columns scroll),
+        // the overview about a fifth of the height (once laid out).
         QTimer::singleShot(0, this, [this] {
             if (auto* frames = findChild<QDockWidget*>(QStringLiteral("framesDock")))
-                resizeDocks({frames}, {460}, Qt::Horizontal);
+                resizeDocks({frames}, {std::clamp(width() / 4, 260, 460)}, Qt::Horizontal);
+            if (auto* overview = findChild<QDockWidget*>(QStringLiteral("overviewDock")))
+                resizeDocks({overview}, {std::clamp(height() / 5, 150, 240)}, Qt::Vertical);
+            fitViewsToImage();
         });
     }
     if (settings.contains("browser/header")) // column widths, order and sorting
@@ -326,6 +336,43 @@ void MainWindow::restoreLayout()
     cloudPanel_->setCorrectedBeside(settings.value("view/correctedBeside", false).toBool());
     depthPanel_->setThirdVisible(settings.value("view/correctedThird", false).toBool());
     advanceAction_->setChecked(settings.value("review/advance", true).toBool());
+    setFitViews(settings.value("view/fitViews", true).toBool());
+    connect(splitter_, &QSplitter::splitterMoved, this, [this] { setFitViews(false); });
+}
+
+void MainWindow::setFitViews(bool on)
+{
+    fitViews_ = on;
+    if (fitAction_->isChecked() != on)
+        fitAction_->setChecked(on);
+    if (on)
+        fitViewsToImage();
+}
+
+void MainWindow::fitViewsToImage()
+{
+    if (!fitViews_ || !frame_ || frame_->depth.empty() || splitter_->width() < 100)
+        return;
+    // The narrowest width of the 2D panel that shows its images largest, the 3D view keeping
+    // 40-70 % (depthPanel_->bestArrangement: side by side or stacked).
+    const int total = splitter_->width() - splitter_->handleWidth();
+    const double h = depthPanel_->viewsArea().height();
+    const QSize image(frame_->depth.cols, frame_->depth.rows);
+    const int n = std::max(1, depthPanel_->shownViews());
+    auto scaleAt = [&](int w) { return DepthPanel::bestArrangement(QSizeF(w, h), image, n).scale; };
+    const int lo = int(0.3 * total), hi = int(0.6 * total);
+    int best = lo;
+    for (int w = lo; w <= hi; w += std::max(1, total / 100))
+        if (scaleAt(w) > scaleAt(best) * 1.01)
+            best = w;
+    splitter_->setSizes({best, total - best});
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event)
+{
+    QMainWindow::resizeEvent(event);
+    if (fitViews_)
+        QTimer::singleShot(0, this, [this] { fitViewsToImage(); }); // once the docks have their sizes
 }
 
 void MainWindow::saveLayout()
@@ -335,6 +382,7 @@ void MainWindow::saveLayout()
     settings.setValue("window/state", saveState());
     settings.setValue("window/splitter", splitter_->saveState());
     settings.setValue("browser/header", browser_->table()->horizontalHeader()->saveState());
+    settings.setValue("view/fitViews", fitViews_);
     settings.setValue("view/colorMap", int(depthPanel_->colorMap()));
     settings.setValue("view/right", int(depthPanel_->right()));
     settings.setValue("view/sideBySide", depthPanel_->sideBySide());

@@ -57,8 +57,7 @@ OverviewChart::OverviewChart(QWidget* parent) : QWidget(parent)
     layout->addLayout(top);
 
     chart_ = new QChart;
-    chart_->legend()->setVisible(true);
-    chart_->legend()->setAlignment(Qt::AlignTop);
+    chart_->legend()->setVisible(false); // the statuses' colours are the frame table's
     chart_->setMargins(QMargins(2, 2, 2, 2));
     chart_->setBackgroundRoundness(0);
     axisX_ = new QValueAxis(chart_);
@@ -87,7 +86,7 @@ OverviewChart::OverviewChart(QWidget* parent) : QWidget(parent)
     marker_->attachAxis(axisY_);
     view_ = new QChartView(chart_, this);
     view_->setRenderHint(QPainter::Antialiasing, false);
-    view_->setMinimumHeight(150);
+    view_->setMinimumHeight(90);
     view_->viewport()->installEventFilter(this);
     band_ = new QRubberBand(QRubberBand::Rectangle, view_->viewport());
     layout->addWidget(view_, 1);

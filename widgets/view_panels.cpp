@@ -1,10 +1,13 @@
 #include "view_panels.h"
 
+#include "flow_layout.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSplitter>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -44,8 +47,8 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
-    auto* bar = new QHBoxLayout;
-    bar->setContentsMargins(4, 0, 4, 0);
+    auto* barWidget = new QWidget(this);
+    auto* bar = new FlowLayout(barWidget); // wraps on a narrow screen
     mapCombo_ = new QComboBox(this);
     mapCombo_->addItems(depthColorMapNames());
     mapCombo_->setToolTip(tr("Colour map of the depth images"));
@@ -67,7 +70,6 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
     bar->addWidget(rightCombo_);
     bar->addWidget(sideBySideBox_);
     bar->addWidget(thirdBox_);
-    bar->addSpacing(8);
     const QString names[3] = {tr("Loose"), tr("Tight"), tr("Changed")};
     const QString tips[3] = {tr("Loose inliers of stage 1 (1)"), tr("Tight inliers of stage 2 (2)"),
                              tr("Pixels the ground truth changed (3)")};
@@ -81,10 +83,10 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
         connect(overlayBoxes_[i], &QCheckBox::toggled, this,
                 [this, i](bool on) { setOverlayVisible(Overlay(i), on); });
     }
-    bar->addStretch(1);
-    layout->addLayout(bar);
+    layout->addWidget(barWidget);
 
     auto* views = new QSplitter(Qt::Horizontal, this);
+    views_ = views;
     raw_ = new DepthView(views);
     rightView_ = new DepthView(views);
     third_ = new DepthView(views);
@@ -121,7 +123,10 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent)
 
 void DepthPanel::setRaw(const cv::Mat& depthMm)
 {
+    const bool newShape = depthMm.size() != rawDepth_.size();
     rawDepth_ = depthMm;
+    if (newShape)
+        updateOrientation();
     raw_->setDepth(depthMm, DepthRange{}); // its own range (compare mode fixed it)
     rawRange_ = raw_->range();
     corrected_ = cv::Mat();
@@ -361,6 +366,70 @@ void DepthPanel::updateVisibility()
     raw_->setVisible(sideBySide_ || !showingRight_);
     rightView_->setVisible(sideBySide_ || showingRight_);
     third_->setVisible(sideBySide_ && (thirdBox_->isChecked() || compare_));
+    updateOrientation();
+}
+
+void DepthPanel::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    QTimer::singleShot(0, this, [this] { updateOrientation(); }); // once the views have their new size
+}
+
+Qt::Orientation DepthPanel::viewsOrientation() const { return views_->orientation(); }
+
+DepthPanel::Arrangement DepthPanel::bestArrangement(QSizeF area, QSize image, int views)
+{
+    constexpr double kChrome = 36; // the colour bar and its labels under each image
+    if (image.isEmpty() || views < 1)
+        return {};
+    const double w = area.width(), h = area.height(), iw = image.width(), ih = image.height();
+    const double side = std::min(w / views / iw, (h - kChrome) / ih);
+    const double stacked = std::min(w / iw, (h / views - kChrome) / ih);
+    return stacked > side ? Arrangement{Qt::Vertical, stacked} : Arrangement{Qt::Horizontal, side};
+}
+
+QSize DepthPanel::viewsArea() const { return views_->size(); }
+
+int DepthPanel::shownViews() const
+{
+    return int(!raw_->isHidden()) + int(!rightView_->isHidden()) + int(!third_->isHidden());
+}
+
+void DepthPanel::updateOrientation()
+{
+    const int n = shownViews();
+    if (rawDepth_.empty() || n < 2 || views_->width() < 10 || views_->height() < 10)
+        return;
+    const QSize image(rawDepth_.cols, rawDepth_.rows);
+    const Arrangement best = bestArrangement(views_->size(), image, n);
+    const Qt::Orientation now = views_->orientation();
+    // A margin against flipping back and forth at the boundary.
+    if (best.orientation != now) {
+        const double nowScale = now == Qt::Vertical
+                                    ? std::min(double(views_->width()) / image.width(),
+                                               (views_->height() / double(n) - 36) / image.height())
+                                    : std::min(double(views_->width()) / n / image.width(),
+                                               (views_->height() - 36.0) / image.height());
+        if (best.scale > nowScale * 1.04) {
+            views_->setOrientation(best.orientation);
+            views_->setSizes(QList<int>(3, 1000)); // equal shares
+        }
+    }
+}
+
+double DepthPanel::imageFill() const
+{
+    double fill = 0;
+    bool any = false;
+    for (const DepthView* v : {raw_, rightView_, third_}) {
+        if (v->isHidden() || v->depth().empty() || v->width() <= 0 || v->height() <= 0)
+            continue;
+        const QRect r = v->imageRect();
+        const double f = double(r.width()) * r.height() / (double(v->width()) * v->height());
+        fill = any ? std::min(fill, f) : f;
+        any = true;
+    }
+    return fill;
 }
 
 void DepthPanel::setOverlayVisible(Overlay overlay, bool visible)
@@ -402,8 +471,8 @@ CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
-    auto* bar = new QHBoxLayout;
-    bar->setContentsMargins(4, 0, 4, 0);
+    auto* barWidget = new QWidget(this);
+    auto* bar = new FlowLayout(barWidget); // wraps on a narrow screen
     showCombo_ = new QComboBox(this);
     showCombo_->addItem(tr("Raw cloud"));
     showCombo_->addItem(tr("Ground-truth cloud"));
@@ -429,8 +498,7 @@ CloudPanel::CloudPanel(QWidget* parent) : QWidget(parent)
     besideBox_->setToolTip(tr("The correction model's cloud in a second view with the same camera (B)"));
     bar->addWidget(reset);
     bar->addWidget(besideBox_);
-    bar->addStretch(1);
-    layout->addLayout(bar);
+    layout->addWidget(barWidget);
     auto* views = new QSplitter(Qt::Horizontal, this);
     view_ = new CloudView(views);
     // The views beside it, each under a caption (a label cannot lie over the GL window).

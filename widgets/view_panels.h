@@ -15,6 +15,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QSplitter;
 class QLabel;
 
 namespace tofmpi::gui {
@@ -75,6 +76,21 @@ public:
     void setThirdVisible(bool on);
     bool thirdVisible() const;
     QComboBox* rightCombo() const { return rightCombo_; }
+    /// How the views lie: side by side, or stacked when that shows the images larger (the
+    /// panel taller than the images' aspect); follows the panel's size and the frame's.
+    Qt::Orientation viewsOrientation() const;
+    /// The arrangement of `views` views of `image` in `area` that shows the images larger,
+    /// with the scale they get (each view has ~36 px of colour bar below its image).
+    struct Arrangement {
+        Qt::Orientation orientation = Qt::Horizontal;
+        double scale = 0;
+    };
+    static Arrangement bestArrangement(QSizeF area, QSize image, int views);
+    /// The views' area, and how many are shown.
+    QSize viewsArea() const;
+    int shownViews() const;
+    /// Of the views shown, the smallest share of its area the image fills (0 without one).
+    double imageFill() const;
 
     /// Overlay colours.
     static QColor overlayColor(Overlay overlay);
@@ -92,7 +108,13 @@ private:
     void showCompare();
     void applyOverlays();
     void updateVisibility();
+    void updateOrientation();
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    QSplitter* views_ = nullptr;
     DepthView* raw_ = nullptr;
     DepthView* rightView_ = nullptr;
     DepthView* third_ = nullptr;
