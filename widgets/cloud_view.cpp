@@ -115,16 +115,23 @@ CloudView::CloudView(QWidget* parent) : VtkViewWidget(parent)
     renderer()->UseDepthPeelingOff(); // two translucent quads: plain alpha blending
     setBackground(background_);
 
-    for (int i = 0; i < 2; ++i) {
+    // The loose and the tight patch, then the outlines of their inlier bands (+-threshold).
+    for (int i = 0; i < 2 + 2 * kPatches; ++i) {
         auto source = vtkSmartPointer<vtkPlaneSource>::New();
         auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
         mapper->SetInputConnection(source->GetOutputPort());
         auto actor = vtkSmartPointer<vtkActor>::New();
         actor->SetMapper(mapper);
-        actor->GetProperty()->SetOpacity(0.28);
         actor->GetProperty()->LightingOff();
-        actor->GetProperty()->EdgeVisibilityOn();
-        actor->GetProperty()->SetLineWidth(2.f);
+        if (i < kPatches) {
+            actor->GetProperty()->SetOpacity(0.28);
+            actor->GetProperty()->EdgeVisibilityOn();
+            actor->GetProperty()->SetLineWidth(2.f);
+        } else {
+            actor->GetProperty()->SetRepresentationToWireframe();
+            actor->GetProperty()->SetOpacity(0.8);
+            actor->GetProperty()->SetLineWidth(1.f);
+        }
         actor->VisibilityOff();
         renderer()->AddActor(actor);
         planeSources_.push_back(source);
@@ -197,9 +204,17 @@ AxisArrow CloudView::visibleFloorAxis() const
 int CloudView::visiblePlaneCount() const
 {
     int n = 0;
-    for (const auto& a : planeActors_)
-        n += a->GetVisibility() ? 1 : 0;
+    for (std::size_t i = 0; i < std::size_t(kPatches); ++i)
+        n += planeActors_[i]->GetVisibility() ? 1 : 0;
     return n;
+}
+
+int CloudView::visibleBandCount() const
+{
+    int n = 0;
+    for (std::size_t i = kPatches; i < planeActors_.size(); ++i)
+        n += planeActors_[i]->GetVisibility() ? 1 : 0;
+    return n / 2;
 }
 
 void CloudView::fillLayer(Layer& layer, const tofmpi::PointCloud& cloud, bool floorOnly)
@@ -351,15 +366,24 @@ void CloudView::setGroundTruth(const tofmpi::PointCloud& cloud, const cv::Mat& l
     if (colorBy_ == ColorBy::Class)
         colorLayer(*raw_, false);
     for (std::size_t i = 0; i < planeActors_.size(); ++i) {
-        const bool ok = i < planes.size() && planes[i].valid;
+        // Patch i, or for i >= kPatches the band outline of patch (i - kPatches) / 2 on its
+        // near (even) or far (odd) side.
+        const std::size_t j = i < std::size_t(kPatches) ? i : (i - kPatches) / 2;
+        const bool band = i >= std::size_t(kPatches);
+        const bool ok = j < planes.size() && planes[j].valid && (!band || planes[j].bandM > 0);
         planeValid_[i] = ok;
         planeActors_[i]->SetVisibility(ok && planesVisible_);
         if (!ok)
             continue;
-        const PlanePatch& p = planes[i];
-        planeSources_[i]->SetOrigin(p.origin.x(), p.origin.y(), p.origin.z());
-        planeSources_[i]->SetPoint1(p.point1.x(), p.point1.y(), p.point1.z());
-        planeSources_[i]->SetPoint2(p.point2.x(), p.point2.y(), p.point2.z());
+        const PlanePatch& p = planes[j];
+        Eigen::Vector3f shift = Eigen::Vector3f::Zero();
+        if (band)
+            shift = (p.point1 - p.origin).cross(p.point2 - p.origin).normalized() * p.bandM *
+                    ((i - kPatches) % 2 ? 1.f : -1.f);
+        const Eigen::Vector3f o = p.origin + shift, a = p.point1 + shift, b = p.point2 + shift;
+        planeSources_[i]->SetOrigin(o.x(), o.y(), o.z());
+        planeSources_[i]->SetPoint1(a.x(), a.y(), a.z());
+        planeSources_[i]->SetPoint2(b.x(), b.y(), b.z());
         planeActors_[i]->GetProperty()->SetColor(p.color.redF(), p.color.greenF(), p.color.blueF());
         planeActors_[i]->GetProperty()->SetEdgeColor(p.color.redF(), p.color.greenF(), p.color.blueF());
     }

@@ -57,6 +57,7 @@ struct PlanePatch {
     Eigen::Vector3f origin, point1, point2;
     QColor color;
     bool valid = false;
+    float bandM = 0; ///< half the inlier band (the stage's threshold, m): outlined on both sides; 0: none
 };
 /// The patch of `plane` covering the 2nd-98th percentile extent of the cloud's points where
 /// `mask` (CV_8UC1, the cloud's size) is set; invalid when fewer than 10 points.
@@ -144,6 +145,9 @@ public:
     std::size_t groundTruthPointCount() const;
     /// Plane patches currently in the scene and visible.
     int visiblePlaneCount() const;
+    /// Patches whose inlier band is outlined (both sides).
+    int visibleBandCount() const;
+    static constexpr int kPatches = 2; ///< the loose and the tight plane
     /// The floor axis arrow of the ground truth when it is drawn (else an invalid one).
     AxisArrow visibleFloorAxis() const;
     /// Colour range of the last cloud, mm.

@@ -21,6 +21,8 @@ GtDisplay makeGtDisplay(const tofmpi::GroundTruthResult& r, const tofmpi::Camera
         d.labels.setTo(kClassTight, r.tightMask);
     d.planes.push_back(planePatch(r.loose.plane, d.cloud, r.looseMask, QColor(255, 160, 40)));
     d.planes.push_back(planePatch(r.tight.plane, d.cloud, r.floorMask, QColor(80, 220, 80)));
+    d.planes[0].bandM = float(r.params.looseThresholdM); // the inlier bands, outlined in 3D
+    d.planes[1].bandM = float(r.params.tightThresholdM);
     d.axis = floorAxisArrow(d.planes.back(), r.axis.vector, d.cloud, r.floorMask);
     return d;
 }

@@ -377,6 +377,8 @@ void TestTriageStudio::obliqueViewShowsTheCorrection()
     w.cloudPanel()->showCombo()->setCurrentIndex(int(tofmpi::gui::CloudView::Show::GroundTruth));
     w.cloudPanel()->colorCombo()->setCurrentIndex(int(tofmpi::gui::CloudView::ColorBy::Correction));
     QCOMPARE(view->colorBy(), tofmpi::gui::CloudView::ColorBy::Correction);
+    QCOMPARE(view->visiblePlaneCount(), 2);
+    QCOMPARE(view->visibleBandCount(), 2); // the loose and tight inlier bands outlined
     QVERIFY(view->correctionRange() > 1.f); // mm
     const int before = view->renderCount();
     view->update();
