@@ -134,6 +134,10 @@ int runReview(const std::vector<std::string>& argv)
     const FrameRange range = parseFrameRange(a.str("frames"), project.frameCount());
 
     if (a.has("scan") || a.has("rescan")) {
+        if (!project.recordingCheck().matches)
+            throwInputError(project.path(), project.recordingCheck().message +
+                                                "; --scan would keep another recording's quality in it (the "
+                                                "studio does not scan it either)");
         project.lockForWriting();
         QualityScanParams qp;
         for (const QualityScanItem& item : qualityScanItems(project, a.has("rescan")))

@@ -541,6 +541,13 @@ private Q_SLOTS:
         QCOMPARE(runCli({"review", rec, "--where", rule, "--set", "accepted", "--note", "x"}).code, 2);
         QCOMPARE(runCli({"review", rec, "--scan", "--jobs", "0"}).code, 2);
         QCOMPARE(test::readBytes((rec + ".tofmpi.json").toStdString()), before);
+        // A recording changed since the project was made: --scan refuses, naming the project.
+        QByteArray bytes = test::readBytes(rec.toStdString());
+        bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 0x5a);
+        test::writeBytes(rec.toStdString(), bytes);
+        r = runCli({"review", rec, "--rescan"});
+        QVERIFY2(r.code == 3 && r.err.contains("triage.bin.tofmpi.json") && r.err.contains("--scan"), qPrintable(r.err));
+        QCOMPARE(test::readBytes((rec + ".tofmpi.json").toStdString()), before);
     }
 
     void trainAndPredict()
