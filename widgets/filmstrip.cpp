@@ -7,13 +7,17 @@
 
 #include <QMouseEvent>
 #include <QPainter>
-#include <QPointer>
 #include <QWheelEvent>
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <exception>
+#include <mutex>
+#include <thread>
 
 #ifdef __linux__
 #include <sched.h>
@@ -32,8 +36,15 @@ QImage thumbnail(const tofmpi::Frame& frame, int height)
     if (depth.empty())
         return {};
     const int width = std::max(1, int(std::lround(double(depth.cols) * height / std::max(1, depth.rows))));
-    cv::Mat small;
-    cv::resize(depth, small, cv::Size(width, height), 0, 0, cv::INTER_NEAREST);
+    // Nearest neighbour by hand: OpenCV's parallel resize would start its thread pool from this
+    // idle-priority thread, and the pool's threads would inherit that priority.
+    cv::Mat small(height, width, CV_32FC1);
+    for (int y = 0; y < height; ++y) {
+        const float* src = depth.ptr<float>(std::min(depth.rows - 1, int((y + 0.5) * depth.rows / height)));
+        float* dst = small.ptr<float>(y);
+        for (int x = 0; x < width; ++x)
+            dst[x] = src[std::min(depth.cols - 1, int((x + 0.5) * depth.cols / width))];
+    }
     std::vector<float> valid;
     for (int y = 0; y < small.rows; ++y)
         for (int x = 0; x < small.cols; ++x)
@@ -60,25 +71,82 @@ QImage thumbnail(const tofmpi::Frame& frame, int height)
 }
 } // namespace
 
-Filmstrip::Filmstrip(QWidget* parent) : QWidget(parent)
+struct Filmstrip::Shared {
+    std::mutex mutex;
+    std::condition_variable wake;
+    std::vector<int> wanted;                          ///< frames to make, nearest first
+    std::shared_ptr<const tofmpi::Recording> recording;
+    std::uint64_t generation = 0;
+    Filmstrip* target = nullptr;                      ///< null once the widget is gone
+    bool quit = false;
+    std::atomic<bool> running{true};
+};
+
+namespace {
+/// The worker: makes the thumbnails wanted, at idle priority, and posts them to the widget.
+void makeThumbnails(const std::shared_ptr<Filmstrip::Shared>& shared)
+{
+#ifdef __linux__
+    sched_param none{};
+    (void)sched_setscheduler(0, SCHED_IDLE, &none); // only when a core would idle
+#endif
+    for (;;) {
+        int frame = -1;
+        std::shared_ptr<const tofmpi::Recording> recording;
+        std::uint64_t generation = 0;
+        {
+            std::unique_lock<std::mutex> lock(shared->mutex);
+            shared->wake.wait(lock, [&] { return shared->quit || !shared->wanted.empty(); });
+            if (shared->quit)
+                break;
+            frame = shared->wanted.front();
+            shared->wanted.erase(shared->wanted.begin());
+            recording = shared->recording;
+            generation = shared->generation;
+        }
+        if (!recording)
+            continue;
+        QImage image;
+        try {
+            image = thumbnail(recording->readFrame(frame), Filmstrip::kThumbHeight);
+        } catch (const std::exception&) {
+            image = QImage(); // an unreadable frame stays a placeholder
+        }
+        const std::lock_guard<std::mutex> lock(shared->mutex);
+        if (shared->quit)
+            break;
+        if (generation != shared->generation || !shared->target)
+            continue;
+        Filmstrip* target = shared->target; // alive while the mutex is held; Qt drops posts to a deleted widget
+        QMetaObject::invokeMethod(
+            target, [target, frame, generation, image] { target->addThumbnail(frame, generation, image); },
+            Qt::QueuedConnection);
+    }
+    shared->running = false;
+}
+} // namespace
+
+Filmstrip::Filmstrip(QWidget* parent) : QWidget(parent), shared_(std::make_shared<Shared>())
 {
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     setToolTip(tr("The frames around the one shown (a bar in each status's colour); click to go to one, "
                   "the wheel scrolls"));
-    thread_ = std::thread([this] { work(); });
+    shared_->target = this;
+    std::thread([shared = shared_] { makeThumbnails(shared); }).detach();
 }
 
-Filmstrip::~Filmstrip() { stopWorker(); }
-
-void Filmstrip::stopWorker()
+Filmstrip::~Filmstrip()
 {
     {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        quit_ = true;
+        const std::lock_guard<std::mutex> lock(shared_->mutex);
+        shared_->quit = true;
+        shared_->target = nullptr;
+        shared_->recording.reset();
     }
-    wake_.notify_all();
-    if (thread_.joinable())
-        thread_.join();
+    shared_->wake.notify_all();
+    // A bounded wait (the program may be ending): the worker leaves after the frame it reads.
+    for (int i = 0; i < 600 && shared_->running.load(); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
 QSize Filmstrip::sizeHint() const { return {600, kThumbHeight + kBar + 2 * kMargin + 2}; }
@@ -91,23 +159,42 @@ int Filmstrip::thumbWidth() const
     return std::max(8, int(std::lround(double(recording_->info().width) * kThumbHeight / recording_->info().height)));
 }
 
-void Filmstrip::setRecording(const tofmpi::Recording* recording, const tofmpi::ReviewProject* project)
+void Filmstrip::setRecording(std::shared_ptr<const tofmpi::Recording> recording,
+                             const tofmpi::ReviewProject* project)
 {
     {
-        // Waits for a frame the worker is reading from the previous recording; what it made
-        // of it is dropped (another generation).
-        const std::lock_guard<std::mutex> reading(readMutex_);
-        const std::lock_guard<std::mutex> lock(mutex_);
-        ++generation_;
-        wanted_.clear();
-        recording_ = recording;
+        const std::lock_guard<std::mutex> lock(shared_->mutex);
+        ++shared_->generation; // what the worker makes of the previous recording is dropped
+        shared_->wanted.clear();
+        shared_->recording = recording;
+        generation_ = shared_->generation;
     }
+    recording_ = std::move(recording);
     project_ = project;
     cache_.clear();
     age_.clear();
     current_ = -1;
     first_ = 0;
     layoutFrames();
+    update();
+}
+
+void Filmstrip::addThumbnail(int frame, std::uint64_t generation, const QImage& image)
+{
+    if (generation != generation_)
+        return;
+    if (!cache_.count(frame))
+        age_.push_back(frame);
+    cache_[frame] = image;
+    // Beyond kKeep, the oldest thumbnails not in view go (one in view goes back in the queue).
+    for (std::size_t guard = age_.size(); cache_.size() > kKeep && guard > 0; --guard) {
+        const int old = age_.front();
+        age_.pop_front();
+        if (std::find(inView_.begin(), inView_.end(), old) == inView_.end())
+            cache_.erase(old);
+        else
+            age_.push_back(old);
+    }
     update();
 }
 
@@ -143,65 +230,10 @@ void Filmstrip::requestMissing()
     std::sort(missing.begin(), missing.end(),
               [this](int a, int b) { return std::abs(a - current_) < std::abs(b - current_); });
     {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        wanted_ = std::move(missing);
+        const std::lock_guard<std::mutex> lock(shared_->mutex);
+        shared_->wanted = std::move(missing);
     }
-    wake_.notify_all();
-}
-
-void Filmstrip::work()
-{
-#ifdef __linux__
-    sched_param none{};
-    (void)sched_setscheduler(0, SCHED_IDLE, &none); // only when a core would idle
-#endif
-    QPointer<Filmstrip> self(this);
-    for (;;) {
-        int frame = -1;
-        const tofmpi::Recording* recording = nullptr;
-        std::uint64_t generation = 0;
-        {
-            std::unique_lock<std::mutex> lock(mutex_);
-            wake_.wait(lock, [this] { return quit_ || !wanted_.empty(); });
-            if (quit_)
-                return;
-            frame = wanted_.front();
-            wanted_.erase(wanted_.begin());
-            recording = recording_;
-            generation = generation_;
-        }
-        QImage image;
-        {
-            const std::lock_guard<std::mutex> reading(readMutex_);
-            {
-                // Still the same recording? setRecording() changes it only while holding readMutex_.
-                const std::lock_guard<std::mutex> lock(mutex_);
-                if (generation != generation_ || quit_ || !recording)
-                    continue;
-            }
-            try {
-                image = thumbnail(recording->readFrame(frame), kThumbHeight);
-            } catch (const std::exception&) {
-                image = QImage(); // an unreadable frame stays a placeholder
-            }
-        }
-        QMetaObject::invokeMethod(
-            this,
-            [self, frame, generation, image] {
-                if (!self || generation != self->generation_)
-                    return;
-                self->cache_[frame] = image;
-                self->age_.push_back(frame);
-                while (self->cache_.size() > kKeep && !self->age_.empty()) {
-                    const int old = self->age_.front();
-                    self->age_.pop_front();
-                    if (std::find(self->inView_.begin(), self->inView_.end(), old) == self->inView_.end())
-                        self->cache_.erase(old);
-                }
-                self->update();
-            },
-            Qt::QueuedConnection);
-    }
+    shared_->wake.notify_all();
 }
 
 int Filmstrip::frameAt(const QPoint& pos) const

@@ -11,12 +11,10 @@
 #include <QImage>
 #include <QWidget>
 
-#include <condition_variable>
 #include <cstdint>
 #include <list>
 #include <map>
-#include <mutex>
-#include <thread>
+#include <memory>
 #include <vector>
 
 namespace tofmpi {
@@ -33,10 +31,10 @@ public:
     explicit Filmstrip(QWidget* parent = nullptr);
     ~Filmstrip() override;
 
-    /// The recording to show and its project (for the statuses; may be null). The recording
-    /// must stay alive until the next call: this returns once the worker is done with the
-    /// previous one (call it with null before destroying a recording).
-    void setRecording(const tofmpi::Recording* recording, const tofmpi::ReviewProject* project);
+    /// The recording to show and its project (for the statuses; may be null, and must stay
+    /// alive until the next call). The worker keeps its own reference to a recording while it
+    /// reads from it; the GUI thread never waits for it.
+    void setRecording(std::shared_ptr<const tofmpi::Recording> recording, const tofmpi::ReviewProject* project);
     void setCurrentFrame(int frame);
     /// Thumbnails ready, of frames in view or kept.
     int cachedThumbnails() const { return int(cache_.size()); }
@@ -48,6 +46,12 @@ public:
     QPoint positionOf(int frame) const;
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
+
+    /// What the worker thread shares with the widget (filmstrip.cpp).
+    struct Shared;
+
+    /// A thumbnail the worker made (GUI thread; dropped when of another recording).
+    void addThumbnail(int frame, std::uint64_t generation, const QImage& image);
 
 Q_SIGNALS:
     void frameActivated(int frame);
@@ -61,25 +65,17 @@ protected:
 private:
     void layoutFrames();
     void requestMissing();
-    void stopWorker();
-    void work();
     int thumbWidth() const;
 
-    const tofmpi::Recording* recording_ = nullptr;
+    std::shared_ptr<const tofmpi::Recording> recording_;
     const tofmpi::ReviewProject* project_ = nullptr;
     int current_ = -1, first_ = 0;
     std::vector<int> inView_;
     std::map<int, QImage> cache_;
     std::list<int> age_; ///< cached frames, most recent last
 
-    // The worker: makes the thumbnails of `wanted_` (newest request wins).
-    std::thread thread_;
-    std::mutex mutex_;
-    std::mutex readMutex_; ///< held while the worker reads a frame (before mutex_ when both)
-    std::condition_variable wake_;
-    std::vector<int> wanted_;
-    bool quit_ = false;
-    std::uint64_t generation_ = 0; ///< of the recording; guarded by mutex_ in the worker
+    std::shared_ptr<Shared> shared_;
+    std::uint64_t generation_ = 0; ///< of the recording shown (GUI thread)
 };
 
 } // namespace tofmpi::gui

@@ -114,8 +114,7 @@ QVariant FrameTableModel::sortValue(const tofmpi::FrameReview& f, int column) co
     case Params: return f.params ? 1 : 0;
     case Note: return QString::fromStdString(f.note);
     default: {
-        const double v = qualityValue(f.summary, column);
-        return std::isnan(v) ? std::numeric_limits<double>::max() : v; // frames without one last
+        return qualityValue(f.summary, column); // NaN without one: sorted last (FrameFilter::lessThan)
     }
     }
 }
@@ -248,6 +247,19 @@ public:
     }
 
 protected:
+    /// Frames without the number (NaN) go last in either order.
+    bool lessThan(const QModelIndex& left, const QModelIndex& right) const override
+    {
+        const QVariant a = left.data(FrameTableModel::SortRole), b = right.data(FrameTableModel::SortRole);
+        if (a.typeId() == QMetaType::Double && b.typeId() == QMetaType::Double) {
+            const bool na = std::isnan(a.toDouble()), nb = std::isnan(b.toDouble());
+            if (na || nb) // descending sorts by lessThan(right, left)
+                return na && nb ? left.row() < right.row() : na ? sortOrder() == Qt::DescendingOrder
+                                                                  : sortOrder() == Qt::AscendingOrder;
+        }
+        return QSortFilterProxyModel::lessThan(left, right);
+    }
+
     bool filterAcceptsRow(int row, const QModelIndex& parent) const override
     {
         if (!project_ || row >= project_->frameCount())
@@ -259,7 +271,7 @@ protected:
             return false;
         if (conflictsOnly_ && (!conflicts_ || !conflicts_->count(row)))
             return false;
-        if (rule_ && *rule_ && !(*rule_)->accepts(f.summary))
+        if (rule_ && *rule_ && !(*rule_)->acceptsFrame(*project_, row))
             return false;
         (void)parent;
         return true;
@@ -412,6 +424,7 @@ void FrameBrowser::setProject(const tofmpi::ReviewProject* project)
     project_ = project;
     range_ = {-1, -1};
     model_->setProject(project);
+    refilter(); // the filter reads the project too
     Q_EMIT projectChanged(project);
     refresh();
 }
@@ -499,7 +512,7 @@ std::vector<int> FrameBrowser::ruleMatches(bool pendingOnly) const
     if (!project_ || !rule_)
         return out;
     for (const tofmpi::FrameReview& f : project_->frames())
-        if ((!pendingOnly || f.status == tofmpi::FrameStatus::Pending) && rule_->accepts(f.summary))
+        if ((!pendingOnly || f.status == tofmpi::FrameStatus::Pending) && rule_->acceptsFrame(*project_, f.index))
             out.push_back(f.index);
     return out;
 }
@@ -513,10 +526,10 @@ void FrameBrowser::updateRuleCount()
         return;
     }
     const std::size_t all = ruleMatches(false).size(), pending = ruleMatches(true).size();
-    int withSummary = 0;
+    int withSummary = 0; // with a quality made with their parameters: the only ones a rule decides
     if (project_)
-        for (const tofmpi::FrameReview& f : project_->frames())
-            withSummary += f.summary.valid ? 1 : 0;
+        for (int f = 0; f < project_->frameCount(); ++f)
+            withSummary += tofmpi::summaryIsCurrent(*project_, f) ? 1 : 0;
     QString text = tr("%n frame(s) match", nullptr, int(all)) + QStringLiteral(", ") +
                    tr("%n of them pending", nullptr, int(pending));
     if (project_ && withSummary < project_->frameCount())

@@ -248,8 +248,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 MainWindow::~MainWindow()
 {
     worker_->cancelAll();
-    scanner_->cancel(); // its threads read recording_, a member destroyed before the children
-    filmstrip_->setRecording(nullptr, nullptr); // so does the filmstrip's
+    scanner_->cancel();
+    filmstrip_->setRecording(nullptr, nullptr);
     saveProjectNow();
     // The frame browser (a child widget, destroyed after the members) must not read the project
     // once it is gone: its view asks the model for rows while it is torn down (found by ASan).
@@ -347,7 +347,7 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
     }
 
     worker_->cancelAll();
-    scanner_->cancel(); // it reads the recording about to be replaced
+    scanner_->cancel(); // it scans the recording about to be replaced
     filmstrip_->setRecording(nullptr, nullptr);
     saveProjectNow();
     const bool sameFile = keepView && path == path_;
@@ -390,7 +390,7 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
         setStatusWarning(notices.join(QLatin1Char('\n')));
     }
     browser_->setProject(project_.get());
-    filmstrip_->setRecording(recording_.get(), project_.get());
+    filmstrip_->setRecording(recording_, project_.get());
     browser_->setScanProgress(0, 0, false);
     scheduleQualityScan(); // the table's quality, once the first frame is shown
     updateControls();

@@ -284,7 +284,7 @@ private:
     void fitViewsToImage();
     void saveLayout();
 
-    std::unique_ptr<tofmpi::Recording> recording_;
+    std::shared_ptr<tofmpi::Recording> recording_; // shared with the background scan and the filmstrip
     tofmpi::OpenOptions options_;
     TopicChooser topicChooser_;
     std::shared_ptr<const tofmpi::Frame> frame_;

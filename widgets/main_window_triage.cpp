@@ -80,7 +80,7 @@ void MainWindow::startQualityScan(bool all)
         browser_->setScanProgress(0, 0, false);
         return;
     }
-    scanner_->start(recording_.get(), std::move(items), 2);
+    scanner_->start(recording_, std::move(items), 2);
 }
 
 void MainWindow::cancelQualityScan()
@@ -101,7 +101,7 @@ void MainWindow::scheduleQualityScan()
 void MainWindow::onFrameScanned(int frame, const tofmpi::ResultSummary& summary)
 {
     // Kept only when the frame still has the parameters it was computed with.
-    if (!reviewed(frame) || summary.paramsHash != tofmpi::paramsFingerprint(project_->paramsFor(frame)))
+    if (!reviewed(frame) || summary.paramsHash != project_->paramsFingerprintFor(frame))
         return;
     project_->setSummary(frame, summary);
     scheduleProjectSave();
@@ -143,7 +143,7 @@ int MainWindow::applyRuleToPending(const QString& text, tofmpi::FrameStatus stat
     std::vector<int> frames;
     std::vector<tofmpi::FrameStatus> before;
     for (const tofmpi::FrameReview& f : project_->frames())
-        if (f.status == tofmpi::FrameStatus::Pending && rule->accepts(f.summary)) {
+        if (f.status == tofmpi::FrameStatus::Pending && rule->acceptsFrame(*project_, f.index)) {
             frames.push_back(f.index);
             before.push_back(f.status);
         }

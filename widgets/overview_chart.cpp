@@ -215,13 +215,11 @@ bool OverviewChart::eventFilter(QObject* watched, QEvent* event)
                 Q_EMIT frameActivated(frame);
             return true;
         }
-        int a = frameAt(QPoint(std::min(pressAt_.x(), pos.x()), pressAt_.y()));
-        int b = frameAt(QPoint(std::max(pressAt_.x(), pos.x()), pressAt_.y()));
+        // Both ends clamped into the plot (a drag may start on the axis labels or leave the plot).
         const QRect plot = view_->mapFromScene(chart_->plotArea()).boundingRect();
-        if (a < 0 && pos.x() >= plot.left()) // the drag started left of the plot
-            a = 0;
-        if (b < 0 && project_ && std::min(pressAt_.x(), pos.x()) <= plot.right())
-            b = project_->frameCount() - 1;
+        auto inPlot = [&](int x) { return QPoint(std::clamp(x, plot.left() + 1, plot.right() - 1), plot.center().y()); };
+        const int a = frameAt(inPlot(std::min(pressAt_.x(), pos.x())));
+        const int b = frameAt(inPlot(std::max(pressAt_.x(), pos.x())));
         if (a < 0 || b < 0)
             return true;
         range_ = {a, b};

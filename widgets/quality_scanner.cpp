@@ -1,43 +1,61 @@
 #include "quality_scanner.h"
 
-#include "common/error.h"
 #include "io/recording.h"
 
 #include <QMetaObject>
-#include <QPointer>
 
+#include <opencv2/core/utility.hpp>
+
+#include <chrono>
 #include <exception>
+#include <mutex>
+#include <thread>
 
 namespace tofmpi::gui {
 
-QualityScanner::QualityScanner(QObject* parent) : QObject(parent)
+struct QualityScanner::Channel {
+    std::mutex mutex;
+    QualityScanner* target = nullptr; ///< null once the scanner is gone
+    std::atomic<int> threads{0};      ///< scan threads still running
+};
+
+QualityScanner::QualityScanner(QObject* parent) : QObject(parent), channel_(std::make_shared<Channel>())
 {
     qRegisterMetaType<tofmpi::ResultSummary>("tofmpi::ResultSummary");
     qRegisterMetaType<tofmpi::QualityScanReport>("tofmpi::QualityScanReport");
+    channel_->target = this;
+    // OpenCV's thread pool inherits the scheduling of the thread that starts it: start it here,
+    // at normal priority, before any idle-priority worker can.
+    cv::parallel_for_(cv::Range(0, 2), [](const cv::Range&) {});
 }
 
-QualityScanner::~QualityScanner() { cancel(); }
-
-void QualityScanner::join()
+QualityScanner::~QualityScanner()
 {
     if (stop_)
         *stop_ = true;
-    if (thread_.joinable())
-        thread_.join();
-    stop_.reset();
+    {
+        const std::lock_guard<std::mutex> lock(channel_->mutex);
+        channel_->target = nullptr;
+    }
+    // A bounded wait (the program may be ending): a stopped scan leaves within a frame.
+    for (int i = 0; i < 600 && channel_->threads.load() > 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
 void QualityScanner::cancel()
 {
     const bool was = running_;
     ++generation_; // whatever is still queued for the GUI thread is dropped
-    join();
+    if (stop_)
+        *stop_ = true;
+    stop_.reset();
     running_ = false;
     if (was)
         Q_EMIT runningChanged(false);
 }
 
-void QualityScanner::start(const tofmpi::Recording* recording, std::vector<tofmpi::QualityScanItem> items, int jobs)
+void QualityScanner::start(std::shared_ptr<const tofmpi::Recording> recording,
+                           std::vector<tofmpi::QualityScanItem> items, int jobs)
 {
     cancel();
     if (!recording || items.empty())
@@ -50,20 +68,27 @@ void QualityScanner::start(const tofmpi::Recording* recording, std::vector<tofmp
     running_ = true;
     Q_EMIT runningChanged(true);
     Q_EMIT progress(0, total_);
-    QPointer<QualityScanner> self(this);
     tofmpi::QualityScanParams params;
     params.items = std::move(items);
     params.jobs = jobs;
     params.background = true;
-    thread_ = std::thread([self, generation, stop, recording, params = std::move(params)] {
-        // Everything reaches the GUI thread queued; there the generation says whether it is still wanted.
-        auto post = [self, generation](auto fn) {
-            QMetaObject::invokeMethod(
-                self.data(), [self, generation, fn] {
-                    if (self && self->generation_ == generation)
-                        fn(*self);
-                },
-                Qt::QueuedConnection);
+    ++channel_->threads;
+    std::thread([channel = channel_, generation, stop, recording, params = std::move(params)] {
+        struct Leaving { // counted down however the thread ends
+            Channel& c;
+            ~Leaving() { --c.threads; }
+        } leaving{*channel};
+        // Everything reaches the GUI thread queued; there the generation says whether it is still
+        // wanted. The channel's mutex keeps the scanner alive while a post is being made.
+        auto post = [&channel, generation](auto fn) {
+            const std::lock_guard<std::mutex> lock(channel->mutex);
+            if (QualityScanner* q = channel->target)
+                QMetaObject::invokeMethod(
+                    q, [q, generation, fn] {
+                        if (q->generation_ == generation)
+                            fn(*q);
+                    },
+                    Qt::QueuedConnection);
         };
         tofmpi::QualityScanReport report;
         try {
@@ -82,16 +107,14 @@ void QualityScanner::start(const tofmpi::Recording* recording, std::vector<tofmp
             report.cancelled = true;
         }
         if (stop->load())
-            return; // cancel() is waiting; it reports the end itself
+            return; // cancelled: cancel() reported the end
         post([report](QualityScanner& q) {
-            if (q.thread_.joinable())
-                q.thread_.join(); // its last act was this post
             q.stop_.reset();
             q.running_ = false;
             Q_EMIT q.runningChanged(false);
             Q_EMIT q.finished(report);
         });
-    });
+    }).detach();
 }
 
 } // namespace tofmpi::gui

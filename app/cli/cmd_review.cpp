@@ -151,7 +151,15 @@ int runReview(const std::vector<std::string>& argv)
                   << " without) in " << r.seconds << " s; " << (range.last - range.first + 1) - int(qp.items.size())
                   << " were up to date\n";
     }
-    auto matches = [&](int i) { return !rule || rule->accepts(project.frame(i).summary); };
+    auto matches = [&](int i) { return !rule || rule->acceptsFrame(project, i); };
+    if (rule) {
+        int stale = 0;
+        for (int i = range.first; i <= range.last; ++i)
+            stale += summaryIsCurrent(project, i) ? 0 : 1;
+        if (stale > 0)
+            std::cerr << "note: " << stale << " frames have no quality made with their parameters and match no rule "
+                      << "(tofmpi review --scan makes it)\n";
+    }
 
     if (a.has("set") && rule) {
         FrameStatus status = FrameStatus::Pending;

@@ -1,5 +1,7 @@
 #include "batch/accept_rule.h"
 
+#include "review/quality_scan.h"
+
 #include "common/error.h"
 
 #include <QRegularExpression>
@@ -131,6 +133,16 @@ bool AcceptRule::accepts(const ResultSummary& s, std::string* why) const
         }
     }
     return true;
+}
+
+bool AcceptRule::acceptsFrame(const ReviewProject& project, int index, std::string* why) const
+{
+    if (!summaryIsCurrent(project, index)) {
+        if (why)
+            *why = "its quality is missing or was made with other parameters (scan it again)";
+        return false;
+    }
+    return accepts(project.frame(index).summary, why);
 }
 
 } // namespace tofmpi

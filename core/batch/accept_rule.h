@@ -31,6 +31,10 @@ struct AcceptRule {
     /// True when the summary is valid, carries no warning (see above) and every clause holds;
     /// otherwise `why` (optional) gets the reason, e.g. "floor_rms_after_mm = 6.1, not <= 5".
     bool accepts(const ResultSummary& summary, std::string* why = nullptr) const;
+    /// accepts() on frame `index`'s summary in `project`, and only when that summary was made
+    /// with the frame's current parameters (quality_scan.h summaryIsCurrent): a decision is
+    /// never taken on numbers of other parameters.
+    bool acceptsFrame(const ReviewProject& project, int index, std::string* why = nullptr) const;
 };
 
 /// Throws Error(Usage) naming the clause and what is wrong (unknown name, operator, number).

@@ -418,6 +418,8 @@ void ReviewProject::append(HistoryEvent event)
 void ReviewProject::commit(const std::function<void()>& change)
 {
     const ReviewProject before = *this;
+    fingerprints_.clear(); // the parameters may change
+    defaultsFingerprint_.clear();
     try {
         change();
         dirty_ = true;
@@ -485,6 +487,23 @@ void ReviewProject::setDecisions(const std::vector<Decision>& decisions, const s
             append(std::move(e));
         }
     });
+}
+
+const std::string& ReviewProject::paramsFingerprintFor(int index) const
+{
+    checkIndex(index);
+    const FrameReview& f = frames_[std::size_t(index)];
+    if (!f.params) {
+        if (defaultsFingerprint_.empty())
+            defaultsFingerprint_ = paramsFingerprint(defaults_);
+        return defaultsFingerprint_;
+    }
+    if (fingerprints_.size() != frames_.size())
+        fingerprints_.assign(frames_.size(), std::string());
+    std::string& cached = fingerprints_[std::size_t(index)];
+    if (cached.empty())
+        cached = paramsFingerprint(*f.params);
+    return cached;
 }
 
 std::vector<int> ReviewProject::checkedFrames(const std::vector<int>& indices, const char* change) const

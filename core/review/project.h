@@ -169,6 +169,9 @@ public:
     const GroundTruthParams& defaults() const { return defaults_; }
     /// The frame's own parameters or the defaults.
     GroundTruthParams paramsFor(int index) const;
+    /// paramsFingerprint(paramsFor(index)), kept until the next mutation (the triage table asks
+    /// for it on every repaint and filter).
+    const std::string& paramsFingerprintFor(int index) const;
 
     int currentFrame() const { return currentFrame_; }
 
@@ -269,6 +272,8 @@ private:
     bool dirty_ = false;
     std::int64_t diskSize_ = -1, diskMtimeMs_ = -1; ///< the file as last read or written
     std::shared_ptr<QLockFile> lock_;
+    mutable std::vector<std::string> fingerprints_; ///< of frames with their own parameters ("": not yet)
+    mutable std::string defaultsFingerprint_;
 };
 
 /// Hash of a recording as stored in projects: SHA-256 of the whole file up to 64 MiB;

@@ -33,7 +33,7 @@ bool summaryIsCurrent(const ReviewProject& project, int index)
     const ResultSummary& s = project.frame(index).summary;
     if (!s.valid && s.error.empty())
         return false; // never computed
-    return !s.paramsHash.empty() && s.paramsHash == paramsFingerprint(project.paramsFor(index));
+    return !s.paramsHash.empty() && s.paramsHash == project.paramsFingerprintFor(index);
 }
 
 std::vector<QualityScanItem> qualityScanItems(const ReviewProject& project, bool all)

@@ -234,12 +234,25 @@ void TestTriageStudio::parameterChangeScansAgain()
     QVERIFY(w);
     const tofmpi::ReviewProject& p = *w->project();
     QSignalSpy scanned(w->qualityScanner(), &tofmpi::gui::QualityScanner::frameScanned);
-    // New defaults (through the undo stack, as Make defaults does): every frame is stale.
+    // New defaults (through the undo stack, as Make defaults does): every frame is stale, and a
+    // rule decides none of them until the scan has made their quality again.
+    const QString anything = QStringLiteral("warnings <= 99");
+    w->setAutoScan(false);
     tofmpi::GroundTruthParams other = p.defaults();
     other.tightThresholdM = 0.008;
     QVERIFY(w->applyDefaults(other));
     for (int f = 0; f < 6; ++f)
-        QVERIFY(!tofmpi::summaryIsCurrent(p, f));
+        QVERIFY(!tofmpi::summaryIsCurrent(p, f) || f == w->currentFrame()); // the preview remakes the shown one
+    w->frameBrowser()->setRule(anything);
+    QVERIFY(w->frameBrowser()->visibleRows() <= 1);
+    if (w->applyRuleToPending(anything, FrameStatus::Flagged, false) > 0) {
+        QVERIFY(tofmpi::summaryIsCurrent(p, w->currentFrame()));
+        w->undoStack()->undo(); // the shown frame only
+    }
+    QCOMPARE(p.counts().flagged, 0);
+    w->frameBrowser()->setRule(QString());
+    w->setAutoScan(true);
+    w->startQualityScan();
     QVERIFY(QTest::qWaitFor([&] {
         if (w->qualityScanner()->running())
             return false;

@@ -4,6 +4,7 @@
 // naming it; cancelling stops the scan. Also ReviewProject::setStatuses (Apply to pending)
 // and the summary's new fields through JSON.
 
+#include "batch/accept_rule.h"
 #include "common/error.h"
 #include "groundtruth/groundtruth.h"
 #include "io/recording.h"
@@ -109,6 +110,15 @@ private Q_SLOTS:
             frames.push_back(item.frame);
         QCOMPARE(frames, (std::vector<int>{1, 2, 3, 4, 5}));
         QVERIFY(summaryIsCurrent(project, 0));
+        for (int f = 0; f < 6; ++f)
+            QCOMPARE(project.paramsFingerprintFor(f), paramsFingerprint(project.paramsFor(f)));
+        // A rule never decides on a stale summary, though its numbers would match.
+        const AcceptRule anything = parseAcceptRule("warnings <= 99");
+        QVERIFY(anything.accepts(project.frame(2).summary));
+        std::string why;
+        QVERIFY(!anything.acceptsFrame(project, 2, &why));
+        QVERIFY2(why.find("other parameters") != std::string::npos, why.c_str());
+        QVERIFY(anything.acceptsFrame(project, 0));
         // Through the project file: the fingerprints survive.
         project.save();
         const ReviewProject again = ReviewProject::load(project.path());
