@@ -237,11 +237,11 @@ namespace {
 class FrameFilter : public QSortFilterProxyModel {
 public:
     using QSortFilterProxyModel::QSortFilterProxyModel;
-    void set(const tofmpi::ReviewProject* project, std::optional<tofmpi::FrameStatus> status, bool conflictsOnly,
+    void set(std::optional<tofmpi::FrameStatus> status, bool conflictsOnly,
              const std::map<int, std::string>* conflicts, const std::optional<tofmpi::AcceptRule>* rule,
              std::pair<int, int> range)
     {
-        project_ = project, status_ = status, conflictsOnly_ = conflictsOnly, conflicts_ = conflicts, rule_ = rule;
+        status_ = status, conflictsOnly_ = conflictsOnly, conflicts_ = conflicts, rule_ = rule;
         range_ = range;
         invalidateRowsFilter();
     }
@@ -262,23 +262,24 @@ protected:
 
     bool filterAcceptsRow(int row, const QModelIndex& parent) const override
     {
-        if (!project_ || row >= project_->frameCount())
+        // The project through the model: it has the new one as soon as it is reset.
+        const tofmpi::ReviewProject* project = static_cast<const FrameTableModel*>(sourceModel())->project();
+        if (!project || row >= project->frameCount())
             return true;
-        const tofmpi::FrameReview& f = project_->frames()[std::size_t(row)];
+        const tofmpi::FrameReview& f = project->frames()[std::size_t(row)];
         if (status_ && f.status != *status_)
             return false;
         if (range_.first >= 0 && (row < range_.first || row > range_.second))
             return false;
         if (conflictsOnly_ && (!conflicts_ || !conflicts_->count(row)))
             return false;
-        if (rule_ && *rule_ && !(*rule_)->acceptsFrame(*project_, row))
+        if (rule_ && *rule_ && !(*rule_)->acceptsFrame(*project, row))
             return false;
         (void)parent;
         return true;
     }
 
 private:
-    const tofmpi::ReviewProject* project_ = nullptr;
     std::optional<tofmpi::FrameStatus> status_;
     bool conflictsOnly_ = false;
     const std::map<int, std::string>* conflicts_ = nullptr;
@@ -415,7 +416,7 @@ void FrameBrowser::refilter()
     std::optional<tofmpi::FrameStatus> status;
     if (f >= 0)
         status = tofmpi::FrameStatus(f);
-    static_cast<FrameFilter*>(proxy_)->set(project_, status, f == Conflicts, &conflicts_, &rule_, range_);
+    static_cast<FrameFilter*>(proxy_)->set(status, f == Conflicts, &conflicts_, &rule_, range_);
     selecting_ = wasSelecting;
 }
 

@@ -47,6 +47,7 @@ public:
 
     using QAbstractTableModel::QAbstractTableModel;
     void setProject(const tofmpi::ReviewProject* project);
+    const tofmpi::ReviewProject* project() const { return project_; }
     void refreshRow(int frame);
     void refreshAll();
 
