@@ -1,6 +1,7 @@
 #include "filmstrip.h"
 
 #include "color_maps.h"
+#include "depth_view.h"
 #include "frame_browser.h"
 
 #include "io/recording.h"
@@ -45,29 +46,7 @@ QImage thumbnail(const tofmpi::Frame& frame, int height)
         for (int x = 0; x < width; ++x)
             dst[x] = src[std::min(depth.cols - 1, int((x + 0.5) * depth.cols / width))];
     }
-    std::vector<float> valid;
-    for (int y = 0; y < small.rows; ++y)
-        for (int x = 0; x < small.cols; ++x)
-            if (small.at<float>(y, x) > 0)
-                valid.push_back(small.at<float>(y, x));
-    float lo = 0, hi = 1;
-    if (!valid.empty()) {
-        auto at = [&](double q) {
-            auto it = valid.begin() + std::ptrdiff_t(q * double(valid.size() - 1));
-            std::nth_element(valid.begin(), it, valid.end());
-            return *it;
-        };
-        lo = at(0.02), hi = std::max(lo + 1.f, at(0.98));
-    }
-    QImage image(width, height, QImage::Format_RGB32);
-    for (int y = 0; y < height; ++y) {
-        auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
-        for (int x = 0; x < width; ++x) {
-            const float d = small.at<float>(y, x);
-            line[x] = d > 0 ? mapColor(ColorMap::Turbo, (d - lo) / (hi - lo)) : invalidDepthColor();
-        }
-    }
-    return image;
+    return colorizeDepth(small, robustDepthRange(small, 2.0, 98.0), ColorMap::Turbo);
 }
 } // namespace
 
@@ -106,11 +85,10 @@ void makeThumbnails(const std::shared_ptr<Filmstrip::Shared>& shared)
         }
         if (!recording)
             continue;
-        QImage image;
+        QImage image; // null for a frame that cannot be read: drawn crossed out
         try {
             image = thumbnail(recording->readFrame(frame), Filmstrip::kThumbHeight);
         } catch (const std::exception&) {
-            image = QImage(); // an unreadable frame stays a placeholder
         }
         const std::lock_guard<std::mutex> lock(shared->mutex);
         if (shared->quit)
@@ -266,7 +244,12 @@ void Filmstrip::paintEvent(QPaintEvent*)
         if (it != cache_.end() && !it->second.isNull())
             p.drawImage(box, it->second);
         else
-            p.fillRect(box, QColor(70, 70, 70));
+            p.fillRect(box, QColor(70, 70, 70)); // not made yet
+        if (it != cache_.end() && it->second.isNull()) { // unreadable
+            p.setPen(QPen(QColor(207, 34, 46), 2));
+            p.drawLine(box.topLeft(), box.bottomRight());
+            p.drawLine(box.topRight(), box.bottomLeft());
+        }
         tofmpi::FrameStatus status = tofmpi::FrameStatus::Pending;
         if (project_ && f < project_->frameCount())
             status = project_->frame(f).status;

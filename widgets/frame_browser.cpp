@@ -526,11 +526,18 @@ void FrameBrowser::updateRuleCount()
         apply_->setEnabled(false);
         return;
     }
-    const std::size_t all = ruleMatches(false).size(), pending = ruleMatches(true).size();
-    int withSummary = 0; // with a quality made with their parameters: the only ones a rule decides
+    // One pass: the matches, the pending ones among them, the frames a rule can decide at all.
+    std::size_t all = 0, pending = 0;
+    int withSummary = 0;
     if (project_)
-        for (int f = 0; f < project_->frameCount(); ++f)
-            withSummary += tofmpi::summaryIsCurrent(*project_, f) ? 1 : 0;
+        for (const tofmpi::FrameReview& f : project_->frames()) {
+            const bool current = tofmpi::summaryIsCurrent(*project_, f.index);
+            withSummary += current ? 1 : 0;
+            if (current && rule_->accepts(f.summary)) {
+                ++all;
+                pending += f.status == tofmpi::FrameStatus::Pending ? 1 : 0;
+            }
+        }
     QString text = tr("%n frame(s) match", nullptr, int(all)) + QStringLiteral(", ") +
                    tr("%n of them pending", nullptr, int(pending));
     if (project_ && withSummary < project_->frameCount())
