@@ -17,7 +17,7 @@ target_link_libraries(tofmpi PRIVATE tofmpi_cli_common)
 
 if(TOFMPI_WITH_MODEL)
   # tofmpi-model: train, predict and eval (libtorch).
-  add_executable(tofmpi-model model/main.cpp model/cmd_eval.cpp model/model_options.cpp)
+  add_executable(tofmpi-model model/main.cpp model/cmd_eval.cpp model/cmd_eval_review.cpp model/model_options.cpp)
   target_link_libraries(tofmpi-model PRIVATE tofmpi_cli_common tofmpi_model)
   add_dependencies(tofmpi tofmpi-model)
 endif()

@@ -56,6 +56,7 @@ add_library(tofmpi_core STATIC
   review/project_json.cpp
   review/merge.cpp
   review/quality_scan.cpp
+  review/model_scan.cpp
   synth/room.cpp
   synth/physical.cpp
   synth/synth.cpp

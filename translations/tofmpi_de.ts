@@ -558,6 +558,22 @@
         <source>Cancel scan</source>
         <translation>Berechnung abbrechen</translation>
     </message>
+    <message>
+        <source>model %v / %m</source>
+        <translation>Modell %v / %m</translation>
+    </message>
+    <message>
+        <source>The loaded model&apos;s error against the ground truth of every frame, measured in the background while the studio is idle and kept in the review project</source>
+        <translation>Der Fehler des geladenen Modells gegenüber der Ground Truth jedes Bildes, im Hintergrund gemessen, während das Studio untätig ist, und im Review-Projekt gespeichert</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stop measuring the model (what was measured is kept)</source>
+        <translation>Die Messung des Modells beenden (das Gemessene bleibt erhalten)</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::FrameTableModel</name>
@@ -672,6 +688,25 @@
     <message>
         <source>Warn.</source>
         <translation>Warn.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: the floor %2 mm RMS from the ground truth (raw %3 mm) over %n pixel(s); all pixels %4 mm; inference %5 ms</source>
+        <translation>
+            <numerusform>%1: der Boden %2 mm RMS von der Ground Truth entfernt (roh %3 mm) über %n Pixel; alle Pixel %4 mm; Inferenz %5 ms</numerusform>
+            <numerusform>%1: der Boden %2 mm RMS von der Ground Truth entfernt (roh %3 mm) über %n Pixel; alle Pixel %4 mm; Inferenz %5 ms</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Measured against a ground truth of other parameters than the frame&apos;s; the model scan measures it again.</source>
+        <translation>Gegen eine Ground Truth mit anderen Parametern als denen des Bildes gemessen; die Modellmessung misst es erneut.</translation>
+    </message>
+    <message>
+        <source>Model %1: RMS of its correction against the ground truth on the floor, mm (red: farther from it than the raw depth)</source>
+        <translation>Modell %1: RMS seiner Korrektur gegenüber der Ground Truth auf dem Boden, mm (rot: weiter von ihr entfernt als die Rohtiefe)</translation>
+    </message>
+    <message>
+        <source>Model mm</source>
+        <translation>Modell mm</translation>
     </message>
 </context>
 <context>
@@ -1413,6 +1448,14 @@ erfüllen?</numerusform>
         <source>Share the width between the 2D images and the 3D view by the image&apos;s aspect; moving the divider by hand turns it off</source>
         <translation>Die Breite nach dem Seitenverhältnis des Bildes zwischen den 2D-Bildern und der 3D-Ansicht teilen; ein Verschieben des Trenners von Hand schaltet es aus</translation>
     </message>
+    <message>
+        <source>Model measured on %1 frames in %2 s (%3 without a result)</source>
+        <translation>Modell auf %1 Bildern in %2 s gemessen (%3 ohne Ergebnis)</translation>
+    </message>
+    <message>
+        <source>The model&apos;s error is not measured: %1</source>
+        <translation>Der Fehler des Modells wird nicht gemessen: %1</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>
@@ -1529,6 +1572,10 @@ erfüllen?</numerusform>
     <message>
         <source>frames %1–%2 listed</source>
         <translation>Bilder %1–%2 gelistet</translation>
+    </message>
+    <message>
+        <source>Model error on the floor (mm)</source>
+        <translation>Modellfehler auf dem Boden (mm)</translation>
     </message>
 </context>
 <context>

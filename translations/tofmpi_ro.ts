@@ -560,6 +560,22 @@
         <source>Cancel scan</source>
         <translation>Anulează calculul</translation>
     </message>
+    <message>
+        <source>model %v / %m</source>
+        <translation>model %v / %m</translation>
+    </message>
+    <message>
+        <source>The loaded model&apos;s error against the ground truth of every frame, measured in the background while the studio is idle and kept in the review project</source>
+        <translation>Eroarea modelului încărcat față de ground truth pentru fiecare cadru, măsurată în fundal cât timp studioul este liber și păstrată în proiectul de revizuire</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Anulează</translation>
+    </message>
+    <message>
+        <source>Stop measuring the model (what was measured is kept)</source>
+        <translation>Oprește măsurarea modelului (ce s-a măsurat se păstrează)</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::FrameTableModel</name>
@@ -674,6 +690,26 @@
     <message>
         <source>Warn.</source>
         <translation>Avert.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: the floor %2 mm RMS from the ground truth (raw %3 mm) over %n pixel(s); all pixels %4 mm; inference %5 ms</source>
+        <translation>
+            <numerusform>%1: podeaua la %2 mm RMS de ground truth (brut %3 mm) pe %n pixel; toți pixelii %4 mm; inferență %5 ms</numerusform>
+            <numerusform>%1: podeaua la %2 mm RMS de ground truth (brut %3 mm) pe %n pixeli; toți pixelii %4 mm; inferență %5 ms</numerusform>
+            <numerusform>%1: podeaua la %2 mm RMS de ground truth (brut %3 mm) pe %n de pixeli; toți pixelii %4 mm; inferență %5 ms</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Measured against a ground truth of other parameters than the frame&apos;s; the model scan measures it again.</source>
+        <translation>Măsurată față de un ground truth cu alți parametri decât ai cadrului; scanarea modelului o măsoară din nou.</translation>
+    </message>
+    <message>
+        <source>Model %1: RMS of its correction against the ground truth on the floor, mm (red: farther from it than the raw depth)</source>
+        <translation>Modelul %1: RMS-ul corecției sale față de ground truth pe podea, mm (roșu: mai departe de el decât adâncimea brută)</translation>
+    </message>
+    <message>
+        <source>Model mm</source>
+        <translation>Model mm</translation>
     </message>
 </context>
 <context>
@@ -1420,6 +1456,14 @@ proiect de verificare: %1</translation>
         <source>Share the width between the 2D images and the 3D view by the image&apos;s aspect; moving the divider by hand turns it off</source>
         <translation>Împarte lățimea între imaginile 2D și vederea 3D după proporțiile imaginii; mutarea manuală a separatorului o dezactivează</translation>
     </message>
+    <message>
+        <source>Model measured on %1 frames in %2 s (%3 without a result)</source>
+        <translation>Model măsurat pe %1 cadre în %2 s (%3 fără rezultat)</translation>
+    </message>
+    <message>
+        <source>The model&apos;s error is not measured: %1</source>
+        <translation>Eroarea modelului nu este măsurată: %1</translation>
+    </message>
 </context>
 <context>
     <name>tofmpi::gui::ModelBar</name>
@@ -1536,6 +1580,10 @@ proiect de verificare: %1</translation>
     <message>
         <source>frames %1–%2 listed</source>
         <translation>cadrele %1–%2 listate</translation>
+    </message>
+    <message>
+        <source>Model error on the floor (mm)</source>
+        <translation>Eroarea modelului pe podea (mm)</translation>
     </message>
 </context>
 <context>

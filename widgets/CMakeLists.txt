@@ -17,6 +17,8 @@ add_library(tofmpi_widgets STATIC
   gt_worker.h
   gt_worker.cpp
   quality_scanner.cpp
+  model_scanner.cpp
+  model_scanner.h
   quality_scanner.h
   model_runner.h
   model_runner.cpp

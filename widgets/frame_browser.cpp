@@ -17,6 +17,7 @@
 #include <QVBoxLayout>
 
 #include "review/merge.h"
+#include "review/model_scan.h"
 #include "review/quality_scan.h"
 
 #include <cmath>
@@ -51,6 +52,56 @@ void FrameTableModel::setProject(const tofmpi::ReviewProject* project)
     beginResetModel();
     project_ = project;
     endResetModel();
+}
+
+void FrameTableModel::setModelKey(const std::string& key, const QString& name)
+{
+    modelKey_ = key;
+    modelName_ = name;
+    refreshAll();
+    Q_EMIT headerDataChanged(Qt::Horizontal, Model, Model);
+}
+
+double FrameTableModel::modelValue(const tofmpi::FrameReview& f) const
+{
+    const tofmpi::ModelError* e = project_ ? tofmpi::modelErrorOf(*project_, f.index, modelKey_) : nullptr;
+    return e && e->valid ? e->floorRmsMm : std::numeric_limits<double>::quiet_NaN();
+}
+
+QVariant FrameTableModel::modelData(const tofmpi::FrameReview& f, int role) const
+{
+    const tofmpi::ModelError* e = tofmpi::modelErrorOf(*project_, f.index, modelKey_);
+    if (role == Qt::TextAlignmentRole)
+        return int(Qt::AlignRight | Qt::AlignVCenter);
+    if (!e)
+        return {};
+    const bool current = tofmpi::currentModelError(*project_, f.index, modelKey_) != nullptr;
+    if (role == Qt::DisplayRole)
+        return e->valid ? QString::number(e->floorRmsMm, 'f', 2) : tr("failed");
+    if (role == Qt::ForegroundRole) {
+        if (!current)
+            return QColor(150, 150, 150);
+        // Worse than the raw depth against the ground truth: the model adds error here.
+        return e->valid && e->floorRmsMm > e->rawFloorRmsMm ? QColor(190, 40, 40) : QVariant();
+    }
+    if (role == Qt::ToolTipRole) {
+        QStringList lines;
+        if (e->valid)
+            lines << tr("%1: the floor %2 mm RMS from the ground truth (raw %3 mm) over %n pixel(s); all pixels %4 mm; "
+                        "inference %5 ms", nullptr, int(e->floorPixels))
+                         .arg(modelName_)
+                         .arg(e->floorRmsMm, 0, 'f', 2)
+                         .arg(e->rawFloorRmsMm, 0, 'f', 2)
+                         .arg(e->rmsMm, 0, 'f', 2)
+                         .arg(e->ms, 0, 'f', 0);
+        else
+            lines << QString::fromStdString(e->error);
+        if (!current)
+            lines << tr("Measured against a ground truth of other parameters than the frame's; the model scan "
+                        "measures it again.");
+        return lines.join(QLatin1Char('\n'));
+    }
+    return {};
 }
 
 void FrameTableModel::refreshRow(int frame)
@@ -113,6 +164,7 @@ QVariant FrameTableModel::sortValue(const tofmpi::FrameReview& f, int column) co
     case Status: return int(f.status);
     case Params: return f.params ? 1 : 0;
     case Note: return QString::fromStdString(f.note);
+    case Model: return modelValue(f);
     default: {
         return qualityValue(f.summary, column); // NaN without one: sorted last (FrameFilter::lessThan)
     }
@@ -158,6 +210,7 @@ QVariant FrameTableModel::data(const QModelIndex& index, int role) const
         if (role == Qt::DisplayRole || role == Qt::ToolTipRole)
             return QString::fromStdString(f.note);
         break;
+    case Model: return modelData(f, role);
     default: { // the quality columns
         if (role == Qt::TextAlignmentRole)
             return int(Qt::AlignRight | Qt::AlignVCenter);
@@ -206,6 +259,8 @@ QVariant FrameTableModel::headerData(int section, Qt::Orientation orientation, i
         case Pitch: return tr("The floor axis's pitch, degrees");
         case Roll: return tr("The floor axis's roll, degrees");
         case Mpi: return tr("Physical mode: the estimated multipath on the floor (median), mm");
+        case Model: return tr("Model %1: RMS of its correction against the ground truth on the floor, mm (red: "
+                              "farther from it than the raw depth)").arg(modelName_);
         case Warnings: return tr("Warnings of the ground truth (what the engine cannot stand behind)");
         default: return {};
         }
@@ -224,6 +279,7 @@ QVariant FrameTableModel::headerData(int section, Qt::Orientation orientation, i
     case Pitch: return tr("Pitch \u00b0");
     case Roll: return tr("Roll \u00b0");
     case Mpi: return tr("MPI mm");
+    case Model: return tr("Model mm");
     case Warnings: return tr("Warn.");
     case Note: return tr("Note");
     default: return {};
@@ -377,6 +433,19 @@ FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent)
     scanRow->addWidget(scanBar_, 1);
     scanRow->addWidget(scan_);
     layout->addLayout(scanRow);
+    auto* modelRow = new QHBoxLayout;
+    modelBar_ = new QProgressBar(this);
+    modelBar_->setObjectName(QStringLiteral("modelScanBar"));
+    modelBar_->setFormat(tr("model %v / %m"));
+    modelBar_->setTextVisible(true);
+    modelBar_->setMaximumHeight(18);
+    modelBar_->setToolTip(tr("The loaded model's error against the ground truth of every frame, measured in the "
+                             "background while the studio is idle and kept in the review project"));
+    modelCancel_ = new QPushButton(tr("Cancel"), this);
+    modelCancel_->setToolTip(tr("Stop measuring the model (what was measured is kept)"));
+    modelRow->addWidget(modelBar_, 1);
+    modelRow->addWidget(modelCancel_);
+    layout->addLayout(modelRow);
     conflict_ = new QLabel(this);
     conflict_->setWordWrap(true);
     conflict_->setStyleSheet(QStringLiteral("QLabel { background: #fff4d6; border: 1px solid #d29600; padding: 3px; }"));
@@ -386,7 +455,10 @@ FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent)
     counts_->setWordWrap(true);
     layout->addWidget(counts_);
     setScanProgress(0, 0, false);
+    setModelScanProgress(0, 0, false);
+    table_->setColumnHidden(FrameTableModel::Model, true);
 
+    connect(modelCancel_, &QPushButton::clicked, this, &FrameBrowser::modelScanCancelRequested);
     connect(next, &QPushButton::clicked, this, &FrameBrowser::nextPendingRequested);
     connect(filter_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refilter(); });
     connect(ruleEdit_, &QLineEdit::textChanged, this, [this](const QString& text) { setRule(text); });
@@ -572,6 +644,21 @@ void FrameBrowser::setScanProgress(int done, int total, bool running)
     scanBar_->setVisible(total > 0 && (running || done < total));
     scanBar_->setRange(0, std::max(1, total));
     scanBar_->setValue(done);
+}
+
+void FrameBrowser::setModelScanProgress(int done, int total, bool running)
+{
+    const bool shown = total > 0 && running;
+    modelBar_->setVisible(shown);
+    modelCancel_->setVisible(shown);
+    modelBar_->setRange(0, std::max(1, total));
+    modelBar_->setValue(done);
+}
+
+void FrameBrowser::setModelColumn(const std::string& key, const QString& name)
+{
+    model_->setModelKey(key, name);
+    table_->setColumnHidden(FrameTableModel::Model, key.empty());
 }
 
 void FrameBrowser::setFilter(std::optional<tofmpi::FrameStatus> status)

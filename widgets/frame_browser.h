@@ -4,7 +4,8 @@
 /// whether it has its own parameters, and its quality from the ground-truth summary kept in the
 /// project (tight-inlier fraction, floor RMS raw and after, fill rate, loose/tight normal
 /// angle, the floor axis's pitch and roll, the physical mode's multipath estimate, warnings),
-/// then its note. Every column sorts (numerically). A summary made with other parameters than
+/// the loaded model's error against the ground truth (review/model_scan.h) when a model is
+/// loaded, then its note. Every column sorts (numerically). A summary made with other parameters than
 /// the frame's is shown grey until the quality scan has made it again.
 ///
 /// Filters: by status, by the conflicts of a merged project, and by a rule in the --accept-if
@@ -39,7 +40,7 @@ class FrameTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
     enum Column {
-        Index, Status, Params, Inliers, RmsRaw, RmsGt, Fill, Normals, Pitch, Roll, Mpi, Warnings, Note,
+        Index, Status, Params, Inliers, RmsRaw, RmsGt, Model, Fill, Normals, Pitch, Roll, Mpi, Warnings, Note,
         ColumnCount
     };
     static constexpr int StatusRole = Qt::UserRole + 1;
@@ -48,6 +49,12 @@ public:
     using QAbstractTableModel::QAbstractTableModel;
     void setProject(const tofmpi::ReviewProject* project);
     const tofmpi::ReviewProject* project() const { return project_; }
+    /// The model whose error the Model column shows (its modelFingerprint; "" none) and its name.
+    void setModelKey(const std::string& key, const QString& name);
+    const std::string& modelKey() const { return modelKey_; }
+    /// The Model column's number of a frame: its floor RMS against the ground truth (NaN when
+    /// none is kept for the model).
+    double modelValue(const tofmpi::FrameReview& f) const;
     void refreshRow(int frame);
     void refreshAll();
 
@@ -62,7 +69,10 @@ public:
 
 private:
     QVariant sortValue(const tofmpi::FrameReview& f, int column) const;
+    QVariant modelData(const tofmpi::FrameReview& f, int role) const;
     const tofmpi::ReviewProject* project_ = nullptr;
+    std::string modelKey_;
+    QString modelName_;
 };
 
 /// Display name and colour of a status.
@@ -99,6 +109,11 @@ public:
     std::vector<int> ruleMatches(bool pendingOnly) const;
     /// The scan's progress (total 0: hidden).
     void setScanProgress(int done, int total, bool running);
+    /// The model whose error the Model column shows ("" hides the column).
+    void setModelColumn(const std::string& key, const QString& name);
+    /// The model scan's progress (total 0: hidden).
+    void setModelScanProgress(int done, int total, bool running);
+    FrameTableModel* tableModel() const { return model_; }
     /// Frames listed under the current filters.
     int visibleRows() const;
     /// The frame shown in row `row` of the table as sorted and filtered.
@@ -119,6 +134,7 @@ Q_SIGNALS:
     void applyRuleRequested(const QString& rule, tofmpi::FrameStatus status);
     void scanRequested();
     void scanCancelRequested();
+    void modelScanCancelRequested();
     /// setProject() was called (before the first refresh of the new project).
     void projectChanged(const tofmpi::ReviewProject* project);
     /// After refresh() (the project's statuses or summaries changed).
@@ -140,6 +156,8 @@ private:
     QToolButton* apply_ = nullptr;
     QPushButton* scan_ = nullptr;
     QProgressBar* scanBar_ = nullptr;
+    QProgressBar* modelBar_ = nullptr;
+    QPushButton* modelCancel_ = nullptr;
     QLabel* counts_ = nullptr;
     QLabel* conflict_ = nullptr;
     const tofmpi::ReviewProject* project_ = nullptr;

@@ -13,6 +13,7 @@
 #include "model_bar.h"
 #include "model_runner.h"
 #include "parameter_panel.h"
+#include "model_scanner.h"
 #include "quality_scanner.h"
 #include "view_panels.h"
 
@@ -249,6 +250,7 @@ MainWindow::~MainWindow()
 {
     worker_->cancelAll();
     scanner_->cancel();
+    modelScanner_->cancel();
     filmstrip_->setRecording(nullptr, nullptr);
     saveProjectNow();
     // The frame browser (a child widget, destroyed after the members) must not read the project
@@ -348,6 +350,7 @@ bool MainWindow::open(const QString& path, const tofmpi::OpenOptions& options, Q
 
     worker_->cancelAll();
     scanner_->cancel(); // it scans the recording about to be replaced
+    modelScanner_->cancel();
     filmstrip_->setRecording(nullptr, nullptr);
     saveProjectNow();
     const bool sameFile = keepView && path == path_;
@@ -518,6 +521,7 @@ void MainWindow::closeRecording()
 {
     worker_->cancelAll();
     cancelQualityScan();
+    cancelModelScan();
     filmstrip_->setRecording(nullptr, nullptr);
     saveProjectNow();
     undo_->clear();

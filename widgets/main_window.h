@@ -21,6 +21,7 @@
 #include "review/project.h"
 
 #include <QElapsedTimer>
+#include <QHash>
 #include <QMainWindow>
 #include <QPointer>
 #include <QString>
@@ -57,6 +58,7 @@ class Filmstrip;
 class OverviewChart;
 class ParameterPanel;
 class QualityScanner;
+class ModelScanner;
 class HintsDialog;
 class TrainDialog;
 struct GtOutcome;
@@ -175,6 +177,15 @@ public:
     void cancelQualityScan();
     bool autoScan() const { return autoScan_; }
     void setAutoScan(bool on) { autoScan_ = on; }
+    /// The model scan: the active model's error against the ground truth of the frames that
+    /// have none for it (or one of other parameters; all with `all`), for the table's Model
+    /// column. Runs by itself when a model is loaded or made active and after parameter
+    /// changes, unless setAutoScan(false).
+    ModelScanner* modelScanner() const { return modelScanner_; }
+    void startModelScan(bool all = false);
+    void cancelModelScan();
+    /// modelFingerprint of the active model ("" none, or its file could not be read).
+    const std::string& activeModelKey() const { return modelKey_; }
     /// Apply to pending: sets the pending frames matching `rule` to `status` as one undoable
     /// step, recorded as one audit-trail entry naming the rule. With `confirm`, asks first,
     /// naming the count. Returns the number of frames decided (0: none matched, the rule is
@@ -272,6 +283,9 @@ private:
     void scheduleProjectSave();
     void saveProjectNow();
     void onFrameScanned(int frame, const tofmpi::ResultSummary& summary);
+    void onModelMeasured(int frame, const tofmpi::ModelError& error);
+    /// The Model column follows the active model (and the model scan starts for it).
+    void updateModelColumn();
     /// A quality scan after parameter edits (coalesced, when auto-scan is on).
     void scheduleQualityScan();
     void setupTriage();
@@ -295,6 +309,9 @@ private:
 
     GroundTruthWorker* worker_ = nullptr;
     QualityScanner* scanner_ = nullptr;
+    ModelScanner* modelScanner_ = nullptr;
+    std::string modelKey_;
+    QHash<QString, std::string> modelKeys_; ///< fingerprints by model path (the files are hashed once)
     OverviewChart* overview_ = nullptr;
     Filmstrip* filmstrip_ = nullptr;
     QTimer* scanTimer_ = nullptr;    ///< starts the scan after parameter edits settle

@@ -320,8 +320,11 @@ void MainWindow::restoreLayout()
             fitViewsToImage();
         });
     }
-    if (settings.contains("browser/header")) // column widths, order and sorting
+    // Column widths, order and sorting; only of the same columns (a state saved with other
+    // columns would put them in wrong places).
+    if (settings.contains("browser/header") && settings.value("browser/columns").toInt() == FrameTableModel::ColumnCount)
         browser_->table()->horizontalHeader()->restoreState(settings.value("browser/header").toByteArray());
+    browser_->table()->setColumnHidden(FrameTableModel::Model, modelKey_.empty());
     if (settings.contains("window/splitter"))
         splitter_->restoreState(settings.value("window/splitter").toByteArray());
     // View choices.
@@ -382,6 +385,7 @@ void MainWindow::saveLayout()
     settings.setValue("window/state", saveState());
     settings.setValue("window/splitter", splitter_->saveState());
     settings.setValue("browser/header", browser_->table()->horizontalHeader()->saveState());
+    settings.setValue("browser/columns", int(FrameTableModel::ColumnCount));
     settings.setValue("view/fitViews", fitViews_);
     settings.setValue("view/colorMap", int(depthPanel_->colorMap()));
     settings.setValue("view/right", int(depthPanel_->right()));

@@ -5,10 +5,15 @@
 
 #include "filmstrip.h"
 #include "frame_browser.h"
+#include "model_runner.h"
+#include "model_scanner.h"
 #include "overview_chart.h"
 #include "quality_scanner.h"
 
 #include "batch/accept_rule.h"
+#include "review/model_scan.h"
+
+#include <QFileInfo>
 
 #include <QDockWidget>
 #include <QMessageBox>
@@ -41,7 +46,10 @@ void MainWindow::setupTriage()
     browserTimer_ = new QTimer(this);
     browserTimer_->setSingleShot(true);
     browserTimer_->setInterval(250);
-    connect(scanTimer_, &QTimer::timeout, this, [this] { startQualityScan(); });
+    connect(scanTimer_, &QTimer::timeout, this, [this] {
+        startQualityScan();
+        startModelScan();
+    });
     connect(browserTimer_, &QTimer::timeout, this, [this] { browser_->refresh(); });
     connect(scanner_, &QualityScanner::frameScanned, this, &MainWindow::onFrameScanned);
     connect(scanner_, &QualityScanner::progress, this,
@@ -64,6 +72,89 @@ void MainWindow::setupTriage()
     connect(browser_, &FrameBrowser::scanCancelRequested, this, &MainWindow::cancelQualityScan);
     connect(browser_, &FrameBrowser::applyRuleRequested, this,
             [this](const QString& rule, tofmpi::FrameStatus status) { applyRuleToPending(rule, status); });
+
+    modelScanner_ = new ModelScanner(this);
+    connect(model_, &ModelRunner::modelsChanged, this, &MainWindow::updateModelColumn);
+    connect(modelScanner_, &ModelScanner::frameMeasured, this, &MainWindow::onModelMeasured);
+    connect(modelScanner_, &ModelScanner::progress, this,
+            [this](int done, int total) { browser_->setModelScanProgress(done, total, modelScanner_->running()); });
+    connect(modelScanner_, &ModelScanner::runningChanged, this, [this](bool running) {
+        browser_->setModelScanProgress(modelScanner_->done(), modelScanner_->total(), running);
+    });
+    connect(modelScanner_, &ModelScanner::finished, this, [this](const tofmpi::ModelScanReport& r) {
+        browserTimer_->stop();
+        browser_->refresh();
+        saveProjectNow();
+        statusBar()->showMessage(tr("Model measured on %1 frames in %2 s (%3 without a result)")
+                                     .arg(r.measured + r.failed)
+                                     .arg(r.seconds, 0, 'f', 1)
+                                     .arg(r.failed),
+                                 6000);
+    });
+    connect(browser_, &FrameBrowser::modelScanCancelRequested, this, &MainWindow::cancelModelScan);
+}
+
+void MainWindow::updateModelColumn()
+{
+    const QString path = model_->modelPath();
+    std::string key;
+    if (!path.isEmpty()) {
+        const auto known = modelKeys_.constFind(path);
+        if (known != modelKeys_.constEnd()) {
+            key = *known;
+        } else {
+            try {
+                key = tofmpi::modelFingerprint(path.toStdString());
+                modelKeys_.insert(path, key);
+            } catch (const std::exception& e) { // loaded, but its file is gone or unreadable now
+                setStatusWarning(tr("The model's error is not measured: %1").arg(QString::fromStdString(e.what())));
+            }
+        }
+    }
+    if (key == modelKey_)
+        return;
+    modelKey_ = key;
+    modelScanner_->cancel();
+    browser_->setModelScanProgress(0, 0, false);
+    browser_->setModelColumn(key, key.empty() ? QString() : QFileInfo(path).fileName());
+    overview_->setModelKey(key);
+    if (autoScan_)
+        startModelScan();
+}
+
+void MainWindow::startModelScan(bool all)
+{
+    if (!project_ || !recording_ || modelKey_.empty() || !model_->hasModel() ||
+        project_->frameCount() > recording_->frameCount() || !project_->recordingCheck().matches) {
+        modelScanner_->cancel();
+        return;
+    }
+    std::vector<tofmpi::QualityScanItem> items = tofmpi::modelScanItems(*project_, modelKey_, all);
+    if (items.empty()) {
+        modelScanner_->cancel();
+        browser_->setModelScanProgress(0, 0, false);
+        return;
+    }
+    modelScanner_->start(recording_, std::move(items), model_->backgroundCorrector(), modelKey_);
+}
+
+void MainWindow::cancelModelScan()
+{
+    modelScanner_->cancel();
+    browser_->setModelScanProgress(0, 0, false);
+    browser_->refresh();
+    saveProjectNow();
+}
+
+void MainWindow::onModelMeasured(int frame, const tofmpi::ModelError& error)
+{
+    // Kept only for the model shown and while the frame has the parameters it was measured with.
+    if (!reviewed(frame) || error.model != modelKey_ || error.paramsHash != project_->paramsFingerprintFor(frame))
+        return;
+    project_->setModelError(frame, error);
+    scheduleProjectSave();
+    if (!browserTimer_->isActive())
+        browserTimer_->start();
 }
 
 void MainWindow::startQualityScan(bool all)

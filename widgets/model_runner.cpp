@@ -27,7 +27,9 @@ struct ModelRunner::Impl {
         std::vector<std::pair<QString, std::shared_ptr<tofmpi::CorrectionModel>>> runs; ///< the active first
     };
     std::mutex mutex;
-    std::mutex runMutex; ///< one forward pass at a time on the model
+    /// One forward pass at a time on the model (shared with the correctors handed out, which may
+    /// outlive the runner).
+    std::shared_ptr<std::mutex> runMutex = std::make_shared<std::mutex>();
     std::condition_variable wake;
     std::optional<Job> pending;
     bool stop = false;
@@ -62,7 +64,7 @@ ModelRunner::ModelRunner(QObject* parent) : QObject(parent), d_(std::make_unique
                 o.last = k + 1 == job.runs.size();
                 const auto t0 = std::chrono::steady_clock::now();
                 try {
-                    std::lock_guard<std::mutex> run(d_->runMutex);
+                    std::lock_guard<std::mutex> run(*d_->runMutex);
                     o.corrected = tofmpi::correctFrame(*job.runs[k].second, *job.frame);
                     if (d_->latest.load() == job.id)
                         o.cloud = std::make_shared<const tofmpi::PointCloud>(
@@ -216,9 +218,11 @@ std::uint64_t ModelRunner::request(int frameIndex, std::shared_ptr<const tofmpi:
 namespace {
 /// Runs `model` on a frame from any thread, one forward pass at a time with the worker.
 std::function<cv::Mat(const tofmpi::Frame&)> correctorOf(std::shared_ptr<tofmpi::CorrectionModel> model,
-                                                          std::mutex* runMutex)
+                                                          std::shared_ptr<std::mutex> runMutex)
 {
-    return [model = std::move(model), runMutex](const tofmpi::Frame& frame) {
+    return [model = std::move(model), runMutex = std::move(runMutex)](const tofmpi::Frame& frame) {
+        if (!runMutex) // a forward pass of its own, beside the worker's (the model is only read)
+            return tofmpi::correctFrame(*model, frame);
         std::lock_guard<std::mutex> run(*runMutex);
         return tofmpi::correctFrame(*model, frame);
     };
@@ -227,14 +231,19 @@ std::function<cv::Mat(const tofmpi::Frame&)> correctorOf(std::shared_ptr<tofmpi:
 
 std::function<cv::Mat(const tofmpi::Frame&)> ModelRunner::activeCorrector() const
 {
-    return d_->active() ? correctorOf(d_->active()->model, &d_->runMutex) : nullptr;
+    return d_->active() ? correctorOf(d_->active()->model, d_->runMutex) : nullptr;
+}
+
+std::function<cv::Mat(const tofmpi::Frame&)> ModelRunner::backgroundCorrector() const
+{
+    return d_->active() ? correctorOf(d_->active()->model, nullptr) : nullptr;
 }
 
 std::vector<std::pair<QString, std::function<cv::Mat(const tofmpi::Frame&)>>> ModelRunner::allCorrectors() const
 {
     std::vector<std::pair<QString, std::function<cv::Mat(const tofmpi::Frame&)>>> out;
     for (auto it = d_->models.rbegin(); it != d_->models.rend(); ++it) // the active one is last
-        out.emplace_back(it->path, correctorOf(it->model, &d_->runMutex));
+        out.emplace_back(it->path, correctorOf(it->model, d_->runMutex));
     return out;
 }
 

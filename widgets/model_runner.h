@@ -72,6 +72,10 @@ public:
     /// A function that runs the active model (held by the function) on a frame, from any
     /// thread, one forward pass at a time with the worker. For batch work on a thread of its own.
     std::function<cv::Mat(const tofmpi::Frame&)> activeCorrector() const;
+    /// The same without waiting for the worker's forward passes: for a background thread at
+    /// idle priority (the thread team of its passes inherits that priority), so that it never
+    /// delays a preview. Costs a second pass's memory while both run.
+    std::function<cv::Mat(const tofmpi::Frame&)> backgroundCorrector() const;
     /// The same for every loaded model, the active one first: (path, corrector).
     std::vector<std::pair<QString, std::function<cv::Mat(const tofmpi::Frame&)>>> allCorrectors() const;
     /// Runs every loaded model, and those loaded later, in bfloat16 (true) or float. Models

@@ -2,6 +2,8 @@
 
 #include "frame_browser.h"
 
+#include "review/model_scan.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -25,7 +27,8 @@ namespace {
 constexpr int kColumnOf[OverviewChart::QuantityCount] = {
     FrameTableModel::RmsRaw, FrameTableModel::RmsGt,  FrameTableModel::Inliers,
     FrameTableModel::Fill,   FrameTableModel::Normals, FrameTableModel::Pitch,
-    FrameTableModel::Roll,   FrameTableModel::Mpi,     FrameTableModel::Warnings};
+    FrameTableModel::Roll,   FrameTableModel::Mpi,     FrameTableModel::Warnings,
+    FrameTableModel::Model};
 constexpr tofmpi::FrameStatus kStatuses[4] = {tofmpi::FrameStatus::Pending, tofmpi::FrameStatus::Accepted,
                                               tofmpi::FrameStatus::Rejected, tofmpi::FrameStatus::Flagged};
 } // namespace
@@ -41,7 +44,7 @@ OverviewChart::OverviewChart(QWidget* parent) : QWidget(parent)
                                           tr("Tight inliers (%)"),  tr("Fill rate (%)"),
                                           tr("Loose vs tight normal (\u00b0)"), tr("Floor axis pitch (\u00b0)"),
                                           tr("Floor axis roll (\u00b0)"), tr("Multipath estimate (mm)"),
-                                          tr("Warnings")};
+                                          tr("Warnings"), tr("Model error on the floor (mm)")};
     for (const QString& n : names)
         quantity_->addItem(n);
     quantity_->setToolTip(tr("The quality drawn over the frame index; click a point to go to its frame, "
@@ -104,6 +107,12 @@ void OverviewChart::setProject(const tofmpi::ReviewProject* project)
     refresh();
 }
 
+void OverviewChart::setModelKey(const std::string& key)
+{
+    modelKey_ = key;
+    refresh();
+}
+
 void OverviewChart::setQuantity(Quantity q) { quantity_->setCurrentIndex(int(q)); }
 
 OverviewChart::Quantity OverviewChart::quantity() const { return Quantity(std::max(0, quantity_->currentIndex())); }
@@ -124,7 +133,11 @@ void OverviewChart::refresh()
     if (project_) {
         const int column = kColumnOf[quantity()];
         for (const tofmpi::FrameReview& f : project_->frames()) {
-            const double v = FrameTableModel::qualityValue(f.summary, column);
+            const tofmpi::ModelError* e =
+                column == FrameTableModel::Model ? tofmpi::modelErrorOf(*project_, f.index, modelKey_) : nullptr;
+            const double v = column != FrameTableModel::Model ? FrameTableModel::qualityValue(f.summary, column)
+                             : e && e->valid                  ? e->floorRmsMm
+                                                              : std::numeric_limits<double>::quiet_NaN();
             if (!std::isfinite(v))
                 continue;
             points[int(f.status)].append(QPointF(f.index, v));

@@ -28,8 +28,8 @@ namespace tofmpi::gui {
 class OverviewChart : public QWidget {
     Q_OBJECT
 public:
-    /// The quantities offered (FrameTableModel's quality columns).
-    enum Quantity { RmsRaw, RmsGt, Inliers, Fill, Normals, Pitch, Roll, Mpi, Warnings, QuantityCount };
+    /// The quantities offered (FrameTableModel's quality columns; Model: the loaded model's error).
+    enum Quantity { RmsRaw, RmsGt, Inliers, Fill, Normals, Pitch, Roll, Mpi, Warnings, Model, QuantityCount };
 
     explicit OverviewChart(QWidget* parent = nullptr);
 
@@ -39,6 +39,8 @@ public:
     void setCurrentFrame(int frame);
     void setQuantity(Quantity q);
     Quantity quantity() const;
+    /// The model whose error the Model quantity draws (modelFingerprint; "": none).
+    void setModelKey(const std::string& key);
     /// Frames drawn (with the quantity) per status: pending, accepted, rejected, flagged.
     std::array<int, 4> pointCounts() const;
     /// The frame at widget position `pos` of the chart view (nearest index), -1 outside.
@@ -60,6 +62,7 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    std::string modelKey_;
     void updateMarker();
 
     const tofmpi::ReviewProject* project_ = nullptr;

@@ -94,6 +94,8 @@ bool overlapsTraining(const CorrectionModel& m, const EvalParams& p)
 
 } // namespace
 
+int runEvalReview(const Args& a, std::vector<CorrectionModel>& models, const std::vector<std::string>& names);
+
 int runEval(const std::vector<std::string>& argv)
 {
     Args a("tofmpi eval",
@@ -108,7 +110,12 @@ int runEval(const std::vector<std::string>& argv)
            "the same frames and each pair is compared frame by frame: the wins of each (a tie within\n"
            "0.01 mm) and the mean difference of their corrected floor RMS with a bootstrap 95 %\n"
            "interval (10000 resamples of the frames); the JSON then holds \"models\" and \"comparisons\",\n"
-           "eval.csv a model column, and --out adds comparison.csv.");
+           "eval.csv a model column, and --out adds comparison.csv.\n"
+           "With --review FILE it measures each model on a reviewed recording instead: per frame, the\n"
+           "RMS of the correction against the frame's ground truth (made with the frame's parameters in\n"
+           "its review project) on the floor, beside the raw depth's, and over every pixel. They are\n"
+           "kept in the project (the studio's Model column); frames measured before with the same model\n"
+           "file and parameters are not measured again (--rescan: all).");
     addModelOptions(a);
     a.option("synthetic", "N", "evaluate on N synthetic frames")
         .option("size", "WxH", "size of the synthetic frames", "320x240")
@@ -121,13 +128,25 @@ int runEval(const std::vector<std::string>& argv)
         .option("metric", "least-squares|reference", "plane of the curvature gradient's coordinates (see metrics)",
                 "least-squares")
         .option("out", "DIR", "write eval.csv, eval.json and cg_histogram.{csv,svg,png} there")
+        .option("review", "FILE", "measure on the frames of this reviewed recording (see above)")
+        .option("project", "PROJECT", "with --review: its review project (default FILE.tofmpi.json)")
+        .option("frames", "A-B", "with --review: the frames (N, A-B, A-, -B or all)", "all")
+        .flag("rescan", "with --review: measure every frame again")
         .flag("json", "print the report as JSON")
         .flag("quiet", "no progress");
+    addOpenOptions(a);
     a.epilog(exitCodesHelp());
     if (!a.parse(argv))
         return 0;
     if (!a.has("model"))
         throwUsageError("tofmpi eval: --model MODEL is required");
+    if (a.has("review")) {
+        std::vector<CorrectionModel> models = loadModelOptions(a);
+        return runEvalReview(a, models, a.all("model"));
+    }
+    for (const char* option : {"project", "frames", "rescan"})
+        if (a.has(option))
+            throwUsageError(std::string("tofmpi eval: --") + option + " goes with --review");
     EvalParams p;
     if (a.has("synthetic"))
         p.synthetic = int(a.integer("synthetic", 1, 1000000));

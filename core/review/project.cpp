@@ -626,6 +626,18 @@ void ReviewProject::setSummary(int index, const ResultSummary& summary)
     dirty_ = true;
 }
 
+void ReviewProject::setModelError(int index, const ModelError& error)
+{
+    checkIndex(index);
+    std::vector<ModelError>& kept = frames_[std::size_t(index)].modelErrors;
+    kept.erase(std::remove_if(kept.begin(), kept.end(), [&](const ModelError& e) { return e.model == error.model; }),
+               kept.end());
+    kept.push_back(error);
+    if (kept.size() > FrameReview::kMaxModelErrors)
+        kept.erase(kept.begin(), kept.end() - std::ptrdiff_t(FrameReview::kMaxModelErrors));
+    dirty_ = true;
+}
+
 void ReviewProject::setCurrentFrame(int index)
 {
     checkIndex(index);

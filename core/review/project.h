@@ -19,7 +19,8 @@
 ///     "defaults": { ground-truth parameters (paramsToJson) },
 ///     "currentFrame": K,
 ///     "frames": [ { "index", "status", "params" (absent: defaults), "seed", "summary",
-///                   "note", "reviewer", "timestamp", "toolVersion" }, ... ],
+///                   "model_errors" (optional), "note", "reviewer", "timestamp",
+///                   "toolVersion" }, ... ],
 ///     "history": [ { "seq", "time", "reviewer", "action", "frames": [..], "from", "to",
 ///                    "note", "params" }, ... ] }
 
@@ -84,11 +85,31 @@ std::string paramsFingerprint(const GroundTruthParams& params);
 QJsonObject summaryToJson(const ResultSummary& s);
 ResultSummary summaryFromJson(const QJsonObject& o, const std::string& context);
 
+/// How far a correction model's output is from a frame's ground truth (review/model_scan.h
+/// measures it): the studio's "Model" column. One per model and frame, kept with the frame.
+struct ModelError {
+    std::string model;        ///< modelFingerprint() of the model file
+    std::string paramsHash;   ///< paramsFingerprint() of the ground truth compared against
+    bool valid = false;       ///< false: the frame had no ground truth or the model failed (error)
+    std::string error;
+    std::size_t floorPixels = 0; ///< the ground truth's floor pixels valid in the correction
+    std::size_t pixels = 0;      ///< all pixels valid in both
+    double floorRmsMm = 0;    ///< corrected - ground truth over floorPixels
+    double rawFloorRmsMm = 0; ///< raw - ground truth over the same pixels
+    double rmsMm = 0;         ///< corrected - ground truth over all pixels valid in both
+    double ms = 0;            ///< inference time
+};
+QJsonObject modelErrorToJson(const ModelError& e);
+ModelError modelErrorFromJson(const QJsonObject& o, const std::string& context);
+
 struct FrameReview {
     int index = 0;
     FrameStatus status = FrameStatus::Pending;
     std::optional<GroundTruthParams> params; ///< empty: the project's defaults
     ResultSummary summary;
+    /// Per model (at most kMaxModelErrors, the most recently measured last).
+    std::vector<ModelError> modelErrors;
+    static constexpr std::size_t kMaxModelErrors = 4;
     std::string note;
     std::string reviewer;    ///< OS user who made the last decision or edit
     std::string timestamp;   ///< ISO 8601 UTC of the last decision or edit; empty if untouched
@@ -227,6 +248,9 @@ public:
 
     // ---- Cheap updates kept in memory until the next save() or mutation.
     void setSummary(int index, const ResultSummary& summary);
+    /// Keeps `error` as the frame's model error of error.model (replacing the one kept for
+    /// that model; the oldest other model's is dropped beyond FrameReview::kMaxModelErrors).
+    void setModelError(int index, const ModelError& error);
     void setCurrentFrame(int index);
     bool dirty() const { return dirty_; }
     /// Writes the project now (atomically); throws Error(Output), also when the file was

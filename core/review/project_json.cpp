@@ -251,6 +251,42 @@ ResultSummary summaryFromJson(const QJsonObject& o, const std::string& context)
     return s;
 }
 
+QJsonObject modelErrorToJson(const ModelError& e)
+{
+    QJsonObject o;
+    o["model"] = qs(e.model);
+    o["params_hash"] = qs(e.paramsHash);
+    o["valid"] = e.valid;
+    if (!e.error.empty())
+        o["error"] = qs(e.error);
+    o["floor_pixels"] = double(e.floorPixels);
+    o["pixels"] = double(e.pixels);
+    o["floor_rms_mm"] = number(e.floorRmsMm);
+    o["raw_floor_rms_mm"] = number(e.rawFloorRmsMm);
+    o["rms_mm"] = number(e.rmsMm);
+    o["ms"] = number(e.ms);
+    return o;
+}
+
+ModelError modelErrorFromJson(const QJsonObject& o, const std::string& context)
+{
+    const Fields f(o, context, {});
+    ModelError e;
+    e.model = f.string("model", true);
+    if (e.model.empty())
+        f.fail("model", "is empty");
+    e.paramsHash = f.string("params_hash", false);
+    e.valid = f.boolean("valid", false);
+    e.error = f.string("error", false);
+    e.floorPixels = std::size_t(f.integer("floor_pixels", false, 0));
+    e.pixels = std::size_t(f.integer("pixels", false, 0));
+    e.floorRmsMm = f.real("floor_rms_mm", false);
+    e.rawFloorRmsMm = f.real("raw_floor_rms_mm", false);
+    e.rmsMm = f.real("rms_mm", false);
+    e.ms = f.real("ms", false);
+    return e;
+}
+
 QJsonObject ReviewProject::toJson() const
 {
     QJsonObject o;
@@ -293,6 +329,12 @@ QJsonObject ReviewProject::toJson() const
             j["params"] = paramsToJson(*f.params);
         j["seed"] = QString::number(f.params ? f.params->seed : defaults_.seed);
         j["summary"] = summaryToJson(f.summary);
+        if (!f.modelErrors.empty()) {
+            QJsonArray errors;
+            for (const ModelError& e : f.modelErrors)
+                errors.append(modelErrorToJson(e));
+            j["model_errors"] = errors;
+        }
         j["note"] = qs(f.note);
         j["reviewer"] = qs(f.reviewer);
         j["timestamp"] = qs(f.timestamp);
@@ -397,6 +439,16 @@ ReviewProject ReviewProject::load(const std::string& projectPath)
             fr.fail("seed", "is '" + seed + "', not a decimal number");
         if (fr.has("summary"))
             f.summary = summaryFromJson(fr.object("summary", true), fr.context("summary"));
+        const QJsonArray errors = fr.array("model_errors", false);
+        for (int k = 0; k < errors.size(); ++k) {
+            const std::string where = fr.context("model_errors") + "[" + std::to_string(k) + "]";
+            if (!errors[k].isObject())
+                throwInputError(where, "is not an object");
+            f.modelErrors.push_back(modelErrorFromJson(errors[k].toObject(), where));
+        }
+        if (f.modelErrors.size() > FrameReview::kMaxModelErrors)
+            fr.fail("model_errors", "holds " + std::to_string(f.modelErrors.size()) + " models, more than " +
+                                        std::to_string(FrameReview::kMaxModelErrors));
         f.note = fr.string("note", false);
         f.reviewer = fr.string("reviewer", false);
         f.timestamp = fr.string("timestamp", false);

@@ -45,8 +45,7 @@ std::vector<QualityScanItem> qualityScanItems(const ReviewProject& project, bool
     return items;
 }
 
-namespace {
-void lowerThisThreadsPriority()
+void lowerCurrentThreadPriority()
 {
 #ifdef __linux__
     // SCHED_IDLE: runs only when a core would otherwise idle. Lowering needs no privilege;
@@ -56,6 +55,8 @@ void lowerThisThreadsPriority()
     (void)sched_setscheduler(0, SCHED_IDLE, &none);
 #endif
 }
+
+namespace {
 
 ResultSummary frameQuality(const Recording& recording, const QualityScanItem& item, const CancelCheck& cancelled)
 {
@@ -94,7 +95,7 @@ QualityScanReport scanQuality(const Recording& recording, const QualityScanParam
     };
     auto worker = [&] {
         if (p.background)
-            lowerThisThreadsPriority();
+            lowerCurrentThreadPriority();
         for (;;) {
             if (shouldStop())
                 return;

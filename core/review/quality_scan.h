@@ -37,6 +37,11 @@ struct QualityScanParams {
     void validate(int frameCount) const;
 };
 
+/// Puts the calling thread at the lowest scheduling priority (SCHED_IDLE on Linux: it runs
+/// only when a core would otherwise idle; threads it starts inherit it). Never needs a
+/// privilege; where it is refused the thread stays as it was.
+void lowerCurrentThreadPriority();
+
 /// The frames of `project` to scan with their parameters: those whose summary is missing or
 /// stale (made with other parameters), or all of them with `all`.
 std::vector<QualityScanItem> qualityScanItems(const ReviewProject& project, bool all = false);

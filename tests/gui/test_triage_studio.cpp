@@ -13,12 +13,19 @@
 #include "overview_chart.h"
 #include "view_panels.h"
 #include "parameter_panel.h"
+#include "model_runner.h"
+#include "model_scanner.h"
 #include "quality_scanner.h"
 #include "vtk_view_widget.h"
 
 #include "support/gui_test_support.h"
 
+#include "groundtruth/groundtruth.h"
+#include "io/recording.h"
+#include "model/inference.h"
+#include "model/model_file.h"
 #include "review/merge.h"
+#include "review/model_scan.h"
 #include "review/project.h"
 #include "review/quality_scan.h"
 #include "synth/synth.h"
@@ -65,6 +72,7 @@ private Q_SLOTS:
     void parameterChangeScansAgain();
     void mergedProjectShowsConflicts();
     void previewWhileTheTableFills();
+    void modelColumnFollowsTheModel();
     void obliqueViewShowsTheCorrection();
 
 private:
@@ -366,6 +374,137 @@ void TestTriageStudio::previewWhileTheTableFills()
     QCOMPARE(scanningEdits, 8); // every other edit was made while the scan ran
     qInfo("640x480 edit to view: idle median %.1f ms, while the table fills %.1f ms (x%.2f); %d frames scanned meanwhile",
           median(idle), median(busy), median(busy) / median(idle), filled);
+}
+
+void TestTriageStudio::modelColumnFollowsTheModel()
+{
+    // With a model loaded the table gets a Model column: the model's floor RMS against each
+    // frame's ground truth, measured in the background, kept in the project, measured again
+    // after a parameter change; the preview's latency while it runs is printed.
+    tofmpi::SynthParams params;
+    params.frames = 6;
+    params.seed = 9316;
+    params.mpiAmplitudeMm = 45;
+    const QString rec = tmp_.filePath(QStringLiteral("model-triage.bin"));
+    tofmpi::synthesizeRecording(rec.toStdString(), params);
+    auto w = openAndScan(rec);
+    QVERIFY(w);
+    const tofmpi::ReviewProject& p = *w->project();
+    QTableView* table = w->frameBrowser()->table();
+    QVERIFY(table->isColumnHidden(FrameTableModel::Model));
+
+    torch::manual_seed(11); // random weights: what matters is that the column shows this model's error
+    tofmpi::Fpn fpn(tofmpi::FpnConfig{18});
+    const QString modelPath = tmp_.filePath(QStringLiteral("triage-r18.model"));
+    tofmpi::saveModel(modelPath.toStdString(), fpn, tofmpi::ModelInfo{});
+    QString error;
+    QVERIFY2(w->loadModel(modelPath, &error), qPrintable(error));
+    QVERIFY(!table->isColumnHidden(FrameTableModel::Model));
+    const std::string key = w->activeModelKey();
+    QCOMPARE(key, tofmpi::modelFingerprint(modelPath.toStdString()));
+    auto allMeasured = [&] {
+        if (w->modelScanner()->running())
+            return false;
+        for (int f = 0; f < p.frameCount(); ++f)
+            if (!tofmpi::currentModelError(p, f, key))
+                return false;
+        return true;
+    };
+    QVERIFY(QTest::qWaitFor(allMeasured, 240000));
+
+    // Frame 2's value is the model's floor RMS against the ground truth, computed here on its own.
+    const auto recording = tofmpi::openRecording(rec.toStdString());
+    const tofmpi::Frame frame = recording->readFrame(2);
+    const tofmpi::GroundTruthResult gt = tofmpi::computeGroundTruth(frame, p.paramsFor(2));
+    tofmpi::CorrectionModel model = tofmpi::CorrectionModel::load(modelPath.toStdString());
+    const cv::Mat corrected = tofmpi::correctFrame(model, frame);
+    double sum = 0;
+    std::size_t n = 0;
+    for (int y = 0; y < frame.height(); ++y)
+        for (int x = 0; x < frame.width(); ++x) {
+            const float c = corrected.at<float>(y, x), r = frame.depth.at<float>(y, x);
+            const auto g = gt.depth.at<std::uint16_t>(y, x);
+            if (gt.floorMask.at<std::uint8_t>(y, x) && c > 0 && r > 0 && g > 0) {
+                sum += (double(c) - g) * (double(c) - g);
+                ++n;
+            }
+        }
+    const tofmpi::ModelError* e2 = tofmpi::currentModelError(p, 2, key);
+    QVERIFY2(e2->valid, e2->error.c_str());
+    QCOMPARE(e2->floorPixels, n);
+    QVERIFY2(std::abs(e2->floorRmsMm - std::sqrt(sum / double(n))) < 0.01,
+             qPrintable(QStringLiteral("%1 vs %2").arg(e2->floorRmsMm).arg(std::sqrt(sum / double(n)))));
+    FrameTableModel* tm = w->frameBrowser()->tableModel();
+    QCOMPARE(tm->data(tm->index(2, FrameTableModel::Model), Qt::DisplayRole).toString(),
+             QString::number(e2->floorRmsMm, 'f', 2));
+    QVERIFY(tm->data(tm->index(2, FrameTableModel::Model), Qt::ToolTipRole).toString().contains(
+        QStringLiteral("triage-r18.model")));
+    // Sorted by it, the worst frame comes first.
+    table->sortByColumn(FrameTableModel::Model, Qt::DescendingOrder);
+    double worst = 0;
+    for (int f = 0; f < p.frameCount(); ++f)
+        worst = std::max(worst, tofmpi::currentModelError(p, f, key)->floorRmsMm);
+    QCOMPARE(tofmpi::currentModelError(p, w->frameBrowser()->frameAtRow(0), key)->floorRmsMm, worst);
+    table->sortByColumn(FrameTableModel::Index, Qt::AscendingOrder);
+    // The overview draws it over the frames.
+    w->overview()->setQuantity(tofmpi::gui::OverviewChart::Model);
+    const auto drawn = w->overview()->pointCounts();
+    QCOMPARE(drawn[0] + drawn[1] + drawn[2] + drawn[3], p.frameCount());
+    double inferenceMs = 0;
+    for (int f = 0; f < p.frameCount(); ++f)
+        inferenceMs += tofmpi::currentModelError(p, f, key)->ms / p.frameCount();
+    qInfo("model scan at 640x480: %.0f ms inference a frame (resnet18)", inferenceMs);
+    QVERIFY(QTest::qWaitFor([&] { return !p.dirty(); }, 5000));
+    const tofmpi::ReviewProject onDisk = tofmpi::ReviewProject::load(p.path());
+    QVERIFY(tofmpi::currentModelError(onDisk, 2, key));
+    QCOMPARE(tofmpi::currentModelError(onDisk, 2, key)->floorRmsMm, e2->floorRmsMm);
+
+    // The preview's latency, idle and while the model scan runs (interleaved).
+    QSlider* slider = w->parameterPanel()->tightThresholdSlider();
+    const int base = slider->value();
+    QSignalSpy shown(w.get(), &MainWindow::groundTruthShown);
+    std::vector<double> idle, busy;
+    int scanningEdits = 0;
+    w->setAutoScan(false);
+    for (int i = 0; i < 12; ++i) {
+        const bool scanning = i % 2 == 1;
+        if (scanning && !w->modelScanner()->running())
+            w->startModelScan(true);
+        if (!scanning)
+            w->cancelModelScan();
+        const int before = shown.count();
+        slider->setValue(base + (i % 4 < 2 ? 40 : -40) + 3 * i);
+        QVERIFY(QTest::qWaitFor([&] { return shown.count() > before && !w->worker()->busy(); }, 15000));
+        (scanning ? busy : idle).push_back(w->lastPreviewLatencyMs());
+        scanningEdits += scanning && w->modelScanner()->running() ? 1 : 0;
+    }
+    w->cancelModelScan();
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    QCOMPARE(scanningEdits, 6);
+    qInfo("640x480 edit to view: idle median %.1f ms, while the model scan runs %.1f ms (x%.2f)", median(idle),
+          median(busy), median(busy) / median(idle));
+
+    // The edits gave the shown frame its own parameters: its error is stale, and measured again.
+    const int shownFrame = w->currentFrame();
+    QVERIFY(p.frame(shownFrame).params);
+    QVERIFY(!tofmpi::currentModelError(p, shownFrame, key));
+    QCOMPARE(tm->data(tm->index(shownFrame, FrameTableModel::Model), Qt::ForegroundRole).value<QColor>(),
+             QColor(150, 150, 150));
+    w->setAutoScan(true);
+    w->startModelScan();
+    QVERIFY(w->modelScanner()->running());
+    QCOMPARE(w->modelScanner()->total(), 1);
+    QVERIFY(QTest::qWaitFor(allMeasured, 60000));
+    QCOMPARE(tofmpi::currentModelError(p, shownFrame, key)->paramsHash, p.paramsFingerprintFor(shownFrame));
+
+    // Unloaded: the column goes, the errors stay in the project.
+    w->modelRunner()->unload();
+    QVERIFY(table->isColumnHidden(FrameTableModel::Model));
+    QVERIFY(w->activeModelKey().empty());
+    QVERIFY(tofmpi::modelErrorOf(p, 0, key));
 }
 
 void TestTriageStudio::obliqueViewShowsTheCorrection()
