@@ -1453,8 +1453,8 @@ erfüllen?</numerusform>
         <translation>Modell auf %1 Bildern in %2 s gemessen (%3 ohne Ergebnis)</translation>
     </message>
     <message>
-        <source>The model&apos;s error is not measured: %1</source>
-        <translation>Der Fehler des Modells wird nicht gemessen: %1</translation>
+        <source>The model was not measured: %1</source>
+        <translation>Das Modell wurde nicht gemessen: %1</translation>
     </message>
 </context>
 <context>

@@ -1461,8 +1461,8 @@ proiect de verificare: %1</translation>
         <translation>Model măsurat pe %1 cadre în %2 s (%3 fără rezultat)</translation>
     </message>
     <message>
-        <source>The model&apos;s error is not measured: %1</source>
-        <translation>Eroarea modelului nu este măsurată: %1</translation>
+        <source>The model was not measured: %1</source>
+        <translation>Modelul nu a fost măsurat: %1</translation>
     </message>
 </context>
 <context>

@@ -49,7 +49,7 @@ public:
     using QAbstractTableModel::QAbstractTableModel;
     void setProject(const tofmpi::ReviewProject* project);
     const tofmpi::ReviewProject* project() const { return project_; }
-    /// The model whose error the Model column shows (its modelFingerprint; "" none) and its name.
+    /// The model whose error the Model column shows (ModelRunner::modelKey; "" none) and its name.
     void setModelKey(const std::string& key, const QString& name);
     const std::string& modelKey() const { return modelKey_; }
     /// The Model column's number of a frame: its floor RMS against the ground truth (NaN when

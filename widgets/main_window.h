@@ -21,7 +21,6 @@
 #include "review/project.h"
 
 #include <QElapsedTimer>
-#include <QHash>
 #include <QMainWindow>
 #include <QPointer>
 #include <QString>
@@ -184,7 +183,7 @@ public:
     ModelScanner* modelScanner() const { return modelScanner_; }
     void startModelScan(bool all = false);
     void cancelModelScan();
-    /// modelFingerprint of the active model ("" none, or its file could not be read).
+    /// ModelRunner::modelKey of the active model ("" none): what the Model column shows.
     const std::string& activeModelKey() const { return modelKey_; }
     /// Apply to pending: sets the pending frames matching `rule` to `status` as one undoable
     /// step, recorded as one audit-trail entry naming the rule. With `confirm`, asks first,
@@ -311,7 +310,6 @@ private:
     QualityScanner* scanner_ = nullptr;
     ModelScanner* modelScanner_ = nullptr;
     std::string modelKey_;
-    QHash<QString, std::string> modelKeys_; ///< fingerprints by model path (the files are hashed once)
     OverviewChart* overview_ = nullptr;
     Filmstrip* filmstrip_ = nullptr;
     QTimer* scanTimer_ = nullptr;    ///< starts the scan after parameter edits settle

@@ -85,6 +85,10 @@ void MainWindow::setupTriage()
         browserTimer_->stop();
         browser_->refresh();
         saveProjectNow();
+        if (!r.error.empty()) {
+            setStatusWarning(tr("The model was not measured: %1").arg(QString::fromStdString(r.error)));
+            return;
+        }
         statusBar()->showMessage(tr("Model measured on %1 frames in %2 s (%3 without a result)")
                                      .arg(r.measured + r.failed)
                                      .arg(r.seconds, 0, 'f', 1)
@@ -96,27 +100,15 @@ void MainWindow::setupTriage()
 
 void MainWindow::updateModelColumn()
 {
-    const QString path = model_->modelPath();
-    std::string key;
-    if (!path.isEmpty()) {
-        const auto known = modelKeys_.constFind(path);
-        if (known != modelKeys_.constEnd()) {
-            key = *known;
-        } else {
-            try {
-                key = tofmpi::modelFingerprint(path.toStdString());
-                modelKeys_.insert(path, key);
-            } catch (const std::exception& e) { // loaded, but its file is gone or unreadable now
-                setStatusWarning(tr("The model's error is not measured: %1").arg(QString::fromStdString(e.what())));
-            }
-        }
-    }
+    // The key names the file's contents as loaded and the precision: a model loaded again after
+    // its file changed, or switched to bfloat16, has another key, and is measured again.
+    const std::string key = model_->modelKey();
     if (key == modelKey_)
         return;
     modelKey_ = key;
     modelScanner_->cancel();
     browser_->setModelScanProgress(0, 0, false);
-    browser_->setModelColumn(key, key.empty() ? QString() : QFileInfo(path).fileName());
+    browser_->setModelColumn(key, key.empty() ? QString() : QFileInfo(model_->modelPath()).fileName());
     overview_->setModelKey(key);
     if (autoScan_)
         startModelScan();

@@ -1,5 +1,7 @@
 #include "model_runner.h"
 
+#include "review/model_scan.h"
+
 #include "common/error.h"
 #include "model/fpn.h"
 #include "model/inference.h"
@@ -37,6 +39,7 @@ struct ModelRunner::Impl {
     struct Loaded {
         QString path, description;
         std::shared_ptr<tofmpi::CorrectionModel> model;
+        std::string fingerprint; ///< of the file as it was loaded (modelFingerprint)
     };
     std::vector<Loaded> models; // GUI thread; the active one is last
     const Loaded* active() const { return models.empty() ? nullptr : &models.back(); }
@@ -97,6 +100,9 @@ bool ModelRunner::load(const QString& path, QString* error, int threads)
 {
     try {
         torch::set_num_threads(threads);
+        // Hashed before loading: a file rewritten meanwhile (a training's next checkpoint) gets a
+        // new fingerprint at its next load, never this one.
+        std::string fingerprint = tofmpi::modelFingerprint(path.toStdString());
         auto model = std::make_shared<tofmpi::CorrectionModel>(tofmpi::CorrectionModel::load(path.toStdString()));
         const QString kept = applyPrecision(*model, path);
         if (!kept.isEmpty() && error)
@@ -105,7 +111,7 @@ bool ModelRunner::load(const QString& path, QString* error, int threads)
         d_->models.erase(std::remove_if(d_->models.begin(), d_->models.end(),
                                         [&](const Impl::Loaded& m) { return m.path == path; }),
                          d_->models.end());
-        d_->models.push_back({path, QString::fromStdString(model->description()), std::move(model)});
+        d_->models.push_back({path, QString::fromStdString(model->description()), std::move(model), std::move(fingerprint)});
         Q_EMIT modelsChanged();
         return true;
     } catch (const std::exception& e) {
@@ -180,6 +186,12 @@ QStringList ModelRunner::modelPaths() const
 
 bool ModelRunner::hasModel() const { return d_->active() != nullptr; }
 QString ModelRunner::modelPath() const { return d_->active() ? d_->active()->path : QString(); }
+std::string ModelRunner::modelKey() const
+{
+    const Impl::Loaded* a = d_->active();
+    return a ? tofmpi::modelErrorKey(a->fingerprint, a->model->precision() == tofmpi::InferencePrecision::BFloat16)
+             : std::string();
+}
 QString ModelRunner::description() const { return d_->active() ? d_->active()->description : QString(); }
 
 QString ModelRunner::descriptionOf(const QString& path) const

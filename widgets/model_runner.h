@@ -60,6 +60,9 @@ public:
     bool setActive(const QString& path);
     /// The active model's path ("" when none).
     QString modelPath() const;
+    /// What the active model's errors are kept under in review projects (modelErrorKey of the
+    /// file's fingerprint when it was loaded and the precision it runs in; "" when none).
+    std::string modelKey() const;
     /// "resnet18 FPN (tofmpi model)", "TorchScript", of the active model or of `path`.
     QString description() const;
     QString descriptionOf(const QString& path) const;

@@ -71,12 +71,16 @@ void ModelScanner::start(std::shared_ptr<const tofmpi::Recording> recording, std
     params.model = model;
     params.background = true;
     ++channel_->threads;
-    std::thread([channel = channel_, generation, stop, recording, params = std::move(params),
-                 correct = std::move(correct)] {
+    std::thread([channel = channel_, generation, stop, recordingIn = std::move(recording), params = std::move(params),
+                 correctIn = std::move(correct)]() mutable {
         struct Leaving {
             Channel& c;
             ~Leaving() { --c.threads; }
         } leaving{*channel};
+        // Owned by locals declared after `leaving`, so that the model and the recording are gone
+        // before the count says the thread is (the scanner's destructor waits for that).
+        const std::shared_ptr<const tofmpi::Recording> recording = std::move(recordingIn);
+        const tofmpi::FrameCorrector correct = std::move(correctIn);
         auto post = [&channel, generation](auto fn) {
             const std::lock_guard<std::mutex> lock(channel->mutex);
             if (ModelScanner* q = channel->target)
@@ -99,9 +103,10 @@ void ModelScanner::start(std::shared_ptr<const tofmpi::Recording> recording, std
                     });
                 },
                 [stop] { return stop->load(); });
-        } catch (const std::exception&) {
+        } catch (const std::exception& e) { // bad parameters: the scan did not run
             report.failed = int(params.items.size());
             report.cancelled = true;
+            report.error = e.what();
         }
         if (stop->load())
             return;

@@ -134,7 +134,7 @@ void OverviewChart::refresh()
         const int column = kColumnOf[quantity()];
         for (const tofmpi::FrameReview& f : project_->frames()) {
             const tofmpi::ModelError* e =
-                column == FrameTableModel::Model ? tofmpi::modelErrorOf(*project_, f.index, modelKey_) : nullptr;
+                column == FrameTableModel::Model ? tofmpi::currentModelError(*project_, f.index, modelKey_) : nullptr;
             const double v = column != FrameTableModel::Model ? FrameTableModel::qualityValue(f.summary, column)
                              : e && e->valid                  ? e->floorRmsMm
                                                               : std::numeric_limits<double>::quiet_NaN();

@@ -39,7 +39,8 @@ public:
     void setCurrentFrame(int frame);
     void setQuantity(Quantity q);
     Quantity quantity() const;
-    /// The model whose error the Model quantity draws (modelFingerprint; "": none).
+    /// The model whose error the Model quantity draws (ModelRunner::modelKey; "": none); only errors made with
+    /// the frames' current parameters are drawn.
     void setModelKey(const std::string& key);
     /// Frames drawn (with the quantity) per status: pending, accepted, rejected, flagged.
     std::array<int, 4> pointCounts() const;

@@ -73,11 +73,14 @@ void QualityScanner::start(std::shared_ptr<const tofmpi::Recording> recording,
     params.jobs = jobs;
     params.background = true;
     ++channel_->threads;
-    std::thread([channel = channel_, generation, stop, recording, params = std::move(params)] {
+    std::thread([channel = channel_, generation, stop, recordingIn = std::move(recording),
+                 params = std::move(params)]() mutable {
         struct Leaving { // counted down however the thread ends
             Channel& c;
             ~Leaving() { --c.threads; }
         } leaving{*channel};
+        // Released before `leaving` counts the thread out (the scanner's destructor waits for that).
+        const std::shared_ptr<const tofmpi::Recording> recording = std::move(recordingIn);
         // Everything reaches the GUI thread queued; there the generation says whether it is still
         // wanted. The channel's mutex keeps the scanner alive while a post is being made.
         auto post = [&channel, generation](auto fn) {

@@ -13,6 +13,7 @@
 #include "model/compare.h"
 #include "model/evaluate.h"
 #include "model/model_file.h"
+#include "review/model_scan.h"
 
 #include <QDir>
 #include <QJsonArray>
@@ -94,7 +95,8 @@ bool overlapsTraining(const CorrectionModel& m, const EvalParams& p)
 
 } // namespace
 
-int runEvalReview(const Args& a, std::vector<CorrectionModel>& models, const std::vector<std::string>& names);
+int runEvalReview(const Args& a, std::vector<CorrectionModel>& models, const std::vector<std::string>& names,
+                  const std::vector<std::string>& fingerprints);
 
 int runEval(const std::vector<std::string>& argv)
 {
@@ -141,8 +143,12 @@ int runEval(const std::vector<std::string>& argv)
     if (!a.has("model"))
         throwUsageError("tofmpi eval: --model MODEL is required");
     if (a.has("review")) {
+        // The files hashed before they are loaded (a file rewritten meanwhile is not mistaken for them).
+        std::vector<std::string> fingerprints;
+        for (const std::string& name : a.all("model"))
+            fingerprints.push_back(modelFingerprint(name));
         std::vector<CorrectionModel> models = loadModelOptions(a);
-        return runEvalReview(a, models, a.all("model"));
+        return runEvalReview(a, models, a.all("model"), fingerprints);
     }
     for (const char* option : {"project", "frames", "rescan"})
         if (a.has(option))

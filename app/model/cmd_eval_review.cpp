@@ -31,7 +31,8 @@ namespace {
 QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
 } // namespace
 
-int runEvalReview(const Args& a, std::vector<CorrectionModel>& models, const std::vector<std::string>& names)
+int runEvalReview(const Args& a, std::vector<CorrectionModel>& models, const std::vector<std::string>& names,
+                  const std::vector<std::string>& fingerprints)
 {
     for (const char* other : {"synthetic", "dataset", "out"})
         if (a.has(other))
@@ -54,7 +55,8 @@ int runEvalReview(const Args& a, std::vector<CorrectionModel>& models, const std
     std::vector<std::string> lines;
     for (std::size_t k = 0; k < models.size(); ++k) {
         CorrectionModel& model = models[k];
-        const std::string key = modelFingerprint(names[k]);
+        const std::string key =
+            modelErrorKey(fingerprints[k], model.precision() == InferencePrecision::BFloat16);
         ModelScanParams p;
         p.model = key;
         for (const QualityScanItem& item : modelScanItems(project, key, a.has("rescan")))

@@ -17,6 +17,11 @@ std::string modelFingerprint(const std::string& modelPath)
     return hashRecordingFile(modelPath).hex.substr(0, 16);
 }
 
+std::string modelErrorKey(const std::string& fingerprint, bool bfloat16)
+{
+    return bfloat16 ? fingerprint + ":bf16" : fingerprint;
+}
+
 const ModelError* modelErrorOf(const ReviewProject& project, int index, const std::string& model)
 {
     if (model.empty())

@@ -35,6 +35,9 @@ struct GroundTruthResult;
 /// A model file's identity in projects: 16 hex digits of hashRecordingFile (SHA-256 of the
 /// file, sampled beyond 64 MiB). Throws Error(InvalidInput) naming an unreadable file.
 std::string modelFingerprint(const std::string& modelPath);
+/// What model errors are kept under: the file's fingerprint, with ":bf16" for a model run in
+/// bfloat16 (its numbers differ from the same weights' in float).
+std::string modelErrorKey(const std::string& fingerprint, bool bfloat16);
 
 /// The model error kept for frame `index` and `model` (a modelFingerprint), or null.
 const ModelError* modelErrorOf(const ReviewProject& project, int index, const std::string& model);
@@ -68,6 +71,7 @@ struct ModelScanReport {
     int failed = 0;   ///< frames without (unreadable, no ground truth, the model failed)
     bool cancelled = false;
     double seconds = 0;
+    std::string error; ///< why a scan that could not run stopped (set by the studio's scanner)
 };
 
 /// Measures the items one after another on the calling thread (a forward pass uses the

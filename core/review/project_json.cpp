@@ -446,9 +446,9 @@ ReviewProject ReviewProject::load(const std::string& projectPath)
                 throwInputError(where, "is not an object");
             f.modelErrors.push_back(modelErrorFromJson(errors[k].toObject(), where));
         }
-        if (f.modelErrors.size() > FrameReview::kMaxModelErrors)
-            fr.fail("model_errors", "holds " + std::to_string(f.modelErrors.size()) + " models, more than " +
-                                        std::to_string(FrameReview::kMaxModelErrors));
+        if (f.modelErrors.size() > FrameReview::kMaxModelErrors) // a cache: the newest are kept
+            f.modelErrors.erase(f.modelErrors.begin(),
+                                f.modelErrors.end() - std::ptrdiff_t(FrameReview::kMaxModelErrors));
         f.note = fr.string("note", false);
         f.reviewer = fr.string("reviewer", false);
         f.timestamp = fr.string("timestamp", false);

@@ -401,7 +401,7 @@ void TestTriageStudio::modelColumnFollowsTheModel()
     QVERIFY2(w->loadModel(modelPath, &error), qPrintable(error));
     QVERIFY(!table->isColumnHidden(FrameTableModel::Model));
     const std::string key = w->activeModelKey();
-    QCOMPARE(key, tofmpi::modelFingerprint(modelPath.toStdString()));
+    QCOMPARE(key, tofmpi::modelErrorKey(tofmpi::modelFingerprint(modelPath.toStdString()), false));
     auto allMeasured = [&] {
         if (w->modelScanner()->running())
             return false;
@@ -499,6 +499,29 @@ void TestTriageStudio::modelColumnFollowsTheModel()
     QCOMPARE(w->modelScanner()->total(), 1);
     QVERIFY(QTest::qWaitFor(allMeasured, 60000));
     QCOMPARE(tofmpi::currentModelError(p, shownFrame, key)->paramsHash, p.paramsFingerprintFor(shownFrame));
+
+    // The same file with other weights (a training's next checkpoint), loaded again: another key,
+    // every frame measured again, the first weights' errors kept beside.
+    torch::manual_seed(12);
+    tofmpi::Fpn retrained(tofmpi::FpnConfig{18});
+    tofmpi::saveModel(modelPath.toStdString(), retrained, tofmpi::ModelInfo{});
+    QVERIFY2(w->loadModel(modelPath, &error), qPrintable(error));
+    const std::string firstKey = key;
+    const std::string secondKey = w->activeModelKey();
+    QVERIFY(secondKey != firstKey);
+    QCOMPARE(secondKey, tofmpi::modelFingerprint(modelPath.toStdString()));
+    auto allMeasuredBy = [&](const std::string& k) {
+        if (w->modelScanner()->running())
+            return false;
+        for (int f = 0; f < p.frameCount(); ++f)
+            if (!tofmpi::currentModelError(p, f, k))
+                return false;
+        return true;
+    };
+    QVERIFY(QTest::qWaitFor([&] { return allMeasuredBy(secondKey); }, 240000));
+    QVERIFY(tofmpi::currentModelError(p, 2, secondKey)->floorRmsMm != tofmpi::currentModelError(p, 2, firstKey)->floorRmsMm);
+    QCOMPARE(tm->data(tm->index(2, FrameTableModel::Model), Qt::DisplayRole).toString(),
+             QString::number(tofmpi::currentModelError(p, 2, secondKey)->floorRmsMm, 'f', 2));
 
     // Unloaded: the column goes, the errors stay in the project.
     w->modelRunner()->unload();

@@ -221,6 +221,24 @@ private Q_SLOTS:
         QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
         f.close();
         QJsonArray frames = root["frames"].toArray();
+        // More entries than are kept (written by hand): the newest are read, the project opens.
+        {
+            QJsonObject g0 = frames[0].toObject();
+            QJsonArray many = g0["model_errors"].toArray();
+            QJsonObject extra = many[0].toObject();
+            extra["model"] = "written-last";
+            many.append(extra);
+            g0["model_errors"] = many;
+            QJsonArray fs = frames;
+            fs[0] = g0;
+            QJsonObject r = root;
+            r["frames"] = fs;
+            const std::string manyPath = tmp_.filePath("many.tofmpi.json").toStdString();
+            writeFileAtomically(manyPath, QJsonDocument(r).toJson());
+            const ReviewProject m = ReviewProject::load(manyPath);
+            QCOMPARE(int(m.frame(0).modelErrors.size()), int(FrameReview::kMaxModelErrors));
+            QCOMPARE(m.frame(0).modelErrors.back().model, std::string("written-last"));
+        }
         QJsonObject f0 = frames[0].toObject();
         QJsonArray errors = f0["model_errors"].toArray();
         QJsonObject e0 = errors[0].toObject();
@@ -247,6 +265,8 @@ private Q_SLOTS:
         QVERIFY(modelFingerprint(a) != modelFingerprint(b));
         const std::string missing = tmp_.filePath("none.model").toStdString();
         QVERIFY(errorOf([&] { modelFingerprint(missing); }).find("none.model") != std::string::npos);
+        QCOMPARE(modelErrorKey("0123456789abcdef", false), std::string("0123456789abcdef"));
+        QCOMPARE(modelErrorKey("0123456789abcdef", true), std::string("0123456789abcdef:bf16"));
     }
 };
 
