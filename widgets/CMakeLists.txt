@@ -16,6 +16,8 @@ add_library(tofmpi_widgets STATIC
   camera_dialog.cpp
   gt_worker.h
   gt_worker.cpp
+  background_scan.cpp
+  background_scan.h
   quality_scanner.cpp
   model_scanner.cpp
   model_scanner.h
