@@ -489,10 +489,6 @@
         <translation>Regel, z. B. floor_rms_after_mm &lt; 2 &amp;&amp; warnings == 0</translation>
     </message>
     <message>
-        <source>Show only the frames whose quality matches a rule, in the --accept-if grammar of batch-gt: NAME OP NUMBER joined by &amp;&amp;; names: %1. A frame with a warning matches only a rule with a clause on warnings.</source>
-        <translation>Nur die Bilder zeigen, deren Qualität eine Regel erfüllt, in der --accept-if-Grammatik von batch-gt: NAME OP ZAHL, verbunden mit &amp;&amp;; Namen: %1. Ein Bild mit einer Warnung erfüllt nur eine Regel mit einer Bedingung auf warnings.</translation>
-    </message>
-    <message>
         <source>Apply to pending</source>
         <translation>Auf offene anwenden</translation>
     </message>
@@ -573,6 +569,10 @@
     <message>
         <source>Stop measuring the model (what was measured is kept)</source>
         <translation>Die Messung des Modells beenden (das Gemessene bleibt erhalten)</translation>
+    </message>
+    <message>
+        <source>Show only the frames whose quality matches a rule, in the --accept-if grammar of batch-gt: NAME OP NUMBER joined by &amp;&amp;; names: %1 (model_*: the loaded model&apos;s error). A frame with a warning matches only a rule with a clause on warnings.</source>
+        <translation>Nur die Bilder zeigen, deren Qualität eine Regel erfüllt, in der --accept-if-Grammatik von batch-gt: NAME OP ZAHL, verbunden mit &amp;&amp;; Namen: %1 (model_*: der Fehler des geladenen Modells). Ein Bild mit einer Warnung erfüllt nur eine Regel mit einer Bedingung auf warnings.</translation>
     </message>
 </context>
 <context>

@@ -489,10 +489,6 @@
         <translation>Regulă, de ex. floor_rms_after_mm &lt; 2 &amp;&amp; warnings == 0</translation>
     </message>
     <message>
-        <source>Show only the frames whose quality matches a rule, in the --accept-if grammar of batch-gt: NAME OP NUMBER joined by &amp;&amp;; names: %1. A frame with a warning matches only a rule with a clause on warnings.</source>
-        <translation>Arată doar cadrele a căror calitate respectă o regulă, în gramatica --accept-if a batch-gt: NUME OP NUMĂR legate cu &amp;&amp;; nume: %1. Un cadru cu un avertisment respectă doar o regulă cu o condiție pe warnings.</translation>
-    </message>
-    <message>
         <source>Apply to pending</source>
         <translation>Aplică celor în așteptare</translation>
     </message>
@@ -575,6 +571,10 @@
     <message>
         <source>Stop measuring the model (what was measured is kept)</source>
         <translation>Oprește măsurarea modelului (ce s-a măsurat se păstrează)</translation>
+    </message>
+    <message>
+        <source>Show only the frames whose quality matches a rule, in the --accept-if grammar of batch-gt: NAME OP NUMBER joined by &amp;&amp;; names: %1 (model_*: the loaded model&apos;s error). A frame with a warning matches only a rule with a clause on warnings.</source>
+        <translation>Afișează doar cadrele a căror calitate respectă o regulă, în gramatica --accept-if a batch-gt: NUME OP NUMĂR unite prin &amp;&amp;; nume: %1 (model_*: eroarea modelului încărcat). Un cadru cu un avertisment respectă doar o regulă cu o condiție pe warnings.</translation>
     </message>
 </context>
 <context>

@@ -329,7 +329,8 @@ protected:
             return false;
         if (conflictsOnly_ && (!conflicts_ || !conflicts_->count(row)))
             return false;
-        if (rule_ && *rule_ && !(*rule_)->acceptsFrame(*project, row))
+        const std::string& modelKey = static_cast<const FrameTableModel*>(sourceModel())->modelKey();
+        if (rule_ && *rule_ && !(*rule_)->acceptsFrame(*project, row, nullptr, modelKey))
             return false;
         (void)parent;
         return true;
@@ -371,8 +372,8 @@ FrameBrowser::FrameBrowser(QWidget* parent) : QWidget(parent)
     for (const auto& n : tofmpi::acceptRuleNames())
         names << QString::fromStdString(n);
     ruleEdit_->setToolTip(tr("Show only the frames whose quality matches a rule, in the --accept-if grammar of "
-                             "batch-gt: NAME OP NUMBER joined by &&; names: %1. A frame with a warning matches "
-                             "only a rule with a clause on warnings.")
+                             "batch-gt: NAME OP NUMBER joined by &&; names: %1 (model_*: the loaded model's error). A "
+                             "frame with a warning matches only a rule with a clause on warnings.")
                               .arg(names.join(QStringLiteral(", "))));
     apply_ = new QToolButton(this);
     apply_->setText(tr("Apply to pending"));
@@ -585,7 +586,7 @@ std::vector<int> FrameBrowser::ruleMatches(bool pendingOnly) const
     if (!project_ || !rule_)
         return out;
     for (const tofmpi::FrameReview& f : project_->frames())
-        if ((!pendingOnly || f.status == tofmpi::FrameStatus::Pending) && rule_->acceptsFrame(*project_, f.index))
+        if ((!pendingOnly || f.status == tofmpi::FrameStatus::Pending) && rule_->acceptsFrame(*project_, f.index, nullptr, model_->modelKey()))
             out.push_back(f.index);
     return out;
 }
@@ -659,6 +660,10 @@ void FrameBrowser::setModelColumn(const std::string& key, const QString& name)
 {
     model_->setModelKey(key, name);
     table_->setColumnHidden(FrameTableModel::Model, key.empty());
+    if (rule_ && rule_->usesModel()) { // the rule now reads another model's errors
+        refilter();
+        updateRuleCount();
+    }
 }
 
 void FrameBrowser::setFilter(std::optional<tofmpi::FrameStatus> status)

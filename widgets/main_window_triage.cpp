@@ -226,7 +226,7 @@ int MainWindow::applyRuleToPending(const QString& text, tofmpi::FrameStatus stat
     std::vector<int> frames;
     std::vector<tofmpi::FrameStatus> before;
     for (const tofmpi::FrameReview& f : project_->frames())
-        if (f.status == tofmpi::FrameStatus::Pending && rule->acceptsFrame(*project_, f.index)) {
+        if (f.status == tofmpi::FrameStatus::Pending && rule->acceptsFrame(*project_, f.index, nullptr, modelKey_)) {
             frames.push_back(f.index);
             before.push_back(f.status);
         }

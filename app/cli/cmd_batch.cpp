@@ -156,7 +156,7 @@ int runBatchGt(const std::vector<std::string>& argv)
     addBatchOptions(a);
     addOpenOptions(a);
     std::string names;
-    for (const auto& n : acceptRuleNames())
+    for (const auto& n : acceptRuleNames(false))
         names += (names.empty() ? "" : ", ") + n;
     a.epilog("--accept-if: clauses NAME OP NUMBER joined by &&, OP one of < <= > >= == !=; NAME one of\n" + names +
              ".\nA frame that meets it is accepted; one that does not is left pending with a note naming\n"
@@ -183,6 +183,10 @@ int runBatchGt(const std::vector<std::string>& argv)
         p.recordingAxis = p.params.axisSource == AxisSource::Recording; // --axis recording
     }
     p.rule = parseAcceptRule(a.str("accept-if"));
+    if (p.rule.usesModel())
+        throwUsageError("tofmpi batch-gt: --accept-if '" + p.rule.text +
+                        "' judges a model's error, and batch-gt runs no model (tofmpi eval --model MODEL --review "
+                        "FILE measures it; tofmpi review FILE --where RULE --model MODEL --set STATUS then decides)");
     p.cache = !a.has("no-cache");
     applyBatchOptions(a, p.jobs, p.shard, p.resume);
     p.open = openOptionsFrom(a);

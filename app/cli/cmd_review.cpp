@@ -9,6 +9,7 @@
 #include "common/frame_range.h"
 #include "review/merge.h"
 #include "review/project.h"
+#include "review/model_scan.h"
 #include "review/quality_scan.h"
 
 #include <QJsonArray>
@@ -96,6 +97,8 @@ int runReview(const std::vector<std::string>& argv)
         .option("note", "TEXT", "with --set: the note stored with the decision")
         .option("where", "RULE", "only frames whose quality matches RULE (the --accept-if grammar of batch-gt); "
                                  "with --set, the pending ones, as one decision naming the rule")
+        .option("model", "MODEL", "the model whose error (kept by tofmpi eval --review) the rule's model_ clauses "
+                                  "read (its fp32 run)")
         .flag("scan", "compute the quality (ground-truth summary) of frames that have none or one made "
                       "with other parameters, and keep it in the project")
         .flag("rescan", "like --scan, for every frame")
@@ -120,6 +123,12 @@ int runReview(const std::vector<std::string>& argv)
     std::optional<AcceptRule> rule;
     if (a.has("where"))
         rule = parseAcceptRule(a.str("where"));
+    if (rule && rule->usesModel() && !a.has("model"))
+        throwUsageError("tofmpi review: --where '" + rule->text + "' judges a model's error: give --model MODEL");
+    if (a.has("model") && !(rule && rule->usesModel()))
+        throwUsageError("tofmpi review: --model goes with a --where rule on model_ quantities");
+    // The model file is only hashed: its errors were measured by tofmpi eval --review.
+    const std::string modelKey = a.has("model") ? modelErrorKey(modelFingerprint(a.str("model")), false) : std::string();
     const int jobs = int(a.integer("jobs", 1, 256));
     const auto rec = openForCli(file, a);
     std::string where;
@@ -151,14 +160,20 @@ int runReview(const std::vector<std::string>& argv)
                   << " without) in " << r.seconds << " s; " << (range.last - range.first + 1) - int(qp.items.size())
                   << " were up to date\n";
     }
-    auto matches = [&](int i) { return !rule || rule->acceptsFrame(project, i); };
+    auto matches = [&](int i) { return !rule || rule->acceptsFrame(project, i, nullptr, modelKey); };
     if (rule) {
-        int stale = 0;
-        for (int i = range.first; i <= range.last; ++i)
+        int stale = 0, unmeasured = 0;
+        for (int i = range.first; i <= range.last; ++i) {
             stale += summaryIsCurrent(project, i) ? 0 : 1;
+            unmeasured += rule->usesModel() && !currentModelError(project, i, modelKey) ? 1 : 0;
+        }
         if (stale > 0)
             std::cerr << "note: " << stale << " frames have no quality made with their parameters and match no rule "
                       << "(tofmpi review --scan makes it)\n";
+        if (unmeasured > 0)
+            std::cerr << "note: " << unmeasured << " frames have no error of " << a.str("model")
+                      << " made with their parameters and match no rule (tofmpi eval --model MODEL --review FILE "
+                         "measures it)\n";
     }
 
     if (a.has("set") && rule) {

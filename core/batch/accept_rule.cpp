@@ -1,5 +1,6 @@
 #include "batch/accept_rule.h"
 
+#include "review/model_scan.h"
 #include "review/quality_scan.h"
 
 #include "common/error.h"
@@ -39,6 +40,16 @@ const std::map<std::string, std::function<double(const ResultSummary&)>>& quanti
     return q;
 }
 
+const std::map<std::string, std::function<double(const ModelError&)>>& modelQuantities()
+{
+    static const std::map<std::string, std::function<double(const ModelError&)>> q = {
+        {"model_floor_rms_mm", [](const ModelError& e) { return e.floorRmsMm; }},
+        {"model_raw_floor_rms_mm", [](const ModelError& e) { return e.rawFloorRmsMm; }},
+        {"model_rms_mm", [](const ModelError& e) { return e.rmsMm; }},
+    };
+    return q;
+}
+
 bool holds(double v, const std::string& op, double x)
 {
     if (op == "<")
@@ -57,12 +68,21 @@ bool holds(double v, const std::string& op, double x)
 
 const char* defaultAcceptRule() { return "inlier_fraction >= 0.1 && fill_rate >= 0.95 && normals_angle_deg <= 5"; }
 
-std::vector<std::string> acceptRuleNames()
+std::vector<std::string> acceptRuleNames(bool withModel)
 {
     std::vector<std::string> names;
     for (const auto& [k, f] : quantities())
         names.push_back(k);
+    if (withModel)
+        for (const auto& [k, f] : modelQuantities())
+            names.push_back(k);
     return names;
+}
+
+bool AcceptRule::usesModel() const
+{
+    return std::any_of(clauses.begin(), clauses.end(),
+                       [](const Clause& c) { return modelQuantities().count(c.name) > 0; });
 }
 
 AcceptRule parseAcceptRule(const std::string& text)
@@ -87,7 +107,7 @@ AcceptRule parseAcceptRule(const std::string& text)
             throwUsageError("--accept-if: '" + part.toStdString() +
                             "' is not NAME OP NUMBER (OP: < <= > >= == !=; clauses joined by &&)");
         AcceptRule::Clause c{m.captured(1).toStdString(), m.captured(2).toStdString(), m.captured(3).toDouble()};
-        if (!quantities().count(c.name)) {
+        if (!quantities().count(c.name) && !modelQuantities().count(c.name)) {
             std::string names;
             for (const auto& n : acceptRuleNames())
                 names += (names.empty() ? "" : ", ") + n;
@@ -100,7 +120,7 @@ AcceptRule parseAcceptRule(const std::string& text)
     return rule;
 }
 
-bool AcceptRule::accepts(const ResultSummary& s, std::string* why) const
+bool AcceptRule::accepts(const ResultSummary& s, std::string* why, const ModelError* model) const
 {
     if (!s.valid) {
         if (why)
@@ -122,7 +142,15 @@ bool AcceptRule::accepts(const ResultSummary& s, std::string* why) const
         return false;
     }
     for (const Clause& c : clauses) {
-        const double v = quantities().at(c.name)(s);
+        const auto onModel = modelQuantities().find(c.name);
+        if (onModel != modelQuantities().end() && (!model || !model->valid)) {
+            if (why)
+                *why = c.name + ": " +
+                       (!model ? std::string("no error of the model for this frame with its parameters (measure it)")
+                               : "the model was not measured: " + model->error);
+            return false;
+        }
+        const double v = onModel != modelQuantities().end() ? onModel->second(*model) : quantities().at(c.name)(s);
         if (!holds(v, c.op, c.value)) {
             if (why) {
                 char b[160];
@@ -135,14 +163,16 @@ bool AcceptRule::accepts(const ResultSummary& s, std::string* why) const
     return true;
 }
 
-bool AcceptRule::acceptsFrame(const ReviewProject& project, int index, std::string* why) const
+bool AcceptRule::acceptsFrame(const ReviewProject& project, int index, std::string* why,
+                              const std::string& modelKey) const
 {
     if (!summaryIsCurrent(project, index)) {
         if (why)
             *why = "its quality is missing or was made with other parameters (scan it again)";
         return false;
     }
-    return accepts(project.frame(index).summary, why);
+    return accepts(project.frame(index).summary, why,
+                   usesModel() ? currentModelError(project, index, modelKey) : nullptr);
 }
 
 } // namespace tofmpi

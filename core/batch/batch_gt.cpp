@@ -29,6 +29,8 @@ void BatchGtParams::validate() const
         throwUsageError("batch-gt: --out DIR is required");
     if (jobs < 1 || jobs > 256)
         throwUsageError("batch-gt: --jobs must be 1..256");
+    if (rule.usesModel()) // it would leave every frame pending
+        throwUsageError("batch-gt: the rule '" + rule.text + "' judges a model's error, and batch-gt runs no model");
     params.validate();
 }
 

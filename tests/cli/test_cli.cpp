@@ -698,6 +698,20 @@ private Q_SLOTS:
         QVERIFY2(r.code == 0 && r.out.contains("0 frames measured") && r.out.contains("3 up to date"),
                  qPrintable(r.out + r.err));
         QVERIFY2(r.out.contains("farthest from the ground truth"), qPrintable(r.out));
+        // A rule on the model's error: the frames farther from the ground truth than a threshold.
+        QCOMPARE(runCli({"review", reviewed, "--scan"}).code, 0);
+        std::vector<double> modelRms;
+        for (const auto& f : onReviewed["frames"].toArray())
+            modelRms.push_back(f.toObject()["floor_rms_mm"].toDouble());
+        std::sort(modelRms.begin(), modelRms.end());
+        const QString modelRule = QStringLiteral("model_floor_rms_mm > %1 && warnings <= 9").arg(modelRms[0], 0, 'f', 9);
+        r = runCli({"review", reviewed, "--where", modelRule, "--model", model, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["frames"].toArray().size(), 2);
+        r = runCli({"review", reviewed, "--where", modelRule});
+        QVERIFY2(r.code == 2 && r.err.contains("--model"), qPrintable(r.err));
+        r = runCli({"batch-gt", reviewed, "--out", dir_.filePath("bm"), "--accept-if", "model_rms_mm < 3"});
+        QVERIFY2(r.code == 2 && r.err.contains("runs no model"), qPrintable(r.err));
         r = runCli({"eval", "--model", model, "--review", reviewed, "--synthetic", "2"});
         QVERIFY2(r.code == 2 && r.err.contains("--synthetic"), qPrintable(r.err));
         r = runCli({"eval", "--model", model, "--synthetic", "2", "--rescan"});

@@ -446,6 +446,20 @@ void TestTriageStudio::modelColumnFollowsTheModel()
         worst = std::max(worst, tofmpi::currentModelError(p, f, key)->floorRmsMm);
     QCOMPARE(tofmpi::currentModelError(p, w->frameBrowser()->frameAtRow(0), key)->floorRmsMm, worst);
     table->sortByColumn(FrameTableModel::Index, Qt::AscendingOrder);
+    // A rule on it: the frames farther from the ground truth than the median.
+    std::vector<double> errors;
+    for (int f = 0; f < p.frameCount(); ++f)
+        errors.push_back(tofmpi::currentModelError(p, f, key)->floorRmsMm);
+    std::vector<double> sortedErrors = errors;
+    std::sort(sortedErrors.begin(), sortedErrors.end());
+    const double middle = sortedErrors[sortedErrors.size() / 2];
+    QVERIFY(w->frameBrowser()->setRule(QStringLiteral("model_floor_rms_mm >= %1 && warnings <= 9").arg(middle, 0, 'f', 9)));
+    int expected = 0;
+    for (int f = 0; f < p.frameCount(); ++f)
+        expected += tofmpi::summaryIsCurrent(p, f) && errors[std::size_t(f)] >= QString::number(middle, 'f', 9).toDouble() ? 1 : 0;
+    QVERIFY(expected >= 1 && expected < p.frameCount());
+    QCOMPARE(w->frameBrowser()->visibleRows(), expected);
+    w->frameBrowser()->setRule(QString());
     // The overview draws it over the frames.
     w->overview()->setQuantity(tofmpi::gui::OverviewChart::Model);
     const auto drawn = w->overview()->pointCounts();

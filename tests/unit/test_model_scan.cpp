@@ -4,6 +4,8 @@
 // the scan; cancelling stops it; stale errors (other parameters) are found and only they are
 // measured again; the errors go through the project file, a broken one is refused naming it.
 
+#include "batch/accept_rule.h"
+#include "batch/batch_gt.h"
 #include "common/error.h"
 #include "common/files.h"
 #include "groundtruth/groundtruth.h"
@@ -22,6 +24,7 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
+#include <algorithm>
 #include <map>
 
 using namespace tofmpi;
@@ -253,6 +256,66 @@ private Q_SLOTS:
         QVERIFY2(message.find("broken.tofmpi.json") != std::string::npos, message.c_str());
         QVERIFY2(message.find("model_errors") != std::string::npos, message.c_str());
         QVERIFY2(message.find("floor_pixels") != std::string::npos, message.c_str());
+    }
+
+    void rulesJudgeTheModelsError()
+    {
+        ResultSummary s;
+        s.valid = true;
+        s.validPoints = 1000;
+        s.tightInliers = 500;
+        ModelError e;
+        e.model = "k";
+        e.valid = true;
+        e.floorRmsMm = 4.5;
+        e.rawFloorRmsMm = 9.0;
+        e.rmsMm = 2.0;
+        const AcceptRule rule = parseAcceptRule("model_floor_rms_mm > 4 && model_raw_floor_rms_mm >= 9 && inlier_fraction > 0.4");
+        QVERIFY(rule.usesModel());
+        QVERIFY(!parseAcceptRule("inlier_fraction > 0.4").usesModel());
+        QVERIFY(rule.accepts(s, nullptr, &e));
+        std::string why;
+        e.floorRmsMm = 3.9;
+        QVERIFY(!rule.accepts(s, &why, &e));
+        QVERIFY2(why.find("model_floor_rms_mm = 3.9") != std::string::npos, why.c_str());
+        QVERIFY(!rule.accepts(s, &why)); // no model error: the model clause does not hold, and says why
+        QVERIFY2(why.find("no error of the model") != std::string::npos, why.c_str());
+        ModelError failed = e;
+        failed.valid = false;
+        failed.error = "frame 3: no floor pixel";
+        QVERIFY(!rule.accepts(s, &why, &failed));
+        QVERIFY2(why.find("frame 3: no floor pixel") != std::string::npos, why.c_str());
+        QVERIFY(parseAcceptRule("model_rms_mm < 2.5").accepts(s, nullptr, &e));
+        const std::vector<std::string> all = acceptRuleNames(), plain = acceptRuleNames(false);
+        QVERIFY(std::count(all.begin(), all.end(), "model_rms_mm") == 1);
+        QVERIFY(std::count(plain.begin(), plain.end(), "model_rms_mm") == 0);
+
+        // In a project: only the frame's current error of that model counts.
+        const auto rec = openRecording(rec_);
+        ReviewProject project = ReviewProject::openOrCreate(rec_, rec->frameCount(), {},
+                                                            tmp_.filePath("rules.tofmpi.json").toStdString());
+        ResultSummary current = s;
+        current.paramsHash = project.paramsFingerprintFor(0);
+        project.setSummary(0, current);
+        e.floorRmsMm = 5;
+        e.paramsHash = project.paramsFingerprintFor(0);
+        project.setModelError(0, e);
+        const AcceptRule r = parseAcceptRule("model_floor_rms_mm > 4");
+        QVERIFY(r.acceptsFrame(project, 0, nullptr, "k"));
+        QVERIFY(!r.acceptsFrame(project, 0, nullptr, "other"));
+        GroundTruthParams other = project.defaults();
+        other.tightThresholdM = 0.011;
+        project.setParams({0}, other);
+        current.paramsHash = project.paramsFingerprintFor(0);
+        project.setSummary(0, current); // a current summary, but the model's error is stale
+        QVERIFY(!r.acceptsFrame(project, 0, &why, "k"));
+
+        // batch-gt runs no model: such a rule is refused before anything runs.
+        BatchGtParams b;
+        b.recordings = {rec_};
+        b.outDir = tmp_.filePath("out").toStdString();
+        b.rule = r;
+        QVERIFY(errorOf([&] { b.validate(); }).find("model") != std::string::npos);
     }
 
     void fingerprintFollowsTheFile()
