@@ -75,7 +75,7 @@ QVariant FrameTableModel::modelData(const tofmpi::FrameReview& f, int role) cons
         return int(Qt::AlignRight | Qt::AlignVCenter);
     if (!e)
         return {};
-    const bool current = tofmpi::currentModelError(*project_, f.index, modelKey_) != nullptr;
+    const bool current = e->paramsHash == project_->paramsFingerprintFor(f.index);
     if (role == Qt::DisplayRole)
         return e->valid ? QString::number(e->floorRmsMm, 'f', 2) : tr("failed");
     if (role == Qt::ForegroundRole) {

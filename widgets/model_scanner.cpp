@@ -23,10 +23,11 @@ void ModelScanner::start(std::shared_ptr<const tofmpi::Recording> recording, std
     tofmpi::ModelScanParams params;
     params.items = std::move(items);
     params.model = model;
-    params.background = true;
     const int total = int(params.items.size());
     launch(total, [recording = std::move(recording), params = std::move(params), correct = std::move(correct)](
                       const Post& post, const std::atomic<bool>& stop) {
+        // This thread is the scan's own: at idle priority, and so is the model's thread team.
+        tofmpi::lowerCurrentThreadPriority();
         tofmpi::ModelScanReport report;
         try {
             report = tofmpi::scanModelErrors(

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <thread>
 
 namespace tofmpi {
 
@@ -146,39 +145,21 @@ ModelScanReport scanModelErrors(const Recording& recording, const ModelScanParam
         throwUsageError("model scan: no model to run");
     const auto t0 = std::chrono::steady_clock::now();
     ModelScanReport report;
-    auto run = [&] {
-        if (p.background)
-            lowerCurrentThreadPriority();
-        for (const QualityScanItem& item : p.items) {
-            if (cancelled && cancelled()) {
-                report.cancelled = true;
-                return;
-            }
-            ModelError e;
-            try {
-                e = frameModelError(recording, item, p.model, correct, cancelled);
-            } catch (const Cancelled&) {
-                report.cancelled = true;
-                return;
-            }
-            (e.valid ? report.measured : report.failed) += 1;
-            if (done)
-                done(item.frame, e);
+    for (const QualityScanItem& item : p.items) {
+        if (cancelled && cancelled()) {
+            report.cancelled = true;
+            break;
         }
-    };
-    if (p.background) { // never lowers the caller's own thread
-        std::exception_ptr error;
-        std::thread([&] {
-            try {
-                run();
-            } catch (...) {
-                error = std::current_exception();
-            }
-        }).join();
-        if (error)
-            std::rethrow_exception(error);
-    } else {
-        run();
+        ModelError e;
+        try {
+            e = frameModelError(recording, item, p.model, correct, cancelled);
+        } catch (const Cancelled&) {
+            report.cancelled = true;
+            break;
+        }
+        (e.valid ? report.measured : report.failed) += 1;
+        if (done)
+            done(item.frame, e);
     }
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return report;

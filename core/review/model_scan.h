@@ -58,10 +58,7 @@ using FrameCorrector = std::function<cv::Mat(const Frame&)>;
 
 struct ModelScanParams {
     std::vector<QualityScanItem> items; ///< the frames, in this order, with their parameters
-    std::string model;                  ///< modelFingerprint of the model `correct` runs
-    /// The scan's thread (and the model's own thread team it starts) at the lowest scheduling
-    /// priority (SCHED_IDLE on Linux), so that an interactive program keeps its cores.
-    bool background = false;
+    std::string model;                  ///< the key the errors are kept under (modelErrorKey)
     /// Throws Error(Usage) naming the bad value.
     void validate(int frameCount) const;
 };
@@ -75,7 +72,8 @@ struct ModelScanReport {
 };
 
 /// Measures the items one after another on the calling thread (a forward pass uses the
-/// model's own threads): reads the frame, makes its ground truth, runs `correct`, measures.
+/// model's own thread team, which takes the calling thread's scheduling: a thread of its own
+/// lowered with lowerCurrentThreadPriority() runs the whole scan at idle priority): reads the frame, makes its ground truth, runs `correct`, measures.
 /// `done(frame, error)` after each; a frame that fails gets an invalid ModelError naming the
 /// frame and the reason and the scan goes on. `cancelled` is polled between frames and inside
 /// the engine (not inside a forward pass). Throws Error(Usage) for bad parameters.

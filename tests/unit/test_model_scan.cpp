@@ -112,7 +112,6 @@ private Q_SLOTS:
         p.model = "0123456789abcdef";
         p.items = modelScanItems(project, p.model);
         QCOMPARE(int(p.items.size()), rec->frameCount());
-        p.background = true;
         // A model that adds 2 mm, and fails on frame 2.
         auto correct = [](const Frame& f) -> cv::Mat {
             if (f.index == 2)
