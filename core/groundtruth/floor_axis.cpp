@@ -283,6 +283,100 @@ bool fitBlocks(const std::vector<Moments>& cells, const SampledLayout& l, const 
     return sum.plane(like, out);
 }
 
+/// Vertical planes among the windows: walls and the sides of furniture, fitted only where
+/// they stand at least 0.5 m above the floor (below, the floor's multipath bends them too).
+/// The largest first, up to three, each with at least `minSupport` points.
+std::vector<VerticalPlane> findWalls(const std::vector<Window>& windows, const std::vector<Moments>& cells,
+                                     const SampledLayout& l, const Plane& floor, double minSupport)
+{
+    const Eigen::Vector3d up = floor.normal, a1 = up.unitOrthogonal(), a2 = up.cross(a1);
+    const double maxTilt = std::sin(6.0 * kDeg);
+    auto standing = [&](const Window& w) {
+        const double h = floor.distance(w.centroid.cast<double>());
+        return h >= 0.5 && h <= 3.0 && std::abs(double(w.normal.cast<double>().dot(up))) <= maxTilt;
+    };
+    constexpr int kBins = 180; // 2 deg of azimuth about the floor's normal
+    auto azimuthBin = [&](const Eigen::Vector3d& n) {
+        const double t = std::atan2(n.dot(a2), n.dot(a1));
+        return std::clamp(int(std::floor((t + M_PI) / (2 * M_PI) * kBins)), 0, kBins - 1);
+    };
+    std::vector<const Window*> vertical;
+    std::vector<int> binOf;
+    std::vector<double> hist(kBins, 0.0);
+    for (const Window& w : windows)
+        if (standing(w)) {
+            vertical.push_back(&w);
+            binOf.push_back(azimuthBin(w.normal.cast<double>()));
+            hist[std::size_t(binOf.back())] += w.weight;
+        }
+    std::vector<VerticalPlane> out;
+    while (out.size() < 3 && !vertical.empty()) {
+        std::vector<double> smooth(kBins, 0.0);
+        for (int b = 0; b < kBins; ++b)
+            for (int k = -1; k <= 1; ++k)
+                smooth[std::size_t(b)] += hist[std::size_t((b + k + kBins) % kBins)];
+        const int peak = int(std::max_element(smooth.begin(), smooth.end()) - smooth.begin());
+        if (!(smooth[std::size_t(peak)] >= minSupport))
+            break;
+        for (int k = -5; k <= 5; ++k) // 10 deg either side: the next wall is another direction
+            hist[std::size_t((peak + k + kBins) % kBins)] = 0;
+        // The direction's windows, at the offset most of them share (parallel walls have the
+        // same direction at other offsets): a 4 cm slab, then free least-squares refits.
+        std::vector<std::pair<double, double>> offsets; // (offset along the mean normal, weight)
+        Eigen::Vector3d mean(0, 0, 0);
+        std::vector<const Window*> sel;
+        for (std::size_t i = 0; i < vertical.size(); ++i) {
+            const int d = std::abs(binOf[i] - peak);
+            if (std::min(d, kBins - d) <= 3) {
+                sel.push_back(vertical[i]);
+                mean += double(vertical[i]->weight) * vertical[i]->normal.cast<double>();
+            }
+        }
+        if (sel.size() < 3 || !(mean.norm() > 0))
+            continue;
+        mean.normalize();
+        for (const Window* w : sel)
+            offsets.push_back({mean.dot(w->centroid.cast<double>()), w->weight});
+        std::sort(offsets.begin(), offsets.end());
+        double best = 0, bestAt = offsets.front().first, run = 0;
+        for (std::size_t i = 0, j = 0; i < offsets.size(); ++i) {
+            run += offsets[i].second;
+            while (offsets[i].first - offsets[j].first > 0.04)
+                run -= offsets[j++].second;
+            if (run > best)
+                best = run, bestAt = 0.5 * (offsets[i].first + offsets[j].first);
+        }
+        Plane wall;
+        wall.normal = mean;
+        wall.d = -bestAt;
+        double support = 0, low = 0, high = 0;
+        bool ok = false;
+        for (const double tol : {0.04, 0.03, 0.02, 0.02}) {
+            std::vector<const Window*> on;
+            support = 0;
+            low = 1e9, high = -1e9;
+            const float minCos = float(std::cos(8.0 * kDeg));
+            for (const Window* w : vertical)
+                if (std::abs(wall.distance(w->centroid.cast<double>())) <= tol &&
+                    w->normal.dot(wall.normal.cast<float>()) >= minCos) {
+                    on.push_back(w);
+                    support += w->weight;
+                    const double h = floor.distance(w->centroid.cast<double>());
+                    low = std::min(low, h), high = std::max(high, h);
+                }
+            Plane refit;
+            Eigen::Vector3d centroid;
+            ok = on.size() >= 3 && fitBlocks(cells, l, on, wall.normal, nullptr, refit, centroid);
+            if (!ok)
+                break;
+            wall = refit;
+        }
+        if (ok && support >= minSupport && std::abs(wall.normal.dot(up)) <= maxTilt)
+            out.push_back({wall.towardsCamera(), std::size_t(support), low, high});
+    }
+    return out;
+}
+
 } // namespace
 
 Eigen::Vector3d axisFromPitchRoll(double pitchDeg, double rollDeg)
@@ -460,8 +554,46 @@ FloorEstimate estimateFloor(const PointSet& pts, const FloorSearch& search)
         e.failure = os.str();
         return e;
     }
+    e.walls = findWalls(windows, cells, l, plane, minSupport);
     e.found = true;
     return e;
+}
+
+std::vector<Eigen::Vector3d> plumbWallNormals(const std::vector<VerticalPlane>& walls,
+                                              const Eigen::Vector3d& floorNormal)
+{
+    const Eigen::Vector3d n = floorNormal.normalized();
+    std::vector<Eigen::Vector3d> plumb;
+    for (const VerticalPlane& w : walls)
+        if (w.highM - w.lowM >= kWallMinSpanM && std::abs(w.plane.normal.dot(n)) <= std::sin(kWallPlumbDeg * kDeg))
+            plumb.push_back(w.plane.normal.normalized());
+    auto movesLittle = [&](const std::vector<Eigen::Vector3d>& use) {
+        const Eigen::Vector3d m = perpendicularToWalls(n, use);
+        return m.allFinite() && m.dot(n) >= std::cos(kWallCorrectionDeg * kDeg);
+    };
+    // Two walls at least 20 deg apart (the first with the largest of the others that is).
+    for (std::size_t k = 1; k < plumb.size(); ++k)
+        if (std::abs(plumb[0].dot(plumb[k])) <= std::cos(20.0 * kDeg)) {
+            const std::vector<Eigen::Vector3d> two{plumb[0], plumb[k]};
+            if (movesLittle(two))
+                return two;
+            break;
+        }
+    for (const Eigen::Vector3d& w : plumb)
+        if (movesLittle({w}))
+            return {w};
+    return {};
+}
+
+Eigen::Vector3d perpendicularToWalls(const Eigen::Vector3d& normal, const std::vector<Eigen::Vector3d>& walls)
+{
+    Eigen::Vector3d m = normal;
+    if (walls.size() >= 2)
+        m = walls[0].cross(walls[1]);
+    else if (walls.size() == 1)
+        m = normal - walls[0] * walls[0].dot(normal);
+    m.normalize();
+    return m.dot(normal) < 0 ? Eigen::Vector3d(-m) : m;
 }
 
 } // namespace tofmpi

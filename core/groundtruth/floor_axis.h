@@ -38,6 +38,14 @@ struct HorizontalPlane {
     std::size_t support = 0;   ///< points (of the sampled windows' blocks, scaled to all points)
 };
 
+/// A vertical plane standing on the floor (a wall, the side of a cabinet), seen above the
+/// height where the floor's multipath bends it.
+struct VerticalPlane {
+    Plane plane;             ///< normal towards the camera
+    std::size_t support = 0; ///< points (of the sampled windows' blocks, scaled to all points)
+    double lowM = 0, highM = 0; ///< the heights above the floor it is seen between
+};
+
 struct FloorEstimate {
     bool found = false;
     std::string failure;             ///< why not, for the user (when !found)
@@ -47,6 +55,7 @@ struct FloorEstimate {
     Eigen::Vector3d centroid{0, 0, 0}; ///< centre of the floor's support, metres
     std::size_t support = 0;         ///< points on the floor (estimate)
     std::vector<HorizontalPlane> planes; ///< all horizontal planes, nearest to the camera first
+    std::vector<VerticalPlane> walls;    ///< up to three vertical planes, the largest first
 };
 
 struct FloorSearch {
@@ -59,6 +68,24 @@ struct FloorSearch {
 /// Estimates the floor of an organized point set (see the file comment). Never throws for
 /// degenerate input: `found` is false and `failure` says why.
 FloorEstimate estimateFloor(const PointSet& pts, const FloorSearch& search = {});
+
+/// Walls are plumb: the normals of the walls a floor's normal can be held perpendicular to.
+/// A wall counts when it is seen over at least kWallMinSpanM of height (a strip seen only just
+/// above the floor is tilted by the floor's multipath on its foot, and its tilt is poorly
+/// measured) and its normal is within kWallPlumbDeg of perpendicular to `floorNormal`; two
+/// walls at least 20 deg apart fix the floor's orientation (their normals' cross product), one
+/// fixes it but for a tilt about its own normal. Either is used only when it moves the floor's
+/// normal by at most kWallCorrectionDeg (a larger move means a surface that is not a plumb
+/// wall, or a floor that is not level): 0, 1 or 2 normals, the largest walls first.
+constexpr double kWallPlumbDeg = 2.0;
+constexpr double kWallCorrectionDeg = 0.75;
+constexpr double kWallMinSpanM = 1.5;
+std::vector<Eigen::Vector3d> plumbWallNormals(const std::vector<VerticalPlane>& walls,
+                                              const Eigen::Vector3d& floorNormal);
+
+/// `normal` made perpendicular to the given wall normals (0, 1 or 2; see plumbWallNormals),
+/// with its sign kept.
+Eigen::Vector3d perpendicularToWalls(const Eigen::Vector3d& normal, const std::vector<Eigen::Vector3d>& walls);
 
 /// Up axis of a camera pitched down by pitchDeg and rolled by rollDeg:
 /// (cos p sin r, -cos p cos r, -sin p).

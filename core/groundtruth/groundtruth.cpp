@@ -89,6 +89,7 @@ struct AxisChoice {
     bool banded = false;
     RawVector<std::uint32_t> band;
     std::vector<std::uint8_t> cellOk; ///< floor-like local normals near the floor (when banded)
+    std::vector<VerticalPlane> walls;  ///< the located floor's walls (floor_axis.h)
 };
 
 /// The points of `in` whose cell of `layout` is ok (branch-free).
@@ -163,6 +164,7 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
     }
     if (used.found) {
         c.axis = used.axis;
+        c.walls = used.walls;
         for (const HorizontalPlane& h : used.planes)
             if (h.heightM < used.floor.d - 0.1)
                 a.otherPlaneHeightsM.push_back(used.floor.d - h.heightM);
@@ -349,18 +351,32 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         const int windowPx = p.refineWindow > 0 ? p.refineWindow : std::max(5, pts.width / 25);
         const int windowBlocks = std::max(1, int(std::lround(double(windowPx) / layout.block))) | 1;
         const BlockGrid grid(pts, tight.inliers, layout);
-        const auto refined = refinePlaneSpatial(grid, floor, r.noiseRelative, windowBlocks,
-                                                p.refineRejectSigma, need);
+        auto refined = refinePlaneSpatial(grid, floor, r.noiseRelative, windowBlocks, p.refineRejectSigma, need);
+        double keptShare = double(refined.keptPoints) / double(tight.inliers.size());
+        const bool displaced = keptShare < kMinRefinementShare || refined.displacedShare > kMaxDisplacedShare;
+        // Where multipath displaces nearly all of the floor (a level camera sees it at grazing
+        // angles, and every part of it near some wall or box), the floor cannot fix its own
+        // orientation. Walls are plumb: the normals of the walls standing on it fix it then.
+        const std::vector<Eigen::Vector3d> walls =
+            displaced ? plumbWallNormals(axis.walls, floor.normal) : std::vector<Eigen::Vector3d>{};
+        if (!walls.empty()) {
+            refined = refinePlaneSpatial(grid, floor, r.noiseRelative, windowBlocks, p.refineRejectSigma, need, walls);
+            keptShare = double(refined.keptPoints) / double(tight.inliers.size());
+            r.axis.walls = int(walls.size());
+        }
         floor = refined.plane.towardsCamera();
         r.refinementPoints = refined.keptPoints;
-        const double keptShare = double(refined.keptPoints) / double(tight.inliers.size());
-        if (keptShare < kMinRefinementShare || refined.displacedShare > kMaxDisplacedShare) {
+        if (displaced) {
             std::ostringstream os;
             os << "the MPI-aware refinement rests on " << int(std::lround(100.0 * keptShare))
                << "% of the tight inliers, and multipath displaces "
-               << int(std::lround(100.0 * refined.displacedShare))
-               << "% of the floor beyond the noise: the floor plane may be off by a few millimetres; "
-                  "check the ground truth before accepting the frame";
+               << int(std::lround(100.0 * refined.displacedShare)) << "% of the floor beyond the noise: ";
+            if (walls.empty())
+                os << "the floor plane may be off by a few millimetres; ";
+            else
+                os << "the floor's orientation is taken from " << walls.size()
+                   << (walls.size() == 1 ? " wall, assumed plumb" : " walls, assumed plumb") << "; ";
+            os << "check the ground truth before accepting the frame";
             r.warnings.push_back(os.str());
         }
     } else if (robust) {
@@ -467,6 +483,7 @@ QJsonObject groundTruthSummary(const GroundTruthResult& r)
     axis["roll_deg"] = r.axis.rollDeg;
     axis["source"] = QString::fromStdString(r.axis.source);
     axis["floor_height_m"] = r.axis.floorHeightM;
+    axis["walls"] = r.axis.walls;
     if (r.axis.frameEstimated) {
         axis["frame_pitch_deg"] = r.axis.framePitchDeg;
         axis["frame_roll_deg"] = r.axis.frameRollDeg;

@@ -54,6 +54,7 @@ struct AxisReport {
     double framePitchDeg = 0, frameRollDeg = 0; ///< ... and is this (when frameEstimated)
     double frameDisagreementDeg = 0;  ///< between it and `vector`
     std::vector<double> otherPlaneHeightsM; ///< horizontal planes above the floor (desks, boxes)
+    int walls = 0; ///< plumb walls that fixed the floor plane's orientation (0-2, plumbWallNormals)
 };
 
 /// A surface of the physical mode's scene (physical_gt.h).

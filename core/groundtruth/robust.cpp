@@ -1,5 +1,7 @@
 #include "groundtruth/robust.h"
 
+#include "groundtruth/floor_axis.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
@@ -85,6 +87,26 @@ bool Moments::plane(const Plane& orientLike, Plane& out) const
     out.normal = normal;
     out.d = -normal.dot(c);
     return std::isfinite(out.d);
+}
+
+bool Moments::heldPlane(const Eigen::Vector3d& normal, const Eigen::Vector3d* tilt, Plane& out) const
+{
+    if (s[0] < 3)
+        return false;
+    const Eigen::Vector3d c = centroid();
+    Eigen::Vector3d n = normal;
+    if (tilt) {
+        // Least squares of the heights along `normal` over the coordinate along `tilt`.
+        const Eigen::Matrix3d C = covariance();
+        const double var = tilt->dot(C * *tilt);
+        if (!(var > 1e-14))
+            return false;
+        n = normal - (normal.dot(C * *tilt) / var) * *tilt;
+    }
+    n.normalize();
+    out.normal = n;
+    out.d = -n.dot(c);
+    return out.normal.allFinite() && std::isfinite(out.d);
 }
 
 BlockLayout::BlockLayout(int width, int height, int blockSize)
@@ -260,7 +282,8 @@ RawVector<std::uint32_t> bandAmong(const PointSet& pts, const RawVector<std::uin
 }
 
 SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial, double sigmaRel,
-                                        int windowBlocks, double rejectSigma, std::size_t minKept)
+                                        int windowBlocks, double rejectSigma, std::size_t minKept,
+                                        const std::vector<Eigen::Vector3d>& perpendicularTo)
 {
     SpatialRefineOutcome out;
     out.plane = initial;
@@ -311,7 +334,15 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
             }
         }
     }
-    const Plane cam = out.plane.towardsCamera();
+    Plane cam = out.plane.towardsCamera();
+    const std::size_t locked = std::min<std::size_t>(2, perpendicularTo.size());
+    if (locked > 0) {
+        // Held perpendicular to plumb walls: through the same point under the centroid.
+        const Eigen::Vector3d c = all.centroid(), onPlane = c - cam.distance(c) * cam.normal;
+        cam.normal = perpendicularToWalls(cam.normal, perpendicularTo);
+        cam.d = -cam.normal.dot(onPlane);
+        cam = cam.towardsCamera();
+    }
     // Perpendicular noise of one point: sigmaRel * range * cos(incidence) = sigmaRel * |n . p|.
     const double sigma = sigmaRel * std::abs(cam.normal.dot(all.centroid()));
     // A window's mean signed distance to a plane, and its noise.
@@ -325,7 +356,11 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     // a rejection loop, the envelope has to follow the least disturbed windows over the
     // whole floor (its first moments balance), so it cannot anneal into a strip and tilt.
     // Windows overlap: every other one (every third on a megapixel grid) is enough for it.
-    const Eigen::Vector3d n0 = cam.normal, e1 = n0.unitOrthogonal(), e2 = n0.cross(e1);
+    // The tilts the envelope may take: about both axes in the plane, only about the wall's
+    // normal (e1 runs along the wall, e2 = the wall's normal stays locked), or none.
+    const Eigen::Vector3d n0 = cam.normal;
+    const Eigen::Vector3d e1 = locked == 1 ? n0.cross(perpendicularTo[0]).normalized() : n0.unitOrthogonal();
+    const Eigen::Vector3d e2 = n0.cross(e1);
     struct Height {
         double h, u, v, n;
     };
@@ -360,7 +395,14 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
         }
         Eigen::Matrix3d A;
         A << a00, a01, a02, a01, a11, a12, a02, a12, a22;
-        const Eigen::Vector3d next = A.ldlt().solve(Eigen::Vector3d(b0, b1, b2));
+        Eigen::Vector3d rhs(b0, b1, b2);
+        for (std::size_t k = 3 - locked; k < 3; ++k) { // locked tilts stay 0
+            A.row(Eigen::Index(k)).setZero();
+            A.col(Eigen::Index(k)).setZero();
+            A(Eigen::Index(k), Eigen::Index(k)) = 1;
+            rhs[Eigen::Index(k)] = 0;
+        }
+        const Eigen::Vector3d next = A.ldlt().solve(rhs);
         if (!next.allFinite())
             break;
         // Converged when no window height moves by more than a micrometre.
@@ -391,7 +433,8 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     out.rounds = 1;
     out.keptPoints = std::size_t(kept.count());
     Plane fitted;
-    const bool enough = kept.count() >= double(std::max<std::size_t>(3, minKept)) && kept.plane(cam, fitted);
+    const bool enough = kept.count() >= double(std::max<std::size_t>(3, minKept)) &&
+                        (locked == 0 ? kept.plane(cam, fitted) : kept.heldPlane(n0, locked == 1 ? &e1 : nullptr, fitted));
     out.plane = enough ? fitted : envelope;
     // How much of the floor multipath displaces beyond the noise, seen from the final plane.
     const Plane fin = out.plane.towardsCamera();

@@ -54,6 +54,9 @@ struct Moments {
     Eigen::Matrix3d covariance() const;
     /// Least-squares plane (normal oriented like `orientLike`); false if degenerate.
     bool plane(const Plane& orientLike, Plane& out) const;
+    /// Least-squares plane through the centroid whose normal is `normal`, tilted only along
+    /// `tilt` (a unit vector perpendicular to it) when given, else fixed.
+    bool heldPlane(const Eigen::Vector3d& normal, const Eigen::Vector3d* tilt, Plane& out) const;
 };
 
 /// The division of an image into block x block pixel cells, with a per-pixel cell table.
@@ -121,8 +124,12 @@ struct SpatialRefineOutcome {
 /// `rejectSigma` the far-side limit of the final fit's windows, in noise units of the window
 /// mean. Without enough windows it returns `initial`; when the final fit keeps fewer than
 /// `minKept` points, the envelope itself.
+/// With `perpendicularTo` (plumbWallNormals: 1 or 2 wall normals) the plane's normal is held
+/// perpendicular to them: the envelope and the final fit tilt only about the one wall's normal,
+/// or (two walls) fit only the offset.
 SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& grid, const Plane& initial, double sigmaRel,
-                                        int windowBlocks, double rejectSigma, std::size_t minKept);
+                                        int windowBlocks, double rejectSigma, std::size_t minKept,
+                                        const std::vector<Eigen::Vector3d>& perpendicularTo = {});
 
 /// Keeps the 8-connected components of `mask` (CV_8UC1, 0/255) that hold at least
 /// `minFraction` of the seed points (indices into pts); clears the others. Returns the number

@@ -7,6 +7,7 @@
 // developed on other seeds (100+), so these check it rather than its tuning.
 
 #include "common/error.h"
+#include "geometry/cloud.h"
 #include "geometry/presets.h"
 #include "geometry/sidecar.h"
 #include "groundtruth/recording_axis.h"
@@ -61,6 +62,18 @@ struct Score {
     double gtRms = 0, rawRms = 0, covered = 0, otherChanged = 0, deskChanged = 0;
 };
 
+/// The true height above the floor (m) of pixel `i` of a rendered scene.
+double heightAboveFloor(const SceneFrame& s, int i)
+{
+    const int u = i % s.depth.cols, v = i / s.depth.cols;
+    const auto& K = s.camera.K;
+    Eigen::Vector3d ray((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0);
+    const double range = s.trueDepth.at<float>(i) * 1e-3;
+    const Eigen::Vector3d p = s.camera.depthKind == DepthKind::Radial ? Eigen::Vector3d(ray.normalized() * range)
+                                                                       : Eigen::Vector3d(ray * range);
+    return s.floorNormal.dot(p) + s.floorD;
+}
+
 Score score(const GroundTruthResult& r, const SceneFrame& s)
 {
     double e2 = 0, r2 = 0;
@@ -83,7 +96,10 @@ Score score(const GroundTruthResult& r, const SceneFrame& s)
         } else if (lab != SceneNone) {
             ++other;
             otherChanged += changed;
-            if (lab == SceneDesk) {
+            // The desk: what stands more than 2 cm above the floor. The feet of its legs lie
+            // within the floor's noise and multipath, as the walls' first rows do, and count
+            // among the other surfaces (above), not as the desk's plane being chosen.
+            if (lab == SceneDesk && heightAboveFloor(s, i) > 0.02) {
                 ++desk;
                 deskChanged += changed;
             }
@@ -194,9 +210,9 @@ private Q_SLOTS:
         double truePitch = 0, trueRoll = 0;
         pitchRollOfAxis(s.floorNormal, truePitch, trueRoll);
         qInfo("pitch %.0f roll %.0f desk %d mpi %.0f: estimated pitch %.2f roll %.2f (%s); floor RMS raw %.2f -> "
-              "gt %.2f mm over %.1f%% of the floor; other changed %.2f%%, desk %.2f%%",
+              "gt %.2f mm over %.1f%% of the floor; other changed %.2f%%, desk (above 2 cm) %.2f%%; %d walls",
               pitch, roll, desks, mpi, r.axis.pitchDeg, r.axis.rollDeg, r.axis.source.c_str(), sc.rawRms,
-              sc.gtRms, 100 * sc.covered, 100 * sc.otherChanged, 100 * sc.deskChanged);
+              sc.gtRms, 100 * sc.covered, 100 * sc.otherChanged, 100 * sc.deskChanged, r.axis.walls);
         QCOMPARE(QString::fromStdString(r.axis.source), QString("auto-frame"));
         QVERIFY2(std::abs(r.axis.pitchDeg - truePitch) <= 1.0, "pitch off by more than 1 deg");
         QVERIFY2(std::abs(r.axis.rollDeg - trueRoll) <= 1.0, "roll off by more than 1 deg");
@@ -208,8 +224,83 @@ private Q_SLOTS:
                  "ground-truth floor more than 2.5 mm RMS from the true floor or not half the raw error");
         QVERIFY2(sc.covered >= 0.80, "less than 80% of the floor rectified");
         QVERIFY2(sc.otherChanged <= 0.02, "more than 2% of other surfaces changed");
-        QVERIFY2(sc.deskChanged <= 0.01, "the desk was rectified");
+        QVERIFY2(sc.deskChanged <= 0.001, "the desk was rectified");
         QVERIFY(std::abs(r.axis.floorHeightM - s.floorD) < 0.02);
+    }
+
+    void wallsFixTheFloorOfLevelCameras()
+    {
+        // A level camera sees the floor at grazing angles, every part of it near a wall or a
+        // box: multipath displaces nearly all of it, and its own envelope tilts. The two walls
+        // of the corner, seen from 0.5 m to the ceiling, are fitted to a few hundredths of a
+        // degree and fix its orientation.
+        for (std::uint64_t k = 0; k < 3; ++k) {
+            SceneParams sp;
+            sp.pitchDeg = 0;
+            sp.rollDeg = 0;
+            sp.mpiAmplitudeMm = 70;
+            sp.yawDeg = 4.0 - 4.0 * double(k);
+            sp.cameraHeightM = 1.1;
+            sp.seed = seedBase() + 600 + k;
+            const SceneFrame s = renderScene(sp);
+            const Frame f = frameOf(s, int(k));
+            const PointSet pts = PointSet::fromDepth(f.depth, *rayTableFor(f.camera));
+            const FloorEstimate e = estimateFloor(pts);
+            QVERIFY(e.found);
+            QVERIFY(e.walls.size() >= 2);
+            for (std::size_t w = 0; w < 2; ++w) {
+                const double offPlumb = 90.0 - angleDeg(e.walls[w].plane.normal, s.floorNormal);
+                qInfo("room %d wall %d: %.3f deg off plumb, seen %.2f-%.2f m above the floor", int(k), int(w),
+                      offPlumb, e.walls[w].lowM, e.walls[w].highM);
+                QVERIFY(std::abs(offPlumb) < 0.05);
+                QVERIFY(e.walls[w].lowM >= 0.5 && e.walls[w].highM - e.walls[w].lowM >= kWallMinSpanM);
+            }
+            const GroundTruthResult r = computeGroundTruth(f, issueParams());
+            const Score sc = score(r, s);
+            qInfo("room %d: %d walls, floor RMS raw %.2f -> gt %.2f mm, %.3f deg from the true floor", int(k),
+                  r.axis.walls, sc.rawRms, sc.gtRms, angleDeg(r.tight.plane.normal, s.floorNormal));
+            QCOMPARE(r.axis.walls, 2);
+            QVERIFY(warns(r, "walls, assumed plumb"));
+            QVERIFY(angleDeg(r.tight.plane.normal, s.floorNormal) < 0.05);
+            QVERIFY(sc.gtRms <= 2.5 && sc.gtRms <= 0.5 * sc.rawRms);
+        }
+    }
+
+    void onlyPlumbWallsHoldTheFloor()
+    {
+        const Eigen::Vector3d up(0, -1, 0);
+        auto wall = [](double yawDeg, double tiltDeg, double low = 0.5, double high = 2.5) {
+            const double y = yawDeg * M_PI / 180, t = tiltDeg * M_PI / 180;
+            VerticalPlane w;
+            w.plane.normal = Eigen::Vector3d(std::sin(y) * std::cos(t), -std::sin(t), -std::cos(y) * std::cos(t));
+            w.plane.d = 3;
+            w.support = 10000;
+            w.lowM = low;
+            w.highM = high;
+            return w;
+        };
+        // A floor 0.5 deg off: two plumb walls 90 deg apart set it right.
+        const Eigen::Vector3d tilted = axisFromPitchRoll(0.5, 0);
+        auto two = plumbWallNormals({wall(-45, 0), wall(45, 0)}, tilted);
+        QCOMPARE(int(two.size()), 2);
+        QVERIFY(angleDeg(perpendicularToWalls(tilted, two), up) < 1e-9);
+        QVERIFY(perpendicularToWalls(tilted, two).dot(up) > 0); // the sign is kept
+        // One wall facing the camera fixes the pitch, not the roll.
+        const Eigen::Vector3d both = axisFromPitchRoll(0.5, 0.4);
+        auto one = plumbWallNormals({wall(0, 0)}, both);
+        QCOMPARE(int(one.size()), 1);
+        double pitch = 0, roll = 0;
+        pitchRollOfAxis(perpendicularToWalls(both, one), pitch, roll);
+        QVERIFY(std::abs(pitch) < 1e-9 && std::abs(roll - 0.4) < 0.01);
+        // Parallel walls are one direction.
+        QCOMPARE(int(plumbWallNormals({wall(0, 0), wall(5, 0)}, up).size()), 1);
+        // Not used: a surface 3 deg off plumb; one that would move the floor by 1 deg; a wall
+        // seen only 1 m high.
+        QVERIFY(plumbWallNormals({wall(0, 3)}, up).empty());
+        QVERIFY(plumbWallNormals({wall(0, 1)}, up).empty());
+        QVERIFY(plumbWallNormals({wall(0, 0, 0.5, 1.5)}, up).empty());
+        // A wall that qualifies next to one that does not: the good one alone.
+        QCOMPARE(int(plumbWallNormals({wall(0, 3), wall(45, 0)}, up).size()), 1);
     }
 
     void framesWithoutFloorFail_data()
