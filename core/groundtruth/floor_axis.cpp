@@ -371,9 +371,23 @@ std::vector<VerticalPlane> findWalls(const std::vector<Window>& windows, const s
                 break;
             wall = refit;
         }
-        if (ok && support >= minSupport && std::abs(wall.normal.dot(up)) <= maxTilt)
+        if (ok && support >= minSupport && std::abs(wall.normal.dot(up)) <= maxTilt) {
             out.push_back({wall.towardsCamera(), std::size_t(support), low, high});
+            // Its windows are taken: the next direction's selection must not pull them in.
+            std::vector<const Window*> rest;
+            std::vector<int> restBins;
+            for (std::size_t i = 0; i < vertical.size(); ++i)
+                if (!(std::abs(wall.distance(vertical[i]->centroid.cast<double>())) <= 0.02 &&
+                      vertical[i]->normal.dot(wall.normal.cast<float>()) >= float(std::cos(8.0 * kDeg)))) {
+                    rest.push_back(vertical[i]);
+                    restBins.push_back(binOf[i]);
+                }
+            vertical = std::move(rest);
+            binOf = std::move(restBins);
+        }
     }
+    std::sort(out.begin(), out.end(),
+              [](const VerticalPlane& a, const VerticalPlane& b) { return a.support > b.support; });
     return out;
 }
 
@@ -589,9 +603,11 @@ Eigen::Vector3d perpendicularToWalls(const Eigen::Vector3d& normal, const std::v
 {
     Eigen::Vector3d m = normal;
     if (walls.size() >= 2)
-        m = walls[0].cross(walls[1]);
+        m = walls[0].normalized().cross(walls[1].normalized());
     else if (walls.size() == 1)
-        m = normal - walls[0] * walls[0].dot(normal);
+        m = normal - walls[0].normalized() * walls[0].normalized().dot(normal);
+    if (!(m.norm() > 1e-9))
+        return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()); // parallel walls
     m.normalize();
     return m.dot(normal) < 0 ? Eigen::Vector3d(-m) : m;
 }

@@ -352,30 +352,36 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         const int windowBlocks = std::max(1, int(std::lround(double(windowPx) / layout.block))) | 1;
         const BlockGrid grid(pts, tight.inliers, layout);
         auto refined = refinePlaneSpatial(grid, floor, r.noiseRelative, windowBlocks, p.refineRejectSigma, need);
-        double keptShare = double(refined.keptPoints) / double(tight.inliers.size());
-        const bool displaced = keptShare < kMinRefinementShare || refined.displacedShare > kMaxDisplacedShare;
+        const double keptShare = double(refined.keptPoints) / double(tight.inliers.size());
+        const double displacedShare = refined.displacedShare;
+        const bool displaced = keptShare < kMinRefinementShare || displacedShare > kMaxDisplacedShare;
         // Where multipath displaces nearly all of the floor (a level camera sees it at grazing
         // angles, and every part of it near some wall or box), the floor cannot fix its own
-        // orientation. Walls are plumb: the normals of the walls standing on it fix it then.
-        const std::vector<Eigen::Vector3d> walls =
-            displaced ? plumbWallNormals(axis.walls, floor.normal) : std::vector<Eigen::Vector3d>{};
+        // orientation. Walls are plumb: the normals of the walls standing on it fix it then
+        // (judged against the refined floor: the tight plane leans further).
+        std::vector<Eigen::Vector3d> walls;
+        if (displaced && refined.rounds > 0)
+            walls = plumbWallNormals(axis.walls, refined.plane.normal);
         if (!walls.empty()) {
-            refined = refinePlaneSpatial(grid, floor, r.noiseRelative, windowBlocks, p.refineRejectSigma, need, walls);
-            keptShare = double(refined.keptPoints) / double(tight.inliers.size());
-            r.axis.walls = int(walls.size());
+            const auto held = refinePlaneSpatial(grid, floor, r.noiseRelative, windowBlocks, p.refineRejectSigma,
+                                                 need, walls);
+            if (held.rounds > 0) {
+                refined = held;
+                r.axis.walls = int(walls.size());
+            }
         }
         floor = refined.plane.towardsCamera();
         r.refinementPoints = refined.keptPoints;
         if (displaced) {
             std::ostringstream os;
             os << "the MPI-aware refinement rests on " << int(std::lround(100.0 * keptShare))
-               << "% of the tight inliers, and multipath displaces "
-               << int(std::lround(100.0 * refined.displacedShare)) << "% of the floor beyond the noise: ";
-            if (walls.empty())
+               << "% of the tight inliers, and multipath displaces " << int(std::lround(100.0 * displacedShare))
+               << "% of the floor beyond the noise: ";
+            if (r.axis.walls == 0)
                 os << "the floor plane may be off by a few millimetres; ";
             else
-                os << "the floor's orientation is taken from " << walls.size()
-                   << (walls.size() == 1 ? " wall, assumed plumb" : " walls, assumed plumb") << "; ";
+                os << "the floor's orientation is taken from " << r.axis.walls
+                   << (r.axis.walls == 1 ? " wall, assumed plumb" : " walls, assumed plumb") << "; ";
             os << "check the ground truth before accepting the frame";
             r.warnings.push_back(os.str());
         }
@@ -455,6 +461,11 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
             kept += std::size_t(residual[k] <= nearSide);
         }
         floorPoints.resize(kept);
+        // The feet of walls and boxes stand within the floor's noise of it, and their own
+        // multipath moves them beyond it; but up their image column the height above the floor
+        // rises, by millimetres a pixel, where the floor stays level (or falls, into the
+        // multipath of a foot ahead). Band points whose column rises significantly are dropped.
+        r.droppedAtFeet = dropRisingColumns(pts, floor, floorPoints, sigmaFront, kFootRiseSigma);
         r.floorMask = maskOf(pts, floorPoints);
         r.droppedByConnectivity = keepComponentsWithSeeds(r.floorMask, pts, tight.inliers, 0.01);
     } else {
@@ -503,6 +514,7 @@ QJsonObject groundTruthSummary(const GroundTruthResult& r)
     o["changed_pixels"] = double(r.changedPixels);
     o["dropped_by_normals"] = double(r.droppedByNormals);
     o["dropped_by_connectivity"] = double(r.droppedByConnectivity);
+    o["dropped_at_feet"] = double(r.droppedAtFeet);
     o["refinement_points"] = double(r.refinementPoints);
     o["floor_rms_before_mm"] = r.floorRmsBeforeMm;
     o["floor_rms_after_mm"] = r.floorRmsAfterMm;

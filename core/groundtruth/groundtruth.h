@@ -100,6 +100,7 @@ struct GroundTruthResult {
     std::size_t floorPixels = 0;   ///< pixels of floorMask
     std::size_t changedPixels = 0;
     std::size_t droppedByNormals = 0, droppedByConnectivity = 0; ///< robust mode filters
+    std::size_t droppedAtFeet = 0; ///< robust mode: band points at the feet of walls and boxes
     std::size_t refinementPoints = 0; ///< points of the final tight fit
     double floorRmsBeforeMm = 0; ///< raw floor pixels: RMS distance to the tight plane
     double floorRmsAfterMm = 0;  ///< ground-truth floor pixels: RMS distance to the tight plane

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 
 namespace tofmpi {
@@ -338,8 +339,12 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     const std::size_t locked = std::min<std::size_t>(2, perpendicularTo.size());
     if (locked > 0) {
         // Held perpendicular to plumb walls: through the same point under the centroid.
+        const Eigen::Vector3d held = perpendicularToWalls(cam.normal, perpendicularTo);
+        if (!held.allFinite() || std::abs(held.norm() - 1) > 1e-6 ||
+            (locked == 1 && !(cam.normal.cross(perpendicularTo[0]).norm() > 1e-6)))
+            return out; // parallel or degenerate walls: left as given
         const Eigen::Vector3d c = all.centroid(), onPlane = c - cam.distance(c) * cam.normal;
-        cam.normal = perpendicularToWalls(cam.normal, perpendicularTo);
+        cam.normal = held;
         cam.d = -cam.normal.dot(onPlane);
         cam = cam.towardsCamera();
     }
@@ -445,6 +450,66 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     }
     out.displacedShare = total > 0 ? displaced / total : 0.0;
     return out;
+}
+
+std::size_t dropRisingColumns(const PointSet& pts, const Plane& floor, RawVector<std::uint32_t>& kept,
+                              double sigmaHeight, double riseSigma)
+{
+    const std::size_t w = std::size_t(std::max(0, pts.width)), h = std::size_t(std::max(0, pts.height));
+    if (kept.empty() || w == 0 || h < 5 || !(sigmaHeight > 0))
+        return 0;
+    // Heights above the floor of every valid pixel (NaN elsewhere): the feet's columns go on
+    // into walls and box sides, which are not in the floor's band.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    // Reused buffers: a frame's worth of fresh pages costs more than the passes.
+    thread_local RawVector<float> height, padRow;
+    thread_local RawVector<std::uint8_t> rises;
+    height.resize(w * h);
+    padRow.assign(w, nan);
+    rises.resize(w * h);
+    const Plane f = floor.towardsCamera();
+    const float nx = float(f.normal.x()), ny = float(f.normal.y()), nz = float(f.normal.z()), nd = float(f.d);
+    const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
+    const std::uint32_t* P = pts.pixel.data();
+    float* H = height.data();
+    std::fill(H, H + w * h, nan);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        H[P[i]] = nx * X[i] + ny * Y[i] + nz * Z[i] + nd;
+    // Every pixel, row by row (contiguous, so the compiler vectorizes it): the least-squares
+    // slope up the column from the heights 2 rows up to 2 rows down (x = 2 .. -2), as
+    // S = sum (x - mean x) y against its noise sigma sqrt(sum (x - mean x)^2): over all five,
+    // 2 (y2 - y-2) + (y1 - y-1), noise sqrt(10) sigma; with the farthest row up or down
+    // missing (an image border, a hole) over four, noise sqrt(5) sigma; with both rows on one
+    // side missing over three, noise sqrt(2) sigma. A NaN (no depth) fails every comparison.
+    const float limit = float(riseSigma * sigmaHeight);
+    const float l5 = limit * std::sqrt(10.f), l4 = limit * std::sqrt(5.f), l3 = limit * std::sqrt(2.f);
+    for (std::size_t v = 0; v < h; ++v) {
+        const float* a2 = v >= 2 ? H + (v - 2) * w : padRow.data();
+        const float* a1 = v >= 1 ? H + (v - 1) * w : padRow.data();
+        const float* a0 = H + v * w;
+        const float* b1 = v + 1 < h ? H + (v + 1) * w : padRow.data();
+        const float* b2 = v + 2 < h ? H + (v + 2) * w : padRow.data();
+        std::uint8_t* out = rises.data() + v * w;
+        for (std::size_t u = 0; u < w; ++u) {
+            const float y2 = a2[u], y1 = a1[u], y0 = a0[u], ym1 = b1[u], ym2 = b2[u];
+            const bool full = 2 * (y2 - ym2) + (y1 - ym1) > l5;
+            const bool up1 = (y2 != y2) & (1.5f * (y1 - ym2) + 0.5f * (y0 - ym1) > l4);
+            const bool up2 = (y1 != y1) & (y0 - ym2 > l3);
+            const bool down1 = (ym2 != ym2) & (1.5f * (y2 - ym1) + 0.5f * (y1 - y0) > l4);
+            const bool down2 = (ym1 != ym1) & (y2 - y0 > l3);
+            out[u] = std::uint8_t(full | up1 | up2 | down1 | down2);
+        }
+    }
+    const std::uint8_t* R = rises.data();
+    std::size_t out = 0;
+    for (std::size_t k = 0; k < kept.size(); ++k) { // branch-free, as the bands
+        const std::uint32_t i = kept[k];
+        kept[out] = i;
+        out += std::size_t(!R[P[i]]);
+    }
+    const std::size_t dropped = kept.size() - out;
+    kept.resize(out);
+    return dropped;
 }
 
 std::size_t keepComponentsWithSeeds(cv::Mat& mask, const PointSet& pts,

@@ -131,6 +131,14 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& grid, const Plane& init
                                         int windowBlocks, double rejectSigma, std::size_t minKept,
                                         const std::vector<Eigen::Vector3d>& perpendicularTo = {});
 
+/// The feet of vertical surfaces in a floor band: drops from `kept` (indices into pts) the
+/// points whose image column rises: the least-squares slope, up the column, of the heights
+/// above `floor` of the points two pixels up and down exceeds `riseSigma` times its noise
+/// (from `sigmaHeight`, the heights' noise). Returns the number dropped.
+constexpr double kFootRiseSigma = 3.0;
+std::size_t dropRisingColumns(const PointSet& pts, const Plane& floor, RawVector<std::uint32_t>& kept,
+                              double sigmaHeight, double riseSigma);
+
 /// Keeps the 8-connected components of `mask` (CV_8UC1, 0/255) that hold at least
 /// `minFraction` of the seed points (indices into pts); clears the others. Returns the number
 /// of pixels removed.
