@@ -327,6 +327,63 @@ private Q_SLOTS:
         QVERIFY(angleDeg(fitted.normal, n) < 1e-12);
     }
 
+    void feetOfWallsAreNotFloor()
+    {
+        // A column picture: rows 0-9 a wall rising 6 mm a row from the floor's level at row 10,
+        // rows 10-29 floor; the floor of columns 20-39 dips into multipath towards the wall
+        // (3 mm a row lower, rows 10-14). Noise: +-1 mm, sigma 1 mm. In the band (heights under
+        // 13 mm): the wall's first two rows and the floor's two rows right under the foot rise
+        // up their column and are dropped; the rest of the floor, dipping or level, stays.
+        const int w = 40, h = 30;
+        PointSet pts;
+        pts.width = w;
+        pts.height = h;
+        std::vector<float> height(std::size_t(w * h));
+        for (int v = 0; v < h; ++v)
+            for (int u = 0; u < w; ++u) {
+                double up = v < 10 ? 0.006 * (10 - v) : 0.0;
+                if (v >= 10 && v < 15 && u >= 20)
+                    up = -0.003 * (15 - v);
+                up += 0.001 * (((u * 7 + v * 13) % 5) - 2) / 2.0; // deterministic noise
+                height[std::size_t(v * w + u)] = float(up);
+                pts.x.push_back(float(0.01 * u));
+                pts.y.push_back(float(1.0 - up)); // camera coordinates: y down, the floor 1 m below
+                pts.z.push_back(float(2.0 + 0.02 * (h - v)));
+                pts.pixel.push_back(std::uint32_t(v * w + u));
+            }
+        Plane floor;
+        floor.normal = Eigen::Vector3d(0, -1, 0);
+        floor.d = 1.0;
+        RawVector<std::uint32_t> kept;
+        for (std::uint32_t i = 0; i < std::uint32_t(w * h); ++i)
+            if (height[i] < 0.013f)
+                kept.push_back(i);
+        const std::size_t before = kept.size();
+        const std::size_t dropped = dropRisingColumns(pts, floor, kept, 0.001, kFootRiseSigma);
+        QCOMPARE(dropped, before - kept.size());
+        std::vector<std::uint8_t> in(std::size_t(w * h), 0);
+        for (std::uint32_t i : kept)
+            in[i] = 1;
+        int wallKept = 0, floorDropped = 0;
+        for (int v = 8; v < h; ++v)
+            for (int u = 0; u < w; ++u) {
+                const bool isIn = in[std::size_t(v * w + u)];
+                if (v < 10)
+                    wallKept += isIn;
+                else if (v >= 12)
+                    floorDropped += !isIn;
+            }
+        qInfo("dropped %d of %d band points; wall rows kept %d, level or dipping floor dropped %d", int(dropped),
+              int(before), wallKept, floorDropped);
+        QCOMPARE(wallKept, 0);
+        QCOMPARE(floorDropped, 0);
+        // The floor right under the foot of the level half goes too (its column rises into the wall).
+        QVERIFY(!in[std::size_t(10 * w + 5)]);
+        // Without a floor noise estimate nothing is judged.
+        RawVector<std::uint32_t> all(kept);
+        QCOMPARE(dropRisingColumns(pts, floor, all, 0.0, kFootRiseSigma), std::size_t(0));
+    }
+
     void framesWithoutFloorFail_data()
     {
         QTest::addColumn<int>("kind");
