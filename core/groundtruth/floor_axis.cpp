@@ -349,16 +349,19 @@ std::vector<VerticalPlane> findWalls(const std::vector<Window>& windows, const s
         Plane wall;
         wall.normal = mean;
         wall.d = -bestAt;
+        const float minCos = float(std::cos(8.0 * kDeg));
+        auto onWall = [&](const Window* w, double tol) {
+            return std::abs(wall.distance(w->centroid.cast<double>())) <= tol &&
+                   w->normal.dot(wall.normal.cast<float>()) >= minCos;
+        };
         double support = 0, low = 0, high = 0;
         bool ok = false;
         for (const double tol : {0.04, 0.03, 0.02, 0.02}) {
             std::vector<const Window*> on;
             support = 0;
             low = 1e9, high = -1e9;
-            const float minCos = float(std::cos(8.0 * kDeg));
             for (const Window* w : vertical)
-                if (std::abs(wall.distance(w->centroid.cast<double>())) <= tol &&
-                    w->normal.dot(wall.normal.cast<float>()) >= minCos) {
+                if (onWall(w, tol)) {
                     on.push_back(w);
                     support += w->weight;
                     const double h = floor.distance(w->centroid.cast<double>());
@@ -377,8 +380,7 @@ std::vector<VerticalPlane> findWalls(const std::vector<Window>& windows, const s
             std::vector<const Window*> rest;
             std::vector<int> restBins;
             for (std::size_t i = 0; i < vertical.size(); ++i)
-                if (!(std::abs(wall.distance(vertical[i]->centroid.cast<double>())) <= 0.02 &&
-                      vertical[i]->normal.dot(wall.normal.cast<float>()) >= float(std::cos(8.0 * kDeg)))) {
+                if (!onWall(vertical[i], 0.02)) {
                     rest.push_back(vertical[i]);
                     restBins.push_back(binOf[i]);
                 }

@@ -340,9 +340,8 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     if (locked > 0) {
         // Held perpendicular to plumb walls: through the same point under the centroid.
         const Eigen::Vector3d held = perpendicularToWalls(cam.normal, perpendicularTo);
-        if (!held.allFinite() || std::abs(held.norm() - 1) > 1e-6 ||
-            (locked == 1 && !(cam.normal.cross(perpendicularTo[0]).norm() > 1e-6)))
-            return out; // parallel or degenerate walls: left as given
+        if (!held.allFinite())
+            return out; // parallel or degenerate walls (perpendicularToWalls): left as given
         const Eigen::Vector3d c = all.centroid(), onPlane = c - cam.distance(c) * cam.normal;
         cam.normal = held;
         cam.d = -cam.normal.dot(onPlane);
