@@ -6,7 +6,7 @@ set(CMAKE_AUTOMOC ON)
 set(TOFMPI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with the shared data")
 find_program(XVFB_RUN xvfb-run)
 
-add_library(tofmpi_test_support STATIC support/test_support.cpp support/scene.cpp support/ros1_bag_writer.cpp
+add_library(tofmpi_test_support STATIC support/test_support.cpp support/scene.cpp support/scene_score.cpp support/ros1_bag_writer.cpp
             support/ros2_db3_writer.cpp)
 target_include_directories(tofmpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tofmpi_test_support PUBLIC Qt6::Test tofmpi_core)
