@@ -393,6 +393,54 @@ std::vector<VerticalPlane> findWalls(const std::vector<Window>& windows, const s
     return out;
 }
 
+/// The walls that can hold a floor (seen over kWallMinSpanM of height) refitted on all of
+/// their points, not the windows' sample of them (every 2nd pixel at 640 x 480, every 4th at
+/// megapixel): the sample leaves their tilt a few hundredths of a degree off, which is a few
+/// millimetres of floor at the corner. The points 0.5-3 m above the floor are summed into
+/// blocks once; each wall takes the blocks whose centroid lies on it (the block's mean
+/// averages its noise away, so the band does not truncate it) and is refitted by least
+/// squares, twice, each time around the last fit.
+void refitWallsOnAllPoints(const PointSet& pts, const SampledLayout& l, const Plane& floor,
+                           std::vector<VerticalPlane>& walls)
+{
+    std::vector<std::size_t> tall;
+    for (std::size_t k = 0; k < walls.size(); ++k)
+        if (walls[k].highM - walls[k].lowM >= kWallMinSpanM)
+            tall.push_back(k);
+    if (tall.empty())
+        return;
+    const auto layout = blockLayoutFor(pts.width, pts.height, l.block);
+    std::vector<Moments> cells(std::size_t(layout->cols) * std::size_t(layout->rows));
+    const Plane f = floor.towardsCamera();
+    const float nx = float(f.normal.x()), ny = float(f.normal.y()), nz = float(f.normal.z()), nd = float(f.d);
+    const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
+    const std::uint32_t* P = pts.pixel.data();
+    const std::uint32_t* cellOf = layout->cellOfPixel.data();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const float h = nx * X[i] + ny * Y[i] + nz * Z[i] + nd;
+        if (h >= 0.5f && h <= 3.0f)
+            cells[cellOf[P[i]]].add(X[i], Y[i], Z[i]);
+    }
+    const double minPoints = 0.25 * double(l.block) * double(l.block);
+    for (const std::size_t k : tall) {
+        Plane wall = walls[k].plane;
+        bool ok = true;
+        for (const double tol : {0.02, 0.02}) {
+            Moments on;
+            for (const Moments& c : cells)
+                if (c.count() >= minPoints && std::abs(wall.distance(c.centroid())) <= tol)
+                    on.add(c);
+            Plane refit;
+            ok = on.count() >= 0.5 * double(walls[k].support) && on.plane(wall, refit);
+            if (!ok)
+                break;
+            wall = refit;
+        }
+        if (ok)
+            walls[k].plane = wall.towardsCamera();
+    }
+}
+
 } // namespace
 
 Eigen::Vector3d axisFromPitchRoll(double pitchDeg, double rollDeg)
@@ -571,6 +619,7 @@ FloorEstimate estimateFloor(const PointSet& pts, const FloorSearch& search)
         return e;
     }
     e.walls = findWalls(windows, cells, l, plane, minSupport);
+    refitWallsOnAllPoints(pts, l, plane, e.walls);
     e.found = true;
     return e;
 }

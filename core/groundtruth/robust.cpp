@@ -385,7 +385,22 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
         uvExtent = std::max(uvExtent, std::max(std::abs(q.u), std::abs(q.v)));
     Eigen::Vector3d beta = Eigen::Vector3d::Zero(); // height = a + b u + c v
     const double floorR = std::max(1e-9, 0.05 * sigma / std::sqrt(capacity)); // IRLS guard: noise / 20
-    for (int it = 0; it < 40; ++it) {
+    if (locked >= 2) {
+        // Only the offset: the weighted quantile of the heights itself. (Reweighting would
+        // pin the envelope to whichever window it first meets: one 2.7 mm below the top
+        // windows of a level room, 5.9 mm of floor.)
+        std::sort(heights.begin(), heights.end(), [](const Height& a, const Height& b) { return a.h < b.h; });
+        double total = 0, below = 0;
+        for (const Height& q : heights)
+            total += q.n;
+        for (const Height& q : heights) {
+            below += q.n;
+            beta[0] = q.h;
+            if (below >= kEnvelopeQuantile * total)
+                break;
+        }
+    }
+    for (int it = 0; it < (locked >= 2 ? 0 : 40); ++it) {
         double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0;
         for (const Height& q : heights) {
             double weight = q.n;

@@ -107,19 +107,24 @@ void run(benchmark::State& state, bool reference)
 }
 
 /// Two rooms per size, pitch 25 / 40 deg, roll 8 / -12 deg, a desk in the first, MPI 50 mm.
-const std::vector<test::SceneFrame>& rooms(int width)
+/// `level`: two rooms of a nearly level camera instead (pitch 0 / 6 deg, roll 10 / -6 deg, MPI
+/// 60 mm), whose floor is held by the walls (refitted on all their points, and a second
+/// refinement).
+const std::vector<test::SceneFrame>& rooms(int width, bool level = false)
 {
     static std::map<int, std::vector<test::SceneFrame>> cache;
-    auto& v = cache[width];
+    auto& v = cache[2 * width + int(level)];
     if (v.empty())
         for (int k = 0; k < 2; ++k) {
             test::SceneParams sp;
             sp.width = width;
             sp.height = width == 640 ? 480 : width;
-            sp.pitchDeg = k ? 40 : 25;
-            sp.rollDeg = k ? -12 : 8;
+            sp.pitchDeg = level ? (k ? 6 : 0) : (k ? 40 : 25);
+            sp.rollDeg = level ? (k ? -6 : 10) : (k ? -12 : 8);
             sp.desks = k ? 0 : 1;
-            sp.seed = std::uint64_t(300 + k);
+            if (level)
+                sp.mpiAmplitudeMm = 60;
+            sp.seed = std::uint64_t((level ? 310 : 300) + k);
             v.push_back(test::renderScene(sp));
         }
     return v;
@@ -134,9 +139,9 @@ Frame roomFrame(const test::SceneFrame& s)
     return f;
 }
 
-void runRooms(benchmark::State& state, bool reference)
+void runRooms(benchmark::State& state, bool reference, bool level = false)
 {
-    const auto& frames = rooms(int(state.range(0)));
+    const auto& frames = rooms(int(state.range(0)), level);
     std::vector<Frame> in;
     for (const auto& s : frames)
         in.push_back(roomFrame(s));
@@ -148,17 +153,21 @@ void runRooms(benchmark::State& state, bool reference)
     }
     std::size_t k = 0;
     double pitchErr = 0;
+    int walls = 0;
     for (auto _ : state) {
         const GroundTruthResult r = computeGroundTruth(in[k], per[k]);
         benchmark::DoNotOptimize(r.depth.data);
+        walls = std::max(walls, r.axis.walls);
         double tp = 0, tr = 0;
         pitchRollOfAxis(frames[k].floorNormal, tp, tr);
         pitchErr = std::max(pitchErr, std::max(std::abs(r.axis.pitchDeg - tp), std::abs(r.axis.rollDeg - tr)));
         k = (k + 1) % in.size();
     }
     state.counters["points"] = double(cv::countNonZero(in[0].depth));
-    if (!reference)
+    if (!reference) {
         state.counters["axis_err_deg"] = pitchErr;
+        state.counters["walls"] = walls;
+    }
 }
 
 void BM_FloorAxisEstimate(benchmark::State& state)
@@ -177,10 +186,14 @@ void BM_FloorAxisEstimate(benchmark::State& state)
 
 void BM_GroundTruthAuto(benchmark::State& state) { runRooms(state, false); }
 void BM_Baseline_ReferencePclScene(benchmark::State& state) { runRooms(state, true); }
+void BM_GroundTruthAutoLevel(benchmark::State& state) { runRooms(state, false, true); }
+void BM_Baseline_ReferencePclLevel(benchmark::State& state) { runRooms(state, true, true); }
 
 BENCHMARK(BM_FloorAxisEstimate)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GroundTruthAuto)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Baseline_ReferencePclScene)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GroundTruthAutoLevel)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Baseline_ReferencePclLevel)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 /// A physically simulated 640x480 room (floor 0.35, walls 0.7, pitch 18 deg): the physical
 /// mode against the robust mode on the same frame (BM_PhysicalRoom/0 robust, /1 physical).
