@@ -55,7 +55,9 @@ struct FloorEstimate {
     Eigen::Vector3d centroid{0, 0, 0}; ///< centre of the floor's support, metres
     std::size_t support = 0;         ///< points on the floor (estimate)
     std::vector<HorizontalPlane> planes; ///< all horizontal planes, nearest to the camera first
-    std::vector<VerticalPlane> walls;    ///< up to three vertical planes, the largest first
+    /// Up to three vertical planes, the largest first; those seen over kWallMinSpanM of height
+    /// refitted on all of their points.
+    std::vector<VerticalPlane> walls;
 };
 
 struct FloorSearch {

@@ -361,8 +361,9 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         // (judged against the refined floor: the tight plane leans further). Two walls, seen
         // head-on and far above the floor's multipath, fix it completely and are used whenever
         // they qualify; one wall leaves a tilt to the floor and is used only when the floor is
-        // displaced. (On the 840 development frames two walls changed 38 floors by more than
-        // 0.2 mm below the displaced limit, 30 of them for the better, and no worst case.)
+        // displaced. (On the 840 development frames, before the walls were refitted on all
+        // their points, two walls changed 38 floors that were not displaced by more than 0.2 mm,
+        // 30 of them for the better, and made no frame the worst.)
         std::vector<Eigen::Vector3d> walls;
         if (refined.rounds > 0)
             walls = plumbWallNormals(axis.walls, refined.plane.normal);

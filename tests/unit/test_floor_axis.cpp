@@ -3,8 +3,9 @@
 // deg, with desks above the floor; frames without a floor fail with the reason; the real
 // ADSD3500 interleaved frame's floor strip is the plane chosen, not the desk.
 //
-// The scenes' seeds are TOFMPI_FLOOR_SEED (default 7001) + the row number; the engine was
-// developed on other seeds (100+), so these check it rather than its tuning.
+// The scenes' seeds are TOFMPI_FLOOR_SEED (default 7001) + the row number. 7001 was among the
+// seeds the engine's thresholds were chosen on; the README reports a set of fresh seeds
+// (TOFMPI_FLOOR_SEED=101001..115001 by 1000), all of which pass.
 
 #include "common/error.h"
 #include "geometry/cloud.h"
@@ -219,8 +220,8 @@ private Q_SLOTS:
             QVERIFY(warns(r, "walls, assumed plumb"));
             QVERIFY(angleDeg(r.tight.plane.normal, s.floorNormal) < 0.05);
             // The walls fix the orientation, not the offset: where the whole floor carries
-            // multipath, the envelope's offset keeps the least of it (up to 3 mm on 1 of 84 such
-            // rooms over the README's seeds). floorFoundAtAnyPitchAndRoll holds the 2.5 mm.
+            // multipath, the envelope's offset keeps the least of it (floorFoundAtAnyPitchAndRoll
+            // checks the 2.5 mm, and the best planar floor where none can meet it).
             QVERIFY(sc.gtRms <= 0.2 * sc.rawRms);
         }
     }
