@@ -398,8 +398,8 @@ std::vector<VerticalPlane> findWalls(const std::vector<Window>& windows, const s
 /// megapixel): the sample leaves their tilt a few hundredths of a degree off, which is a few
 /// millimetres of floor at the corner. The points 0.5-3 m above the floor are summed into
 /// blocks once; each wall takes the blocks whose centroid lies on it (the block's mean
-/// averages its noise away, so the band does not truncate it) and is refitted by least
-/// squares, twice, each time around the last fit.
+/// averages its noise away, so the band does not truncate it) and that face its way, and is
+/// refitted by least squares, twice, each time around the last fit.
 void refitWallsOnAllPoints(const PointSet& pts, const SampledLayout& l, const Plane& floor,
                            std::vector<VerticalPlane>& walls)
 {
@@ -422,13 +422,20 @@ void refitWallsOnAllPoints(const PointSet& pts, const SampledLayout& l, const Pl
             cells[cellOf[P[i]]].add(X[i], Y[i], Z[i]);
     }
     const double minPoints = 0.25 * double(l.block) * double(l.block);
+    // A block is the wall's when its own plane faces the same way (within 8 deg, as the
+    // windows in findWalls): not one across the wall's edge with the ceiling or a corner.
+    const double minCos = std::cos(8.0 * kDeg);
+    auto onWall = [minCos](const Moments& c, const Plane& wall) {
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c.covariance());
+        return std::abs(es.eigenvectors().col(0).dot(wall.normal)) >= minCos;
+    };
     for (const std::size_t k : tall) {
         Plane wall = walls[k].plane;
         bool ok = true;
         for (const double tol : {0.02, 0.02}) {
             Moments on;
             for (const Moments& c : cells)
-                if (c.count() >= minPoints && std::abs(wall.distance(c.centroid())) <= tol)
+                if (c.count() >= minPoints && std::abs(wall.distance(c.centroid())) <= tol && onWall(c, wall))
                     on.add(c);
             Plane refit;
             ok = on.count() >= 0.5 * double(walls[k].support) && on.plane(wall, refit);
@@ -625,7 +632,7 @@ FloorEstimate estimateFloor(const PointSet& pts, const FloorSearch& search)
 }
 
 std::vector<Eigen::Vector3d> plumbWallNormals(const std::vector<VerticalPlane>& walls,
-                                              const Eigen::Vector3d& floorNormal)
+                                              const Eigen::Vector3d& floorNormal, double maxCorrectionDeg)
 {
     const Eigen::Vector3d n = floorNormal.normalized();
     std::vector<Eigen::Vector3d> plumb;
@@ -634,7 +641,7 @@ std::vector<Eigen::Vector3d> plumbWallNormals(const std::vector<VerticalPlane>& 
             plumb.push_back(w.plane.normal.normalized());
     auto movesLittle = [&](const std::vector<Eigen::Vector3d>& use) {
         const Eigen::Vector3d m = perpendicularToWalls(n, use);
-        return m.allFinite() && m.dot(n) >= std::cos(kWallCorrectionDeg * kDeg);
+        return m.allFinite() && m.dot(n) >= std::cos(maxCorrectionDeg * kDeg);
     };
     // Two walls at least 20 deg apart (the first with the largest of the others that is).
     for (std::size_t k = 1; k < plumb.size(); ++k)

@@ -77,13 +77,17 @@ FloorEstimate estimateFloor(const PointSet& pts, const FloorSearch& search = {})
 /// measured) and its normal is within kWallPlumbDeg of perpendicular to `floorNormal`; two
 /// walls at least 20 deg apart fix the floor's orientation (their normals' cross product), one
 /// fixes it but for a tilt about its own normal. Either is used only when it moves the floor's
-/// normal by at most kWallCorrectionDeg (a larger move means a surface that is not a plumb
+/// normal by at most `maxCorrectionDeg` (a larger move means a surface that is not a plumb
 /// wall, or a floor that is not level): 0, 1 or 2 normals, the largest walls first.
+/// kWallCorrectionUndisplacedDeg: the smaller move allowed on a floor that multipath does not
+/// displace (computeGroundTruth).
 constexpr double kWallPlumbDeg = 2.0;
 constexpr double kWallCorrectionDeg = 0.75;
+constexpr double kWallCorrectionUndisplacedDeg = 0.25;
 constexpr double kWallMinSpanM = 1.5;
 std::vector<Eigen::Vector3d> plumbWallNormals(const std::vector<VerticalPlane>& walls,
-                                              const Eigen::Vector3d& floorNormal);
+                                              const Eigen::Vector3d& floorNormal,
+                                              double maxCorrectionDeg = kWallCorrectionDeg);
 
 /// `normal` made perpendicular to the given wall normals (0, 1 or 2; see plumbWallNormals),
 /// with its sign kept.

@@ -352,9 +352,9 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         const int windowBlocks = std::max(1, int(std::lround(double(windowPx) / layout.block))) | 1;
         const BlockGrid grid(pts, tight.inliers, layout);
         auto refined = refinePlaneSpatial(grid, floor, r.noiseRelative, windowBlocks, p.refineRejectSigma, need);
-        const double keptShare = double(refined.keptPoints) / double(tight.inliers.size());
-        const double displacedShare = refined.displacedShare;
-        const bool displaced = keptShare < kMinRefinementShare || displacedShare > kMaxDisplacedShare;
+        double keptShare = double(refined.keptPoints) / double(tight.inliers.size());
+        double displacedShare = refined.displacedShare;
+        bool displaced = keptShare < kMinRefinementShare || displacedShare > kMaxDisplacedShare;
         // Where multipath displaces much of the floor (a level camera sees it at grazing
         // angles, and every part of it near some wall or box), the floor cannot fix its own
         // orientation well. Walls are plumb: the normals of the walls standing on it fix it
@@ -364,9 +364,13 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         // displaced. (On the 840 development frames, before the walls were refitted on all
         // their points, two walls changed 38 floors that were not displaced by more than 0.2 mm,
         // 30 of them for the better, and made no frame the worst.)
+        // A floor that is not displaced is trusted to within a quarter of a degree: walls may
+        // correct it by no more (kWallCorrectionUndisplacedDeg). Seen from the walls' floor it
+        // may turn out displaced after all: then it warns.
         std::vector<Eigen::Vector3d> walls;
         if (refined.rounds > 0)
-            walls = plumbWallNormals(axis.walls, refined.plane.normal);
+            walls = plumbWallNormals(axis.walls, refined.plane.normal,
+                                     displaced ? kWallCorrectionDeg : kWallCorrectionUndisplacedDeg);
         if (!displaced && walls.size() < 2)
             walls.clear();
         if (!walls.empty()) {
@@ -375,6 +379,12 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
             if (held.rounds > 0) {
                 refined = held;
                 r.axis.walls = int(walls.size());
+                const double heldKept = double(held.keptPoints) / double(tight.inliers.size());
+                if (!displaced && (heldKept < kMinRefinementShare || held.displacedShare > kMaxDisplacedShare)) {
+                    displaced = true;
+                    keptShare = heldKept;
+                    displacedShare = held.displacedShare;
+                }
             }
         }
         floor = refined.plane.towardsCamera();

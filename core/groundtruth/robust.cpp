@@ -355,7 +355,8 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
     };
     auto noiseOf = [sigma](const Window& w) { return sigma / std::sqrt(w.n); };
     // 1. The camera-side envelope of the window means: a quantile regression (kEnvelopeQuantile)
-    // of their heights over the initial plane, by iteratively reweighted least squares. MPI
+    // of their heights over the initial plane, by iteratively reweighted least squares (with
+    // no tilt to fit, the weighted quantile of the heights itself). MPI
     // only pushes windows to the far side, so the true floor lies along the envelope; unlike
     // a rejection loop, the envelope has to follow the least disturbed windows over the
     // whole floor (its first moments balance), so it cannot anneal into a strip and tilt.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tofmpi::test {
 
@@ -72,7 +73,7 @@ double bestPlanarFloorRms(const SceneParams& sp, const GroundTruthResult& r, con
     clean.holeFraction = 0;
     const SceneFrame c = renderScene(clean);
     const int w = c.depth.cols, h = c.depth.rows, win = std::max(5, w / 25);
-    double least = -1e9; // the least displacement of a window's mean height (m, negative below)
+    double least = -std::numeric_limits<double>::infinity(); // the least displaced window's mean height (m)
     for (int y0 = 0; y0 + win <= h; y0 += win / 2)
         for (int x0 = 0; x0 + win <= w; x0 += win / 2) {
             double sum = 0;
@@ -88,6 +89,8 @@ double bestPlanarFloorRms(const SceneParams& sp, const GroundTruthResult& r, con
             if (2 * n >= win * win)
                 least = std::max(least, sum / n);
         }
+    if (!std::isfinite(least))
+        return std::numeric_limits<double>::quiet_NaN(); // no window of floor: nothing to compare with
     // The plane n . p + floorD - least = 0 (lowered by the least displacement), met by each ray.
     const auto& K = s.camera.K;
     double e2 = 0;

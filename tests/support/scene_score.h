@@ -36,7 +36,8 @@ Score score(const GroundTruthResult& r, const SceneFrame& s, double noiseRelativ
 /// RMS (mm, over the pixels `score` uses) of the plane with the true orientation through the
 /// floor window (the engine's refinement window, width / 25 pixels) that multipath displaces
 /// least, measured on scene `sp` rendered again without noise. Where the whole floor carries
-/// multipath, no window is on the true floor, and this is more than zero.
+/// multipath, no window is on the true floor, and this is more than zero. NaN when no window
+/// is mostly floor.
 double bestPlanarFloorRms(const SceneParams& sp, const GroundTruthResult& r, const SceneFrame& s);
 
 } // namespace tofmpi::test

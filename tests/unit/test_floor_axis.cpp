@@ -252,6 +252,11 @@ private Q_SLOTS:
         double pitch = 0, roll = 0;
         pitchRollOfAxis(perpendicularToWalls(both, one), pitch, roll);
         QVERIFY(std::abs(pitch) < 1e-9 && std::abs(roll - 0.4) < 0.01);
+        // A floor that multipath does not displace is corrected by a quarter of a degree at most.
+        QVERIFY(plumbWallNormals({wall(45, 0), wall(-45, 0)}, tilted, kWallCorrectionUndisplacedDeg).empty());
+        QCOMPARE(int(plumbWallNormals({wall(45, 0), wall(-45, 0)}, axisFromPitchRoll(0.2, 0),
+                                      kWallCorrectionUndisplacedDeg).size()),
+                 2);
         // Parallel walls are one direction.
         QCOMPARE(int(plumbWallNormals({wall(0, 0), wall(5, 0)}, up).size()), 1);
         // Not used: a surface 3 deg off plumb; one that would move the floor by 1 deg; a wall
@@ -399,9 +404,10 @@ private Q_SLOTS:
                 desk += x >= 330 && y >= 320; // the desk top and its side
             }
         qInfo("real mode-3 frame: axis pitch %.1f roll %.1f, camera %.3f m above the floor; %zu pixels "
-              "changed, %zu in the floor strip, %zu on the person, %zu on the desk; floor RMS %.2f -> %.2f mm",
+              "changed, %zu in the floor strip, %zu on the person, %zu on the desk; floor RMS %.2f -> %.2f mm; "
+              "%d walls",
               r.axis.pitchDeg, r.axis.rollDeg, r.axis.floorHeightM, changed, inStrip, person, desk,
-              r.floorRmsBeforeMm, r.floorRmsAfterMm);
+              r.floorRmsBeforeMm, r.floorRmsAfterMm, r.axis.walls);
         QVERIFY2(changed >= 4000, "the floor strip was not rectified");
         QVERIFY2(inStrip >= 0.97 * double(changed), "pixels outside the floor strip changed");
         QCOMPARE(person, std::size_t(0));
@@ -479,8 +485,8 @@ private Q_SLOTS:
                         lower += y >= 200;
                     }
             qInfo("%s: axis pitch %.1f roll %.1f, camera %.3f m above the floor, %zu pixels changed (%zu in the "
-                  "lower rows), floor RMS %.1f -> %.2f mm", name, r.axis.pitchDeg, r.axis.rollDeg, r.axis.floorHeightM,
-                  changed, lower, r.floorRmsBeforeMm, r.floorRmsAfterMm);
+                  "lower rows), floor RMS %.1f -> %.2f mm; %d walls", name, r.axis.pitchDeg, r.axis.rollDeg,
+                  r.axis.floorHeightM, changed, lower, r.floorRmsBeforeMm, r.floorRmsAfterMm, r.axis.walls);
             QVERIFY2(r.axis.floorHeightM > 0.9 && r.axis.floorHeightM < 1.15, name);
             QVERIFY2(std::abs(r.axis.pitchDeg) < 5, name);
             QVERIFY2(changed >= 30000, name);
