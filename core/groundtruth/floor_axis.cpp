@@ -424,19 +424,25 @@ void refitWallsOnAllPoints(const PointSet& pts, const SampledLayout& l, const Pl
     const double minPoints = 0.25 * double(l.block) * double(l.block);
     // A block is the wall's when its own plane faces the same way (within 8 deg, as the
     // windows in findWalls): not one across the wall's edge with the ceiling or a corner.
+    // Each block's own normal is found once, when a wall first asks for it.
     const double minCos = std::cos(8.0 * kDeg);
-    auto onWall = [minCos](const Moments& c, const Plane& wall) {
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c.covariance());
-        return std::abs(es.eigenvectors().col(0).dot(wall.normal)) >= minCos;
+    std::vector<Eigen::Vector3d> normalOf(cells.size(), Eigen::Vector3d::Zero());
+    auto onWall = [&](std::size_t i, const Plane& wall) {
+        if (normalOf[i].isZero()) {
+            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cells[i].covariance());
+            normalOf[i] = es.eigenvectors().col(0);
+        }
+        return std::abs(normalOf[i].dot(wall.normal)) >= minCos;
     };
     for (const std::size_t k : tall) {
         Plane wall = walls[k].plane;
         bool ok = true;
         for (const double tol : {0.02, 0.02}) {
             Moments on;
-            for (const Moments& c : cells)
-                if (c.count() >= minPoints && std::abs(wall.distance(c.centroid())) <= tol && onWall(c, wall))
-                    on.add(c);
+            for (std::size_t i = 0; i < cells.size(); ++i)
+                if (cells[i].count() >= minPoints && std::abs(wall.distance(cells[i].centroid())) <= tol &&
+                    onWall(i, wall))
+                    on.add(cells[i]);
             Plane refit;
             ok = on.count() >= 0.5 * double(walls[k].support) && on.plane(wall, refit);
             if (!ok)
