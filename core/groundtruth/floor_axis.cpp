@@ -349,7 +349,7 @@ std::vector<VerticalPlane> findWalls(const std::vector<Window>& windows, const s
         Plane wall;
         wall.normal = mean;
         wall.d = -bestAt;
-        const float minCos = float(std::cos(8.0 * kDeg));
+        const float minCos = float(std::cos(kWallFacingDeg * kDeg));
         auto onWall = [&](const Window* w, double tol) {
             return std::abs(wall.distance(w->centroid.cast<double>())) <= tol &&
                    w->normal.dot(wall.normal.cast<float>()) >= minCos;
@@ -391,67 +391,6 @@ std::vector<VerticalPlane> findWalls(const std::vector<Window>& windows, const s
     std::sort(out.begin(), out.end(),
               [](const VerticalPlane& a, const VerticalPlane& b) { return a.support > b.support; });
     return out;
-}
-
-/// The walls that can hold a floor (seen over kWallMinSpanM of height) refitted on all of
-/// their points, not the windows' sample of them (every 2nd pixel at 640 x 480, every 4th at
-/// megapixel): the sample leaves their tilt a few hundredths of a degree off, which is a few
-/// millimetres of floor at the corner. The points 0.5-3 m above the floor are summed into
-/// blocks once; each wall takes the blocks whose centroid lies on it (the block's mean
-/// averages its noise away, so the band does not truncate it) and that face its way, and is
-/// refitted by least squares, twice, each time around the last fit.
-void refitWallsOnAllPoints(const PointSet& pts, const SampledLayout& l, const Plane& floor,
-                           std::vector<VerticalPlane>& walls)
-{
-    std::vector<std::size_t> tall;
-    for (std::size_t k = 0; k < walls.size(); ++k)
-        if (walls[k].highM - walls[k].lowM >= kWallMinSpanM)
-            tall.push_back(k);
-    if (tall.empty())
-        return;
-    const auto layout = blockLayoutFor(pts.width, pts.height, l.block);
-    std::vector<Moments> cells(std::size_t(layout->cols) * std::size_t(layout->rows));
-    const Plane f = floor.towardsCamera();
-    const float nx = float(f.normal.x()), ny = float(f.normal.y()), nz = float(f.normal.z()), nd = float(f.d);
-    const float *X = pts.x.data(), *Y = pts.y.data(), *Z = pts.z.data();
-    const std::uint32_t* P = pts.pixel.data();
-    const std::uint32_t* cellOf = layout->cellOfPixel.data();
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        const float h = nx * X[i] + ny * Y[i] + nz * Z[i] + nd;
-        if (h >= 0.5f && h <= 3.0f)
-            cells[cellOf[P[i]]].add(X[i], Y[i], Z[i]);
-    }
-    const double minPoints = 0.25 * double(l.block) * double(l.block);
-    // A block is the wall's when its own plane faces the same way (within 8 deg, as the
-    // windows in findWalls): not one across the wall's edge with the ceiling or a corner.
-    // Each block's own normal is found once, when a wall first asks for it.
-    const double minCos = std::cos(8.0 * kDeg);
-    std::vector<Eigen::Vector3d> normalOf(cells.size(), Eigen::Vector3d::Zero());
-    auto onWall = [&](std::size_t i, const Plane& wall) {
-        if (normalOf[i].isZero()) {
-            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cells[i].covariance());
-            normalOf[i] = es.eigenvectors().col(0);
-        }
-        return std::abs(normalOf[i].dot(wall.normal)) >= minCos;
-    };
-    for (const std::size_t k : tall) {
-        Plane wall = walls[k].plane;
-        bool ok = true;
-        for (const double tol : {0.02, 0.02}) {
-            Moments on;
-            for (std::size_t i = 0; i < cells.size(); ++i)
-                if (cells[i].count() >= minPoints && std::abs(wall.distance(cells[i].centroid())) <= tol &&
-                    onWall(i, wall))
-                    on.add(cells[i]);
-            Plane refit;
-            ok = on.count() >= 0.5 * double(walls[k].support) && on.plane(wall, refit);
-            if (!ok)
-                break;
-            wall = refit;
-        }
-        if (ok)
-            walls[k].plane = wall.towardsCamera();
-    }
 }
 
 } // namespace
@@ -632,9 +571,59 @@ FloorEstimate estimateFloor(const PointSet& pts, const FloorSearch& search)
         return e;
     }
     e.walls = findWalls(windows, cells, l, plane, minSupport);
-    refitWallsOnAllPoints(pts, l, plane, e.walls);
     e.found = true;
     return e;
+}
+
+void refitWalls(const PointSet& pts, const Plane& floor, std::vector<VerticalPlane>& walls)
+{
+    const Plane f = floor.towardsCamera();
+    std::vector<std::size_t> tall;
+    for (std::size_t k = 0; k < walls.size(); ++k)
+        if (walls[k].highM - walls[k].lowM >= kWallMinSpanM)
+            tall.push_back(k);
+    if (tall.empty() || pts.size() == 0)
+        return;
+    // The points 0.5-3 m above the floor, in blocks of the estimator's size.
+    std::vector<std::uint32_t> band;
+    band.reserve(pts.size() / 2);
+    const float nx = float(f.normal.x()), ny = float(f.normal.y()), nz = float(f.normal.z()), nd = float(f.d);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const float h = nx * pts.x[i] + ny * pts.y[i] + nz * pts.z[i] + nd;
+        if (h >= 0.5f && h <= 3.0f)
+            band.push_back(std::uint32_t(i));
+    }
+    const int block = sampledLayoutFor(pts.width, pts.height)->block;
+    const BlockGrid grid(pts, band, *blockLayoutFor(pts.width, pts.height, block));
+    const double minPoints = 0.25 * double(block) * double(block);
+    // A block is the wall's when its own plane faces the same way (as the windows in
+    // findWalls): not one across the wall's edge with the ceiling or a corner. Each block's
+    // normal is found once, when a wall first asks for it.
+    const double minCos = std::cos(kWallFacingDeg * kDeg);
+    std::vector<Eigen::Vector3d> normalOf(grid.cellCount(), Eigen::Vector3d::Zero());
+    auto facing = [&](std::size_t i, const Plane& wall) {
+        if (normalOf[i].isZero())
+            normalOf[i] = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(grid.cell(i).covariance()).eigenvectors().col(0);
+        return std::abs(normalOf[i].dot(wall.normal)) >= minCos;
+    };
+    for (const std::size_t k : tall) {
+        Plane wall = walls[k].plane;
+        bool ok = true;
+        for (int round = 0; round < 2 && ok; ++round) {
+            Moments on;
+            for (std::size_t i = 0; i < grid.cellCount(); ++i) {
+                const Moments& c = grid.cell(i);
+                if (c.count() >= minPoints && std::abs(wall.distance(c.centroid())) <= 0.02 && facing(i, wall))
+                    on.add(c);
+            }
+            Plane refit;
+            ok = on.count() >= 0.5 * double(walls[k].support) && on.plane(wall, refit);
+            if (ok)
+                wall = refit;
+        }
+        if (ok)
+            walls[k].plane = wall.towardsCamera();
+    }
 }
 
 std::vector<Eigen::Vector3d> plumbWallNormals(const std::vector<VerticalPlane>& walls,

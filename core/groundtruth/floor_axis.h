@@ -55,9 +55,7 @@ struct FloorEstimate {
     Eigen::Vector3d centroid{0, 0, 0}; ///< centre of the floor's support, metres
     std::size_t support = 0;         ///< points on the floor (estimate)
     std::vector<HorizontalPlane> planes; ///< all horizontal planes, nearest to the camera first
-    /// Up to three vertical planes, the largest first; those seen over kWallMinSpanM of height
-    /// refitted on all of their points.
-    std::vector<VerticalPlane> walls;
+    std::vector<VerticalPlane> walls;    ///< up to three vertical planes, the largest first
 };
 
 struct FloorSearch {
@@ -88,6 +86,17 @@ constexpr double kWallMinSpanM = 1.5;
 std::vector<Eigen::Vector3d> plumbWallNormals(const std::vector<VerticalPlane>& walls,
                                               const Eigen::Vector3d& floorNormal,
                                               double maxCorrectionDeg = kWallCorrectionDeg);
+
+/// The walls of `walls` that can hold a floor (seen over kWallMinSpanM of height) refitted on
+/// all of their points, not the estimator's sample of them (every 2nd pixel at 640 x 480,
+/// every 4th at megapixel), which leaves their tilt a few hundredths of a degree off: a few
+/// millimetres of floor at the corner. The points 0.5-3 m above `floor` are summed into the
+/// estimator's blocks; each wall takes the blocks whose centroid lies within 2 cm of it (the
+/// block's mean averages the noise away, so the band does not truncate it) and that face
+/// within kWallFacingDeg of its way, and is refitted by least squares, twice. Done where the
+/// walls are used (computeGroundTruth), not for every estimate.
+constexpr double kWallFacingDeg = 8.0;
+void refitWalls(const PointSet& pts, const Plane& floor, std::vector<VerticalPlane>& walls);
 
 /// `normal` made perpendicular to the given wall normals (0, 1 or 2; see plumbWallNormals),
 /// with its sign kept.

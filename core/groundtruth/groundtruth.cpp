@@ -90,6 +90,7 @@ struct AxisChoice {
     RawVector<std::uint32_t> band;
     std::vector<std::uint8_t> cellOk; ///< floor-like local normals near the floor (when banded)
     std::vector<VerticalPlane> walls;  ///< the located floor's walls (floor_axis.h)
+    Plane floor;                       ///< the located floor (the estimate's), when banded
 };
 
 /// The points of `in` whose cell of `layout` is ok (branch-free).
@@ -165,6 +166,7 @@ AxisChoice chooseAxis(const PointSet& pts, const GroundTruthParams& p, std::size
     if (used.found) {
         c.axis = used.axis;
         c.walls = used.walls;
+        c.floor = used.floor;
         for (const HorizontalPlane& h : used.planes)
             if (h.heightM < used.floor.d - 0.1)
                 a.otherPlaneHeightsM.push_back(used.floor.d - h.heightM);
@@ -352,9 +354,16 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         const int windowBlocks = std::max(1, int(std::lround(double(windowPx) / layout.block))) | 1;
         const BlockGrid grid(pts, tight.inliers, layout);
         auto refined = refinePlaneSpatial(grid, floor, r.noiseRelative, windowBlocks, p.refineRejectSigma, need);
-        double keptShare = double(refined.keptPoints) / double(tight.inliers.size());
-        double displacedShare = refined.displacedShare;
-        bool displaced = keptShare < kMinRefinementShare || displacedShare > kMaxDisplacedShare;
+        // Displaced: too little of the tight inliers on the envelope, or too much of the floor
+        // beyond its noise (groundtruth.h).
+        auto keptShareOf = [&](const SpatialRefineOutcome& o) {
+            return double(o.keptPoints) / double(tight.inliers.size());
+        };
+        auto isDisplaced = [&](const SpatialRefineOutcome& o) {
+            return keptShareOf(o) < kMinRefinementShare || o.displacedShare > kMaxDisplacedShare;
+        };
+        bool displaced = isDisplaced(refined);
+        SpatialRefineOutcome judged = refined; // the fit the warning quotes
         // Where multipath displaces much of the floor (a level camera sees it at grazing
         // angles, and every part of it near some wall or box), the floor cannot fix its own
         // orientation well. Walls are plumb: the normals of the walls standing on it fix it
@@ -368,9 +377,11 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         // correct it by no more (kWallCorrectionUndisplacedDeg). Seen from the walls' floor it
         // may turn out displaced after all: then it warns.
         std::vector<Eigen::Vector3d> walls;
-        if (refined.rounds > 0)
+        if (refined.rounds > 0) {
+            refitWalls(pts, axis.floor, axis.walls);
             walls = plumbWallNormals(axis.walls, refined.plane.normal,
                                      displaced ? kWallCorrectionDeg : kWallCorrectionUndisplacedDeg);
+        }
         if (!displaced && walls.size() < 2)
             walls.clear();
         if (!walls.empty()) {
@@ -379,11 +390,9 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
             if (held.rounds > 0) {
                 refined = held;
                 r.axis.walls = int(walls.size());
-                const double heldKept = double(held.keptPoints) / double(tight.inliers.size());
-                if (!displaced && (heldKept < kMinRefinementShare || held.displacedShare > kMaxDisplacedShare)) {
+                if (!displaced && isDisplaced(held)) {
                     displaced = true;
-                    keptShare = heldKept;
-                    displacedShare = held.displacedShare;
+                    judged = held;
                 }
             }
         }
@@ -391,8 +400,8 @@ GroundTruthResult computeGroundTruth(const Frame& frame, const GroundTruthParams
         r.refinementPoints = refined.keptPoints;
         if (displaced) {
             std::ostringstream os;
-            os << "the MPI-aware refinement rests on " << int(std::lround(100.0 * keptShare))
-               << "% of the tight inliers, and multipath displaces " << int(std::lround(100.0 * displacedShare))
+            os << "the MPI-aware refinement rests on " << int(std::lround(100.0 * keptShareOf(judged)))
+               << "% of the tight inliers, and multipath displaces " << int(std::lround(100.0 * judged.displacedShare))
                << "% of the floor beyond the noise: ";
             if (r.axis.walls == 0)
                 os << "the floor plane may be off by a few millimetres; ";

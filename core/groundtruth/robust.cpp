@@ -401,7 +401,8 @@ SpatialRefineOutcome refinePlaneSpatial(const BlockGrid& g, const Plane& initial
                 break;
         }
     }
-    for (int it = 0; it < (locked >= 2 ? 0 : 40); ++it) {
+    const int reweightRounds = locked >= 2 ? 0 : 40; // the quantile above is exact
+    for (int it = 0; it < reweightRounds; ++it) {
         double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0;
         for (const Height& q : heights) {
             double weight = q.n;
