@@ -40,7 +40,7 @@ constexpr double kFrameAxisToleranceDeg = 3.0;
 /// kMaxDisplacedShare of the floor's windows beyond their noise: then the envelope may have had
 /// to follow the displaced floor. Measured on the ray-cast rooms of test_floor_axis over 14
 /// seeds (420 frames, MPI 30-70 mm) when the limits were chosen: it flagged all 25 frames off by
-/// more than 2.5 mm, and 115 of the 394 good ones. (Since the walls hold level floors, 4 of 2640
+/// more than 2.5 mm, and 115 of the 394 good ones. (Since the walls hold level floors, 4 of 3090
 /// frames are off by more than 2.5 mm, all flagged; test_floor_axis requires it.)
 constexpr double kMinRefinementShare = 0.14;
 constexpr double kMaxDisplacedShare = 0.40;
