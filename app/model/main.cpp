@@ -97,6 +97,9 @@ int runTrain(const std::vector<std::string>& argv)
         .option("residual-scale", "F",
                 "residual head: the correction's bound, a fraction of the frame's maximum depth (tanh x F;\n"
                 "0.02, earlier models' bound, is 100 mm at 5 m: too little for physical multipath on dark floors)", "0.08")
+        .option("upsampling", "bilinear|depth-guided",
+                "residual head: how its quarter-resolution correction reaches the frame's resolution; depth-guided\n"
+                "keeps a box's or the floor's correction off the wall beside it (README)", "bilinear")
         .option("epochs", "E", "epochs", "25")
         .option("batch", "B", "batch size (on the CPU, 1 is ~4x slower a frame for frames up to ~400x300:\n"
                               "libtorch's native kernel for small batch-1 convolutions)", "2")
@@ -104,9 +107,12 @@ int runTrain(const std::vector<std::string>& argv)
         .option("lr-step", "K", "lr x 0.1 every K epochs (0: constant)", "6")
         .option("weight-decay", "W", "Adam L2 weight decay", "4e-5")
         .option("clip-grad", "NORM", "clip the gradients' total L2 norm to NORM (0: off, as the reference)", "0")
-        .option("loss", "paper|reference|l1",
-                "loss: the paper's 3D loss, the reference code's (RMSE per axis, bracket x 10), or l1 (tofmpi's:\n"
-                "the mean 3D distance of the points, linear in the error; --loss-scale unused)", "paper")
+        .option("loss", "paper|reference|l1|relative|pixel-relative",
+                "loss: the paper's 3D loss, the reference code's (RMSE per axis, bracket x 10), l1 (tofmpi's:\n"
+                "the mean 3D distance of the points, linear in the error), relative (l1 over the raw depth's own\n"
+                "l1: every frame counts alike, however little multipath it has) or pixel-relative (the same per\n"
+                "pixel: pixels the raw depth has nearly right weigh most); --loss-scale unused by the last three",
+                "paper")
         .option("loss-scale", "S", "the loss scale s", "1e5")
         .option("seed", "S", "seed of the initialization, the data and the shuffling", "1")
         .option("threads", "N", "CPU threads", "2")
@@ -159,6 +165,9 @@ int runTrain(const std::vector<std::string>& argv)
     p.residualScale = a.real("residual-scale");
     if (scaleGiven && p.head != OutputHead::Residual)
         throwUsageError("tofmpi train: --residual-scale bounds the residual head (--head residual)");
+    p.upsampling = parseUpsampling(a.str("upsampling"));
+    if (a.has("upsampling") && p.head != OutputHead::Residual)
+        throwUsageError("tofmpi train: --upsampling is the residual head's (--head residual)");
     p.epochs = int(a.integer("epochs", 1, 100000));
     p.batch = int(a.integer("batch", 1, 256));
     p.lr = a.real("lr");

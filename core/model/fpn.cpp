@@ -231,13 +231,19 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
     const auto d2 = agg4->forward(p2);
     const auto cat = torch::cat({resizeTo(d5, d2), resizeTo(d4, d2), resizeTo(d3, d2), d2}, 1);
     const auto out = predict2->forward(predict1->forward(cat));
-    const auto up = F::interpolate(out, F::InterpolateFuncOptions()
-                                            .size(std::vector<std::int64_t>{out.size(2) * 4, out.size(3) * 4})
-                                            .mode(torch::kBilinear)
-                                            .align_corners(false));
+    auto bilinear = [](const torch::Tensor& t) {
+        return F::interpolate(t, F::InterpolateFuncOptions()
+                                     .size(std::vector<std::int64_t>{t.size(2) * 4, t.size(3) * 4})
+                                     .mode(torch::kBilinear)
+                                     .align_corners(false));
+    };
     if (config_.head == OutputHead::Reference)
-        return up.to(input.scalar_type());
+        return bilinear(out).to(input.scalar_type());
     const auto depth = input.slice(1, 0, 1);
+    // The guided upsampling's weights are computed in the input's type (float): bfloat16's
+    // 8 bits would round the depth differences it weighs.
+    const auto up = config_.isGuided() ? depthGuidedUpsample(out.to(input.scalar_type()), depth).to(net)
+                                       : bilinear(out);
     const auto valid = (depth > 0).to(depth.dtype());
     // The local detail the refinement sees: depth minus its 3x3 and 5x5 means over valid
     // pixels, in units of kDetailScale (about the sensor noise), so that it can learn to smooth
@@ -248,7 +254,21 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
         const auto mean = F::conv2d(depth * valid, w, opts) / F::conv2d(valid, w, opts).clamp_min(1e-6);
         return (mean - depth) * valid / FpnConfig::kDetailScale;
     };
-    const auto fine = refine->forward(torch::cat({detail(3).to(net), detail(5).to(net), up, valid.to(net)}, 1));
+    const auto near3 = detail(3), near5 = detail(5);
+    if (!config_.isGuided()) {
+        const auto fine = refine->forward(torch::cat({near3.to(net), near5.to(net), up, valid.to(net)}, 1));
+        return depth + config_.residualScale * torch::tanh((up + fine).to(input.scalar_type()));
+    }
+    // Depth-guided: the refinement, a local denoiser, sees the detail bounded to
+    // +-kDetailBound and acts only where the depth is locally smooth. Across a depth step the
+    // unbounded detail is hundreds of units, and the bilinear head's refinement there moved
+    // wall pixels beside a box by 45-150 mm RMS where their raw error was 9-15 mm (README).
+    const double bound = FpnConfig::kDetailBound;
+    auto bounded = [&](const torch::Tensor& t) { return (bound * torch::tanh(t / bound)).to(net); };
+    const auto step = torch::max(near3.abs(), near5.abs()) / bound;
+    const auto smooth = torch::exp(-step * step);
+    const auto fine = refine->forward(torch::cat({bounded(near3), bounded(near5), up, valid.to(net)}, 1));
+    return depth + config_.residualScale * torch::tanh(up.to(input.scalar_type()) + fine.to(input.scalar_type()) * smooth);
     // tanh bounds the correction to +-residualScale (8 %: 400 mm at 5 m), so that one bad step
     // cannot throw the output far off (the loss grows with the cube of the error).
     return depth + config_.residualScale * torch::tanh((up + fine).to(input.scalar_type()));
@@ -263,6 +283,37 @@ torch::Tensor FpnImpl::forward(const torch::Tensor& x)
         return forwardPadded(x);
     const auto padded = F::pad(x, F::PadFuncOptions({0, pw, 0, ph}).mode(torch::kReplicate));
     return forwardPadded(padded).slice(2, 0, h).slice(3, 0, w);
+}
+
+torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tensor& depth)
+{
+    TORCH_CHECK(coarse.dim() == 4 && depth.dim() == 4 && depth.size(1) == 1 && depth.size(0) == coarse.size(0) &&
+                    depth.size(2) == 4 * coarse.size(2) && depth.size(3) == 4 * coarse.size(3),
+                "depthGuidedUpsample: the depth must be [B, 1, 4h, 4w] for a [B, C, h, w] input");
+    const std::int64_t b = coarse.size(0), c = coarse.size(1), h = coarse.size(2), w = coarse.size(3);
+    const auto valid = (depth > 0).to(depth.dtype());
+    const auto cellCount = F::avg_pool2d(valid, F::AvgPool2dFuncOptions(4));
+    const auto cellDepth = F::avg_pool2d(depth * valid, F::AvgPool2dFuncOptions(4)) / cellCount.clamp_min(1e-6);
+    // Each cell's 3x3 neighbourhood, zero (and invalid) beyond the image, repeated over its 4x4 pixels.
+    auto neighbours = [&](const torch::Tensor& t, std::int64_t channels) {
+        const auto u = F::unfold(t, F::UnfoldFuncOptions({3, 3}).padding(1)).view({b, channels, 9, h, w});
+        return u.repeat_interleave(4, 3).repeat_interleave(4, 4);
+    };
+    const auto nc = neighbours(coarse, c);                                   // [B, C, 9, H, W]
+    const auto nd = neighbours(cellDepth, 1).squeeze(1);                     // [B, 9, H, W]
+    const auto nv = neighbours((cellCount > 0).to(depth.dtype()), 1).squeeze(1);
+    // Bilinear (align_corners false) as tent weights: pixel row 4i + a, the centre of cell
+    // i + k (k = -1, 0, 1) at 4(i + k) + 1.5.
+    const auto a = torch::arange(4, depth.options()) - 1.5;
+    const auto k = torch::arange(-1, 2, depth.options()) * 4;
+    const auto tent = (1 - (a.view({1, 4}) - k.view({3, 1})).abs() / 4).clamp_min(0); // [3 (k), 4 (a)]
+    const auto tent2 = (tent.view({3, 1, 4, 1}) * tent.view({1, 3, 1, 4})).reshape({9, 4, 4});
+    const auto spatial = tent2.repeat({1, h, w}).unsqueeze(0);               // [1, 9, H, W]
+    const auto d = depth; // [B, 1, H, W]
+    const auto rel = (d - nd) / (kGuideSigma * d).clamp_min(1e-6);
+    const auto similar = torch::where(d > 0, torch::exp(-rel * rel), torch::ones_like(rel));
+    const auto weight = spatial * (nv * similar + 1e-4);                     // [B, 9, H, W]
+    return (nc * weight.unsqueeze(1)).sum(2) / weight.sum(1, true);
 }
 
 torch::Device modelDevice(const std::string& name)

@@ -28,6 +28,10 @@ namespace tofmpi {
 /// 3x3 and 5x5 means), coarse correction, valid mask], and added to the input depth:
 /// out = d + residualScale * tanh(coarse + refine). A raw frame is then the starting point: the net
 /// learns the MPI bending and the smoothing of noise, not depth to 0.1 %.
+/// The coarse correction is upsampled bilinearly, or depth-guided (FpnConfig::upsampling):
+/// depthGuidedUpsample, and the refinement kept off depth steps (kDetailBound). Bilinear
+/// upsampling hands a box's correction on to the wall pixels beside it, and the refinement,
+/// fed the detail of a depth step, moved them by 45-150 mm there.
 enum class OutputHead { Reference, Residual };
 std::string outputHeadName(OutputHead h);
 /// "reference" or "residual"; throws Error(Usage) for anything else.
@@ -41,15 +45,24 @@ struct FpnConfig {
     /// option (tanh x 2 %: 100 mm at 5 m, less than physical multipath on a dark floor needs);
     /// kDefaultResidualScale new models' (measured in README "Training on physical multipath").
     double residualScale = kDefaultResidualScale;
+    /// Residual head: how the coarse correction is upsampled (stored in model files; absent =
+    /// bilinear, as every file written before it was an option).
+    Upsampling upsampling = Upsampling::Bilinear;
     static constexpr double kLegacyResidualScale = tofmpi::kLegacyResidualScale;
     static constexpr double kDefaultResidualScale = 0.08;
     static constexpr double kMaxResidualScale = tofmpi::kMaxResidualScale;
     /// Residual head: the unit of the local detail fed to the refinement (~ the sensor noise).
     static constexpr double kDetailScale = 0.002;
+    /// Depth-guided head: the refinement sees the local detail bounded to +-kDetailBound units
+    /// (soft, by tanh) and is weighted by exp(-(|detail| / kDetailBound)^2): off at a depth step
+    /// of more than ~2 % of the frame's maximum depth within 5 pixels, full on smooth surfaces.
+    static constexpr double kDetailBound = 8;
 
     /// A residual head bounded otherwise than the files written before the bound was stored: such
     /// a model and its checkpoints get a file format that an older tofmpi refuses.
     bool hasNewBound() const { return head == OutputHead::Residual && residualScale != kLegacyResidualScale; }
+    /// A residual head with depth-guided upsampling: a file format that an older tofmpi refuses.
+    bool isGuided() const { return head == OutputHead::Residual && upsampling == Upsampling::DepthGuided; }
     /// Throws Error(Usage) for an unsupported backbone or a residual scale outside (0, kMaxResidualScale].
     void validate() const;
 };
@@ -76,6 +89,17 @@ private:
     torch::nn::Sequential refine{nullptr}; ///< residual head only
 };
 TORCH_MODULE(Fpn);
+
+/// Upsamples `coarse` [B, C, h, w] by 4 to `depth`'s [B, 1, 4h, 4w] (normalized depth, 0 =
+/// invalid) as a joint bilateral upsampling: each pixel averages the 3x3 coarse cells around
+/// its own with bilinear (tent) weights times exp(-((d - D) / (kGuideSigma d))^2), D a cell's
+/// mean valid depth, so that a cell across a depth step (a box before a wall) hardly counts.
+/// Cells without a valid pixel and pixels without depth keep a small weight (1e-4) and the
+/// tent, so every pixel gets a value. Where the depth is smooth it is close to bilinear.
+torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tensor& depth);
+/// The depth-guided upsampling's width: 3 % of a pixel's depth (a box 10 % nearer than the
+/// wall behind it weighs e^-11 of the wall's cells).
+constexpr double kGuideSigma = 0.03;
 
 /// Number of trainable parameters.
 std::int64_t parameterCount(torch::nn::Module& module);

@@ -12,6 +12,8 @@ std::string lossVariantName(LossVariant v)
     case LossVariant::Paper: return "paper";
     case LossVariant::Reference: return "reference";
     case LossVariant::L1: return "l1";
+    case LossVariant::Relative: return "relative";
+    case LossVariant::PixelRelative: return "pixel-relative";
     }
     return "paper";
 }
@@ -24,7 +26,12 @@ LossVariant parseLossVariant(const std::string& text)
         return LossVariant::Reference;
     if (text == "l1")
         return LossVariant::L1;
-    throwUsageError("loss variant must be 'paper', 'reference' or 'l1' (got '" + text + "')");
+    if (text == "relative")
+        return LossVariant::Relative;
+    if (text == "pixel-relative")
+        return LossVariant::PixelRelative;
+    throwUsageError("loss variant must be 'paper', 'reference', 'l1', 'relative' or 'pixel-relative' (got '" + text +
+                    "')");
 }
 
 void LossParams::validate() const
@@ -45,9 +52,12 @@ RayTensors RayTensors::from(const RayTable& rays)
 }
 
 torch::Tensor planarLoss(const torch::Tensor& pred, const torch::Tensor& gt, const RayTensors& rays,
-                         const LossParams& params)
+                         const LossParams& params, const torch::Tensor& raw)
 {
     params.validate();
+    const bool relative = params.variant == LossVariant::Relative || params.variant == LossVariant::PixelRelative;
+    if (relative && (!raw.defined() || raw.sizes() != pred.sizes()))
+        throwUsageError("the relative loss needs the raw depth, of the prediction's size");
     TORCH_CHECK(pred.sizes() == gt.sizes() && pred.dim() == 4 && pred.size(1) == 1,
                 "planarLoss: prediction and ground truth must both be [B, 1, H, W]");
     TORCH_CHECK(rays.x.size(0) == pred.size(2) && rays.x.size(1) == pred.size(3),
@@ -64,9 +74,20 @@ torch::Tensor planarLoss(const torch::Tensor& pred, const torch::Tensor& gt, con
         }
         const auto zp = (p * rs).masked_select(mask), zg = (g * rs).masked_select(mask);
         const auto xs = rx.masked_select(mask), ys = ry.masked_select(mask);
-        if (params.variant == LossVariant::L1) {
+        if (params.variant == LossVariant::L1 || relative) {
             // The points' 3D distance, |dz| * |(x, y, 1)|, in % of the frame's maximum depth.
-            losses.push_back(100.0 * ((zg - zp).abs() * (xs * xs + ys * ys + 1).sqrt()).mean());
+            const auto norm = (xs * xs + ys * ys + 1).sqrt();
+            const auto dist = (zg - zp).abs() * norm;
+            if (!relative) {
+                losses.push_back(100.0 * dist.mean());
+                continue;
+            }
+            // The raw depth's own distance, a constant of the sample (no gradient).
+            const auto rawDist = (zg - (raw[b][0].detach() * rs).masked_select(mask)).abs() * norm;
+            if (params.variant == LossVariant::Relative)
+                losses.push_back(dist.mean() / (rawDist.mean() + LossParams::kRelativeFloor));
+            else
+                losses.push_back((dist / (rawDist + LossParams::kPixelRelativeFloor)).mean());
             continue;
         }
         auto lx = ((xs * zg - xs * zp).pow(2)).mean();

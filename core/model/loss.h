@@ -11,6 +11,16 @@
 ///    points (in % of the frame's maximum depth). The paper's loss grows with about the cube of
 ///    the error, so frames with little multipath hardly count in a batch; L1 weighs every
 ///    millimetre alike, as the evaluation's RMS does. `scale` is not used.
+///  - Relative (tofmpi's): the L1 distance divided by the raw input's own L1 distance to the
+///    truth (plus kRelativeFloor): the share of the frame's error the correction leaves, 1 for
+///    a correction that does nothing. Every frame (or crop) then counts alike, however little
+///    multipath it has, so that making a nearly clean frame worse costs as much as failing to
+///    correct a bad one. Needs the raw depth (planarLoss's `raw`). `scale` is not used.
+///  - PixelRelative (tofmpi's): the same per pixel, the mean over the pixels of
+///    |pred - truth| / (|raw - truth| + kPixelRelativeFloor): a pixel the raw depth has nearly
+///    right (a wall with little multipath beside a floor with much) weighs up to 1 / floor, a
+///    pixel far off 1 / its error. The floor (0.5 % of the frame's maximum depth, ~ the sensor
+///    noise) keeps the noise from choosing the weights. Needs the raw depth; `scale` unused.
 /// For small errors the bracket is about -(lossX + lossY + lossZ). Batches are supported (the
 /// reference code uses sample 0 only): the loss is the mean of the per-sample losses.
 
@@ -22,11 +32,15 @@
 
 namespace tofmpi {
 
-enum class LossVariant { Paper, Reference, L1 };
+enum class LossVariant { Paper, Reference, L1, Relative, PixelRelative };
 std::string lossVariantName(LossVariant v);
 LossVariant parseLossVariant(const std::string& text);
 
 struct LossParams {
+    /// Relative: added to the raw error (normalized depth: 0.1 % of the frame's maximum depth,
+    /// below the sensor noise), so that an exactly right raw frame divides by no zero.
+    static constexpr double kRelativeFloor = 1e-3;
+    static constexpr double kPixelRelativeFloor = 5e-3; ///< PixelRelative's (normalized depth)
     double scale = 1e5; ///< s (the paper: 100000)
     LossVariant variant = LossVariant::Paper;
     /// Throws Error(Usage) for a non-finite or non-positive scale.
@@ -40,7 +54,9 @@ struct RayTensors {
 };
 
 /// pred and gt: [B, 1, H, W] normalized depth; returns a scalar tensor (differentiable in pred).
+/// raw: the input depth [B, 1, H, W] the prediction corrects, needed by (and only used by) the
+/// Relative and PixelRelative variants (an error without it).
 torch::Tensor planarLoss(const torch::Tensor& pred, const torch::Tensor& gt, const RayTensors& rays,
-                         const LossParams& params);
+                         const LossParams& params, const torch::Tensor& raw = {});
 
 } // namespace tofmpi

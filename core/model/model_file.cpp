@@ -33,9 +33,14 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
     meta["format"] = kFormat;
     // Version 1 files are the reference head's on depth, 2 the residual head's, 3 a depth+ab
     // model's, 4 a residual head with another bound than 2 % (which an older tofmpi would run
-    // with 2 %, wrongly): a reader refuses a version it does not know ("written by a newer tofmpi").
+    // with 2 %, wrongly), 5 a residual head with depth-guided upsampling: a reader refuses a
+    // version it does not know ("written by a newer tofmpi").
     const bool residual = info.fpn.head == OutputHead::Residual;
-    meta["version"] = info.fpn.hasNewBound() ? 4 : info.input == ModelInput::DepthAb ? 3 : residual ? 2 : 1;
+    meta["version"] = info.fpn.isGuided()        ? 5
+                      : info.fpn.hasNewBound()   ? 4
+                      : info.input == ModelInput::DepthAb ? 3
+                      : residual                 ? 2
+                                                 : 1;
     meta["architecture"] = "fpn-resnet";
     meta["backbone"] = info.fpn.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(info.fpn.head));
@@ -43,6 +48,8 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
     meta["input"] = QString::fromStdString(modelInputName(info.input));
     if (residual)
         meta["residual_scale"] = info.fpn.residualScale;
+    if (info.fpn.isGuided())
+        meta["upsampling"] = QString::fromStdString(upsamplingName(info.fpn.upsampling));
     meta["training"] = info.training;
     meta["tool_version"] = QString::fromStdString(info.toolVersion);
     meta["parameters"] = double(parameterCount(*model));
@@ -70,6 +77,7 @@ LoadedModel loadCheckpointModel(const std::string& path, torch::serialize::Input
     m.info.fpn.backbone = meta.backbone;
     m.info.fpn.head = parseOutputHead(meta.head);
     m.info.fpn.residualScale = meta.residualScale;
+    m.info.fpn.upsampling = meta.upsampling;
     m.info.input = meta.input;
     m.info.training = meta.training;
     m.model = Fpn(m.info.fpn);
@@ -109,6 +117,7 @@ std::optional<LoadedModel> loadIfTofmpiModel(const std::string& path, std::strin
     m.info.fpn.backbone = meta.backbone;
     m.info.fpn.head = parseOutputHead(meta.head);
     m.info.fpn.residualScale = meta.residualScale;
+    m.info.fpn.upsampling = meta.upsampling;
     m.info.normalization = meta.normalization;
     m.info.input = meta.input;
     m.info.training = meta.training;
@@ -272,7 +281,8 @@ std::string CorrectionModel::description() const
                                  ? "tofmpi checkpoint, epoch " + std::to_string(info_.training["checkpoint_epoch"].toInt())
                                  : std::string("tofmpi model");
     const std::string head = info_.fpn.head == OutputHead::Residual
-                                 ? ", residual head +-" + percentText(info_.fpn.residualScale)
+                                 ? ", residual head +-" + percentText(info_.fpn.residualScale) +
+                                       (info_.fpn.isGuided() ? ", depth-guided" : "")
                                  : "";
     const std::string input = info_.input == ModelInput::DepthAb ? ", depth+ab input" : "";
     const std::string low = precision_ == InferencePrecision::BFloat16 ? ", bf16" : "";

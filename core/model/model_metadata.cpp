@@ -17,6 +17,17 @@ ModelInput parseModelInput(const std::string& text)
     throwUsageError("unknown model input '" + text + "' (depth or depth+ab)");
 }
 
+std::string upsamplingName(Upsampling u) { return u == Upsampling::DepthGuided ? "depth-guided" : "bilinear"; }
+
+Upsampling parseUpsampling(const std::string& text)
+{
+    if (text == "bilinear")
+        return Upsampling::Bilinear;
+    if (text == "depth-guided")
+        return Upsampling::DepthGuided;
+    throwUsageError("unknown upsampling '" + text + "' (bilinear or depth-guided)");
+}
+
 namespace {
 QJsonObject parseObject(const std::string& text, const std::string& path, const char* what)
 {
@@ -73,6 +84,17 @@ double checkedResidualScale(const QJsonObject& meta, const std::string& path, co
                                   "; in (0, 0.5])");
     return s;
 }
+Upsampling checkedUpsampling(const QJsonObject& meta, const std::string& path, const char* what)
+{
+    const QJsonValue v = meta.value("upsampling");
+    if (v.isUndefined())
+        return Upsampling::Bilinear; // files written before it was an option
+    const std::string text = v.toString().toStdString();
+    if (text != "bilinear" && text != "depth-guided")
+        throwInputError(path, std::string("the ") + what + " names an unknown upsampling ('" + text +
+                                  "'; bilinear or depth-guided)");
+    return parseUpsampling(text);
+}
 } // namespace
 
 ModelMetadata parseModelMetadata(const std::string& text, const std::string& path, int maxVersion)
@@ -94,6 +116,7 @@ ModelMetadata parseModelMetadata(const std::string& text, const std::string& pat
     m.head = checkedHead(meta, path, "metadata");
     m.input = checkedInput(meta, path, "metadata");
     m.residualScale = checkedResidualScale(meta, path, "metadata");
+    m.upsampling = checkedUpsampling(meta, path, "metadata");
     m.normalization = meta.value("normalization").toString().toStdString();
     if (m.normalization != "input-max")
         throwInputError(path, "normalization '" + m.normalization + "' is not supported (input-max)");
@@ -106,7 +129,8 @@ ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string
 {
     const QJsonObject meta = parseObject(text, path, "checkpoint");
     const QString format = meta.value("format").toString();
-    if (format != QLatin1String("tofmpi-checkpoint") && format != QLatin1String("tofmpi-checkpoint-2"))
+    if (format != QLatin1String("tofmpi-checkpoint") && format != QLatin1String("tofmpi-checkpoint-2") &&
+        format != QLatin1String("tofmpi-checkpoint-3"))
         throwInputError(path, "its checkpoint metadata is not that of a tofmpi training checkpoint");
     ModelMetadata m;
     m.checkpoint = true;
@@ -114,6 +138,7 @@ ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string
     m.head = checkedHead(meta, path, "checkpoint");
     m.input = checkedInput(meta, path, "checkpoint");
     m.residualScale = checkedResidualScale(meta, path, "checkpoint");
+    m.upsampling = checkedUpsampling(meta, path, "checkpoint");
     m.epochsDone = meta.value("epochs_done").toInt(-1);
     if (m.epochsDone < 0)
         throwInputError(path, "the checkpoint has no valid epoch count");

@@ -23,6 +23,13 @@ ModelInput parseModelInput(const std::string& text);
 constexpr double kLegacyResidualScale = 0.02;
 constexpr double kMaxResidualScale = 0.5;
 
+/// How the residual head brings its quarter-resolution correction to the frame's resolution
+/// (fpn.h): bilinear (files without "upsampling"), or depth-guided.
+enum class Upsampling { Bilinear, DepthGuided };
+std::string upsamplingName(Upsampling u); ///< "bilinear" or "depth-guided"
+/// "bilinear" or "depth-guided"; throws Error(Usage) naming the value otherwise.
+Upsampling parseUpsampling(const std::string& text);
+
 struct ModelMetadata {
     bool checkpoint = false;   ///< a training checkpoint's ("tofmpi-checkpoint") metadata
     int version = 1;           ///< model format version (model files)
@@ -32,6 +39,7 @@ struct ModelMetadata {
     ModelInput input = ModelInput::Depth;
     /// The residual head's bound ("residual_scale"; absent = kLegacyResidualScale).
     double residualScale = kLegacyResidualScale;
+    Upsampling upsampling = Upsampling::Bilinear; ///< "upsampling" (residual head; absent = bilinear)
     QJsonObject training;      ///< model files: free form; checkpoints: dataset and epoch
     std::string toolVersion;
     int epochsDone = 0;        ///< checkpoints
@@ -39,7 +47,8 @@ struct ModelMetadata {
 
 /// A model file's metadata; `maxVersion` is the newest format this tofmpi reads. Throws
 /// Error(InvalidInput) naming `path` and the problem (not JSON, another format, a newer version,
-/// another architecture, an unsupported backbone or normalization, a residual scale outside (0, 0.5]).
+/// another architecture, an unsupported backbone or normalization, a residual scale outside (0, 0.5],
+/// an unknown upsampling).
 ModelMetadata parseModelMetadata(const std::string& text, const std::string& path, int maxVersion);
 /// A training checkpoint's metadata; throws Error(InvalidInput) naming `path`.
 ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string& path);

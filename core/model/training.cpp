@@ -319,7 +319,9 @@ double evaluate(Fpn& model, const std::vector<Sample>& samples, const RayTensors
     for (const Sample& s : samples) {
         const torch::Tensor y =
             forwardSingle([&](const torch::Tensor& x) { return model->forward(x); }, s.input.to(device));
-        sum += planarLoss(y * s.mask.to(device), s.target.to(device), rays, loss).item<double>();
+        const torch::Tensor mask = s.mask.to(device);
+        sum += planarLoss(y * mask, s.target.to(device), rays, loss, s.input.to(device).narrow(1, 0, 1) * mask)
+                   .item<double>();
     }
     return sum / double(samples.size());
 }
@@ -330,12 +332,17 @@ void writeCheckpoint(const std::string& path, Fpn& model, torch::optim::Adam& ad
     QJsonObject meta;
     // A bound other than 2 % renames the format, so that a tofmpi from before the option refuses
     // the checkpoint (as it refuses model format 4) instead of running or resuming it at 2 %.
-    meta["format"] = p.fpn().hasNewBound() ? "tofmpi-checkpoint-2" : "tofmpi-checkpoint";
+    // Depth-guided upsampling renames it again, for the same reason.
+    meta["format"] = p.fpn().isGuided()      ? "tofmpi-checkpoint-3"
+                     : p.fpn().hasNewBound() ? "tofmpi-checkpoint-2"
+                                             : "tofmpi-checkpoint";
     meta["backbone"] = p.backbone;
     meta["head"] = QString::fromStdString(outputHeadName(p.head));
     meta["input"] = QString::fromStdString(modelInputName(p.input));
     if (p.head == OutputHead::Residual)
         meta["residual_scale"] = p.residualScale;
+    if (p.fpn().isGuided())
+        meta["upsampling"] = QString::fromStdString(upsamplingName(p.upsampling));
     meta["epochs_done"] = epochsDone;
     meta["dataset"] = summary;
     QJsonArray h;
@@ -408,6 +415,10 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
             throwUsageError(resume + ": the checkpoint's residual head is bounded at " +
                             QString::number(checked.residualScale).toStdString() + ", not at the " +
                             QString::number(p.residualScale).toStdString() + " asked for (--residual-scale)");
+        if (p.head == OutputHead::Residual && checked.upsampling != p.upsampling)
+            throwUsageError(resume + ": the checkpoint's residual head is upsampled " +
+                            upsamplingName(checked.upsampling) + ", not " + upsamplingName(p.upsampling) +
+                            " as asked for (--upsampling)");
         if (checked.input != p.input)
             throwUsageError(resume + ": the checkpoint's model takes " + modelInputName(checked.input) + ", not the " +
                             modelInputName(p.input) + " asked for (--input)");
@@ -464,7 +475,8 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
                 x = cut(x), m = cut(m), y = cut(y);
                 stepRays = {cut(rays.x), cut(rays.y), cut(rays.s)};
             }
-            const auto loss = planarLoss(model->forward(x) * m, y, stepRays, p.loss);
+            // Channel 0 of the input is the raw depth (inference.h), which the relative loss needs.
+            const auto loss = planarLoss(model->forward(x) * m, y, stepRays, p.loss, x.narrow(1, 0, 1) * m);
             const double value = loss.item<double>();
             if (!std::isfinite(value))
                 throwInputError("training", "the loss became " + std::to_string(value) + " at epoch " +
@@ -533,8 +545,10 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
     if (crop)
         training["crop"] = QString::number(cropW) + "x" + QString::number(cropH);
     training["head"] = QString::fromStdString(outputHeadName(p.head));
-    if (p.head == OutputHead::Residual)
+    if (p.head == OutputHead::Residual) {
         training["residual_scale"] = p.residualScale;
+        training["upsampling"] = QString::fromStdString(upsamplingName(p.upsampling));
+    }
     training["input"] = QString::fromStdString(modelInputName(p.input));
     training["lr"] = p.lr;
     training["lr_step"] = p.lrStep;

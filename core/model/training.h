@@ -27,6 +27,7 @@ struct TrainParams {
     OutputHead head = OutputHead::Reference; ///< reference (the paper's) or residual (tofmpi's)
     /// Residual head: the correction's bound, a fraction of the frame's maximum depth (fpn.h).
     double residualScale = FpnConfig::kDefaultResidualScale;
+    Upsampling upsampling = Upsampling::Bilinear; ///< residual head: how its correction is upsampled
     int epochs = 25;
     int batch = 2;             ///< batch 1 is ~4x slower a frame on the CPU (inference.cpp)
     double lr = 1e-4;
@@ -47,7 +48,7 @@ struct TrainParams {
     ModelInput input = ModelInput::Depth; ///< what the model sees (the dataset must hold it)
     LossParams loss;
     /// The network these parameters train.
-    FpnConfig fpn() const { return FpnConfig{backbone, head, residualScale}; }
+    FpnConfig fpn() const { return FpnConfig{backbone, head, residualScale, upsampling}; }
     /// Throws Error(Usage) naming the bad value.
     void validate() const;
 };

@@ -153,6 +153,28 @@ private Q_SLOTS:
         QVERIFY2(std::abs(gotL1 - l1Hand) < 1e-4 * l1Hand, qPrintable(QString("%1 vs %2").arg(gotL1).arg(l1Hand)));
         QCOMPARE(planarLoss(gt, gt, rays, l1).item<double>(), 0.0);
         QCOMPARE(lossVariantName(parseLossVariant("l1")), std::string("l1"));
+        // Relative: that distance over the raw depth's own (plus the floor), without the 100.
+        // raw = (1.3, 2.0, 0.5): distances 0.3 and 0, mean 0.15.
+        LossParams rel;
+        rel.variant = LossVariant::Relative;
+        const auto raw = torch::tensor({1.3f, 2.0f, 0.5f}).view({1, 1, 1, 3});
+        const double relHand = (l1Hand / 100) / (0.15 + LossParams::kRelativeFloor);
+        const double gotRel = planarLoss(pred, gt, rays, rel, raw).item<double>();
+        QVERIFY2(std::abs(gotRel - relHand) < 1e-4 * relHand, qPrintable(QString("%1 vs %2").arg(gotRel).arg(relHand)));
+        // A correction that does nothing scores 1 (up to the floor); one exactly right 0.
+        QVERIFY(std::abs(planarLoss(raw, gt, rays, rel, raw).item<double>() - 0.15 / 0.151) < 1e-5);
+        QCOMPARE(planarLoss(gt, gt, rays, rel, raw).item<double>(), 0.0);
+        QCOMPARE(lossVariantName(parseLossVariant("relative")), std::string("relative"));
+        QVERIFY(!errorOf([&] { planarLoss(pred, gt, rays, rel); }).empty()); // no raw depth
+        // Pixel-relative: each pixel's distance over the raw's own there plus the floor.
+        LossParams pix;
+        pix.variant = LossVariant::PixelRelative;
+        const double f = LossParams::kPixelRelativeFloor;
+        const double pixHand = (0.1 / (0.3 + f) + 0.2 * std::sqrt(1.25) / (0 + f)) / 2;
+        const double gotPix = planarLoss(pred, gt, rays, pix, raw).item<double>();
+        QVERIFY2(std::abs(gotPix - pixHand) < 1e-4 * pixHand, qPrintable(QString("%1 vs %2").arg(gotPix).arg(pixHand)));
+        QCOMPARE(lossVariantName(parseLossVariant("pixel-relative")), std::string("pixel-relative"));
+        QVERIFY(!errorOf([&] { planarLoss(pred, gt, rays, pix, raw.narrow(3, 0, 2)); }).empty()); // wrong size
         // Equal clouds: 0. A batch is the mean of its samples.
         QCOMPARE(planarLoss(gt, gt, rays, {}).item<double>(), 0.0);
         const auto batchPred = torch::cat({pred, gt}, 0), batchGt = torch::cat({gt, gt}, 0);
@@ -164,11 +186,12 @@ private Q_SLOTS:
         QCOMPARE(p.grad()[0][0][0][2].item<double>(), 0.0); // masked pixel
         // A prediction exactly right (a residual head's start on a window without floor) has
         // a finite gradient, in both variants: the square roots of zero means do not give NaN.
-        for (const LossVariant v : {LossVariant::Paper, LossVariant::Reference, LossVariant::L1}) {
+        for (const LossVariant v : {LossVariant::Paper, LossVariant::Reference, LossVariant::L1, LossVariant::Relative,
+                                    LossVariant::PixelRelative}) {
             auto exact = gt.clone().requires_grad_(true);
             LossParams lp;
             lp.variant = v;
-            planarLoss(exact, gt, rays, lp).backward();
+            planarLoss(exact, gt, rays, lp, gt).backward(); // raw = gt: the floor keeps it finite
             QVERIFY(torch::isfinite(exact.grad()).all().item<bool>());
         }
         QVERIFY(!errorOf([&] { LossParams bad; bad.scale = -1; planarLoss(pred, gt, rays, bad); }).empty());

@@ -1,0 +1,141 @@
+// The residual head's depth-guided upsampling (fpn.h): a pixel takes the coarse correction of
+// the cells of its own depth, not of a box or wall across a depth step; on smooth depth it is
+// bilinear. It is a model option stored in model files and checkpoints (format 5,
+// tofmpi-checkpoint-3), refused by an older tofmpi and checked when a training is resumed.
+
+#include "model/fpn.h"
+#include "model/inference.h"
+#include "model/model_file.h"
+#include "model/training.h"
+
+#include "support/test_support.h"
+
+#include <QTemporaryDir>
+
+#include <opencv2/core.hpp>
+
+#include <cmath>
+
+using namespace tofmpi;
+using tofmpi::test::errorOf;
+
+namespace F = torch::nn::functional;
+
+namespace {
+
+torch::Tensor bilinear(const torch::Tensor& coarse)
+{
+    return F::interpolate(coarse, F::InterpolateFuncOptions()
+                                      .size(std::vector<std::int64_t>{coarse.size(2) * 4, coarse.size(3) * 4})
+                                      .mode(torch::kBilinear)
+                                      .align_corners(false));
+}
+
+double valueAt(const torch::Tensor& t, std::int64_t v, std::int64_t u) { return t[0][0][v][u].item<double>(); }
+
+} // namespace
+
+class TestModelGuided : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+
+private Q_SLOTS:
+    void smoothDepthIsBilinear()
+    {
+        // Depth without a step (a tilted plane, 1 % across the image): away from the border
+        // (where bilinear clamps and the guided one renormalizes) the two agree.
+        torch::manual_seed(3);
+        const auto coarse = torch::rand({1, 2, 6, 8});
+        const auto ramp = torch::linspace(0.5, 0.505, 32).view({1, 1, 1, 32}).expand({1, 1, 24, 32}).contiguous();
+        const auto guided = depthGuidedUpsample(coarse, ramp), plain = bilinear(coarse);
+        QCOMPARE(guided.sizes(), plain.sizes());
+        const double diff = (guided - plain).slice(2, 2, 22).slice(3, 2, 30).abs().max().item<double>();
+        QVERIFY2(diff < 2e-3, std::to_string(diff).c_str());
+    }
+
+    void aDepthStepKeepsEachSidesCorrection()
+    {
+        // A box (0.3) before a wall (0.9); the step at column 10 cuts the cells of columns 8-11.
+        // The coarse correction is +1 on the box's cells and -1 on the wall's (0 on the cut one).
+        const std::int64_t h = 16, w = 24;
+        auto depth = torch::full({1, 1, h, w}, 0.9f);
+        depth.slice(3, 0, 10).fill_(0.3f);
+        auto coarse = torch::full({1, 1, h / 4, w / 4}, -1.0f);
+        coarse.slice(3, 0, 2).fill_(1.0f);
+        coarse.slice(3, 2, 3).fill_(0.0f);
+        const auto guided = depthGuidedUpsample(coarse, depth), plain = bilinear(coarse);
+        for (std::int64_t v = 2; v < h - 2; ++v) {
+            // Columns 7 and 9 (box) and 12 (wall): the bilinear value mixes in the other side's
+            // (or the cut cell's) correction; the guided one keeps its own side's.
+            QVERIFY2(std::abs(valueAt(guided, v, 7) - 1) < 1e-3 && std::abs(valueAt(plain, v, 7) - 1) > 0.1,
+                     qPrintable(QString("%1 %2").arg(valueAt(guided, v, 7)).arg(valueAt(plain, v, 7))));
+            QVERIFY2(std::abs(valueAt(guided, v, 9) - 1) < 1e-3 && std::abs(valueAt(plain, v, 9) - 1) > 0.5,
+                     qPrintable(QString("%1 %2").arg(valueAt(guided, v, 9)).arg(valueAt(plain, v, 9))));
+            QVERIFY2(std::abs(valueAt(guided, v, 12) + 1) < 1e-3 && std::abs(valueAt(plain, v, 12) + 1) > 0.1,
+                     qPrintable(QString("%1 %2").arg(valueAt(guided, v, 12)).arg(valueAt(plain, v, 12))));
+        }
+        // A pixel without depth, and cells without any, still get a finite value.
+        depth.slice(2, 0, 4).slice(3, 20, 24).fill_(0);
+        const auto holes = depthGuidedUpsample(coarse, depth);
+        QVERIFY(torch::isfinite(holes).all().item<bool>());
+        QVERIFY(std::abs(valueAt(holes, 3, 21) + 1) < 1e-3); // the cells around it are all the wall's
+        // Sizes that do not fit are refused.
+        QVERIFY_THROWS_EXCEPTION(c10::Error, depthGuidedUpsample(coarse, depth.slice(2, 0, 12)));
+    }
+
+    void storedInModelsAndCheckpoints()
+    {
+        // A residual model with the option: an untrained one returns its input (zero-initialized
+        // last layers), the file is format 5 with the key, and it comes back guided.
+        FpnConfig cfg{18, OutputHead::Residual, 0.08, Upsampling::DepthGuided};
+        Fpn fpn(cfg);
+        fpn->eval();
+        cv::Mat depth(48, 64, CV_32FC1);
+        cv::randu(depth, 500, 4000);
+        QVERIFY(cv::norm(correctDepth(fpn, depth, "t"), depth, cv::NORM_INF) < 1e-3);
+        ModelInfo info;
+        info.fpn = fpn->config();
+        const std::string path = tmp_.filePath("guided.tofmpi-model").toStdString();
+        saveModel(path, fpn, info);
+        const QByteArray bytes = test::readBytes(path);
+        QVERIFY(bytes.contains(R"("version":5)") && bytes.contains(R"("upsampling":"depth-guided")"));
+        CorrectionModel m = CorrectionModel::load(path);
+        QVERIFY(m.info().fpn.isGuided());
+        QVERIFY2(m.description().find("depth-guided") != std::string::npos, m.description().c_str());
+        // A bilinear model's file is unchanged (format 4, no key).
+        Fpn plain(FpnConfig{18, OutputHead::Residual, 0.08});
+        ModelInfo pi;
+        pi.fpn = plain->config();
+        const std::string plainPath = tmp_.filePath("plain.tofmpi-model").toStdString();
+        saveModel(plainPath, plain, pi);
+        QVERIFY(test::readBytes(plainPath).contains(R"("version":4)") &&
+                !test::readBytes(plainPath).contains("upsampling"));
+        QVERIFY(!CorrectionModel::load(plainPath).info().fpn.isGuided());
+        QCOMPARE(parseUpsampling("depth-guided"), Upsampling::DepthGuided);
+        QVERIFY(!errorOf([] { parseUpsampling("nearest"); }).empty());
+
+        // Training writes it into the checkpoint (a renamed format), and resuming with the
+        // other upsampling is refused, naming the option.
+        SyntheticSetParams set;
+        set.count = 3, set.width = 64, set.height = 48, set.seed = 5;
+        Dataset d = makeSyntheticDataset(set);
+        TrainParams tp;
+        tp.epochs = 1;
+        tp.checkpointEvery = 0;
+        tp.head = OutputHead::Residual;
+        tp.upsampling = Upsampling::DepthGuided;
+        const std::string out = tmp_.filePath("g.tofmpi-model").toStdString();
+        trainModel(d, tp, out);
+        QVERIFY(test::readBytes(out + ".ckpt").contains("tofmpi-checkpoint-3"));
+        QVERIFY(CorrectionModel::load(out + ".ckpt").info().fpn.isGuided());
+        QVERIFY(CorrectionModel::load(out).info().fpn.isGuided());
+        TrainParams other = tp;
+        other.epochs = 2;
+        other.upsampling = Upsampling::Bilinear;
+        const std::string mismatch = errorOf([&] { trainModel(d, other, out, out + ".ckpt"); });
+        QVERIFY2(mismatch.find("--upsampling") != std::string::npos, mismatch.c_str());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestModelGuided)
+#include "test_model_guided.moc"
