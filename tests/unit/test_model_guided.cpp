@@ -83,6 +83,40 @@ private Q_SLOTS:
         QVERIFY_THROWS_EXCEPTION(c10::Error, depthGuidedUpsample(coarse, depth.slice(2, 0, 12)));
     }
 
+    void theRefinementStaysOffDepthSteps()
+    {
+        // The coarse correction zero (untrained), the refinement given random weights: what
+        // moves a pixel is the refinement alone. Beside a depth step (a box 30 % nearer than the
+        // wall) the bilinear head's refinement, fed the step's detail, moves pixels far; the
+        // depth-guided head's leaves them, and still acts on the smooth, noisy wall.
+        auto withRefinement = [](Upsampling u) {
+            torch::manual_seed(21);
+            Fpn fpn(FpnConfig{18, OutputHead::Residual, 0.08, u});
+            torch::NoGradGuard ng;
+            for (auto& p : fpn->named_parameters())
+                if (p.key().rfind("refine", 0) == 0)
+                    p.value().normal_(0, 0.05);
+            fpn->eval();
+            return fpn;
+        };
+        cv::Mat depth(64, 96, CV_32FC1);
+        cv::randn(depth, 3000, 6); // a wall at 3 m with 6 mm noise
+        depth(cv::Rect(0, 0, 41, 64)) -= 900; // a box before it, its edge at column 40
+        Fpn plain = withRefinement(Upsampling::Bilinear), guided = withRefinement(Upsampling::DepthGuided);
+        const cv::Mat movedPlain = cv::abs(correctDepth(plain, depth, "t") - depth);
+        const cv::Mat movedGuided = cv::abs(correctDepth(guided, depth, "t") - depth);
+        const cv::Rect step(39, 4, 4, 56), wall(60, 4, 30, 56); // step: the 5x5 windows across it
+        double plainStep = 0, guidedStep = 0;
+        cv::minMaxLoc(movedPlain(step), nullptr, &plainStep);
+        cv::minMaxLoc(movedGuided(step), nullptr, &guidedStep);
+        const double guidedWall = cv::mean(movedGuided(wall))[0];
+        qInfo("largest move beside the step: bilinear %.1f mm, depth-guided %.2f mm; depth-guided on the wall %.2f mm",
+              plainStep, guidedStep, guidedWall);
+        QVERIFY2(plainStep > 20, std::to_string(plainStep).c_str()); // the case the head is for
+        QVERIFY2(guidedStep < 0.05 * plainStep, std::to_string(guidedStep).c_str());
+        QVERIFY2(guidedWall > 0.1, std::to_string(guidedWall).c_str()); // not switched off everywhere
+    }
+
     void storedInModelsAndCheckpoints()
     {
         // A residual model with the option: an untrained one returns its input (zero-initialized
