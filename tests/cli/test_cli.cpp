@@ -688,6 +688,17 @@ private Q_SLOTS:
         QCOMPARE(r.code, 2);
         r = runCli({"train", "--synthetic", "6", "--lr", "nan", "--out", dir_.filePath("x.model")});
         QCOMPARE(r.code, 2);
+        // The upsampling is the residual head's, and one of two; a loss is one of five.
+        r = runCli({"train", "--synthetic", "6", "--upsampling", "depth-guided", "--out", dir_.filePath("x.model")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("--head residual"), qPrintable(r.err));
+        r = runCli({"train", "--synthetic", "6", "--head", "residual", "--upsampling", "nearest", "--out",
+                    dir_.filePath("x.model")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("depth-guided"), qPrintable(r.err));
+        r = runCli({"train", "--synthetic", "6", "--loss", "l2", "--out", dir_.filePath("x.model")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("pixel-relative"), qPrintable(r.err));
     }
 
     void installedPrograms()
