@@ -254,6 +254,8 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
         const auto mean = F::conv2d(depth * valid, w, opts) / F::conv2d(valid, w, opts).clamp_min(1e-6);
         return (mean - depth) * valid / FpnConfig::kDetailScale;
     };
+    // tanh bounds the correction to +-residualScale (8 %: 400 mm at 5 m), so that one bad step
+    // cannot throw the output far off (the loss grows with the cube of the error).
     const auto near3 = detail(3), near5 = detail(5);
     if (!config_.isGuided()) {
         const auto fine = refine->forward(torch::cat({near3.to(net), near5.to(net), up, valid.to(net)}, 1));
@@ -269,9 +271,6 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
     const auto smooth = torch::exp(-step * step);
     const auto fine = refine->forward(torch::cat({bounded(near3), bounded(near5), up, valid.to(net)}, 1));
     return depth + config_.residualScale * torch::tanh(up.to(input.scalar_type()) + fine.to(input.scalar_type()) * smooth);
-    // tanh bounds the correction to +-residualScale (8 %: 400 mm at 5 m), so that one bad step
-    // cannot throw the output far off (the loss grows with the cube of the error).
-    return depth + config_.residualScale * torch::tanh((up + fine).to(input.scalar_type()));
 }
 
 torch::Tensor FpnImpl::forward(const torch::Tensor& x)

@@ -18,9 +18,9 @@
 namespace tofmpi {
 
 struct ModelInfo {
-    /// 2: the residual head, 3: the depth+ab input, 4: a residual bound other than 2 % (a file
-    /// is written with the lowest version that has its features, so that a tofmpi that knows them
-    /// reads it, and an older one refuses what it does not know).
+    /// 2: the residual head, 3: the depth+ab input, 4: a residual bound other than 2 %, 5: the
+    /// depth-guided head (a file is written with the lowest version that has its features, so that
+    /// a tofmpi that knows them reads it, and an older one refuses what it does not know).
     static constexpr int kFormatVersion = 5;
     FpnConfig fpn;
     ModelInput input = ModelInput::Depth;    ///< what the model sees (inference.h)
