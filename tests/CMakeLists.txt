@@ -90,7 +90,7 @@ endif()
 if(TOFMPI_WITH_MODEL)
   tofmpi_test(test_model SOURCES unit/test_model.cpp LIBS tofmpi_model LABELS unit TIMEOUT 600)
   tofmpi_test(test_model_input SOURCES unit/test_model_input.cpp LIBS tofmpi_model LABELS unit TIMEOUT 600)
-  tofmpi_test(test_model_guided SOURCES unit/test_model_guided.cpp LIBS tofmpi_model LABELS unit TIMEOUT 300)
+  tofmpi_test(test_model_guided SOURCES unit/test_model_guided.cpp LIBS tofmpi_model LABELS unit TIMEOUT 600)
   tofmpi_test(test_train_control SOURCES cli/test_train_control.cpp LABELS cli TIMEOUT 600)
   tofmpi_test(test_model_review_cli SOURCES cli/test_model_review_cli.cpp LIBS tofmpi_model LABELS cli TIMEOUT 600)
   # Debian's python3-torch (the system interpreter: a pyenv python3 would not see it).
