@@ -262,7 +262,7 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
         return depth + config_.residualScale * torch::tanh((up + fine).to(input.scalar_type()));
     }
     // Depth-guided: the refinement, a local denoiser, sees the detail bounded to
-    // +-kDetailBound and acts only where the depth is locally smooth. Across a depth step the
+    // +-kDetailBound and acts only where the depth is smooth within 2 pixels. Across a depth step the
     // unbounded detail is hundreds of units, and the bilinear head's refinement there moved
     // wall pixels beside a box by 45-150 mm RMS where their raw error was 9-15 mm (README).
     const double bound = FpnConfig::kDetailBound;

@@ -54,8 +54,9 @@ struct FpnConfig {
     /// Residual head: the unit of the local detail fed to the refinement (~ the sensor noise).
     static constexpr double kDetailScale = 0.002;
     /// Depth-guided head: the refinement sees the local detail bounded to +-kDetailBound units
-    /// (soft, by tanh) and is weighted by exp(-(|detail| / kDetailBound)^2): off at a depth step
-    /// of more than ~2 % of the frame's maximum depth within 5 pixels, full on smooth surfaces.
+    /// (soft, by tanh) and is weighted by exp(-(|detail| / kDetailBound)^2): off where a pixel's
+    /// own 3x3 or 5x5 window holds a depth step of more than ~2 % of the frame's maximum depth,
+    /// full on smooth surfaces. Its 7x7 field still reaches a step 3-5 pixels away (README).
     static constexpr double kDetailBound = 8;
 
     /// A residual head bounded otherwise than the files written before the bound was stored: such
