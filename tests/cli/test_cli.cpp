@@ -688,8 +688,13 @@ private Q_SLOTS:
         QCOMPARE(r.code, 2);
         r = runCli({"train", "--synthetic", "6", "--lr", "nan", "--out", dir_.filePath("x.model")});
         QCOMPARE(r.code, 2);
-        // The upsampling is the residual head's, and one of two; a loss is one of five.
-        r = runCli({"train", "--synthetic", "6", "--upsampling", "depth-guided", "--out", dir_.filePath("x.model")});
+    }
+
+    void trainOptionErrors()
+    {
+        // The upsampling is the residual head's, and one of two; a loss is one of five. (Apart
+        // from trainAndPredict, whose training runs take most of QtTest's 300 s per function.)
+        Run r = runCli({"train", "--synthetic", "6", "--upsampling", "depth-guided", "--out", dir_.filePath("x.model")});
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("--head residual"), qPrintable(r.err));
         r = runCli({"train", "--synthetic", "6", "--head", "residual", "--upsampling", "nearest", "--out",
