@@ -308,9 +308,8 @@ torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tens
     const auto tent = (1 - (a.view({1, 4}) - k.view({3, 1})).abs() / 4).clamp_min(0); // [3 (k), 4 (a)]
     const auto tent2 = (tent.view({3, 1, 4, 1}) * tent.view({1, 3, 1, 4})).reshape({9, 4, 4});
     const auto spatial = tent2.repeat({1, h, w}).unsqueeze(0);               // [1, 9, H, W]
-    const auto d = depth; // [B, 1, H, W]
-    const auto rel = (d - nd) / (kGuideSigma * d).clamp_min(1e-6);
-    const auto similar = torch::where(d > 0, torch::exp(-rel * rel), torch::ones_like(rel));
+    const auto rel = (depth - nd) / (kGuideSigma * depth).clamp_min(1e-6);
+    const auto similar = torch::where(depth > 0, torch::exp(-rel * rel), torch::ones_like(rel));
     const auto weight = spatial * (nv * similar + 1e-4);                     // [B, 9, H, W]
     return (nc * weight.unsqueeze(1)).sum(2) / weight.sum(1, true);
 }

@@ -317,11 +317,9 @@ double evaluate(Fpn& model, const std::vector<Sample>& samples, const RayTensors
     model->eval();
     double sum = 0;
     for (const Sample& s : samples) {
-        const torch::Tensor y =
-            forwardSingle([&](const torch::Tensor& x) { return model->forward(x); }, s.input.to(device));
-        const torch::Tensor mask = s.mask.to(device);
-        sum += planarLoss(y * mask, s.target.to(device), rays, loss, s.input.to(device).narrow(1, 0, 1) * mask)
-                   .item<double>();
+        const torch::Tensor input = s.input.to(device), mask = s.mask.to(device);
+        const torch::Tensor y = forwardSingle([&](const torch::Tensor& x) { return model->forward(x); }, input);
+        sum += planarLoss(y * mask, s.target.to(device), rays, loss, input.narrow(1, 0, 1) * mask).item<double>();
     }
     return sum / double(samples.size());
 }
