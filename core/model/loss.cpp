@@ -55,7 +55,7 @@ torch::Tensor planarLoss(const torch::Tensor& pred, const torch::Tensor& gt, con
                          const LossParams& params, const torch::Tensor& raw)
 {
     params.validate();
-    const bool relative = params.variant == LossVariant::Relative || params.variant == LossVariant::PixelRelative;
+    const bool relative = params.needsRaw();
     if (relative && (!raw.defined() || raw.sizes() != pred.sizes()))
         throwUsageError("the relative loss needs the raw depth, of the prediction's size");
     TORCH_CHECK(pred.sizes() == gt.sizes() && pred.dim() == 4 && pred.size(1) == 1,

@@ -45,6 +45,8 @@ struct LossParams {
     LossVariant variant = LossVariant::Paper;
     /// Throws Error(Usage) for a non-finite or non-positive scale.
     void validate() const;
+    /// Whether planarLoss needs the raw depth (Relative, PixelRelative).
+    bool needsRaw() const { return variant == LossVariant::Relative || variant == LossVariant::PixelRelative; }
 };
 
 /// The camera rays as tensors [H, W] (float): X = x Z, Y = y Z, Z = depth * s.

@@ -319,7 +319,8 @@ double evaluate(Fpn& model, const std::vector<Sample>& samples, const RayTensors
     for (const Sample& s : samples) {
         const torch::Tensor input = s.input.to(device), mask = s.mask.to(device);
         const torch::Tensor y = forwardSingle([&](const torch::Tensor& x) { return model->forward(x); }, input);
-        sum += planarLoss(y * mask, s.target.to(device), rays, loss, input.narrow(1, 0, 1) * mask).item<double>();
+        const torch::Tensor raw = loss.needsRaw() ? input.narrow(1, 0, 1) * mask : torch::Tensor();
+        sum += planarLoss(y * mask, s.target.to(device), rays, loss, raw).item<double>();
     }
     return sum / double(samples.size());
 }
@@ -473,8 +474,9 @@ std::vector<EpochStats> trainModel(const Dataset& data, const TrainParams& p, co
                 x = cut(x), m = cut(m), y = cut(y);
                 stepRays = {cut(rays.x), cut(rays.y), cut(rays.s)};
             }
-            // Channel 0 of the input is the raw depth (inference.h), which the relative loss needs.
-            const auto loss = planarLoss(model->forward(x) * m, y, stepRays, p.loss, x.narrow(1, 0, 1) * m);
+            // Channel 0 of the input is the raw depth (inference.h), which the relative losses need.
+            const torch::Tensor raw = p.loss.needsRaw() ? x.narrow(1, 0, 1) * m : torch::Tensor();
+            const auto loss = planarLoss(model->forward(x) * m, y, stepRays, p.loss, raw);
             const double value = loss.item<double>();
             if (!std::isfinite(value))
                 throwInputError("training", "the loss became " + std::to_string(value) + " at epoch " +
