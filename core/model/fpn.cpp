@@ -1,5 +1,6 @@
 #include "model/fpn.h"
 
+
 #include "common/error.h"
 
 #include <sstream>
@@ -200,7 +201,7 @@ FpnImpl::FpnImpl(const FpnConfig& config) : config_(config)
         lastRefine->weight.zero_(), lastRefine->bias.zero_();
     }
     predict2 = register_module("predict2", nn::Sequential(last));
-    refine = register_module("refine", nn::Sequential(conv(4, 16, 3, 1, 1), nn::ReLU(), conv(16, 16, 3, 1, 1),
+    refine = register_module("refine", nn::Sequential(conv(config_.isGuided() ? 6 : 4, 16, 3, 1, 1), nn::ReLU(), conv(16, 16, 3, 1, 1),
                                                       nn::ReLU(), lastRefine));
 }
 
@@ -242,7 +243,8 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
     const auto depth = input.slice(1, 0, 1);
     // The guided upsampling's weights are computed in the input's type (float): bfloat16's
     // 8 bits would round the depth differences it weighs.
-    const auto up = config_.isGuided() ? depthGuidedUpsample(out.to(input.scalar_type()), depth).to(net)
+    const auto gradient = config_.isGuided() ? relativeGradient(depth) : std::vector<torch::Tensor>{};
+    const auto up = config_.isGuided() ? depthGuidedUpsample(out.to(input.scalar_type()), depth, gradient).to(net)
                                        : bilinear(out);
     const auto valid = (depth > 0).to(depth.dtype());
     // The local detail the refinement sees: depth minus its 3x3 and 5x5 means over valid
@@ -267,9 +269,21 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
     // wall pixels beside a box by 45-150 mm RMS where their raw error was 9-15 mm (README).
     const double bound = FpnConfig::kDetailBound;
     auto bounded = [&](const torch::Tensor& t) { return (bound * torch::tanh(t / bound)).to(net); };
-    const auto step = torch::max(near3.abs(), near5.abs()) / bound;
+    // The gate takes the largest step measure over the refinement's own 7x7 field (its three
+    // 3x3 convolutions): gated by the pixel's own 5x5 window alone, pixels 3-5 away from a box's
+    // edge still took in the step's saturated detail, 122-223 mm RMS at 320x240 (README).
+    const auto step = F::max_pool2d(torch::max(near3.abs(), near5.abs()) / bound,
+                                    F::MaxPool2dFuncOptions(7).stride(1).padding(3));
     const auto smooth = torch::exp(-step * step);
-    const auto fine = refine->forward(torch::cat({bounded(near3), bounded(near5), up, valid.to(net)}, 1));
+    // It also sees the relative gradient (bounded to +-kGradientBound), which tells a wall's foot
+    // from the floor beside it where the detail (a kink, not a step) cannot.
+    auto boundedGradient = [](const torch::Tensor& t) {
+        return FpnConfig::kGradientBound * torch::tanh(t / FpnConfig::kGradientBound);
+    };
+    const auto fine = refine->forward(torch::cat({bounded(near3), bounded(near5), up, valid.to(net),
+                                                  boundedGradient(gradient[0]).to(net),
+                                                  boundedGradient(gradient[1]).to(net)},
+                                                 1));
     return depth + config_.residualScale * torch::tanh(up.to(input.scalar_type()) + fine.to(input.scalar_type()) * smooth);
 }
 
@@ -284,8 +298,32 @@ torch::Tensor FpnImpl::forward(const torch::Tensor& x)
     return forwardPadded(padded).slice(2, 0, h).slice(3, 0, w);
 }
 
+std::vector<torch::Tensor> relativeGradient(const torch::Tensor& depth)
+{
+    TORCH_CHECK(depth.dim() == 4 && depth.size(1) == 1, "relativeGradient: the depth must be [B, 1, H, W]");
+    const auto valid = (depth > 0).to(depth.dtype());
+    const auto ones = torch::ones({1, 1, 3, 3}, depth.options());
+    const auto pad1 = F::Conv2dFuncOptions().padding(1);
+    const auto allValid = F::conv2d(valid, ones, pad1) > 8.5;
+    const auto hi = F::max_pool2d(depth, F::MaxPool2dFuncOptions(3).stride(1).padding(1));
+    const auto lo = -F::max_pool2d(-depth, F::MaxPool2dFuncOptions(3).stride(1).padding(1));
+    const auto reliable = (allValid & ((hi - lo) < 2 * kGuideSigma * depth)).to(depth.dtype());
+    const auto sx = torch::tensor({-1.f, 0.f, 1.f, -2.f, 0.f, 2.f, -1.f, 0.f, 1.f}, depth.options()).view({1, 1, 3, 3}) / 8;
+    const auto sy = sx.transpose(2, 3).contiguous();
+    const double scale = double(depth.size(3)) / 100 / kGradientSigma;
+    const auto inv = reliable * scale / depth.clamp_min(1e-6);
+    return {F::conv2d(depth, sx, pad1) * inv, F::conv2d(depth, sy, pad1) * inv, reliable};
+}
+
 torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tensor& depth)
 {
+    return depthGuidedUpsample(coarse, depth, relativeGradient(depth));
+}
+
+torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tensor& depth,
+                                  const std::vector<torch::Tensor>& gradient)
+{
+    TORCH_CHECK(gradient.size() == 3, "depthGuidedUpsample: the gradient must be relativeGradient's");
     TORCH_CHECK(coarse.dim() == 4 && depth.dim() == 4 && depth.size(1) == 1 && depth.size(0) == coarse.size(0) &&
                     depth.size(2) == 4 * coarse.size(2) && depth.size(3) == 4 * coarse.size(3),
                 "depthGuidedUpsample: the depth must be [B, 1, 4h, 4w] for a [B, C, h, w] input");
@@ -309,7 +347,21 @@ torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tens
     const auto tent2 = (tent.view({3, 1, 4, 1}) * tent.view({1, 3, 1, 4})).reshape({9, 4, 4});
     const auto spatial = tent2.repeat({1, h, w}).unsqueeze(0);               // [1, 9, H, W]
     const auto rel = (depth - nd) / (kGuideSigma * depth).clamp_min(1e-6);
-    const auto similar = torch::where(depth > 0, torch::exp(-rel * rel), torch::ones_like(rel));
+    auto similar = torch::where(depth > 0, torch::exp(-rel * rel), torch::ones_like(rel));
+    {
+        // A concave corner (a wall's foot on the floor) has no depth step, but the two surfaces'
+        // depth gradients differ: a pixel weighs a cell also by how far its own gradient is from
+        // the cell's mean, where both are known (its 3x3 window valid and without a step).
+        const auto& g = gradient;
+        const auto& reliable = g[2];
+        const auto cellReliable = F::avg_pool2d(reliable, F::AvgPool2dFuncOptions(4));
+        auto cellMean = [&](const torch::Tensor& t) {
+            return neighbours(F::avg_pool2d(t, F::AvgPool2dFuncOptions(4)) / cellReliable.clamp_min(1e-6), 1).squeeze(1);
+        };
+        const auto dg = (g[0] - cellMean(g[0])).square() + (g[1] - cellMean(g[1])).square();
+        const auto known = neighbours((cellReliable > 0).to(depth.dtype()), 1).squeeze(1) * reliable;
+        similar = similar * (1 - known + known * torch::exp(-dg));
+    }
     const auto weight = spatial * (nv * similar + 1e-4);                     // [B, 9, H, W]
     return (nc * weight.unsqueeze(1)).sum(2) / weight.sum(1, true);
 }

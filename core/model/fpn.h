@@ -29,9 +29,10 @@ namespace tofmpi {
 /// out = d + residualScale * tanh(coarse + refine). A raw frame is then the starting point: the net
 /// learns the MPI bending and the smoothing of noise, not depth to 0.1 %.
 /// The coarse correction is upsampled bilinearly, or depth-guided (FpnConfig::upsampling):
-/// depthGuidedUpsample, and the refinement kept off depth steps (kDetailBound). Bilinear
-/// upsampling hands a box's correction on to the wall pixels beside it, and the refinement,
-/// fed the detail of a depth step, moved them by 45-150 mm there.
+/// depthGuidedUpsample, the refinement kept off depth steps (kDetailBound) and also fed the
+/// depth's relativeGradient (6 inputs). Bilinear upsampling hands a box's correction on to the
+/// wall pixels beside it, and the refinement, fed the detail of a depth step, moved them by
+/// 45-150 mm there.
 enum class OutputHead { Reference, Residual };
 std::string outputHeadName(OutputHead h);
 /// "reference" or "residual"; throws Error(Usage) for anything else.
@@ -54,10 +55,13 @@ struct FpnConfig {
     /// Residual head: the unit of the local detail fed to the refinement (~ the sensor noise).
     static constexpr double kDetailScale = 0.002;
     /// Depth-guided head: the refinement sees the local detail bounded to +-kDetailBound units
-    /// (soft, by tanh) and is weighted by exp(-(|detail| / kDetailBound)^2): off where a pixel's
-    /// own 3x3 or 5x5 window holds a depth step of more than ~2 % of the frame's maximum depth,
-    /// full on smooth surfaces. Its 7x7 field still reaches a step 3-5 pixels away (README).
+    /// (soft, by tanh) and is weighted by exp(-(|detail| / kDetailBound)^2): off where the
+    /// 3x3 or 5x5 windows anywhere in its own 7x7 field (the refinement's) hold a depth step of
+    /// more than ~2 % of the frame's maximum depth, full on smooth surfaces.
     static constexpr double kDetailBound = 8;
+    /// Depth-guided head: the refinement also sees the depth's relativeGradient, bounded (by
+    /// tanh) to +-kGradientBound units of kGradientSigma.
+    static constexpr double kGradientBound = 4;
 
     /// A residual head bounded otherwise than the files written before the bound was stored: such
     /// a model and its checkpoints get a file format that an older tofmpi refuses.
@@ -97,10 +101,23 @@ TORCH_MODULE(Fpn);
 /// mean valid depth, so that a cell across a depth step (a box before a wall) hardly counts.
 /// Cells without a valid pixel and pixels without depth keep a small weight (1e-4) and the
 /// tent, so every pixel gets a value. Where the depth is smooth it is close to bilinear.
+/// Each weight is also multiplied by exp(-|g - G|^2), g the pixel's relativeGradient and G the
+/// cell's mean over its reliable pixels (where both are known), so that at a concave corner (a
+/// wall's foot on the floor, no depth step) each side keeps its own correction too.
 torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tensor& depth);
 /// The depth-guided upsampling's width: 3 % of a pixel's depth (a box 10 % nearer than the
 /// wall behind it weighs e^-11 of the wall's cells).
 constexpr double kGuideSigma = 0.03;
+/// The depth's relative gradient (3x3 Sobel / depth, per 1 % of the image width), in units of
+/// kGradientSigma: on tofmpi's 320x240 rooms a wall's is ~0.3 (median) and a floor's ~1.3.
+constexpr double kGradientSigma = 0.015;
+/// depth [B, 1, H, W] (0 = invalid) -> {gx, gy, reliable}: the relativeGradient along the
+/// columns and the rows, and where it is known (1: the 3x3 window valid, its depth range under
+/// 2 kGuideSigma of the pixel's depth; else 0, and gx = gy = 0).
+std::vector<torch::Tensor> relativeGradient(const torch::Tensor& depth);
+/// depthGuidedUpsample with the depth's relativeGradient already computed.
+torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tensor& depth,
+                                  const std::vector<torch::Tensor>& gradient);
 
 /// Number of trainable parameters.
 std::int64_t parameterCount(torch::nn::Module& module);

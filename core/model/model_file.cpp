@@ -33,10 +33,10 @@ void saveModel(const std::string& path, Fpn& model, ModelInfo info)
     meta["format"] = kFormat;
     // Version 1 files are the reference head's on depth, 2 the residual head's, 3 a depth+ab
     // model's, 4 a residual head with another bound than 2 % (which an older tofmpi would run
-    // with 2 %, wrongly), 5 a residual head with depth-guided upsampling: a reader refuses a
-    // version it does not know ("written by a newer tofmpi").
+    // with 2 %, wrongly), 5 the first depth-guided head (refused since), 6 the depth-guided head
+    // of fpn.h: a reader refuses a version it does not know ("written by a newer tofmpi").
     const bool residual = info.fpn.head == OutputHead::Residual;
-    meta["version"] = info.fpn.isGuided()        ? 5
+    meta["version"] = info.fpn.isGuided()        ? 6
                       : info.fpn.hasNewBound()   ? 4
                       : info.input == ModelInput::DepthAb ? 3
                       : residual                 ? 2

@@ -19,9 +19,10 @@ namespace tofmpi {
 
 struct ModelInfo {
     /// 2: the residual head, 3: the depth+ab input, 4: a residual bound other than 2 %, 5: the
-    /// depth-guided head (a file is written with the lowest version that has its features, so that
-    /// a tofmpi that knows them reads it, and an older one refuses what it does not know).
-    static constexpr int kFormatVersion = 5;
+    /// first depth-guided head (refused since: model_metadata.cpp), 6: the depth-guided head
+    /// of fpn.h (a file is written with the lowest version that has its features, so that a
+    /// tofmpi that knows them reads it, and an older one refuses what it does not know).
+    static constexpr int kFormatVersion = 6;
     FpnConfig fpn;
     ModelInput input = ModelInput::Depth;    ///< what the model sees (inference.h)
     std::string normalization = "input-max"; ///< depth / the input's maximum

@@ -84,6 +84,14 @@ double checkedResidualScale(const QJsonObject& meta, const std::string& path, co
                                   "; in (0, 0.5])");
     return s;
 }
+// Model format 5 and tofmpi-checkpoint-3 held the first depth-guided head: its refinement gated
+// by the pixel's own 5x5 window and its upsampling guided by depth alone. Run with today's head
+// its weights would give other numbers, quietly; they are refused instead.
+constexpr int kFirstGuidedModelVersion = 5;
+const char* const kFirstGuidedRefusal =
+    "its depth-guided head is an earlier one (model format 5, checkpoint format 3) that this tofmpi "
+    "no longer runs; train it again with --upsampling depth-guided";
+
 Upsampling checkedUpsampling(const QJsonObject& meta, const std::string& path, const char* what)
 {
     const QJsonValue v = meta.value("upsampling");
@@ -117,6 +125,8 @@ ModelMetadata parseModelMetadata(const std::string& text, const std::string& pat
     m.input = checkedInput(meta, path, "metadata");
     m.residualScale = checkedResidualScale(meta, path, "metadata");
     m.upsampling = checkedUpsampling(meta, path, "metadata");
+    if (m.version == kFirstGuidedModelVersion && m.upsampling == Upsampling::DepthGuided)
+        throwInputError(path, kFirstGuidedRefusal);
     m.normalization = meta.value("normalization").toString().toStdString();
     if (m.normalization != "input-max")
         throwInputError(path, "normalization '" + m.normalization + "' is not supported (input-max)");
@@ -129,8 +139,10 @@ ModelMetadata parseCheckpointMetadata(const std::string& text, const std::string
 {
     const QJsonObject meta = parseObject(text, path, "checkpoint");
     const QString format = meta.value("format").toString();
+    if (format == QLatin1String("tofmpi-checkpoint-3"))
+        throwInputError(path, kFirstGuidedRefusal);
     if (format != QLatin1String("tofmpi-checkpoint") && format != QLatin1String("tofmpi-checkpoint-2") &&
-        format != QLatin1String("tofmpi-checkpoint-3"))
+        format != QLatin1String("tofmpi-checkpoint-4"))
         throwInputError(path, "its checkpoint metadata is not that of a tofmpi training checkpoint");
     ModelMetadata m;
     m.checkpoint = true;

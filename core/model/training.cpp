@@ -331,8 +331,8 @@ void writeCheckpoint(const std::string& path, Fpn& model, torch::optim::Adam& ad
     QJsonObject meta;
     // A bound other than 2 % renames the format, so that a tofmpi from before the option refuses
     // the checkpoint (as it refuses model format 4) instead of running or resuming it at 2 %.
-    // Depth-guided upsampling renames it again, for the same reason.
-    meta["format"] = p.fpn().isGuided()      ? "tofmpi-checkpoint-3"
+    // Depth-guided upsampling renames it again, for the same reason (-3 was the first, refused since).
+    meta["format"] = p.fpn().isGuided()      ? "tofmpi-checkpoint-4"
                      : p.fpn().hasNewBound() ? "tofmpi-checkpoint-2"
                                              : "tofmpi-checkpoint";
     meta["backbone"] = p.backbone;

@@ -339,7 +339,7 @@ int main(int argc, char** argv)
         QByteArray(1, '\1') + R"({"format":"tofmpi-checkpoint","backbone":34,"epochs_done":4,"dataset":{"frames":9},)"
                               R"("history":[[1,0.5,0.4,0.0001,3.2]]})");
     put("model_metadata", "guided.json",
-        QByteArray(1, '\0') + R"({"format":"tofmpi-fpn","version":5,"architecture":"fpn-resnet","backbone":18,)"
+        QByteArray(1, '\0') + R"({"format":"tofmpi-fpn","version":6,"architecture":"fpn-resnet","backbone":18,)"
                               R"("head":"residual","residual_scale":0.08,"upsampling":"depth-guided",)"
                               R"("input":"depth+ab","normalization":"input-max"})");
     // params: first byte = parser (0 params JSON, 1 camera JSON, 2 accept rule, 3 shard, 4 frames, 5 split).

@@ -1,7 +1,9 @@
 // The residual head's depth-guided upsampling (fpn.h): a pixel takes the coarse correction of
 // the cells of its own depth, not of a box or wall across a depth step; on smooth depth it is
-// bilinear. It is a model option stored in model files and checkpoints (format 5,
-// tofmpi-checkpoint-3), refused by an older tofmpi and checked when a training is resumed.
+// bilinear; at a concave corner (no depth step) the depth's gradient separates the two sides.
+// It is a model option stored in model files and checkpoints (format 6, tofmpi-checkpoint-4),
+// refused by an older tofmpi and checked when a training is resumed; the first depth-guided
+// head's files (format 5, tofmpi-checkpoint-3) are refused.
 
 #include "model/fpn.h"
 #include "model/inference.h"
@@ -80,7 +82,45 @@ private Q_SLOTS:
         QVERIFY(torch::isfinite(holes).all().item<bool>());
         QVERIFY(std::abs(valueAt(holes, 3, 21) + 1) < 1e-3); // the cells around it are all the wall's
         // Sizes that do not fit are refused.
+        QVERIFY_THROWS_EXCEPTION(c10::Error, depthGuidedUpsample(coarse, depth, {}));
         QVERIFY_THROWS_EXCEPTION(c10::Error, depthGuidedUpsample(coarse, depth.slice(2, 0, 12)));
+    }
+
+    void aConcaveCornerKeepsEachSidesCorrection()
+    {
+        // A wall (depth 0.5, rows 0-23) on a floor that comes 1 % nearer each row (rows 24-47),
+        // no depth step between them: about a 320-wide frame's floor (1.3 kGradientSigma). The
+        // coarse correction is -1 on the wall's cells and +1 on the floor's.
+        const std::int64_t h = 48, w = 192;
+        auto depth = torch::full({1, 1, h, w}, 0.5f);
+        const auto rows = torch::arange(24, h, torch::kFloat).view({1, 1, h - 24, 1});
+        depth.slice(2, 24, h).copy_((0.5 * torch::pow(0.99, rows - 23.5)).expand({1, 1, h - 24, w}));
+        auto coarse = torch::full({1, 1, h / 4, w / 4}, -1.0f);
+        coarse.slice(2, 6, h / 4).fill_(1.0f);
+        // The gradient: known and near 0 on the wall, 1.28 units on the floor, unknown at holes.
+        const auto g = relativeGradient(depth);
+        QVERIFY(std::abs(valueAt(g[1], 10, 50)) < 1e-3 && std::abs(valueAt(g[1], 40, 50) + 1.28) < 0.02);
+        QVERIFY(valueAt(g[2], 10, 50) == 1 && valueAt(g[2], 40, 50) == 1 && valueAt(g[2], 0, 50) == 0);
+        const auto guided = depthGuidedUpsample(coarse, depth), plain = bilinear(coarse);
+        // Guided by the depth alone (the gradient unknown everywhere): the floor's cells, 2-4 %
+        // nearer than the wall, still weigh much of the wall's.
+        const auto none = torch::zeros_like(depth);
+        const auto depthOnly = depthGuidedUpsample(coarse, depth, {none, none, none});
+        // Two rows each side of the corner: bilinear hands them a quarter to three quarters of
+        // the other side's correction. The rows whose 3x3 window spans the kink (23, 24) have
+        // a gradient between the two, and keep part of it.
+        for (const std::int64_t v : {22, 23, 24, 25}) {
+            const double want = v < 24 ? -1 : 1;
+            const double errGuided = std::abs(valueAt(guided, v, 96) - want);
+            const double errPlain = std::abs(valueAt(plain, v, 96) - want);
+            const double errDepth = std::abs(valueAt(depthOnly, v, 96) - want);
+            qInfo("row %lld: guided %.3f, by the depth alone %.3f, bilinear %.3f", (long long)v,
+                  valueAt(guided, v, 96), valueAt(depthOnly, v, 96), valueAt(plain, v, 96));
+            const bool kink = v == 23 || v == 24;
+            QVERIFY2(errGuided < (kink ? 0.75 : 0.25) * errPlain && errGuided < 0.8 * errDepth,
+                     qPrintable(QString("row %1").arg(v)));
+        }
+        QVERIFY_THROWS_EXCEPTION(c10::Error, relativeGradient(depth.squeeze(0)));
     }
 
     void theRefinementStaysOffDepthSteps()
@@ -105,7 +145,8 @@ private Q_SLOTS:
         Fpn plain = withRefinement(Upsampling::Bilinear), guided = withRefinement(Upsampling::DepthGuided);
         const cv::Mat movedPlain = cv::abs(correctDepth(plain, depth, "t") - depth);
         const cv::Mat movedGuided = cv::abs(correctDepth(guided, depth, "t") - depth);
-        const cv::Rect step(39, 4, 4, 56), wall(60, 4, 30, 56); // step: the 5x5 windows across it
+        // step: every pixel whose refinement (its 7x7 field of 5x5 windows) reaches across the edge
+        const cv::Rect step(36, 4, 10, 56), wall(60, 4, 30, 56);
         double plainStep = 0, guidedStep = 0;
         cv::minMaxLoc(movedPlain(step), nullptr, &plainStep);
         cv::minMaxLoc(movedGuided(step), nullptr, &guidedStep);
@@ -120,7 +161,7 @@ private Q_SLOTS:
     void storedInModelsAndCheckpoints()
     {
         // A residual model with the option: an untrained one returns its input (zero-initialized
-        // last layers), the file is format 5 with the key, and it comes back guided.
+        // last layers), the file is format 6 with the key, and it comes back guided.
         FpnConfig cfg{18, OutputHead::Residual, 0.08, Upsampling::DepthGuided};
         Fpn fpn(cfg);
         fpn->eval();
@@ -132,7 +173,7 @@ private Q_SLOTS:
         const std::string path = tmp_.filePath("guided.tofmpi-model").toStdString();
         saveModel(path, fpn, info);
         const QByteArray bytes = test::readBytes(path);
-        QVERIFY(bytes.contains(R"("version":5)") && bytes.contains(R"("upsampling":"depth-guided")"));
+        QVERIFY(bytes.contains(R"("version":6)") && bytes.contains(R"("upsampling":"depth-guided")"));
         CorrectionModel m = CorrectionModel::load(path);
         QVERIFY(m.info().fpn.isGuided());
         QVERIFY2(m.description().find("depth-guided") != std::string::npos, m.description().c_str());
@@ -147,6 +188,23 @@ private Q_SLOTS:
         QVERIFY(!CorrectionModel::load(plainPath).info().fpn.isGuided());
         QCOMPARE(parseUpsampling("depth-guided"), Upsampling::DepthGuided);
         QVERIFY(!errorOf([] { parseUpsampling("nearest"); }).empty());
+        // The first depth-guided head's files (format 5, checkpoint 3) are refused, not run with
+        // today's head.
+        const std::string first = errorOf([] {
+            parseModelMetadata(R"({"format":"tofmpi-fpn","version":5,"architecture":"fpn-resnet","backbone":18,)"
+                               R"("head":"residual","residual_scale":0.08,"upsampling":"depth-guided",)"
+                               R"("input":"depth+ab","normalization":"input-max"})",
+                               "old.tofmpi-model", ModelInfo::kFormatVersion);
+        });
+        QVERIFY2(first.find("old.tofmpi-model") != std::string::npos && first.find("earlier") != std::string::npos,
+                 first.c_str());
+        const std::string firstCkpt = errorOf([] {
+            parseCheckpointMetadata(R"({"format":"tofmpi-checkpoint-3","backbone":18,"head":"residual",)"
+                                    R"("residual_scale":0.08,"upsampling":"depth-guided","epochs_done":3})",
+                                    "old.ckpt");
+        });
+        QVERIFY2(firstCkpt.find("old.ckpt") != std::string::npos && firstCkpt.find("earlier") != std::string::npos,
+                 firstCkpt.c_str());
 
         // Training writes it into the checkpoint (a renamed format), and resuming with the
         // other upsampling is refused, naming the option.
@@ -160,7 +218,7 @@ private Q_SLOTS:
         tp.upsampling = Upsampling::DepthGuided;
         const std::string out = tmp_.filePath("g.tofmpi-model").toStdString();
         trainModel(d, tp, out);
-        QVERIFY(test::readBytes(out + ".ckpt").contains("tofmpi-checkpoint-3"));
+        QVERIFY(test::readBytes(out + ".ckpt").contains("tofmpi-checkpoint-4"));
         QVERIFY(CorrectionModel::load(out + ".ckpt").info().fpn.isGuided());
         QVERIFY(CorrectionModel::load(out).info().fpn.isGuided());
         TrainParams other = tp;
