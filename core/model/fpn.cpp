@@ -1,6 +1,5 @@
 #include "model/fpn.h"
 
-
 #include "common/error.h"
 
 #include <sstream>
@@ -201,8 +200,9 @@ FpnImpl::FpnImpl(const FpnConfig& config) : config_(config)
         lastRefine->weight.zero_(), lastRefine->bias.zero_();
     }
     predict2 = register_module("predict2", nn::Sequential(last));
-    refine = register_module("refine", nn::Sequential(conv(config_.isGuided() ? 6 : 4, 16, 3, 1, 1), nn::ReLU(), conv(16, 16, 3, 1, 1),
-                                                      nn::ReLU(), lastRefine));
+    const int refineInputs = config_.isGuided() ? 6 : 4; // the guided head's sees the gradient too
+    refine = register_module("refine", nn::Sequential(conv(refineInputs, 16, 3, 1, 1), nn::ReLU(),
+                                                      conv(16, 16, 3, 1, 1), nn::ReLU(), lastRefine));
 }
 
 torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
@@ -310,8 +310,7 @@ std::vector<torch::Tensor> relativeGradient(const torch::Tensor& depth)
     const auto reliable = (allValid & ((hi - lo) < 2 * kGuideSigma * depth)).to(depth.dtype());
     const auto sx = torch::tensor({-1.f, 0.f, 1.f, -2.f, 0.f, 2.f, -1.f, 0.f, 1.f}, depth.options()).view({1, 1, 3, 3}) / 8;
     const auto sy = sx.transpose(2, 3).contiguous();
-    const double scale = double(depth.size(3)) / 100 / kGradientSigma;
-    const auto inv = reliable * scale / depth.clamp_min(1e-6);
+    const auto inv = reliable / (kGradientSigma * depth.clamp_min(1e-6));
     return {F::conv2d(depth, sx, pad1) * inv, F::conv2d(depth, sy, pad1) * inv, reliable};
 }
 

@@ -108,9 +108,10 @@ torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tens
 /// The depth-guided upsampling's width: 3 % of a pixel's depth (a box 10 % nearer than the
 /// wall behind it weighs e^-11 of the wall's cells).
 constexpr double kGuideSigma = 0.03;
-/// The depth's relative gradient (3x3 Sobel / depth, per 1 % of the image width), in units of
-/// kGradientSigma: on tofmpi's 320x240 rooms a wall's is ~0.3 (median) and a floor's ~1.3.
-constexpr double kGradientSigma = 0.015;
+/// The depth's relative gradient (3x3 Sobel / depth, per pixel), in units of kGradientSigma:
+/// on tofmpi's 320x240 rooms a wall's is ~0.2 (median) and a floor's ~0.9. Per pixel, as the
+/// rest of the network is, so that a training crop sees what the whole frame shows.
+constexpr double kGradientSigma = 0.0067;
 /// depth [B, 1, H, W] (0 = invalid) -> {gx, gy, reliable}: the relativeGradient along the
 /// columns and the rows, and where it is known (1: the 3x3 window valid, its depth range under
 /// 2 kGuideSigma of the pixel's depth; else 0, and gx = gy = 0).

@@ -89,7 +89,7 @@ private Q_SLOTS:
     void aConcaveCornerKeepsEachSidesCorrection()
     {
         // A wall (depth 0.5, rows 0-23) on a floor that comes 1 % nearer each row (rows 24-47),
-        // no depth step between them: about a 320-wide frame's floor (1.3 kGradientSigma). The
+        // no depth step between them (1.5 kGradientSigma; a 320x240 room's floor ~0.9). The
         // coarse correction is -1 on the wall's cells and +1 on the floor's.
         const std::int64_t h = 48, w = 192;
         auto depth = torch::full({1, 1, h, w}, 0.5f);
@@ -97,10 +97,13 @@ private Q_SLOTS:
         depth.slice(2, 24, h).copy_((0.5 * torch::pow(0.99, rows - 23.5)).expand({1, 1, h - 24, w}));
         auto coarse = torch::full({1, 1, h / 4, w / 4}, -1.0f);
         coarse.slice(2, 6, h / 4).fill_(1.0f);
-        // The gradient: known and near 0 on the wall, 1.28 units on the floor, unknown at holes.
+        // The gradient: known and near 0 on the wall, -1.5 units on the floor, unknown at the border.
         const auto g = relativeGradient(depth);
-        QVERIFY(std::abs(valueAt(g[1], 10, 50)) < 1e-3 && std::abs(valueAt(g[1], 40, 50) + 1.28) < 0.02);
+        QVERIFY(std::abs(valueAt(g[1], 10, 50)) < 1e-3 && std::abs(valueAt(g[1], 40, 50) + 1.50) < 0.02);
         QVERIFY(valueAt(g[2], 10, 50) == 1 && valueAt(g[2], 40, 50) == 1 && valueAt(g[2], 0, 50) == 0);
+        // Per pixel: a training crop's gradient is the whole frame's.
+        const auto crop = relativeGradient(depth.slice(3, 0, 64).contiguous());
+        QVERIFY((crop[1].slice(3, 1, 63) - g[1].slice(3, 1, 63)).abs().max().item<double>() < 1e-5);
         const auto guided = depthGuidedUpsample(coarse, depth), plain = bilinear(coarse);
         // Guided by the depth alone (the gradient unknown everywhere): the floor's cells, 2-4 %
         // nearer than the wall, still weigh much of the wall's.
