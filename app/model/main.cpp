@@ -99,7 +99,8 @@ int runTrain(const std::vector<std::string>& argv)
                 "0.02, earlier models' bound, is 100 mm at 5 m: too little for physical multipath on dark floors)", "0.08")
         .option("upsampling", "bilinear|depth-guided",
                 "residual head: how its quarter-resolution correction reaches the frame's resolution; depth-guided\n"
-                "keeps a box's correction off the wall behind it, and the refinement off depth steps (README)",
+                "keeps a box's correction off the wall behind it and the floor's off a wall's foot, and the\n"
+                "refinement off depth steps (README)",
                 "bilinear")
         .option("epochs", "E", "epochs", "25")
         .option("batch", "B", "batch size (on the CPU, 1 is ~4x slower a frame for frames up to ~400x300:\n"
