@@ -243,9 +243,9 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
     const auto depth = input.slice(1, 0, 1);
     // The guided upsampling's weights are computed in the input's type (float): bfloat16's
     // 8 bits would round the depth differences it weighs.
-    const auto gradient = config_.isGuided() ? relativeGradient(depth) : std::vector<torch::Tensor>{};
-    const auto up = config_.isGuided() ? depthGuidedUpsample(out.to(input.scalar_type()), depth, gradient).to(net)
-                                       : bilinear(out);
+    const bool guided = config_.isGuided();
+    const DepthGradient gradient = guided ? relativeGradient(depth) : DepthGradient{};
+    const auto up = guided ? depthGuidedUpsample(out.to(input.scalar_type()), depth, gradient).to(net) : bilinear(out);
     const auto valid = (depth > 0).to(depth.dtype());
     // The local detail the refinement sees: depth minus its 3x3 and 5x5 means over valid
     // pixels, in units of kDetailScale (about the sensor noise), so that it can learn to smooth
@@ -259,7 +259,7 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
     // tanh bounds the correction to +-residualScale (8 %: 400 mm at 5 m), so that one bad step
     // cannot throw the output far off (the loss grows with the cube of the error).
     const auto near3 = detail(3), near5 = detail(5);
-    if (!config_.isGuided()) {
+    if (!guided) {
         const auto fine = refine->forward(torch::cat({near3.to(net), near5.to(net), up, valid.to(net)}, 1));
         return depth + config_.residualScale * torch::tanh((up + fine).to(input.scalar_type()));
     }
@@ -281,8 +281,8 @@ torch::Tensor FpnImpl::forwardPadded(const torch::Tensor& input)
         return FpnConfig::kGradientBound * torch::tanh(t / FpnConfig::kGradientBound);
     };
     const auto fine = refine->forward(torch::cat({bounded(near3), bounded(near5), up, valid.to(net),
-                                                  boundedGradient(gradient[0]).to(net),
-                                                  boundedGradient(gradient[1]).to(net)},
+                                                  boundedGradient(gradient.gx).to(net),
+                                                  boundedGradient(gradient.gy).to(net)},
                                                  1));
     return depth + config_.residualScale * torch::tanh(up.to(input.scalar_type()) + fine.to(input.scalar_type()) * smooth);
 }
@@ -298,7 +298,7 @@ torch::Tensor FpnImpl::forward(const torch::Tensor& x)
     return forwardPadded(padded).slice(2, 0, h).slice(3, 0, w);
 }
 
-std::vector<torch::Tensor> relativeGradient(const torch::Tensor& depth)
+DepthGradient relativeGradient(const torch::Tensor& depth)
 {
     TORCH_CHECK(depth.dim() == 4 && depth.size(1) == 1, "relativeGradient: the depth must be [B, 1, H, W]");
     const auto valid = (depth > 0).to(depth.dtype());
@@ -320,9 +320,12 @@ torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tens
 }
 
 torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tensor& depth,
-                                  const std::vector<torch::Tensor>& gradient)
+                                  const DepthGradient& gradient)
 {
-    TORCH_CHECK(gradient.size() == 3, "depthGuidedUpsample: the gradient must be relativeGradient's");
+    TORCH_CHECK(gradient.gx.defined() && gradient.gy.defined() && gradient.reliable.defined() &&
+                    gradient.gx.sizes() == depth.sizes() && gradient.gy.sizes() == depth.sizes() &&
+                    gradient.reliable.sizes() == depth.sizes(),
+                "depthGuidedUpsample: the gradient must be the depth's relativeGradient");
     TORCH_CHECK(coarse.dim() == 4 && depth.dim() == 4 && depth.size(1) == 1 && depth.size(0) == coarse.size(0) &&
                     depth.size(2) == 4 * coarse.size(2) && depth.size(3) == 4 * coarse.size(3),
                 "depthGuidedUpsample: the depth must be [B, 1, 4h, 4w] for a [B, C, h, w] input");
@@ -345,22 +348,18 @@ torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tens
     const auto tent = (1 - (a.view({1, 4}) - k.view({3, 1})).abs() / 4).clamp_min(0); // [3 (k), 4 (a)]
     const auto tent2 = (tent.view({3, 1, 4, 1}) * tent.view({1, 3, 1, 4})).reshape({9, 4, 4});
     const auto spatial = tent2.repeat({1, h, w}).unsqueeze(0);               // [1, 9, H, W]
+    // A concave corner (a wall's foot on the floor) has no depth step, but the two surfaces'
+    // depth gradients differ: a pixel weighs a cell also by how far its own gradient is from
+    // the cell's mean, where both are known (its 3x3 window valid and without a step).
+    const auto cellReliable = F::avg_pool2d(gradient.reliable, F::AvgPool2dFuncOptions(4));
+    auto cellMean = [&](const torch::Tensor& t) {
+        return neighbours(F::avg_pool2d(t, F::AvgPool2dFuncOptions(4)) / cellReliable.clamp_min(1e-6), 1).squeeze(1);
+    };
+    const auto dg = (gradient.gx - cellMean(gradient.gx)).square() + (gradient.gy - cellMean(gradient.gy)).square();
+    const auto known = neighbours((cellReliable > 0).to(depth.dtype()), 1).squeeze(1) * gradient.reliable;
     const auto rel = (depth - nd) / (kGuideSigma * depth).clamp_min(1e-6);
-    auto similar = torch::where(depth > 0, torch::exp(-rel * rel), torch::ones_like(rel));
-    {
-        // A concave corner (a wall's foot on the floor) has no depth step, but the two surfaces'
-        // depth gradients differ: a pixel weighs a cell also by how far its own gradient is from
-        // the cell's mean, where both are known (its 3x3 window valid and without a step).
-        const auto& g = gradient;
-        const auto& reliable = g[2];
-        const auto cellReliable = F::avg_pool2d(reliable, F::AvgPool2dFuncOptions(4));
-        auto cellMean = [&](const torch::Tensor& t) {
-            return neighbours(F::avg_pool2d(t, F::AvgPool2dFuncOptions(4)) / cellReliable.clamp_min(1e-6), 1).squeeze(1);
-        };
-        const auto dg = (g[0] - cellMean(g[0])).square() + (g[1] - cellMean(g[1])).square();
-        const auto known = neighbours((cellReliable > 0).to(depth.dtype()), 1).squeeze(1) * reliable;
-        similar = similar * (1 - known + known * torch::exp(-dg));
-    }
+    const auto similar = torch::where(depth > 0, torch::exp(-rel * rel), torch::ones_like(rel)) *
+                         (1 - known + known * torch::exp(-dg));
     const auto weight = spatial * (nv * similar + 1e-4);                     // [B, 9, H, W]
     return (nc * weight.unsqueeze(1)).sum(2) / weight.sum(1, true);
 }

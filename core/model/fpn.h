@@ -112,13 +112,17 @@ constexpr double kGuideSigma = 0.03;
 /// on tofmpi's 320x240 rooms a wall's is ~0.2 (median) and a floor's ~0.9. Per pixel, as the
 /// rest of the network is, so that a training crop sees what the whole frame shows.
 constexpr double kGradientSigma = 0.0067;
-/// depth [B, 1, H, W] (0 = invalid) -> {gx, gy, reliable}: the relativeGradient along the
-/// columns and the rows, and where it is known (1: the 3x3 window valid, its depth range under
-/// 2 kGuideSigma of the pixel's depth; else 0, and gx = gy = 0).
-std::vector<torch::Tensor> relativeGradient(const torch::Tensor& depth);
-/// depthGuidedUpsample with the depth's relativeGradient already computed.
+/// The relativeGradient of a depth [B, 1, H, W], each field of its size.
+struct DepthGradient {
+    torch::Tensor gx, gy; ///< along the columns and the rows (0 where not reliable)
+    torch::Tensor reliable; ///< 1 where known: the 3x3 window valid, its range under 2 kGuideSigma of the depth
+};
+/// depth [B, 1, H, W] (0 = invalid) -> its DepthGradient.
+DepthGradient relativeGradient(const torch::Tensor& depth);
+/// depthGuidedUpsample with the depth's relativeGradient already computed (refused unless it
+/// has the depth's size).
 torch::Tensor depthGuidedUpsample(const torch::Tensor& coarse, const torch::Tensor& depth,
-                                  const std::vector<torch::Tensor>& gradient);
+                                  const DepthGradient& gradient);
 
 /// Number of trainable parameters.
 std::int64_t parameterCount(torch::nn::Module& module);

@@ -99,11 +99,11 @@ private Q_SLOTS:
         coarse.slice(2, 6, h / 4).fill_(1.0f);
         // The gradient: known and near 0 on the wall, -1.5 units on the floor, unknown at the border.
         const auto g = relativeGradient(depth);
-        QVERIFY(std::abs(valueAt(g[1], 10, 50)) < 1e-3 && std::abs(valueAt(g[1], 40, 50) + 1.50) < 0.02);
-        QVERIFY(valueAt(g[2], 10, 50) == 1 && valueAt(g[2], 40, 50) == 1 && valueAt(g[2], 0, 50) == 0);
+        QVERIFY(std::abs(valueAt(g.gy, 10, 50)) < 1e-3 && std::abs(valueAt(g.gy, 40, 50) + 1.50) < 0.02);
+        QVERIFY(valueAt(g.reliable, 10, 50) == 1 && valueAt(g.reliable, 40, 50) == 1 && valueAt(g.reliable, 0, 50) == 0);
         // Per pixel: a training crop's gradient is the whole frame's.
         const auto crop = relativeGradient(depth.slice(3, 0, 64).contiguous());
-        QVERIFY((crop[1].slice(3, 1, 63) - g[1].slice(3, 1, 63)).abs().max().item<double>() < 1e-5);
+        QVERIFY((crop.gy.slice(3, 1, 63) - g.gy.slice(3, 1, 63)).abs().max().item<double>() < 1e-5);
         const auto guided = depthGuidedUpsample(coarse, depth), plain = bilinear(coarse);
         // Guided by the depth alone (the gradient unknown everywhere): the floor's cells, 2-4 %
         // nearer than the wall, still weigh much of the wall's.
